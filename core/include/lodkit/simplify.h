@@ -1,0 +1,96 @@
+// lodkit/simplify.h — edge-collapse simplification of a wedge mesh (Hoppe 1999).
+//
+// The pipeline, each stage a named step sharing one context (core/src/simplifier.cpp):
+//   normalize to the unit cube → build connectivity → classify vertices → fill quadrics
+//   → rank collapses → collapse until a target is met → compact → restore scale.
+// Default = the paper's full scheme: the new quadric, memoryless, volume preserving.
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+#include <functional>
+#include <limits>
+#include <vector>
+
+#include "lodkit/status.h"
+#include "lodkit/wedge_mesh.h"
+
+namespace lodkit {
+
+enum class Metric : uint8_t {
+  GH97,     // Garland–Heckbert 1997: geometric quadric ranks and places; attributes follow by projection
+  GH98,     // Garland–Heckbert 1998: dense (3+m)-dimensional quadric (at most 16 attribute floats)
+  Hoppe99,  // Hoppe 1999: sparse quadric, attribute error at the projection in R³ (11 + 4m numbers)
+};
+
+enum class Placement : uint8_t {
+  Optimal,    // position and every wedge's attributes minimize the quadric (paper, section 4)
+  Endpoints,  // the collapse keeps one endpoint's position and wedges: output vertices are input vertices
+};
+
+// Called now and then with the fraction of the planned collapses done (0..1); return false to stop.
+using ProgressCallback = std::function<bool(double fraction)>;
+
+struct SimplifyOptions {
+  Metric metric = Metric::Hoppe99;
+  bool memoryless = true;      // section 6.1: quadrics from the mesh simplified so far
+  bool preserveVolume = true;  // section 6.2: one Lagrange multiplier keeps the enclosed volume
+  Placement placement = Placement::Optimal;
+
+  // Targets: simplification stops at whichever is reached first. targetFaces = 0 and targetRatio = 0
+  // mean "as far as the error bound and the vetoes allow".
+  size_t targetFaces = 0;
+  double targetRatio = 0.0;  // of the input face count; used when targetFaces = 0
+  // Largest allowed collapse error, as a distance relative to the mesh's largest bounding-box extent
+  // (the error of a collapse is sqrt(quadric / area of its neighbourhood)).
+  double maxError = std::numeric_limits<double>::infinity();
+
+  // α per attribute group of the schema (paper, section 4: attributes are pre-multiplied by α after the
+  // mesh is scaled into the unit cube). Empty: defaultAttributeWeight(kind) for every group.
+  std::vector<float> attributeWeights;
+
+  // Edge quadrics (section 5, after [GH98]): a plane through the edge perpendicular to the face, scaled
+  // by the squared edge length times this weight, added to the corners of the edge.
+  double boundaryWeight = 1.0;   // open-boundary edges
+  double sharpEdgeWeight = 1.0;  // edges across which wedges differ (creases, seams, material borders)
+
+  bool lockBorders = false;           // vertices on open boundaries never move
+  double maxNormalRotationDeg = 60.0; // veto a collapse that turns a surviving face's normal by more
+  bool allowComponentRemoval = false; // allow collapses that delete the last faces around a vertex
+
+  ProgressCallback progress;  // optional
+};
+
+// Why candidate collapses were refused (a candidate may be counted once per time it reached the top).
+struct RejectionCounts {
+  size_t linkCondition = 0;     // would make the surface non-manifold
+  size_t foldOver = 0;          // a surviving face would turn by more than maxNormalRotationDeg
+  size_t degenerateFace = 0;    // a surviving face would have no area
+  size_t tetrahedron = 0;       // would collapse a tetrahedron (duplicate faces)
+  size_t componentRemoval = 0;  // would delete the last faces around a vertex
+  size_t locked = 0;            // both endpoints locked
+  size_t nonManifold = 0;       // touches a non-manifold edge or vertex of the input
+  size_t seam = 0;              // Endpoints placement: a wedge would need a position no input vertex has
+  size_t total() const {
+    return linkCondition + foldOver + degenerateFace + tetrahedron + componentRemoval + locked +
+           nonManifold + seam;
+  }
+};
+
+struct SimplifyResult {
+  Status status;
+  size_t initialFaces = 0;
+  size_t finalFaces = 0;
+  size_t collapses = 0;
+  double finalError = 0.0;  // error of the last collapse performed (relative, see maxError)
+  double maxError = 0.0;    // largest error of any collapse performed (relative)
+  double scale = 1.0;       // the mesh's largest bounding-box extent: relative × scale = absolute
+  RejectionCounts rejected;
+};
+
+// Simplifies *mesh in place. On success the mesh is compacted (no unused vertices or wedges, vertex and
+// wedge order follows first use by faces). On cancellation the mesh is valid and as simplified as it
+// got; status says Cancelled. Memory: O(faces), allocated once up front.
+SimplifyResult simplify(WedgeMesh* mesh, const SimplifyOptions& options);
+
+}  // namespace lodkit

@@ -1,0 +1,54 @@
+#include "lodkit/attributes.h"
+
+namespace lodkit {
+
+uint32_t AttributeSchema::totalWidth() const {
+  uint32_t width = 0;
+  for (const AttributeGroup& group : groups) width += group.width;
+  return width;
+}
+
+uint32_t AttributeSchema::offsetOf(size_t group) const {
+  uint32_t offset = 0;
+  for (size_t i = 0; i < group && i < groups.size(); ++i) offset += groups[i].width;
+  return offset;
+}
+
+AttributeGroup makeAttributeGroup(AttributeKind kind, uint32_t width) {
+  AttributeGroup group;
+  group.kind = kind;
+  group.width = width;
+  if (kind == AttributeKind::Color || kind == AttributeKind::Weight) {
+    group.lowerBound = 0.0f;
+    group.upperBound = 1.0f;
+  }
+  return group;
+}
+
+float defaultAttributeWeight(AttributeKind kind) {
+  // Starting points from Hoppe 1999, section 7 (colour 0.1–1, normals 0.02); see the README for the
+  // measurements behind the values finally chosen.
+  switch (kind) {
+    case AttributeKind::Normal: return 0.02f;
+    case AttributeKind::Color: return 0.1f;
+    case AttributeKind::Texcoord: return 0.1f;
+    case AttributeKind::Tangent: return 0.01f;
+    case AttributeKind::Weight: return 0.05f;
+    case AttributeKind::Generic: return 0.05f;
+  }
+  return 0.05f;
+}
+
+const char* attributeKindName(AttributeKind kind) {
+  switch (kind) {
+    case AttributeKind::Normal: return "normal";
+    case AttributeKind::Color: return "color";
+    case AttributeKind::Texcoord: return "texcoord";
+    case AttributeKind::Tangent: return "tangent";
+    case AttributeKind::Weight: return "weight";
+    case AttributeKind::Generic: return "generic";
+  }
+  return "generic";
+}
+
+}  // namespace lodkit
