@@ -7,6 +7,7 @@
 // of the data: see SimplifyOptions::attributeWeights.
 #pragma once
 
+#include <cstddef>
 #include <cstdint>
 #include <limits>
 #include <vector>
