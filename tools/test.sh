@@ -10,7 +10,7 @@ echo "== C++ tests (ctest)"
 ctest --test-dir build/native --output-on-failure -j "$(nproc)"
 
 js_tests=()
-for dir in wasm/test web_demo/test; do
+for dir in tests wasm/test web_demo/test; do
   [ -d "$dir" ] && while IFS= read -r f; do js_tests+=("$f"); done < <(find "$dir" -name '*.test.mjs' | sort)
 done
 if [ ${#js_tests[@]} -gt 0 ]; then
