@@ -1,0 +1,151 @@
+// web_demo/serve.mjs — a read-only static server for the LODkit browser demo (node http, no dependencies).
+//
+//   node web_demo/serve.mjs [--port 8080] [--host 127.0.0.1]     (or PORT=8080 node web_demo/serve.mjs)
+//
+// Serves the repository root, so the page can import three and meshoptimizer from /node_modules and the
+// LODkit package from /wasm, and opens at http://127.0.0.1:<port>/web_demo/. Why these choices:
+// - only GET/HEAD, only regular files whose real path (symlinks resolved) lies inside the repository, and
+//   no dot-files or dot-folders (.git), so nothing outside the checkout or private to git leaks;
+// - .mjs and .wasm get their proper MIME types: browsers refuse module scripts served as text/plain and
+//   WebAssembly.instantiateStreaming needs application/wasm;
+// - COOP/COEP make the page crossOriginIsolated, which SharedArrayBuffer (wasm threads) requires;
+// - binds 127.0.0.1 by default: a development tool, not a public server.
+// Port 0 picks a free port; the actual URL is printed on stdout and returned by startServer().
+
+import { createServer } from 'node:http';
+import { createReadStream } from 'node:fs';
+import { realpath, stat } from 'node:fs/promises';
+import path from 'node:path';
+import { fileURLToPath, pathToFileURL } from 'node:url';
+
+const REPO_ROOT = path.resolve(path.dirname(fileURLToPath(import.meta.url)), '..');
+
+const MIME_TYPES = {
+  '.html': 'text/html; charset=utf-8',
+  '.js': 'text/javascript; charset=utf-8',
+  '.mjs': 'text/javascript; charset=utf-8',
+  '.cjs': 'text/javascript; charset=utf-8',
+  '.css': 'text/css; charset=utf-8',
+  '.json': 'application/json; charset=utf-8',
+  '.map': 'application/json; charset=utf-8',
+  '.wasm': 'application/wasm',
+  '.glb': 'model/gltf-binary',
+  '.gltf': 'model/gltf+json',
+  '.bin': 'application/octet-stream',
+  '.png': 'image/png',
+  '.jpg': 'image/jpeg',
+  '.jpeg': 'image/jpeg',
+  '.webp': 'image/webp',
+  '.ktx2': 'image/ktx2',
+  '.svg': 'image/svg+xml',
+  '.txt': 'text/plain; charset=utf-8',
+  '.md': 'text/plain; charset=utf-8',
+};
+
+const SECURITY_HEADERS = {
+  'Cross-Origin-Opener-Policy': 'same-origin',
+  'Cross-Origin-Embedder-Policy': 'require-corp',
+  'Cross-Origin-Resource-Policy': 'same-origin',
+  'X-Content-Type-Options': 'nosniff',
+  'Cache-Control': 'no-cache',
+};
+
+function sendText(response, statusCode, text) {
+  response.writeHead(statusCode, { ...SECURITY_HEADERS, 'Content-Type': 'text/plain; charset=utf-8' });
+  response.end(text + '\n');
+}
+
+// Maps a request path to a file inside root, or null when the request must be refused. The check is done
+// on the real path so a symlink cannot point outside the repository.
+async function resolveRequestPath(root, urlPath) {
+  let decoded;
+  try {
+    decoded = decodeURIComponent(urlPath);
+  } catch {
+    return null;
+  }
+  if (decoded.includes('\0')) return null;
+  const segments = decoded.split('/').filter((segment) => segment.length > 0);
+  if (segments.some((segment) => segment.startsWith('.'))) return null;
+  let candidate = path.join(root, ...segments);
+  try {
+    let info = await stat(candidate);
+    if (info.isDirectory()) {
+      candidate = path.join(candidate, 'index.html');
+      info = await stat(candidate);
+    }
+    if (!info.isFile()) return null;
+    const real = await realpath(candidate);
+    if (real !== root && !real.startsWith(root + path.sep)) return null;
+    return { file: real, size: info.size };
+  } catch {
+    return null;
+  }
+}
+
+// Starts the server. options: port (0 = any free port; default 8080), host (default 127.0.0.1),
+// root (default the repository root). Resolves to { server, url, port } once listening.
+export async function startServer({ port = 8080, host = '127.0.0.1', root = REPO_ROOT } = {}) {
+  const realRoot = await realpath(root);
+  const server = createServer(async (request, response) => {
+    if (request.method !== 'GET' && request.method !== 'HEAD') {
+      response.setHeader('Allow', 'GET, HEAD');
+      sendText(response, 405, 'read-only server: only GET and HEAD');
+      return;
+    }
+    const url = new URL(request.url, 'http://localhost');
+    if (url.pathname === '/') {
+      response.writeHead(302, { ...SECURITY_HEADERS, Location: '/web_demo/' });
+      response.end();
+      return;
+    }
+    const target = await resolveRequestPath(realRoot, url.pathname);
+    if (!target) {
+      sendText(response, 404, `not found: ${url.pathname}`);
+      return;
+    }
+    const type = MIME_TYPES[path.extname(target.file).toLowerCase()] || 'application/octet-stream';
+    response.writeHead(200, { ...SECURITY_HEADERS, 'Content-Type': type, 'Content-Length': target.size });
+    if (request.method === 'HEAD') {
+      response.end();
+      return;
+    }
+    const stream = createReadStream(target.file);
+    stream.on('error', () => response.destroy());
+    stream.pipe(response);
+  });
+  await new Promise((resolve, reject) => {
+    server.once('error', reject);
+    server.listen(port, host, resolve);
+  });
+  const actualPort = server.address().port;
+  return { server, port: actualPort, url: `http://${host}:${actualPort}/web_demo/` };
+}
+
+function parsePort(argv, env) {
+  const flag = argv.indexOf('--port');
+  const text = flag >= 0 ? argv[flag + 1] : env.PORT;
+  if (text === undefined) return 8080;
+  const port = Number(text);
+  if (!Number.isInteger(port) || port < 0 || port > 65535) {
+    console.error(`serve.mjs: invalid port '${text}' (expected an integer 0..65535)`);
+    process.exit(2);
+  }
+  return port;
+}
+
+function parseHost(argv) {
+  const flag = argv.indexOf('--host');
+  return flag >= 0 ? argv[flag + 1] : '127.0.0.1';
+}
+
+if (import.meta.url === pathToFileURL(process.argv[1] || '').href) {
+  const argv = process.argv.slice(2);
+  startServer({ port: parsePort(argv, process.env), host: parseHost(argv) }).then(
+    ({ url }) => console.log(`LODkit demo: ${url}  (serving ${REPO_ROOT} read-only; Ctrl+C to stop)`),
+    (error) => {
+      console.error(`serve.mjs: cannot listen: ${error.message}`);
+      process.exit(1);
+    },
+  );
+}

@@ -1,0 +1,69 @@
+// lodkit_engine.mjs — the demo's side of the LODkit WebAssembly package (/wasm/js/worker-client.mjs,
+// class LodkitWorker: simplify, measure, generateLods returning promises, per call { onProgress, signal }).
+//
+// The package is built separately (wasm/README.md); when it is missing or fails to start, connectLodkit()
+// says why and the page shows that instead of LODkit results — it never substitutes other numbers.
+
+const WORKER_CLIENT_URL = '/wasm/js/worker-client.mjs';
+
+function copy(array) {
+  return array ? array.slice() : null;
+}
+
+// A mesh as the package takes it. Arrays are copied, so the caller's model stays intact when the worker
+// takes ownership of (transfers) the buffers.
+function packMesh(mesh, layout) {
+  return {
+    indices: copy(mesh.indices),
+    positions: copy(mesh.positions),
+    attributes: layout.length > 0 ? copy(mesh.attributes) : null,
+    attributeLayout: layout,
+  };
+}
+
+class LodkitEngine {
+  constructor(worker) {
+    this.worker = worker;
+  }
+
+  // mesh: { indices, positions, attributes } with layout; options: the package's simplify options.
+  // Resolves to { indices, positions, attributes, error, timeMs }.
+  async simplify(mesh, layout, options, { onProgress, signal } = {}) {
+    const packed = packMesh(mesh, layout);
+    const started = performance.now();
+    const result = await this.worker.simplify(packed.indices, packed.positions, packed.attributes,
+      { ...options, attributeLayout: layout }, { onProgress, signal });
+    return { ...result, timeMs: performance.now() - started };
+  }
+
+  // Our measure between the original and a simplified mesh with the same layout.
+  async measure(original, simplified, layout, samples, { signal } = {}) {
+    return this.worker.measure(packMesh(original, layout), packMesh(simplified, layout), { samples }, { signal });
+  }
+
+  // The whole pipeline on the model's file: resolves to { glb: Uint8Array, report }.
+  async generateLods(bytes, options, { onProgress, signal } = {}) {
+    return this.worker.generateLods(bytes.slice(), options, { onProgress, signal });
+  }
+}
+
+// Resolves to { engine } or { engine: null, reason } (the text the page shows).
+export async function connectLodkit() {
+  let module;
+  try {
+    module = await import(WORKER_CLIENT_URL);
+  } catch (error) {
+    return {
+      engine: null,
+      reason: `not built: ${WORKER_CLIENT_URL} could not be loaded (${error.message}). ` +
+        'Build the wasm package (see wasm/README.md); meshoptimizer runs alone until then.',
+    };
+  }
+  try {
+    const worker = new module.LodkitWorker();
+    if (worker.ready) await worker.ready;
+    return { engine: new LodkitEngine(worker) };
+  } catch (error) {
+    return { engine: null, reason: `failed to start: ${error.message || error}` };
+  }
+}

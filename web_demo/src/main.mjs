@@ -1,0 +1,482 @@
+// main.mjs — the LODkit browser demo: load a model, simplify it with LODkit (wasm worker) and with
+// meshoptimizer (its own worker) at the same triangle count, measure both, show them side by side.
+//
+// Responsiveness: all simplification, measuring and closest-point work runs in workers, and the viewer
+// renders only on demand; the main thread only copies arrays and updates the DOM while a run is in
+// flight. Each run is recorded as a "busy window" and every main-thread long task (PerformanceObserver
+// 'longtask') is recorded too, so the e2e test can check that none longer than 100 ms overlapped a
+// window. Both are exposed on window.lodkitDemo with the current stats.
+
+import * as THREE from 'three';
+import { createDefaultModel } from './default_model.mjs';
+import { exportGlb, downloadBytes } from './export.mjs';
+import { flattenScene } from './flatten.mjs';
+import { connectLodkit } from './lodkit_engine.mjs';
+import { loadModelFiles } from './model_loader.mjs';
+import { renderPlot } from './plot.mjs';
+import { renderStats } from './stats_panel.mjs';
+import { DualViewer, HEAT_RAMP_CSS, PANES, buildGeometry, heatColor, makeSurfaceMaterial } from './viewer.mjs';
+import { WorkerRpc } from './worker_rpc.mjs';
+
+const MEASURE_SAMPLES = 100_000;
+const PLOT_RATIOS = [0.5, 0.25, 0.1, 0.05, 0.02, 0.01];
+const MIN_PLOT_TRIANGLES = 8;
+
+const $ = (id) => document.getElementById(id);
+
+const demo = {
+  phase: 'starting',
+  lodkitAvailable: false,
+  lodkitReason: '',
+  model: null,
+  stats: null,
+  plot: { status: 'idle', yLabel: '', series: [] },
+  longTasks: [],
+  busyWindows: [],
+  messages: [],
+  downloads: [],
+  runs: 0,
+};
+window.lodkitDemo = demo;
+
+if (typeof PerformanceObserver !== 'undefined' && PerformanceObserver.supportedEntryTypes.includes('longtask')) {
+  new PerformanceObserver((list) => {
+    for (const entry of list.getEntries()) demo.longTasks.push({ start: entry.startTime, duration: entry.duration });
+  }).observe({ type: 'longtask', buffered: true });
+}
+
+function beginBusy(label) {
+  const window = { label, start: performance.now(), end: null };
+  demo.busyWindows.push(window);
+  return window;
+}
+
+function endBusy(window) {
+  window.end = performance.now();
+}
+
+const viewer = new DualViewer($('viewport'));
+const meshoptRpc = new WorkerRpc(new URL('./meshopt_worker.mjs', import.meta.url));
+const distanceRpc = new WorkerRpc(new URL('./distance_worker.mjs', import.meta.url));
+let lodkit = null;
+let runId = 0;
+let typedTarget = 0; // a triangle count typed by the user; 0 = use ratio^level
+let abortController = null;
+const results = { lodkit: null, meshopt: null };
+
+function showMessage(text) {
+  const box = $('message');
+  box.textContent = text;
+  box.hidden = !text;
+  if (text) demo.messages.push(text);
+}
+
+function showWarnings(list) {
+  const box = $('warnings');
+  box.textContent = list.join(' · ');
+  box.hidden = list.length === 0;
+}
+
+function setRunStatus(text) {
+  $('run-status').textContent = text;
+}
+
+// ----- targets and options -----
+
+function targetTriangles() {
+  if (!demo.model) return 0;
+  if (typedTarget > 0) return Math.min(typedTarget, demo.model.flat.triangleCount);
+  const ratio = Number($('ratio').value);
+  const level = Number($('lod-level').value);
+  return Math.max(1, Math.round(demo.model.flat.triangleCount * ratio ** level));
+}
+
+function syncTargetField() {
+  $('ratio-output').textContent = Number($('ratio').value).toFixed(2);
+  $('target-triangles').value = targetTriangles();
+}
+
+function weights() {
+  return {
+    normal: Number($('weight-normal').value) || 0,
+    texcoord: Number($('weight-texcoord').value) || 0,
+    color: Number($('weight-color').value) || 0,
+  };
+}
+
+function lodkitOptions(target) {
+  return {
+    targetFaces: target,
+    metric: $('metric').value,
+    memoryless: $('memoryless').checked,
+    preserveVolume: $('preserve-volume').checked,
+    lockBorder: $('lock-border').checked,
+    weights: weights(),
+  };
+}
+
+// meshoptimizer weighs each attribute float; every float of a group gets the group's weight.
+function meshoptWeights(layout) {
+  const byKind = weights();
+  return layout.flatMap((group) => new Array(group.width).fill(byKind[group.kind] ?? 1));
+}
+
+// ----- simplify, measure -----
+
+function simplifyWithMeshopt(flat, target, onProgress) {
+  const payload = {
+    indices: flat.indices.slice(),
+    positions: flat.positions.slice(),
+    attributes: flat.attributes ? flat.attributes.slice() : null,
+    attributeStride: flat.attributeStride,
+    attributeWeights: meshoptWeights(flat.layout),
+    targetTriangles: target,
+    lockBorder: $('lock-border').checked,
+  };
+  const transfer = [payload.indices.buffer, payload.positions.buffer];
+  if (payload.attributes) transfer.push(payload.attributes.buffer);
+  return meshoptRpc.call('simplify', payload, transfer, onProgress);
+}
+
+function heatOf(mesh) {
+  const payload = { indices: mesh.indices.slice(), positions: mesh.positions.slice() };
+  return distanceRpc.call('heat', payload, [payload.indices.buffer, payload.positions.buffer]);
+}
+
+// Measures a simplified mesh against the loaded model: our measure (when the wasm package is there) and
+// the heat map, in parallel in their workers.
+async function measureResult(flat, mesh, signal) {
+  const [measure, heat] = await Promise.all([
+    lodkit ? lodkit.measure(flat, mesh, flat.layout, MEASURE_SAMPLES, { signal }) : null,
+    heatOf(mesh),
+  ]);
+  return {
+    triangles: mesh.indices.length / 3,
+    vertices: mesh.positions.length / 3,
+    timeMs: mesh.timeMs,
+    reportedError: mesh.error,
+    measure,
+    measureNote: lodkit ? '' : 'needs the LODkit wasm package',
+    heat,
+  };
+}
+
+async function runSide(side, flat, target, signal) {
+  const progress = $(`progress-${side}`);
+  progress.value = 0;
+  if (side === 'meshopt') progress.removeAttribute('value'); // no progress callback: indeterminate
+  try {
+    const mesh =
+      side === 'lodkit'
+        ? await lodkit.simplify(flat, flat.layout, lodkitOptions(target), { signal, onProgress: (f) => (progress.value = f) })
+        : await simplifyWithMeshopt(flat, target);
+    progress.value = 1;
+    const stats = await measureResult(flat, mesh, signal);
+    return { mesh, stats };
+  } catch (error) {
+    progress.value = 0;
+    throw error;
+  }
+}
+
+function heatColorsFor(heat, scale) {
+  const colors = new Float32Array(heat.length * 3);
+  const color = new THREE.Color();
+  for (let v = 0; v < heat.length; v++) {
+    heatColor(scale > 0 ? heat[v] / scale : 0, color);
+    colors[3 * v] = color.r;
+    colors[3 * v + 1] = color.g;
+    colors[3 * v + 2] = color.b;
+  }
+  return colors;
+}
+
+function showResults(model) {
+  const scale = Math.max(...PANES.map((pane) => (results[pane] ? results[pane].stats.heat.max : 0)));
+  $('heat-max').textContent = scale > 0 ? `${((100 * scale) / model.diagonal).toPrecision(3)} % of diagonal` : '—';
+  for (const pane of PANES) {
+    const result = results[pane];
+    if (!result) continue;
+    const geometry = buildGeometry(result.mesh, model.flat.layout);
+    viewer.setPane(pane, geometry, makeSurfaceMaterial(model.flat.materials, model.flat.layout),
+      heatColorsFor(result.stats.heat.heat, scale));
+    $(`overlay-${pane}`).textContent = `${result.stats.triangles.toLocaleString('en-US')} triangles`;
+  }
+}
+
+function updateStats() {
+  renderStats($('stats-body'), demo.stats, demo.model.flat.layout);
+}
+
+function publicStats(stats) {
+  if (!stats || stats.unavailable || stats.failed) return stats;
+  const { heat, ...rest } = stats;
+  return { ...rest, heat: heat ? { max: heat.max, rms: heat.rms, diagonal: heat.diagonal, timeMs: heat.timeMs } : null };
+}
+
+async function runSimplification() {
+  const model = demo.model;
+  if (!model) return;
+  const run = ++runId;
+  if (abortController) abortController.abort();
+  abortController = new AbortController();
+  const { signal } = abortController;
+  const target = targetTriangles();
+  demo.phase = 'simplifying';
+  demo.runs++;
+  demo.stats = { originalTriangles: model.flat.triangleCount, targetTriangles: target, lodkit: null, meshopt: null };
+  updateStats();
+  setRunStatus(`simplifying to ${target.toLocaleString('en-US')} triangles…`);
+  const busy = beginBusy('simplify');
+  const sides = PANES.map((side) => {
+    if (side === 'lodkit' && !lodkit) return Promise.resolve({ unavailable: 'LODkit wasm not available (see the banner above)' });
+    return runSide(side, model.flat, target, signal);
+  });
+  const settled = await Promise.allSettled(sides);
+  if (run !== runId) return;
+  PANES.forEach((side, i) => {
+    const outcome = settled[i];
+    if (outcome.status === 'rejected') {
+      results[side] = null;
+      demo.stats[side] = { failed: String(outcome.reason.message || outcome.reason), unavailable: `failed: ${outcome.reason.message || outcome.reason}` };
+      showMessage(`${side === 'lodkit' ? 'LODkit' : 'meshoptimizer'} failed: ${outcome.reason.message || outcome.reason}`);
+    } else if (outcome.value.unavailable) {
+      results[side] = null;
+      demo.stats[side] = { unavailable: outcome.value.unavailable };
+    } else {
+      results[side] = outcome.value;
+      demo.stats[side] = outcome.value.stats;
+    }
+  });
+  showResults(model);
+  endBusy(busy);
+  updateStats();
+  demo.publicStats = {
+    originalTriangles: demo.stats.originalTriangles,
+    targetTriangles: target,
+    lodkit: publicStats(demo.stats.lodkit),
+    meshopt: publicStats(demo.stats.meshopt),
+  };
+  $('download-lodkit').disabled = !results.lodkit;
+  $('download-meshopt').disabled = !results.meshopt;
+  demo.phase = 'done';
+  setRunStatus(`done · ${target.toLocaleString('en-US')} triangles targeted`);
+  // Let the new meshes render before the plot's runs start, so rendering and simplifying stay apart.
+  await new Promise((resolve) => requestAnimationFrame(() => requestAnimationFrame(resolve)));
+  if (run === runId) await runPlot(model, run, signal);
+}
+
+// Error against triangle count for both simplifiers on the loaded model. y: geometric RMS of our
+// measure when the wasm package is there, else the heat map's RMS vertex distance (labelled as such).
+async function runPlot(model, run, signal) {
+  const useMeasure = Boolean(lodkit);
+  const yLabel = useMeasure ? 'geometric RMS / diagonal (our measure)' : 'RMS vertex distance / diagonal (heat map)';
+  const targets = PLOT_RATIOS.map((ratio) => Math.round(model.flat.triangleCount * ratio)).filter((t) => t >= MIN_PLOT_TRIANGLES);
+  const series = [
+    { name: 'LODkit', color: '#4fb0ff', points: [] },
+    { name: 'meshoptimizer', color: '#ff9f43', points: [] },
+  ];
+  demo.plot = { status: 'running', yLabel, series };
+  const busy = beginBusy('plot');
+  const draw = () => renderPlot($('plot'), lodkit ? series : series.slice(1), { yLabel, marker: targetTriangles() });
+  const errorOf = (stats) => (useMeasure ? stats.measure.geometricRms / stats.measure.diagonal : stats.heat.rms / stats.heat.diagonal);
+  try {
+    for (const [i, target] of targets.entries()) {
+      $('plot-caption').textContent = `Error against triangle count: computing ${i + 1} / ${targets.length}…`;
+      const sides = await Promise.all([
+        lodkit ? runSide('lodkit', model.flat, target, signal) : null,
+        runSide('meshopt', model.flat, target, signal),
+      ]);
+      if (run !== runId) return;
+      sides.forEach((side, k) => {
+        if (side) series[k].points.push({ triangles: side.stats.triangles, error: errorOf(side.stats) });
+      });
+      draw();
+    }
+    demo.plot.status = 'done';
+    $('plot-caption').textContent = `${yLabel} against triangle count, ${targets.length} targets per simplifier` +
+      (lodkit ? '' : ' (meshoptimizer only: LODkit wasm not built)');
+  } catch (error) {
+    if (run !== runId) return;
+    demo.plot.status = 'failed';
+    $('plot-caption').textContent = `plot stopped: ${error.message || error}`;
+  } finally {
+    endBusy(busy);
+  }
+}
+
+// ----- models -----
+
+function boundsOf(positions) {
+  const box = new THREE.Box3();
+  box.setFromArray(positions);
+  const sphere = box.getBoundingSphere(new THREE.Sphere());
+  return { center: sphere.center, radius: sphere.radius || 1, diagonal: box.min.distanceTo(box.max) };
+}
+
+async function setModel({ scene, name, sourceBytes, resources, warnings = [], isDefault = false }) {
+  const flat = flattenScene(scene);
+  const { center, radius, diagonal } = boundsOf(flat.positions);
+  if (abortController) abortController.abort();
+  runId++;
+  demo.model = { name, flat, scene, sourceBytes, resources, isDefault, diagonal };
+  for (const pane of PANES) {
+    results[pane] = null;
+    viewer.setPane(pane, buildGeometry(flat, flat.layout), makeSurfaceMaterial(flat.materials, flat.layout), null);
+    $(`overlay-${pane}`).textContent = `original · ${flat.triangleCount.toLocaleString('en-US')} triangles`;
+  }
+  viewer.frame(center, radius);
+  $('model-name').textContent = `${name} · ${flat.triangleCount.toLocaleString('en-US')} triangles · ` +
+    `${flat.layout.map((g) => g.kind).join(', ') || 'positions only'}`;
+  showWarnings([...warnings, ...flat.warnings]);
+  $('download-lods').disabled = !lodkit;
+  $('download-lodkit').disabled = true;
+  $('download-meshopt').disabled = true;
+  typedTarget = 0;
+  syncTargetField();
+  await distanceRpc.call('setOriginal', { indices: flat.indices.slice(), positions: flat.positions.slice() });
+  runSimplification();
+}
+
+async function loadDefault() {
+  await setModel({ scene: createDefaultModel(), name: 'default torus knot (procedural)', isDefault: true });
+}
+
+async function loadFiles(files) {
+  if (!files || files.length === 0) return;
+  const previousPhase = demo.phase;
+  demo.phase = 'loading';
+  setRunStatus(`loading ${[...files].map((f) => f.name).join(', ')}…`);
+  try {
+    const loaded = await loadModelFiles(files);
+    showMessage('');
+    await setModel(loaded);
+  } catch (error) {
+    demo.phase = previousPhase === 'loading' ? 'done' : previousPhase;
+    setRunStatus('load failed; the previous model is still loaded');
+    showMessage(`Could not load the model: ${error.message || error}`);
+  }
+}
+
+// ----- downloads -----
+
+function baseName() {
+  return (demo.model.isDefault ? 'torus-knot' : demo.model.name.replace(/\.(glb|gltf)$/i, '')).replace(/[^\w.-]+/g, '_');
+}
+
+function recordDownload(name, bytes, report) {
+  demo.downloads.push({ name, size: bytes.byteLength, report: report || null });
+  downloadBytes(bytes, name);
+}
+
+async function downloadMesh(pane) {
+  const result = results[pane];
+  if (!result) return;
+  const geometry = buildGeometry(result.mesh, demo.model.flat.layout);
+  const mesh = new THREE.Mesh(geometry, makeSurfaceMaterial(demo.model.flat.materials, demo.model.flat.layout));
+  mesh.name = `${baseName()}-${pane}`;
+  try {
+    recordDownload(`${baseName()}-${pane}-${result.stats.triangles}.glb`, await exportGlb(mesh));
+  } catch (error) {
+    showMessage(`Export failed: ${error.message || error}`);
+  } finally {
+    geometry.dispose();
+  }
+}
+
+// The LOD chain: levels 1..5 at ratio^level of the input, by the wasm package's glTF pipeline.
+async function downloadLodChain() {
+  if (!lodkit || !demo.model) return;
+  const model = demo.model;
+  const button = $('download-lods');
+  button.disabled = true;
+  setRunStatus('generating the LOD chain…');
+  const busy = beginBusy('generateLods');
+  try {
+    if (!model.sourceBytes) model.sourceBytes = await exportGlb(model.scene);
+    const ratio = Number($('ratio').value);
+    const levels = [1, 2, 3, 4, 5].map((level) => ratio ** level);
+    const { glb, report } = await lodkit.generateLods(model.sourceBytes, {
+      levels,
+      metric: $('metric').value,
+      memoryless: $('memoryless').checked,
+      preserveVolume: $('preserve-volume').checked,
+      weights: weights(),
+      resources: model.resources || {},
+    });
+    recordDownload(`${baseName()}-lods.glb`, glb, report);
+    setRunStatus(`LOD chain: ${glb.byteLength.toLocaleString('en-US')} bytes`);
+  } catch (error) {
+    showMessage(`Generating the LOD chain failed: ${error.message || error}`);
+  } finally {
+    endBusy(busy);
+    button.disabled = false;
+  }
+}
+
+// ----- wiring -----
+
+function wireControls() {
+  $('file-input').addEventListener('change', (event) => {
+    loadFiles(event.target.files);
+    event.target.value = '';
+  });
+  $('load-default').addEventListener('click', () => loadDefault());
+  const useRatio = () => {
+    typedTarget = 0;
+    syncTargetField();
+  };
+  $('ratio').addEventListener('input', useRatio);
+  $('lod-level').addEventListener('change', useRatio);
+  $('target-triangles').addEventListener('change', () => {
+    if (!demo.model) return;
+    typedTarget = Math.max(1, Math.min(demo.model.flat.triangleCount, Math.round(Number($('target-triangles').value)) || 1));
+    $('target-triangles').value = typedTarget;
+  });
+  $('simplify').addEventListener('click', () => runSimplification());
+  const modes = () => viewer.setModes({ wireframe: $('wireframe').checked, heatmap: $('heatmap').checked });
+  $('wireframe').addEventListener('change', modes);
+  $('heatmap').addEventListener('change', () => {
+    $('heat-legend').hidden = !$('heatmap').checked;
+    modes();
+  });
+  document.querySelector('.heat-ramp').style.background = HEAT_RAMP_CSS;
+  $('download-lods').addEventListener('click', downloadLodChain);
+  $('download-lodkit').addEventListener('click', () => downloadMesh('lodkit'));
+  $('download-meshopt').addEventListener('click', () => downloadMesh('meshopt'));
+
+  let dragDepth = 0;
+  window.addEventListener('dragenter', (event) => {
+    event.preventDefault();
+    dragDepth++;
+    $('drop-hint').hidden = false;
+  });
+  window.addEventListener('dragleave', () => {
+    dragDepth = Math.max(0, dragDepth - 1);
+    if (dragDepth === 0) $('drop-hint').hidden = true;
+  });
+  window.addEventListener('dragover', (event) => event.preventDefault());
+  window.addEventListener('drop', (event) => {
+    event.preventDefault();
+    dragDepth = 0;
+    $('drop-hint').hidden = true;
+    loadFiles(event.dataTransfer.files);
+  });
+}
+
+async function start() {
+  wireControls();
+  const connection = await connectLodkit();
+  lodkit = connection.engine;
+  demo.lodkitAvailable = Boolean(lodkit);
+  demo.lodkitReason = connection.reason || '';
+  const status = $('engine-status');
+  status.textContent = lodkit ? 'LODkit WebAssembly: ready' : `LODkit WebAssembly ${connection.reason}`;
+  status.className = `engine-status ${lodkit ? 'ok' : 'missing'}`;
+  await loadDefault();
+}
+
+start().catch((error) => {
+  demo.phase = 'error';
+  showMessage(`The demo failed to start: ${error.message || error}`);
+});

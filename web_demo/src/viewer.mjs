@@ -1,0 +1,201 @@
+// viewer.mjs — two side-by-side views (LODkit left, meshoptimizer right) drawn by one WebGL renderer into
+// two scissored halves of one canvas, both seen through the same camera: the cameras are linked because
+// there is only one. Rendering happens on demand (orbit, resize, new mesh, mode change), never in a loop,
+// so the main thread is idle while the workers simplify.
+
+import * as THREE from 'three';
+import { OrbitControls } from 'three/addons/controls/OrbitControls.js';
+
+export const PANES = ['lodkit', 'meshopt'];
+
+// sRGB stops of the heat ramp, low → high error (dark blue, blue, green, yellow, red).
+const HEAT_STOPS = [
+  [0.16, 0.11, 0.42],
+  [0.13, 0.5, 0.92],
+  [0.16, 0.78, 0.42],
+  [0.98, 0.8, 0.16],
+  [0.82, 0.1, 0.08],
+];
+
+export function heatColor(t, target) {
+  const x = Math.min(1, Math.max(0, t)) * (HEAT_STOPS.length - 1);
+  const i = Math.min(HEAT_STOPS.length - 2, Math.floor(x));
+  const f = x - i;
+  const a = HEAT_STOPS[i];
+  const b = HEAT_STOPS[i + 1];
+  return target.setRGB(a[0] + (b[0] - a[0]) * f, a[1] + (b[1] - a[1]) * f, a[2] + (b[2] - a[2]) * f, THREE.SRGBColorSpace);
+}
+
+export const HEAT_RAMP_CSS = `linear-gradient(to right, ${HEAT_STOPS.map(
+  (s) => `rgb(${s.map((c) => Math.round(c * 255)).join(',')})`,
+).join(', ')})`;
+
+// De-interleaves a mesh { indices, positions, attributes } with the flattened layout into a
+// BufferGeometry (normals computed when the layout has none).
+export function buildGeometry(mesh, layout) {
+  const geometry = new THREE.BufferGeometry();
+  geometry.setIndex(new THREE.BufferAttribute(mesh.indices, 1));
+  geometry.setAttribute('position', new THREE.BufferAttribute(mesh.positions, 3));
+  const vertexCount = mesh.positions.length / 3;
+  const stride = layout.reduce((sum, group) => sum + group.width, 0);
+  let offset = 0;
+  for (const group of layout) {
+    const values = new Float32Array(vertexCount * group.width);
+    for (let v = 0; v < vertexCount; v++) {
+      for (let k = 0; k < group.width; k++) values[v * group.width + k] = mesh.attributes[v * stride + offset + k];
+    }
+    const name = { normal: 'normal', texcoord: 'uv', color: 'color' }[group.kind];
+    if (name) geometry.setAttribute(name, new THREE.BufferAttribute(values, group.width));
+    offset += group.width;
+  }
+  if (!geometry.getAttribute('normal')) geometry.computeVertexNormals();
+  geometry.computeBoundingSphere();
+  return geometry;
+}
+
+// The surface material: the model's own when it has exactly one (keeps its textures), else a neutral one.
+export function makeSurfaceMaterial(materials, layout) {
+  const hasColor = layout.some((group) => group.kind === 'color');
+  if (materials.length === 1 && materials[0].isMaterial) {
+    const material = materials[0].clone();
+    material.vertexColors = hasColor;
+    material.side = THREE.DoubleSide;
+    return material;
+  }
+  return new THREE.MeshStandardMaterial({
+    color: 0xc9ced6, roughness: 0.55, metalness: 0.15, vertexColors: hasColor, side: THREE.DoubleSide,
+  });
+}
+
+function makeScene() {
+  const scene = new THREE.Scene();
+  scene.background = new THREE.Color(0x1d2129);
+  scene.add(new THREE.HemisphereLight(0xffffff, 0x404656, 1.6));
+  const key = new THREE.DirectionalLight(0xffffff, 2.2);
+  key.position.set(3, 5, 4);
+  scene.add(key);
+  const fill = new THREE.DirectionalLight(0xffffff, 0.6);
+  fill.position.set(-4, -2, -3);
+  scene.add(fill);
+  return scene;
+}
+
+export class DualViewer {
+  constructor(canvas) {
+    this.canvas = canvas;
+    this.renderer = new THREE.WebGLRenderer({ canvas, antialias: true, preserveDrawingBuffer: true });
+    this.renderer.setPixelRatio(Math.min(window.devicePixelRatio || 1, 1.5));
+    this.renderer.setScissorTest(true);
+    this.camera = new THREE.PerspectiveCamera(40, 1, 0.01, 1000);
+    this.controls = new OrbitControls(this.camera, canvas);
+    this.controls.addEventListener('change', () => this.requestRender());
+    this.scenes = { lodkit: makeScene(), meshopt: makeScene() };
+    this.objects = { lodkit: null, meshopt: null };
+    this.renderPending = false;
+    this.renderCount = 0;
+    new ResizeObserver(() => this.resize()).observe(canvas);
+    this.resize();
+  }
+
+  resize() {
+    const width = Math.max(1, this.canvas.clientWidth);
+    const height = Math.max(1, this.canvas.clientHeight);
+    this.renderer.setSize(width, height, false);
+    this.camera.aspect = width / 2 / height;
+    this.camera.updateProjectionMatrix();
+    this.requestRender();
+  }
+
+  requestRender() {
+    if (this.renderPending) return;
+    this.renderPending = true;
+    requestAnimationFrame(() => {
+      this.renderPending = false;
+      this.render();
+    });
+  }
+
+  render() {
+    const width = this.canvas.clientWidth;
+    const height = this.canvas.clientHeight;
+    const half = Math.floor(width / 2);
+    PANES.forEach((pane, i) => {
+      const x = i === 0 ? 0 : half;
+      const w = i === 0 ? half : width - half;
+      this.renderer.setViewport(x, 0, w, height);
+      this.renderer.setScissor(x, 0, w, height);
+      this.renderer.render(this.scenes[pane], this.camera);
+    });
+    this.renderCount++;
+  }
+
+  // Shows geometry in a pane with a surface material and, when heatColors (Float32Array, rgb per vertex)
+  // is given, a second geometry sharing the same buffers for the heat-map mode. The previous object's GPU
+  // resources are released.
+  setPane(pane, geometry, surfaceMaterial, heatColors) {
+    const previous = this.objects[pane];
+    if (previous) {
+      this.scenes[pane].remove(previous.group);
+      previous.dispose();
+    }
+    const group = new THREE.Group();
+    const surface = new THREE.Mesh(geometry, surfaceMaterial);
+    group.add(surface);
+    let heatMesh = null;
+    if (heatColors) {
+      const heatGeometry = new THREE.BufferGeometry();
+      heatGeometry.setIndex(geometry.index);
+      heatGeometry.setAttribute('position', geometry.getAttribute('position'));
+      heatGeometry.setAttribute('normal', geometry.getAttribute('normal'));
+      heatGeometry.setAttribute('color', new THREE.BufferAttribute(heatColors, 3));
+      heatGeometry.boundingSphere = geometry.boundingSphere;
+      heatMesh = new THREE.Mesh(heatGeometry, new THREE.MeshLambertMaterial({ vertexColors: true, side: THREE.DoubleSide }));
+      group.add(heatMesh);
+    }
+    const wire = new THREE.Mesh(geometry, new THREE.MeshBasicMaterial({ color: 0x0b0d12, wireframe: true, transparent: true, opacity: 0.35 }));
+    group.add(wire);
+    this.scenes[pane].add(group);
+    this.objects[pane] = {
+      group, surface, heatMesh, wire,
+      dispose: () => {
+        geometry.dispose();
+        surface.material.dispose();
+        wire.material.dispose();
+        if (heatMesh) {
+          heatMesh.geometry.dispose();
+          heatMesh.material.dispose();
+        }
+      },
+    };
+    this.applyModes();
+  }
+
+  setModes({ wireframe, heatmap }) {
+    this.modes = { wireframe, heatmap };
+    this.applyModes();
+  }
+
+  applyModes() {
+    const { wireframe = false, heatmap = false } = this.modes || {};
+    for (const pane of PANES) {
+      const object = this.objects[pane];
+      if (!object) continue;
+      object.surface.visible = !(heatmap && object.heatMesh);
+      if (object.heatMesh) object.heatMesh.visible = heatmap;
+      object.wire.visible = wireframe;
+    }
+    this.requestRender();
+  }
+
+  // Points the camera at a bounding sphere (center: Vector3, radius) from a three-quarter view.
+  frame(center, radius) {
+    const distance = radius / Math.sin(THREE.MathUtils.degToRad(this.camera.fov / 2)) * 1.05;
+    this.camera.near = Math.max(distance / 1000, radius / 1000);
+    this.camera.far = distance * 10 + radius;
+    this.camera.position.copy(center).add(new THREE.Vector3(0.55, 0.45, 0.7).normalize().multiplyScalar(distance));
+    this.camera.updateProjectionMatrix();
+    this.controls.target.copy(center);
+    this.controls.update();
+    this.requestRender();
+  }
+}
