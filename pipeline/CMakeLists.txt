@@ -1,0 +1,29 @@
+# lodkit_pipeline: asset readers and writers (glTF/GLB, OBJ, OFF), conversion to and from the core's
+# wedge mesh, LOD chains, meshoptimizer post-passes. Exceptions stay off: nlohmann::json is used with
+# JSON_NOEXCEPTION and its non-throwing entry points only. Built natively and with em++.
+file(GLOB LODKIT_PIPELINE_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
+add_library(lodkit_pipeline STATIC ${LODKIT_PIPELINE_SOURCES})
+target_include_directories(lodkit_pipeline PUBLIC
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+  $<INSTALL_INTERFACE:include>)
+target_include_directories(lodkit_pipeline PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
+target_compile_options(lodkit_pipeline PRIVATE -fno-exceptions -Wall -Wextra)
+target_compile_definitions(lodkit_pipeline PRIVATE JSON_NOEXCEPTION)
+target_link_libraries(lodkit_pipeline PUBLIC lodkit_core)
+
+if(EMSCRIPTEN)
+  # Debian packages meshoptimizer as a native library only, so under em++ the WASM build names its
+  # sources in LODKIT_MESHOPT_SOURCES (nlohmann is header-only and comes through LODKIT_THIRD_PARTY).
+  target_include_directories(lodkit_pipeline SYSTEM PRIVATE ${LODKIT_THIRD_PARTY})
+  if(DEFINED LODKIT_MESHOPT_SOURCES)
+    target_sources(lodkit_pipeline PRIVATE ${LODKIT_MESHOPT_SOURCES})
+  endif()
+else()
+  find_library(LODKIT_MESHOPTIMIZER_LIBRARY meshoptimizer REQUIRED)
+  target_link_libraries(lodkit_pipeline PUBLIC ${LODKIT_MESHOPTIMIZER_LIBRARY})
+
+  add_executable(lodkit ${CMAKE_SOURCE_DIR}/engine_integration/cli/main.cpp)
+  target_link_libraries(lodkit PRIVATE lodkit_pipeline)
+  target_compile_options(lodkit PRIVATE -fno-exceptions -Wall -Wextra)
+  set_target_properties(lodkit PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
+endif()
