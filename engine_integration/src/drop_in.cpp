@@ -1,0 +1,289 @@
+// drop_in.cpp — lodkit_simplify / lodkit_simplifyWithAttributes: meshoptimizer's signatures over
+// LODkit's simplifier.
+//
+// meshoptimizer's model, kept here: every caller vertex is its own vertex, vertices sharing a position
+// form a seam (meshoptimizer's "wedges"), and output indices name caller vertices. LODkit's wedge mesh
+// would merge two caller vertices with equal positions and equal (given) attributes into one wedge, and
+// the output would then name only the lower of the two — wrong for an engine whose vertices also differ
+// in data it did not pass (UVs when only normals are given, as Godot does). So each vertex carries its
+// own index as a hidden attribute group of weight 0: it keeps wedges apart without entering the metric.
+// Placement::Endpoints keeps every output vertex equal to an input vertex, so the hidden index read back
+// through sourceVertex is the caller's index.
+//
+// Units (meshoptimizer's meshopt_simplifyScale): errors are relative to the largest side of the bounding
+// box of all vertex_count vertices, or of the vertices the indices use with Sparse; absolute with
+// ErrorAbsolute. The core's errors are relative to its own mesh's largest side (the used vertices), and
+// are converted both ways through absolute units.
+#include <algorithm>
+#include <cmath>
+#include <cstdarg>
+#include <cstdio>
+#include <cstring>
+#include <vector>
+
+#include "capi_internal.h"
+#include "lodkit/simplify.h"
+
+namespace lodkit::capi {
+
+namespace {
+
+thread_local char dropInError[kMessageCapacity] = {0};
+
+constexpr unsigned kLockBorder = lodkit_SimplifyLockBorder;
+constexpr unsigned kSparse = lodkit_SimplifySparse;
+constexpr unsigned kErrorAbsolute = lodkit_SimplifyErrorAbsolute;
+constexpr unsigned kPrune = lodkit_SimplifyPrune;
+constexpr size_t kMaxAttributes = 32;  // meshoptimizer's limit
+
+size_t failDropIn(float* resultError, const char* format, ...)
+#if defined(__GNUC__)
+    __attribute__((format(printf, 2, 3)))
+#endif
+    ;
+
+size_t failDropIn(float* resultError, const char* format, ...) {
+  va_list arguments;
+  va_start(arguments, format);
+  std::vsnprintf(dropInError, sizeof(dropInError), format, arguments);
+  va_end(arguments);
+  if (resultError != nullptr) *resultError = 0.0f;
+  return 0;
+}
+
+const float* positionOf(const float* positions, size_t stride, size_t vertex) {
+  return reinterpret_cast<const float*>(reinterpret_cast<const unsigned char*>(positions) + vertex * stride);
+}
+
+// The largest side of the bounding box of the given vertices (all of them when `vertices` is NULL).
+double largestExtent(const float* positions, size_t stride, const uint32_t* vertices, size_t count) {
+  double low[3] = {HUGE_VAL, HUGE_VAL, HUGE_VAL};
+  double high[3] = {-HUGE_VAL, -HUGE_VAL, -HUGE_VAL};
+  for (size_t i = 0; i < count; ++i) {
+    float xyz[3];
+    std::memcpy(xyz, positionOf(positions, stride, vertices == nullptr ? i : vertices[i]), sizeof(xyz));
+    for (int axis = 0; axis < 3; ++axis) {
+      if (!std::isfinite(xyz[axis])) continue;  // unused vertices may hold anything
+      low[axis] = std::min(low[axis], double(xyz[axis]));
+      high[axis] = std::max(high[axis], double(xyz[axis]));
+    }
+  }
+  double extent = 0.0;
+  for (int axis = 0; axis < 3; ++axis) {
+    if (high[axis] >= low[axis]) extent = std::max(extent, high[axis] - low[axis]);
+  }
+  return extent;
+}
+
+struct DropInCall {
+  unsigned int* destination;
+  const unsigned int* indices;
+  size_t indexCount;
+  const float* positions;
+  size_t vertexCount;
+  size_t positionStride;
+  const float* attributes;
+  size_t attributeStride;
+  const float* attributeWeights;
+  size_t attributeCount;
+  const unsigned char* vertexLock;
+  size_t targetIndexCount;
+  float targetError;
+  unsigned int options;
+  float* resultError;
+};
+
+// meshoptimizer asserts on these; we report them instead.
+bool checkCall(const DropInCall& call) {
+  if (call.destination == nullptr) return failDropIn(call.resultError, "destination is NULL"), false;
+  if (call.indices == nullptr) return failDropIn(call.resultError, "indices is NULL"), false;
+  if (call.indexCount % 3 != 0) {
+    return failDropIn(call.resultError, "index_count = %zu is not a multiple of 3", call.indexCount), false;
+  }
+  if (call.positions == nullptr) return failDropIn(call.resultError, "vertex_positions is NULL"), false;
+  if (call.vertexCount > UINT32_MAX) {
+    return failDropIn(call.resultError, "vertex_count = %zu exceeds 2^32 - 1", call.vertexCount), false;
+  }
+  if (call.positionStride < 12 || call.positionStride % sizeof(float) != 0) {
+    return failDropIn(call.resultError, "vertex_positions_stride = %zu, expected a multiple of 4 that is >= 12",
+                      call.positionStride),
+           false;
+  }
+  if (call.attributeCount > kMaxAttributes) {
+    return failDropIn(call.resultError, "attribute_count = %zu, at most %zu", call.attributeCount, kMaxAttributes),
+           false;
+  }
+  if (call.attributeCount > 0) {
+    if (call.attributes == nullptr) return failDropIn(call.resultError, "vertex_attributes is NULL"), false;
+    if (call.attributeWeights == nullptr) return failDropIn(call.resultError, "attribute_weights is NULL"), false;
+    if (call.attributeStride < call.attributeCount * sizeof(float) || call.attributeStride % sizeof(float) != 0) {
+      return failDropIn(call.resultError,
+                        "vertex_attributes_stride = %zu, expected a multiple of 4 that is >= attribute_count × 4 = %zu",
+                        call.attributeStride, call.attributeCount * sizeof(float)),
+             false;
+    }
+    for (size_t a = 0; a < call.attributeCount; ++a) {
+      if (!(call.attributeWeights[a] >= 0.0f) || !std::isfinite(call.attributeWeights[a])) {
+        return failDropIn(call.resultError, "attribute_weights[%zu] = %g, expected finite and >= 0", a,
+                          double(call.attributeWeights[a])),
+               false;
+      }
+    }
+  }
+  if (!(call.targetError >= 0.0f)) {
+    return failDropIn(call.resultError, "target_error = %g, expected >= 0", double(call.targetError)), false;
+  }
+  for (size_t i = 0; i < call.indexCount; ++i) {
+    if (call.indices[i] >= call.vertexCount) {
+      return failDropIn(call.resultError, "indices[%zu] = %u but vertex_count is %zu", i, call.indices[i],
+                        call.vertexCount),
+             false;
+    }
+  }
+  return true;
+}
+
+// The caller vertices the indices use, ascending. Sparse sorts the indices (O(k log k), no work per
+// unused vertex, as meshoptimizer's Sparse promises); otherwise one flag per vertex.
+std::vector<uint32_t> usedVertices(const DropInCall& call) {
+  std::vector<uint32_t> used;
+  if (call.options & kSparse) {
+    used.assign(call.indices, call.indices + call.indexCount);
+    std::sort(used.begin(), used.end());
+    used.erase(std::unique(used.begin(), used.end()), used.end());
+    return used;
+  }
+  std::vector<uint8_t> isUsed(call.vertexCount, 0);
+  for (size_t i = 0; i < call.indexCount; ++i) isUsed[call.indices[i]] = 1;
+  for (size_t v = 0; v < call.vertexCount; ++v) {
+    if (isUsed[v]) used.push_back(uint32_t(v));
+  }
+  return used;
+}
+
+uint32_t localIndex(const std::vector<uint32_t>& used, uint32_t vertex) {
+  return uint32_t(std::lower_bound(used.begin(), used.end(), vertex) - used.begin());
+}
+
+size_t simplifyDropIn(const DropInCall& call) {
+  if (!checkCall(call)) return 0;
+  dropInError[0] = '\0';
+  if (call.indexCount == 0) {
+    if (call.resultError != nullptr) *call.resultError = 0.0f;
+    return 0;
+  }
+  std::vector<uint32_t> used = usedVertices(call);
+  size_t usedCount = used.size();
+  const uint32_t identityWidth = 2;  // vertex index as (high 16 bits, low 16 bits): exact in float
+  const size_t width = call.attributeCount + identityWidth;
+
+  IndexedMeshView view;
+  std::vector<float> positions(usedCount * 3);
+  std::vector<float> attributes(usedCount * width);
+  std::vector<uint8_t> locked;
+  if (call.vertexLock != nullptr) locked.resize(usedCount);
+  for (size_t local = 0; local < usedCount; ++local) {
+    uint32_t vertex = used[local];
+    std::memcpy(&positions[3 * local], positionOf(call.positions, call.positionStride, vertex), 3 * sizeof(float));
+    for (int axis = 0; axis < 3; ++axis) {
+      if (!std::isfinite(positions[3 * local + axis])) {
+        return failDropIn(call.resultError, "vertex %u: position = (%g, %g, %g) is not finite", vertex,
+                          double(positions[3 * local]), double(positions[3 * local + 1]),
+                          double(positions[3 * local + 2]));
+      }
+    }
+    float* row = &attributes[local * width];
+    if (call.attributeCount > 0) {
+      std::memcpy(row, positionOf(call.attributes, call.attributeStride, vertex), call.attributeCount * sizeof(float));
+      for (size_t a = 0; a < call.attributeCount; ++a) {
+        if (!std::isfinite(row[a])) {
+          return failDropIn(call.resultError, "vertex %u: attribute %zu = %g is not finite", vertex, a, double(row[a]));
+        }
+      }
+    }
+    row[call.attributeCount] = float(vertex >> 16);
+    row[call.attributeCount + 1] = float(vertex & 0xFFFFu);
+    if (call.vertexLock != nullptr) locked[local] = (call.vertexLock[vertex] & lodkit_SimplifyVertex_Lock) ? 1 : 0;
+  }
+  std::vector<uint32_t> indices(call.indexCount);
+  for (size_t i = 0; i < call.indexCount; ++i) indices[i] = localIndex(used, call.indices[i]);
+
+  SimplifyOptions options;
+  for (size_t a = 0; a < call.attributeCount; ++a) {
+    view.schema.groups.push_back(makeAttributeGroup(AttributeKind::Generic, 1));
+    options.attributeWeights.push_back(call.attributeWeights[a]);
+  }
+  view.schema.groups.push_back(makeAttributeGroup(AttributeKind::Generic, identityWidth));
+  options.attributeWeights.push_back(0.0f);
+  view.positions = positions.data();
+  view.attributes = attributes.data();
+  view.vertexCount = usedCount;
+  view.indices = indices.data();
+  view.indexCount = indices.size();
+  view.vertexLocked = locked.empty() ? nullptr : locked.data();
+
+  WedgeMesh mesh;
+  Status status = buildWedgeMesh(view, WeldOptions{}, &mesh, nullptr);
+  if (!status.ok()) return failDropIn(call.resultError, "%s", status.message.c_str());
+  if (mesh.faceCount() == 0) {
+    if (call.resultError != nullptr) *call.resultError = 0.0f;
+    return 0;  // every triangle had zero area: meshoptimizer removes those too
+  }
+
+  double callerExtent = (call.options & kSparse) ? largestExtent(call.positions, call.positionStride, used.data(), usedCount)
+                                                 : largestExtent(call.positions, call.positionStride, nullptr, call.vertexCount);
+  double coreExtent = largestExtent(call.positions, call.positionStride, used.data(), usedCount);
+  double targetAbsolute = (call.options & kErrorAbsolute) ? double(call.targetError) : double(call.targetError) * callerExtent;
+
+  options.placement = Placement::Endpoints;
+  options.targetFaces = call.targetIndexCount / 3;
+  options.maxError = coreExtent > 0.0 ? targetAbsolute / coreExtent : 0.0;
+  options.lockBorders = (call.options & kLockBorder) != 0;
+  options.allowComponentRemoval = (call.options & kPrune) != 0;
+  SimplifyResult result = simplify(&mesh, options);
+  if (!result.status.ok()) return failDropIn(call.resultError, "%s", result.status.message.c_str());
+
+  IndexedMesh simplified;
+  toIndexedMesh(mesh, &simplified);
+  for (size_t i = 0; i < simplified.indices.size(); ++i) {
+    call.destination[i] = used[simplified.sourceVertex[simplified.indices[i]]];
+  }
+  if (call.resultError != nullptr) {
+    double absolute = result.maxError * result.scale;
+    double reported = (call.options & kErrorAbsolute) ? absolute : (callerExtent > 0.0 ? absolute / callerExtent : 0.0);
+    *call.resultError = float(reported);
+  }
+  return simplified.indices.size();
+}
+
+}  // namespace
+
+}  // namespace lodkit::capi
+
+extern "C" {
+
+size_t lodkit_simplify(unsigned int* destination, const unsigned int* indices, size_t index_count,
+                       const float* vertex_positions, size_t vertex_count, size_t vertex_positions_stride,
+                       size_t target_index_count, float target_error, unsigned int options, float* result_error) {
+  lodkit::capi::DropInCall call = {destination,    indices, index_count, vertex_positions, vertex_count,
+                                   vertex_positions_stride, nullptr, 0, nullptr, 0, nullptr, target_index_count,
+                                   target_error,   options, result_error};
+  return lodkit::capi::simplifyDropIn(call);
+}
+
+size_t lodkit_simplifyWithAttributes(unsigned int* destination, const unsigned int* indices, size_t index_count,
+                                     const float* vertex_positions, size_t vertex_count, size_t vertex_positions_stride,
+                                     const float* vertex_attributes, size_t vertex_attributes_stride,
+                                     const float* attribute_weights, size_t attribute_count,
+                                     const unsigned char* vertex_lock, size_t target_index_count, float target_error,
+                                     unsigned int options, float* result_error) {
+  lodkit::capi::DropInCall call = {destination,       indices,           index_count,       vertex_positions,
+                                   vertex_count,      vertex_positions_stride, vertex_attributes,
+                                   vertex_attributes_stride, attribute_weights, attribute_count, vertex_lock,
+                                   target_index_count, target_error, options, result_error};
+  return lodkit::capi::simplifyDropIn(call);
+}
+
+const char* lodkit_simplify_last_error(void) { return lodkit::capi::dropInError; }
+
+}  // extern "C"
