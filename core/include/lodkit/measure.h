@@ -1,0 +1,91 @@
+// lodkit/measure.h — how far apart two meshes are, in geometry and in attributes (Hoppe 1999, section 7).
+//
+// The measure of the paper, in the manner of Metro [Cignoni et al. 1998]: N points are sampled uniformly
+// by area on mesh A and projected to their closest points on mesh B; then N points are sampled on B and
+// projected on A. Both sets of distances are combined into one rms (L2) and one max (L∞). Attributes
+// are interpolated linearly at both ends of every projection — each face corner with its own vertex's
+// value, so a seam or crease (vertices that share a position but not their attributes) is respected —
+// and their deviations are combined the same way.
+//
+// Single-threaded and deterministic: the same inputs and options give bit-identical results on every
+// platform (own PRNG, no hashing, no address-dependent order; -ffp-contract=off). Angles go through the
+// C library's atan2, whose last bit may differ between platforms; every other figure is plain IEEE
+// arithmetic.
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+#include <vector>
+
+#include "lodkit/attributes.h"
+#include "lodkit/status.h"
+#include "lodkit/wedge_mesh.h"
+
+namespace lodkit {
+
+struct MeasureOptions {
+  // Points sampled on each mesh (so 2 × samples projections in all). One million keeps the rms of a
+  // typical comparison stable to about three digits between seeds; fewer is faster and noisier.
+  size_t samples = 1'000'000;
+  // Seeds the sampling of both directions (the direction from the simplified mesh back to the original
+  // uses a stream derived from it). Equal seeds give equal samples.
+  uint64_t seed = 1;
+};
+
+// Distances of the points sampled on one mesh to their closest points on the other.
+struct OneSidedDistance {
+  size_t samples = 0;
+  double rms = 0.0;  // sqrt(mean of squared distances)
+  double max = 0.0;  // the one-sided Hausdorff distance, as far as the samples see it
+};
+
+// Deviation of one attribute group between the value at each sample and the value interpolated at its
+// closest point on the other mesh, both directions combined.
+//   Color, Texcoord, Weight, Generic: Euclidean distance over all the group's floats.
+//   Normal: Euclidean distance after both vectors are renormalized to unit length.
+//   Tangent: as Normal, on xyz only (w, the handedness sign, is not compared).
+// A vector that interpolates to zero length (opposite normals cancelling) is compared as the zero
+// vector, at an angle of 90° to anything.
+struct AttributeDeviation {
+  AttributeKind kind = AttributeKind::Generic;
+  uint32_t width = 0;
+  double rms = 0.0;
+  double max = 0.0;
+  double meanAngleDegrees = 0.0;  // Normal and Tangent only: mean angle between the two unit vectors
+  double maxAngleDegrees = 0.0;   // Normal and Tangent only
+};
+
+struct MeasureResult {
+  Status status;
+  // Both directions combined: rms over all 2 × samples distances, max over all of them. Input units.
+  double rmsDistance = 0.0;
+  double maxDistance = 0.0;
+  // The same, divided by `diagonal` (so 0.001 is 0.1 % of the original's bounding-box diagonal).
+  double relativeRmsDistance = 0.0;
+  double relativeMaxDistance = 0.0;
+  // The symmetric Hausdorff distance seen by the samples: the larger of the two one-sided maxima
+  // (equal to maxDistance, named for callers who ask for it).
+  double hausdorffDistance = 0.0;
+  OneSidedDistance originalToSimplified;  // samples on the original, projected on the simplified mesh
+  OneSidedDistance simplifiedToOriginal;
+  // Bounding-box diagonal of the original's vertices that faces use.
+  double diagonal = 0.0;
+  std::vector<AttributeDeviation> attributes;  // one per schema group, in schema order
+};
+
+// Measures how far `simplified` deviates from `original`. Both meshes are borrowed for the call.
+// Preconditions (each violation returns a status naming the mesh, array and element):
+//   - both meshes have the same schema: the same number of groups, with equal kinds and widths in order
+//     (bounds may differ) — InvalidArgument otherwise;
+//   - positions.size() is a multiple of 3, attributes.size() = vertexCount × m, indices.size() is a
+//     multiple of 3 — SizeMismatch; every index < vertexCount — IndexOutOfRange;
+//   - positions and attributes are finite — NonFinite;
+//   - each mesh has at least one face of non-zero area — EmptyMesh; options.samples > 0 —
+//     InvalidArgument.
+// Zero-area faces are never sampled but can be the closest point of a sample.
+// Memory: about 60 bytes per face of each mesh plus a fixed block of samples; time about
+// O(samples × log(faces)).
+MeasureResult measureDeviation(const IndexedMesh& original, const IndexedMesh& simplified,
+                               const MeasureOptions& options);
+
+}  // namespace lodkit
