@@ -223,6 +223,7 @@ async function runSimplification() {
   const { signal } = abortController;
   const target = targetTriangles();
   demo.phase = 'simplifying';
+  demo.plot = { status: 'pending', yLabel: '', series: [] };
   demo.runs++;
   demo.stats = { originalTriangles: model.flat.triangleCount, targetTriangles: target, lodkit: null, meshopt: null };
   updateStats();
