@@ -2,7 +2,7 @@
 # installed with a CMake package and a pkg-config file. Both libraries carry the core inside them, so a
 # consumer links one library and nothing of LODkit's C++ leaks out: the shared library exports only
 # lodkit_* (version script), the static one needs libstdc++ and libm at link time.
-if(EMSCRIPTEN)
+if(EMSCRIPTEN OR NOT TARGET lodkit_pipeline)
   return()  # the browser reaches LODkit through wasm/, not through the C ABI
 endif()
 
@@ -21,12 +21,16 @@ add_library(lodkit_capi_objects OBJECT ${LODKIT_CAPI_SOURCES})
 target_include_directories(lodkit_capi_objects PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
-target_include_directories(lodkit_capi_objects PRIVATE $<TARGET_PROPERTY:lodkit_core,INTERFACE_INCLUDE_DIRECTORIES>)
+target_include_directories(lodkit_capi_objects PRIVATE
+  $<TARGET_PROPERTY:lodkit_core,INTERFACE_INCLUDE_DIRECTORIES>
+  $<TARGET_PROPERTY:lodkit_pipeline,INTERFACE_INCLUDE_DIRECTORIES>)
 target_compile_options(lodkit_capi_objects PRIVATE -fno-exceptions -fno-rtti -Wall -Wextra)
 set_target_properties(lodkit_capi_objects PROPERTIES
   CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON POSITION_INDEPENDENT_CODE ON)
 
-set(lodkit_objects $<TARGET_OBJECTS:lodkit_capi_objects> $<TARGET_OBJECTS:lodkit_core>)
+# lodkit_asset_load reads files through the pipeline, which decodes EXT_meshopt_compression with
+# Debian's libmeshoptimizer.
+set(lodkit_objects $<TARGET_OBJECTS:lodkit_capi_objects> $<TARGET_OBJECTS:lodkit_core> $<TARGET_OBJECTS:lodkit_pipeline>)
 
 add_library(lodkit_shared SHARED ${lodkit_objects})
 set_target_properties(lodkit_shared PROPERTIES
@@ -38,15 +42,15 @@ target_include_directories(lodkit_shared PUBLIC
 target_link_options(lodkit_shared PRIVATE
   -Wl,--version-script=${CMAKE_CURRENT_SOURCE_DIR}/src/lodkit.map -Wl,--no-undefined)
 set_property(TARGET lodkit_shared APPEND PROPERTY LINK_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/lodkit.map)
-target_link_libraries(lodkit_shared PRIVATE m)
+target_link_libraries(lodkit_shared PRIVATE ${LODKIT_MESHOPTIMIZER_LIBRARY} m)
 
 add_library(lodkit_static STATIC ${lodkit_objects})
 set_target_properties(lodkit_static PROPERTIES OUTPUT_NAME lodkit EXPORT_NAME lodkit_static LINKER_LANGUAGE CXX)
 target_include_directories(lodkit_static PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
-# A C program linking the archive needs the C++ runtime the core uses.
-target_link_libraries(lodkit_static INTERFACE stdc++ m)
+# A C program linking the archive needs the C++ runtime the core uses, and meshoptimizer.
+target_link_libraries(lodkit_static INTERFACE meshoptimizer stdc++ m)
 
 add_library(lodkit::lodkit ALIAS lodkit_shared)
 add_library(lodkit::lodkit_static ALIAS lodkit_static)

@@ -283,6 +283,48 @@ LODKIT_API lodkit_result lodkit_chain_copy_stream(const lodkit_chain* chain, uin
 LODKIT_API lodkit_result lodkit_chain_copy_source_vertices(const lodkit_chain* chain, uint32_t level,
                                                            uint32_t* destination, size_t capacity);
 
+/* ---- Loading an asset (glTF 2.0 .gltf/.glb, OBJ, OFF) ------------------------------------------------
+ * For import hooks and tools that let LODkit read the file: every triangle primitive becomes a
+ * ready-made lodkit_mesh_desc whose streams point into the asset. glTF vertex data arrives decoded to
+ * FLOAT32 (dequantized, meshopt-decompressed, sparse applied, strips and fans as lists); JOINTS_n as
+ * UINT16 × 4. Points and lines are not listed. Side files (.bin) are read from the file's own folder
+ * only. The asset's data is allocated with the context's allocator; destroy the asset before it. */
+typedef struct lodkit_asset lodkit_asset;
+
+/* Reads the file at path (UTF-8). Failures (missing file, malformed glTF, indices out of range, missing
+ * .bin, ...) return LODKIT_ERROR_IO with the reader's message ("file: /meshes/0/primitives/1/...: what"). */
+LODKIT_API lodkit_result lodkit_asset_load(lodkit_context* context, const char* path, lodkit_asset** out_asset);
+/* NULL is allowed (no-op). */
+LODKIT_API void lodkit_asset_destroy(lodkit_asset* asset);
+
+LODKIT_API uint32_t lodkit_asset_mesh_count(const lodkit_asset* asset);
+
+typedef struct lodkit_asset_mesh_info {
+  size_t struct_size;
+  const char* name;         /* owned by the asset; "" when the file names none */
+  uint32_t primitive_count; /* triangle primitives */
+  size_t triangle_count;
+} lodkit_asset_mesh_info;
+
+LODKIT_API lodkit_result lodkit_asset_mesh(const lodkit_asset* asset, uint32_t mesh, lodkit_asset_mesh_info* info);
+
+typedef struct lodkit_asset_primitive_info {
+  size_t struct_size;
+  int32_t material;          /* the file's material index, -1 for none */
+  const char* material_name; /* owned by the asset; "" for none */
+  size_t vertex_count;
+  size_t triangle_count;
+} lodkit_asset_primitive_info;
+
+/* Fills *mesh_desc (vertex streams, 32-bit indices, no submeshes, no locks) with pointers into the asset,
+ * valid until lodkit_asset_destroy. info may be NULL. */
+LODKIT_API lodkit_result lodkit_asset_primitive(const lodkit_asset* asset, uint32_t mesh, uint32_t primitive,
+                                                lodkit_mesh_desc* mesh_desc, lodkit_asset_primitive_info* info);
+
+/* What a recoverable load dropped or repaired, one line each (owned by the asset). */
+LODKIT_API uint32_t lodkit_asset_warning_count(const lodkit_asset* asset);
+LODKIT_API const char* lodkit_asset_warning(const lodkit_asset* asset, uint32_t warning);
+
 /* ---- Drop-in for meshoptimizer's simplifier ---------------------------------------------------------
  * Same signatures, option bits and units as meshoptimizer 1.x's meshopt_simplify and
  * meshopt_simplifyWithAttributes, so an engine switches by changing one function pointer. Output indices
