@@ -271,7 +271,7 @@ async function runSimplification() {
 // measure when the wasm package is there, else the heat map's RMS vertex distance (labelled as such).
 async function runPlot(model, run, signal) {
   const useMeasure = Boolean(lodkit);
-  const yLabel = useMeasure ? 'geometric RMS / diagonal (our measure)' : 'RMS vertex distance / diagonal (heat map)';
+  const yLabel = useMeasure ? 'geometric RMS / diagonal' : 'heat-map RMS / diagonal';
   const targets = PLOT_RATIOS.map((ratio) => Math.round(model.flat.triangleCount * ratio)).filter((t) => t >= MIN_PLOT_TRIANGLES);
   const series = [
     { name: 'LODkit', color: '#4fb0ff', points: [] },
@@ -295,8 +295,9 @@ async function runPlot(model, run, signal) {
       draw();
     }
     demo.plot.status = 'done';
-    $('plot-caption').textContent = `${yLabel} against triangle count, ${targets.length} targets per simplifier` +
-      (lodkit ? '' : ' (meshoptimizer only: LODkit wasm not built)');
+    const source = useMeasure ? 'our measure' : 'vertex distances of the heat map';
+    $('plot-caption').textContent = `${yLabel} (${source}) against the triangles reached, for targets of ` +
+      `${PLOT_RATIOS.join(', ')} × the input` + (lodkit ? '.' : ' (meshoptimizer only: LODkit wasm not built).');
   } catch (error) {
     if (run !== runId) return;
     demo.plot.status = 'failed';

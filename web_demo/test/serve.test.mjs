@@ -1,0 +1,57 @@
+// serve.test.mjs — the demo's static server: MIME types, isolation headers, read-only, confined to the
+// repository.
+
+import { test } from 'node:test';
+import assert from 'node:assert/strict';
+import { request } from 'node:http';
+import { startServer } from '../serve.mjs';
+
+// A raw HTTP request (fetch would normalize '..' in the path before sending it).
+function get(port, rawPath, method = 'GET') {
+  return new Promise((resolve, reject) => {
+    const req = request({ host: '127.0.0.1', port, path: rawPath, method }, (response) => {
+      const chunks = [];
+      response.on('data', (chunk) => chunks.push(chunk));
+      response.on('end', () => resolve({ status: response.statusCode, headers: response.headers, body: Buffer.concat(chunks) }));
+    });
+    req.on('error', reject);
+    req.end();
+  });
+}
+
+test('static server', async (t) => {
+  const { server, port, url } = await startServer({ port: 0 });
+  t.after(() => server.close());
+  assert.equal(url, `http://127.0.0.1:${port}/web_demo/`);
+
+  await t.test('serves the page with COOP/COEP and the right MIME types', async () => {
+    const page = await get(port, '/web_demo/');
+    assert.equal(page.status, 200);
+    assert.equal(page.headers['content-type'], 'text/html; charset=utf-8');
+    assert.equal(page.headers['cross-origin-opener-policy'], 'same-origin');
+    assert.equal(page.headers['cross-origin-embedder-policy'], 'require-corp');
+    assert.match(page.body.toString(), /importmap/);
+    const module = await get(port, '/web_demo/src/main.mjs');
+    assert.equal(module.headers['content-type'], 'text/javascript; charset=utf-8');
+    const three = await get(port, '/node_modules/three/build/three.module.js', 'HEAD');
+    assert.equal(three.status, 200);
+    assert.equal(three.headers['content-type'], 'text/javascript; charset=utf-8');
+    assert.equal(three.body.length, 0);
+  });
+
+  await t.test('redirects / to the demo', async () => {
+    const root = await get(port, '/');
+    assert.equal(root.status, 302);
+    assert.equal(root.headers.location, '/web_demo/');
+  });
+
+  await t.test('refuses paths outside the repository, dot-files and writes', async () => {
+    assert.equal((await get(port, '/../../etc/passwd')).status, 404);
+    assert.equal((await get(port, '/%2e%2e/%2e%2e/etc/passwd')).status, 404);
+    assert.equal((await get(port, '/web_demo/..%2f..%2fetc%2fpasswd')).status, 404);
+    assert.equal((await get(port, '/.git/config')).status, 404);
+    assert.equal((await get(port, '/web_demo/missing.html')).status, 404);
+    assert.equal((await get(port, '/web_demo/index.html', 'PUT')).status, 405);
+    assert.equal((await get(port, '/web_demo/index.html', 'DELETE')).status, 405);
+  });
+});
