@@ -69,51 +69,53 @@ int binOf(float coordinate, float low, double binScale) {
   return std::min(std::max(bin, 0), kBinCount - 1);
 }
 
-// The cheapest SAH split of [begin, end) over all three axes, binned in one pass.
+// The cheapest SAH split of [begin, end) along the longest axis of the centroid box. Binning one
+// axis instead of three costs a few percent of query speed and saves two thirds of the build
+// (Wald 2007, section 3.2, makes the same choice).
 Split findSahSplit(const std::vector<BuildPrimitive>& primitives, uint32_t begin, uint32_t end,
                    const Box& centroidBox) {
-  double binScale[3];
-  bool usable[3];
-  for (int axis = 0; axis < 3; ++axis) {
-    const double extent = static_cast<double>(centroidBox.hi[axis]) - centroidBox.lo[axis];
-    usable[axis] = extent > 0.0;
-    binScale[axis] = usable[axis] ? kBinCount / extent : 0.0;
+  Split best;
+  int axis = 0;
+  double extent = -1.0;
+  for (int candidate = 0; candidate < 3; ++candidate) {
+    const double candidateExtent = static_cast<double>(centroidBox.hi[candidate]) - centroidBox.lo[candidate];
+    if (candidateExtent > extent) {
+      axis = candidate;
+      extent = candidateExtent;
+    }
   }
-  Box binBox[3][kBinCount];
-  uint32_t binCount[3][kBinCount] = {};
+  if (!(extent > 0.0)) return best;
+  const float low = centroidBox.lo[axis];
+  const double binScale = kBinCount / extent;
+  Box binBox[kBinCount];
+  uint32_t binCount[kBinCount] = {};
   for (uint32_t i = begin; i < end; ++i) {
     const BuildPrimitive& primitive = primitives[i];
-    for (int axis = 0; axis < 3; ++axis) {
-      const int bin = binOf(primitive.centroid[axis], centroidBox.lo[axis], binScale[axis]);
-      binBox[axis][bin].grow(primitive.lo, primitive.hi);
-      ++binCount[axis][bin];
-    }
+    const int bin = binOf(primitive.centroid[axis], low, binScale);
+    binBox[bin].grow(primitive.lo, primitive.hi);
+    ++binCount[bin];
   }
 
-  Split best;
-  for (int axis = 0; axis < 3; ++axis) {
-    if (!usable[axis]) continue;
-    // Sweep from the right to get the cost of every right side, then from the left.
-    double rightCost[kBinCount];
-    Box right;
-    uint32_t rightCount = 0;
-    for (int bin = kBinCount - 1; bin > 0; --bin) {
-      right.grow(binBox[axis][bin]);
-      rightCount += binCount[axis][bin];
-      rightCost[bin] = right.halfArea() * rightCount;
-    }
-    Box left;
-    uint32_t leftCount = 0;
-    for (int bin = 1; bin < kBinCount; ++bin) {
-      left.grow(binBox[axis][bin - 1]);
-      leftCount += binCount[axis][bin - 1];
-      if (leftCount == 0 || leftCount == end - begin) continue;
-      const double cost = left.halfArea() * leftCount + rightCost[bin];
-      if (cost < best.cost) {
-        best.axis = axis;
-        best.bin = bin;
-        best.cost = cost;
-      }
+  // Sweep from the right to get the cost of every right side, then from the left.
+  double rightCost[kBinCount];
+  Box right;
+  uint32_t rightCount = 0;
+  for (int bin = kBinCount - 1; bin > 0; --bin) {
+    right.grow(binBox[bin]);
+    rightCount += binCount[bin];
+    rightCost[bin] = right.halfArea() * rightCount;
+  }
+  Box left;
+  uint32_t leftCount = 0;
+  for (int bin = 1; bin < kBinCount; ++bin) {
+    left.grow(binBox[bin - 1]);
+    leftCount += binCount[bin - 1];
+    if (leftCount == 0 || leftCount == end - begin) continue;
+    const double cost = left.halfArea() * leftCount + rightCost[bin];
+    if (cost < best.cost) {
+      best.axis = axis;
+      best.bin = bin;
+      best.cost = cost;
     }
   }
   return best;

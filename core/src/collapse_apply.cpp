@@ -1,0 +1,218 @@
+// Applying a collapse (v1, v2) → v to the mesh, and keeping the heap in step with it.
+#include "collapse_engine.h"
+
+namespace lodkit::detail {
+namespace {
+
+// The half-edge joining the vertices of two corners of one face.
+uint32_t halfEdgeBetween(uint32_t cornerA, uint32_t cornerB) {
+  return nextCorner(cornerA) == cornerB ? cornerA : cornerB;
+}
+
+struct DyingFace {
+  uint32_t face = kNone;
+  uint32_t side1 = kNone, side2 = kNone;  // half-edges (v1, apex) and (v2, apex)
+  uint32_t apex = kNone;
+};
+
+DyingFace describeDyingFace(const SimplifyContext& ctx, uint32_t f, uint32_t v1, uint32_t v2) {
+  DyingFace dying;
+  if (f == kNone) return dying;
+  uint32_t c1 = kNone, c2 = kNone, c3 = kNone;
+  for (uint32_t c = 3 * f; c < 3 * f + 3; ++c) {
+    const uint32_t v = ctx.mesh->cornerVertex(c);
+    if (v == v1) c1 = c;
+    else if (v == v2) c2 = c;
+    else c3 = c;
+  }
+  dying.face = f;
+  dying.side1 = halfEdgeBetween(c1, c3);
+  dying.side2 = halfEdgeBetween(c2, c3);
+  dying.apex = ctx.mesh->cornerVertex(c3);
+  return dying;
+}
+
+// The two faces' outer neighbours across (v1, apex) and (v2, apex) become twins of each other.
+void stitchTwins(SimplifyContext& ctx, const DyingFace& dying) {
+  Connectivity& conn = ctx.conn;
+  auto liveTwin = [&](uint32_t h) {
+    const uint32_t t = conn.opposite[h];
+    return isTwin(t) && conn.faceAlive[faceOf(t)] ? t : kBoundary;
+  };
+  const uint32_t t1 = liveTwin(dying.side1), t2 = liveTwin(dying.side2);
+  if (t1 != kBoundary) conn.opposite[t1] = t2;
+  if (t2 != kBoundary) conn.opposite[t2] = t1;
+}
+
+bool touchesBoundary(const Connectivity& conn, uint32_t c) {
+  return conn.opposite[c] == kBoundary || conn.opposite[prevCorner(c)] == kBoundary;
+}
+
+void refreshVertexFlags(SimplifyContext& ctx, uint32_t v) {
+  uint8_t& flags = ctx.conn.vertexFlags[v];
+  bool boundary = false, any = false;
+  forEachCorner(ctx.conn, v, [&](uint32_t c) {
+    any = true;
+    boundary |= touchesBoundary(ctx.conn, c);
+  });
+  flags = uint8_t((flags & ~kVertexBoundary) | (boundary ? kVertexBoundary : 0));
+  if (!any) flags |= kVertexDead;
+}
+
+// Each unified wedge is represented by one of its members: the kept endpoint's wedge when a position is
+// kept (so its attributes and source vertex stay exactly), else the lowest-numbered member.
+void chooseRepresentatives(SimplifyContext& ctx, const Candidate& cand, std::vector<uint32_t>* representative) {
+  auto& s = ctx.scratch;
+  representative->assign(s.groupCount, kNone);
+  for (size_t i = 0; i < s.localWedges.size(); ++i) {
+    const uint32_t g = s.localGroup[i], w = s.localWedges[i];
+    uint32_t& rep = (*representative)[g];
+    if (cand.keptEndpoint != kNone) {
+      const bool atKept = (cand.keptEndpoint == cand.v1) == bool(s.localFromV1[i]);
+      if (atKept || rep == kNone) rep = w;  // a kept member always wins
+    } else if (rep == kNone || w < rep) {
+      rep = w;
+    }
+  }
+}
+
+}  // namespace
+
+void rankCandidate(SimplifyContext& ctx, uint32_t halfEdge) {
+  Candidate candidate;
+  if (evaluateCandidate(ctx, halfEdge, &candidate) != Veto::None) {
+    ctx.heap.remove(halfEdge);
+    return;
+  }
+  ctx.heap.set(halfEdge, candidate.cost);
+}
+
+void applyCollapse(SimplifyContext& ctx, const Candidate& cand) {
+  WedgeMesh& mesh = *ctx.mesh;
+  Connectivity& conn = ctx.conn;
+  auto& s = ctx.scratch;
+  const uint32_t m = ctx.rules.m, size = ctx.quadricSize;
+  const uint32_t v1 = cand.v1, v2 = cand.v2;
+
+  // Described before any wedge moves to v1, while corners still tell v1 from v2.
+  const DyingFace dying1 = describeDyingFace(ctx, cand.f1, v1, v2);
+  const DyingFace dying2 = describeDyingFace(ctx, cand.f2, v1, v2);
+
+  // 1. Unified wedges: representatives take the placed attributes (and, memory-based, the summed quadric).
+  std::vector<uint32_t>& representative = s.groupRepresentative;
+  chooseRepresentatives(ctx, cand, &representative);
+  for (size_t i = 0; i < s.localWedges.size(); ++i) {
+    const uint32_t g = s.localGroup[i], w = s.localWedges[i], rep = representative[g];
+    mesh.wedgeVertex[w] = v1;
+    if (w != rep && !ctx.options.memoryless) {
+      double* into = &ctx.wedgeQuadrics[size_t(rep) * size];
+      const double* from = &ctx.wedgeQuadrics[size_t(w) * size];
+      for (uint32_t k = 0; k < size; ++k) into[k] += from[k];
+    }
+  }
+  if (cand.keptEndpoint == kNone) {
+    for (uint32_t g = 0; g < s.groupCount; ++g) {
+      if (!s.groupSurvives[g]) continue;
+      float* raw = &mesh.wedgeAttributes[size_t(representative[g]) * m];
+      const double* scaled = &s.groupAttributes[size_t(g) * m];
+      for (uint32_t j = 0; j < m; ++j) raw[j] = float(scaled[j] / ctx.rules.scale[j]);
+    }
+  }
+
+  // 2. The two faces on the edge die; their outer neighbours become twins.
+  for (const DyingFace* dying : {&dying1, &dying2}) {
+    if (dying->face == kNone) continue;
+    conn.faceAlive[dying->face] = 0;
+    --ctx.liveFaces;
+    for (uint32_t c = 3 * dying->face; c < 3 * dying->face + 3; ++c) ctx.heap.remove(c);
+  }
+  for (const DyingFace* dying : {&dying1, &dying2})
+    if (dying->face != kNone) stitchTwins(ctx, *dying);
+
+  // 3. Corners of v1 and v2 point at the representatives; v2's ring joins v1's.
+  for (uint32_t vertex : {v1, v2})
+    forEachCorner(conn, vertex, [&](uint32_t c) {
+      mesh.cornerWedge[c] = representative[s.localGroup[s.wedgeLocal[mesh.cornerWedge[c]]]];
+    });
+  purgeRing(conn, v2);
+  if (conn.firstCorner[v2] != kNone) {
+    if (conn.firstCorner[v1] == kNone) {
+      conn.firstCorner[v1] = conn.firstCorner[v2];
+      conn.firstCorner[v2] = kNone;
+    } else {
+      spliceRings(conn, v1, v2);
+    }
+  }
+
+  // 4. The new position: a kept endpoint's exactly, else the placed one.
+  if (cand.keptEndpoint != kNone) {
+    for (int k = 0; k < 3; ++k) ctx.positions[3 * size_t(v1) + k] = ctx.positions[3 * size_t(cand.keptEndpoint) + k];
+    ctx.positionSource[v1] = ctx.positionSource[cand.keptEndpoint];
+  } else {
+    const Vec3 p = cand.origin + cand.offset;
+    for (int k = 0; k < 3; ++k) ctx.positions[3 * size_t(v1) + k] = p[k];
+    ctx.positionSource[v1] = kNone;
+  }
+  conn.vertexFlags[v1] |= conn.vertexFlags[v2] & kVertexLocked;
+  mesh.vertexLocked[v1] |= mesh.vertexLocked[v2];
+  conn.vertexFlags[v2] = kVertexDead;
+  refreshVertexFlags(ctx, v1);
+  for (const DyingFace* dying : {&dying1, &dying2})
+    if (dying->apex != kNone) refreshVertexFlags(ctx, dying->apex);
+
+  // 5. Cached face frames of the faces that changed (memoryless sparse quadrics).
+  if (ctx.options.memoryless && !ctx.dense) forEachCorner(conn, v1, [&](uint32_t c) { updateFaceFrame(ctx, faceOf(c)); });
+
+  ++ctx.collapses;
+  ctx.lastError = cand.error;
+  if (cand.error > ctx.worstError) ctx.worstError = cand.error;
+
+  // 6. Heap: every edge at v is re-ranked; edges around v's neighbours that had been vetoed get another
+  //    chance, since moving v may have lifted their veto. (Their costs are refreshed lazily when popped.)
+  const uint32_t round = ++s.round;
+  const uint32_t mark = ++s.vertexMark;
+  std::vector<uint32_t>& neighbours = s.neighbours;
+  neighbours.clear();
+  s.vertexStamp[v1] = mark;
+  forEachCorner(conn, v1, [&](uint32_t c) {
+    for (uint32_t u : {mesh.cornerVertex(nextCorner(c)), mesh.cornerVertex(prevCorner(c))})
+      if (s.vertexStamp[u] != mark) {
+        s.vertexStamp[u] = mark;
+        neighbours.push_back(u);
+      }
+  });
+  std::vector<uint32_t>& edges = s.edgesToRank;
+  edges.clear();
+  auto collectEdges = [&](uint32_t vertex, bool always) {
+    forEachCorner(conn, vertex, [&](uint32_t c) {
+      for (uint32_t h : {c, prevCorner(c)}) {
+        const uint32_t canonical = canonicalHalfEdge(conn, h);
+        if (canonical == kNone) continue;
+        if (isTwin(conn.opposite[h])) ctx.heap.remove(canonical == h ? conn.opposite[h] : h);
+        if (s.cornerStamp[canonical] == round) continue;
+        s.cornerStamp[canonical] = round;
+        if (always || !ctx.heap.contains(canonical)) edges.push_back(canonical);
+      }
+    });
+  };
+  collectEdges(v1, true);
+  for (uint32_t neighbour : neighbours) collectEdges(neighbour, false);
+  for (uint32_t edge : edges) rankCandidate(ctx, edge);
+}
+
+void countVeto(SimplifyContext& ctx, Veto veto) {
+  RejectionCounts& r = ctx.rejected;
+  switch (veto) {
+    case Veto::None: break;
+    case Veto::LinkCondition: ++r.linkCondition; break;
+    case Veto::FoldOver: ++r.foldOver; break;
+    case Veto::DegenerateFace: ++r.degenerateFace; break;
+    case Veto::Tetrahedron: ++r.tetrahedron; break;
+    case Veto::ComponentRemoval: ++r.componentRemoval; break;
+    case Veto::Locked: ++r.locked; break;
+    case Veto::NonManifold: ++r.nonManifold; break;
+    case Veto::Seam: ++r.seam; break;
+  }
+}
+
+}  // namespace lodkit::detail

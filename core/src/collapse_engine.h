@@ -1,0 +1,144 @@
+// The edge-collapse engine: one context shared by the named stages of simplify() (see simplifier.cpp).
+//
+// A candidate collapse is a canonical half-edge (the lower-numbered corner of a twin pair, or a boundary
+// half-edge). Its cost is the minimum of the vertex quadric of equation 4 over the unified wedges;
+// candidates wait in an indexed heap ordered by that cost and are re-evaluated when popped (memoryless
+// quadrics go stale as neighbours collapse), then passed through the veto predicates, then applied.
+#pragma once
+
+#include <cstdint>
+#include <vector>
+
+#include "connectivity.h"
+#include "indexed_heap.h"
+#include "linear_algebra.h"
+#include "lodkit/simplify.h"
+#include "placement.h"
+#include "sparse_quadric.h"
+
+namespace lodkit::detail {
+
+// How the attribute floats enter the quadrics: pre-scaled by their group weight, in the cost or not
+// (GH97, weight 0), and how they are constrained after placement.
+struct AttributeRules {
+  uint32_t m = 0;
+  std::vector<double> scale;     // per float: α of its group (1 for a weight-0 group)
+  std::vector<uint8_t> inCost;   // per float
+  std::vector<float> lower, upper;
+  std::vector<AttributeGroup> groups;
+};
+
+// The outcome of evaluating one candidate; the per-wedge details live in the context's scratch.
+struct Candidate {
+  uint32_t halfEdge = kNone;
+  uint32_t v1 = kNone, v2 = kNone;  // v1 survives (keeps its index); v2 is removed
+  uint32_t f1 = kNone, f2 = kNone;  // the faces that disappear (f2 = kNone on a boundary edge)
+  uint32_t keptEndpoint = kNone;    // with a locked vertex or Endpoints placement: whose position is kept
+  Vec3 origin = Vec3::Zero();       // edge midpoint: the local frame of the evaluation
+  Vec3 offset = Vec3::Zero();       // the new position, relative to origin
+  double cost = 0.0;
+  double error = 0.0;
+  PlacementPath path = PlacementPath::Optimal;
+};
+
+enum class Veto : uint8_t {
+  None, LinkCondition, FoldOver, DegenerateFace, Tetrahedron, ComponentRemoval, Locked, NonManifold, Seam
+};
+
+struct SimplifyContext {
+  WedgeMesh* mesh = nullptr;
+  SimplifyOptions options;
+  AttributeRules rules;
+  bool dense = false;         // GH98
+  uint32_t quadricSize = 0;   // doubles per wedge/group quadric
+
+  std::vector<double> positions;        // normalized: (p − center) / scale
+  std::vector<uint32_t> positionSource; // per vertex: the input vertex whose exact position it still has
+  Vec3 center = Vec3::Zero();
+  double scale = 1.0;
+
+  Connectivity conn;
+  std::vector<float> faceFrames;        // memoryless Hoppe99/GH97: faceFrameSize(m) per face
+  std::vector<double> wedgeQuadrics;    // memory mode: quadricSize per wedge, normalized coordinates
+  IndexedHeap heap;
+  size_t liveFaces = 0;
+
+  // Scratch of the current evaluation, sized once and reused (no allocation per collapse).
+  struct Scratch {
+    std::vector<uint32_t> wedgeStamp, wedgeLocal;   // per wedge: local index valid when stamp matches
+    std::vector<uint32_t> vertexStamp;              // per vertex: link-condition marks
+    uint32_t vertexMark = 0;
+    std::vector<uint32_t> cornerStamp;              // per corner: edge re-evaluated in this round
+    uint32_t round = 0;
+    uint32_t stamp = 0;
+    std::vector<uint32_t> localWedges;              // distinct wedges around v1 and v2
+    std::vector<uint8_t> localFromV1, localSurvives;
+    std::vector<uint32_t> parent;                   // union-find over local wedges
+    std::vector<uint32_t> localGroup;
+    uint32_t groupCount = 0;
+    std::vector<double> groupQuadrics;              // groupCount × quadricSize
+    std::vector<double> groupAttributes;            // groupCount × m, scaled
+    std::vector<uint8_t> groupSurvives;
+    std::vector<uint8_t> groupHasKept;              // Endpoints placement: group has a kept wedge
+    std::vector<double> translated;                 // one quadric
+    std::vector<double> cornerAttributes;           // 3 × m, scaled
+    std::vector<uint32_t> neighbours;
+    std::vector<uint32_t> groupRepresentative;
+    std::vector<uint32_t> edgesToRank;
+  } scratch;
+
+  size_t collapses = 0;
+  double lastError = 0.0, worstError = 0.0;
+  RejectionCounts rejected;
+};
+
+// Vertex position in normalized coordinates.
+inline Vec3 positionOf(const SimplifyContext& ctx, uint32_t v) {
+  return {ctx.positions[3 * size_t(v)], ctx.positions[3 * size_t(v) + 1], ctx.positions[3 * size_t(v) + 2]};
+}
+
+// Whether the half-edge of corner c is a discontinuity: an open boundary, a non-manifold edge, or an
+// edge across which the wedges differ at either end (creases, seams, material borders).
+bool isSharp(const SimplifyContext& ctx, uint32_t c);
+
+// The edge quadric of section 5 for the half-edge of corner c in its face, in the frame of `origin`.
+GeometricQuadric edgeQuadric(const SimplifyContext& ctx, uint32_t c, const Vec3& origin);
+
+// Scaled attributes of a wedge.
+void scaledAttributes(const SimplifyContext& ctx, uint32_t wedge, double* out);
+
+// Recomputes the cached face frame of face f from the current mesh (memoryless sparse metrics).
+void updateFaceFrame(SimplifyContext& ctx, uint32_t f);
+
+// Stage "fill quadrics" of the memory-based scheme: wedge quadrics summed over the original faces, with
+// the edge quadrics on sharp and boundary edges.
+void fillWedgeQuadrics(SimplifyContext& ctx);
+
+// Evaluates the collapse of a canonical half-edge: unifies wedges (Figure 5), assembles the variable-size
+// vertex quadric (equation 4), places the vertex (placement.h) and its wedges' attributes. Returns a
+// veto when the collapse is impossible whatever the placement (non-manifold, locked).
+Veto evaluateCandidate(SimplifyContext& ctx, uint32_t halfEdge, Candidate* candidate);
+
+// The veto predicates, applied to the candidate evaluated last. Pure: they change nothing but ring purges.
+Veto checkVetoes(SimplifyContext& ctx, const Candidate& candidate);
+
+// Applies the candidate evaluated last and refreshes the heap around it.
+void applyCollapse(SimplifyContext& ctx, const Candidate& candidate);
+
+// (Re-)evaluates a canonical half-edge and files it in the heap (or removes it when vetoed).
+void rankCandidate(SimplifyContext& ctx, uint32_t halfEdge);
+
+// The canonical half-edge of corner c's edge, or kNone for a non-manifold edge.
+inline uint32_t canonicalHalfEdge(const Connectivity& conn, uint32_t c) {
+  const uint32_t opposite = conn.opposite[c];
+  if (opposite == kNonManifold) return kNone;
+  if (opposite == kBoundary) return c;
+  return c < opposite ? c : opposite;
+}
+
+}  // namespace lodkit::detail
+
+namespace lodkit::detail {
+// Adds one to the rejection counter of a veto.
+void countVeto(SimplifyContext& ctx, Veto veto);
+}  // namespace lodkit::detail

@@ -1,0 +1,302 @@
+// Evaluating a candidate collapse (v1, v2) → v: wedge unification, the vertex quadric, placement.
+#include <algorithm>
+#include <cmath>
+
+#include "collapse_engine.h"
+#include "dense_quadric.h"
+
+namespace lodkit::detail {
+namespace {
+
+uint32_t findRoot(std::vector<uint32_t>& parent, uint32_t i) {
+  while (parent[i] != i) {
+    parent[i] = parent[parent[i]];
+    i = parent[i];
+  }
+  return i;
+}
+
+void unite(std::vector<uint32_t>& parent, uint32_t a, uint32_t b) {
+  a = findRoot(parent, a);
+  b = findRoot(parent, b);
+  if (a != b) parent[std::max(a, b)] = std::min(a, b);
+}
+
+// The corner of `vertex` in the face across the edge (vertex, other) from the face of corner c, or kNone
+// when that edge is open. c and the corner of `other` are corners of one face.
+uint32_t cornerAcross(const SimplifyContext& ctx, uint32_t cornerOfVertex, uint32_t cornerOfOther) {
+  const Connectivity& conn = ctx.conn;
+  if (nextCorner(cornerOfVertex) == cornerOfOther) {  // half-edge vertex → other; twin other → vertex
+    const uint32_t twin = conn.opposite[cornerOfVertex];
+    return isTwin(twin) ? nextCorner(twin) : kNone;
+  }
+  const uint32_t twin = conn.opposite[cornerOfOther];  // half-edge other → vertex; twin vertex → other
+  return isTwin(twin) ? twin : kNone;
+}
+
+// Stage 1: the distinct wedges around v1 and v2, whether each keeps a face after the collapse.
+void gatherWedges(SimplifyContext& ctx, const Candidate& cand) {
+  auto& s = ctx.scratch;
+  ++s.stamp;
+  s.localWedges.clear();
+  s.localFromV1.clear();
+  s.localSurvives.clear();
+  for (uint32_t vertex : {cand.v1, cand.v2}) {
+    forEachCorner(ctx.conn, vertex, [&](uint32_t c) {
+      const uint32_t w = ctx.mesh->cornerWedge[c];
+      if (s.wedgeStamp[w] != s.stamp) {
+        s.wedgeStamp[w] = s.stamp;
+        s.wedgeLocal[w] = uint32_t(s.localWedges.size());
+        s.localWedges.push_back(w);
+        s.localFromV1.push_back(vertex == cand.v1);
+        s.localSurvives.push_back(0);
+      }
+      const uint32_t f = faceOf(c);
+      if (f != cand.f1 && f != cand.f2) s.localSurvives[s.wedgeLocal[w]] = 1;
+    });
+  }
+}
+
+// Stage 2, Hoppe 1999 Figure 5: after the collapse the faces on either side of a removed face f become
+// adjacent along (v, v3). Their wedges wa (at v1) and wb (at v2) are unified when both extended into f,
+// i.e. f's own corners at v1 and v2 are wa and wb — then no discontinuity separated them. Zero, one or
+// two pairs result; union-find closes them transitively.
+void unifyWedges(SimplifyContext& ctx, const Candidate& cand) {
+  auto& s = ctx.scratch;
+  const uint32_t count = uint32_t(s.localWedges.size());
+  s.parent.resize(count);
+  for (uint32_t i = 0; i < count; ++i) s.parent[i] = i;
+  const std::vector<uint32_t>& cornerWedge = ctx.mesh->cornerWedge;
+  for (uint32_t f : {cand.f1, cand.f2}) {
+    if (f == kNone) continue;
+    uint32_t c1 = kNone, c2 = kNone, c3 = kNone;
+    for (uint32_t c = 3 * f; c < 3 * f + 3; ++c) {
+      const uint32_t v = ctx.mesh->cornerVertex(c);
+      if (v == cand.v1) c1 = c;
+      else if (v == cand.v2) c2 = c;
+      else c3 = c;
+    }
+    const uint32_t acrossA = cornerAcross(ctx, c1, c3);
+    const uint32_t acrossB = cornerAcross(ctx, c2, c3);
+    if (acrossA == kNone || acrossB == kNone) continue;
+    if (cornerWedge[acrossA] != cornerWedge[c1] || cornerWedge[acrossB] != cornerWedge[c2]) continue;
+    unite(s.parent, s.wedgeLocal[cornerWedge[c1]], s.wedgeLocal[cornerWedge[c2]]);
+  }
+  s.localGroup.resize(count);
+  s.groupCount = 0;
+  for (uint32_t i = 0; i < count; ++i) {
+    const uint32_t root = findRoot(s.parent, i);
+    s.localGroup[i] = root == i ? s.groupCount++ : s.localGroup[root];
+  }
+  s.groupSurvives.assign(s.groupCount, 0);
+  for (uint32_t i = 0; i < count; ++i) s.groupSurvives[s.localGroup[i]] |= s.localSurvives[i];
+}
+
+// Stage 3: the quadric of every unified wedge, in the frame of the edge midpoint. Memory-based: the sum
+// of the stored wedge quadrics. Memoryless (section 6.1): rebuilt from the faces around v1 and v2 in
+// the mesh simplified so far; a face adds its quadric once per corner it has at v1 or v2 (equations 3, 4).
+void assembleGroupQuadrics(SimplifyContext& ctx, const Candidate& cand, GeometricQuadric* edges) {
+  auto& s = ctx.scratch;
+  const uint32_t size = ctx.quadricSize, m = ctx.rules.m;
+  s.groupQuadrics.assign(size_t(s.groupCount) * size, 0.0);
+  if (!ctx.options.memoryless) {
+    for (size_t i = 0; i < s.localWedges.size(); ++i) {
+      const double* stored = &ctx.wedgeQuadrics[size_t(s.localWedges[i]) * size];
+      double* group = &s.groupQuadrics[size_t(s.localGroup[i]) * size];
+      if (ctx.dense) {
+        translateDenseQuadric(stored, m, cand.origin, s.translated.data());
+        addDenseQuadric(group, s.translated.data(), m);
+      } else {
+        translateQuadric(stored, m, cand.origin, s.translated.data());
+        addQuadric(group, s.translated.data(), m);
+      }
+    }
+    return;
+  }
+  double* attr = s.cornerAttributes.data();
+  for (uint32_t vertex : {cand.v1, cand.v2}) {
+    forEachCorner(ctx.conn, vertex, [&](uint32_t c) {
+      const uint32_t f = faceOf(c);
+      double* group = &s.groupQuadrics[size_t(s.localGroup[s.wedgeLocal[ctx.mesh->cornerWedge[c]]]) * size];
+      if (ctx.dense) {
+        Vec3 p[3];
+        for (uint32_t k = 0; k < 3; ++k) {
+          p[k] = positionOf(ctx, ctx.mesh->cornerVertex(3 * f + k));
+          scaledAttributes(ctx, ctx.mesh->cornerWedge[3 * f + k], attr + k * m);
+        }
+        addDenseFaceQuadric(group, m, p[0], p[1], p[2], attr, attr + m, attr + 2 * m, cand.origin);
+      } else {
+        FaceFrameView frame{&ctx.faceFrames[size_t(f) * faceFrameSize(m)], m};
+        scaledAttributes(ctx, ctx.mesh->cornerWedge[3 * f], attr);
+        addFaceQuadric(group, m, frame, positionOf(ctx, ctx.mesh->cornerVertex(3 * f)), attr, cand.origin,
+                       ctx.rules.inCost.data());
+      }
+      // Edge quadrics of the discontinuities at this vertex; an edge between v1 and v2 counts once.
+      for (uint32_t h : {c, prevCorner(c)}) {
+        const uint32_t other = ctx.mesh->cornerVertex(h == c ? nextCorner(c) : prevCorner(c));
+        if (vertex == cand.v2 && other == cand.v1) continue;
+        if (isSharp(ctx, h)) edges->add(edgeQuadric(ctx, h, cand.origin));
+      }
+    });
+  }
+}
+
+// g_VOL and d_VOL of section 6.2 over the faces around the edge (each once): the volume between the old
+// surface and the new cone from x is Σ_f (area_f/3)·n_fᵀ(x − a_f), linear in x.
+VolumeConstraint volumeConstraint(SimplifyContext& ctx, const Candidate& cand) {
+  VolumeConstraint volume;
+  volume.active = true;
+  for (uint32_t vertex : {cand.v1, cand.v2}) {
+    forEachCorner(ctx.conn, vertex, [&](uint32_t c) {
+      const uint32_t f = faceOf(c);
+      if (vertex == cand.v2 && (f == cand.f1 || f == cand.f2)) return;
+      const Vec3 a = positionOf(ctx, ctx.mesh->cornerVertex(3 * f));
+      const Vec3 b = positionOf(ctx, ctx.mesh->cornerVertex(3 * f + 1));
+      const Vec3 d = positionOf(ctx, ctx.mesh->cornerVertex(3 * f + 2));
+      const Vec3 weightedNormal = (b - a).cross(d - a) / 6.0;  // (area/3)·n
+      volume.gradient += weightedNormal;
+      volume.offset += weightedNormal.dot(cand.origin - a);
+    });
+  }
+  return volume;
+}
+
+// Colours and weights are clamped to their bounds, normals and tangents renormalized (end of section 4);
+// tangent handedness snaps back to ±1 and skin weights are renormalized to sum 1.
+void constrainAttributes(const SimplifyContext& ctx, double* scaled) {
+  const AttributeRules& rules = ctx.rules;
+  for (uint32_t j = 0; j < rules.m; ++j)
+    scaled[j] = std::clamp(scaled[j] / rules.scale[j], double(rules.lower[j]), double(rules.upper[j]));
+  uint32_t offset = 0;
+  for (const AttributeGroup& group : rules.groups) {
+    double* values = scaled + offset;
+    if ((group.kind == AttributeKind::Normal || group.kind == AttributeKind::Tangent) && group.width >= 3) {
+      const double length = std::sqrt(values[0] * values[0] + values[1] * values[1] + values[2] * values[2]);
+      if (length > 0.0)
+        for (int k = 0; k < 3; ++k) values[k] /= length;
+      if (group.kind == AttributeKind::Tangent && group.width == 4) values[3] = values[3] < 0.0 ? -1.0 : 1.0;
+    } else if (group.kind == AttributeKind::Weight) {
+      double sum = 0.0;
+      for (uint32_t k = 0; k < group.width; ++k) sum += values[k];
+      if (sum > 0.0)
+        for (uint32_t k = 0; k < group.width; ++k) values[k] /= sum;
+    }
+    offset += group.width;
+  }
+  for (uint32_t j = 0; j < rules.m; ++j) scaled[j] *= rules.scale[j];
+}
+
+// Attributes of every surviving unified wedge at offset x, and the total cost there. With a kept
+// endpoint, a group takes the attributes of its member wedge at that endpoint; a group without one (a
+// wedge that would need a position no input vertex has) makes the choice infeasible (returns < 0).
+double placeAttributesAndCost(SimplifyContext& ctx, const Candidate& cand, const Vec3& x, uint32_t kept,
+                              const GeometricQuadric& edges) {
+  auto& s = ctx.scratch;
+  const uint32_t m = ctx.rules.m, size = ctx.quadricSize;
+  s.groupAttributes.assign(size_t(s.groupCount) * m, 0.0);
+  if (kept != kNone) {
+    s.groupHasKept.assign(s.groupCount, 0);
+    for (size_t i = 0; i < s.localWedges.size(); ++i) {
+      if ((kept == cand.v1) != bool(s.localFromV1[i])) continue;
+      const uint32_t g = s.localGroup[i];
+      if (s.groupHasKept[g]) return -1.0;  // two wedges of the kept vertex would merge
+      scaledAttributes(ctx, s.localWedges[i], &s.groupAttributes[size_t(g) * m]);
+      s.groupHasKept[g] = 1;
+    }
+    for (uint32_t g = 0; g < s.groupCount; ++g)
+      if (s.groupSurvives[g] && !s.groupHasKept[g]) return -1.0;
+  }
+  double cost = edges.evaluate(x);
+  for (uint32_t g = 0; g < s.groupCount; ++g) {
+    if (!s.groupSurvives[g]) continue;
+    const double* q = &s.groupQuadrics[size_t(g) * size];
+    double* attributes = &s.groupAttributes[size_t(g) * m];
+    if (kept == kNone) {
+      const bool solved = ctx.dense ? solveDenseAttributes(q, m, x, attributes) : solveAttributes(q, m, x, attributes);
+      if (!solved) {  // no area behind this wedge: keep the attributes of its first member
+        for (size_t i = 0; i < s.localWedges.size(); ++i)
+          if (s.localGroup[i] == g) {
+            scaledAttributes(ctx, s.localWedges[i], attributes);
+            break;
+          }
+      }
+      constrainAttributes(ctx, attributes);
+    }
+    cost += ctx.dense ? evaluateDenseQuadric(q, m, x, attributes)
+                      : evaluateQuadric(q, m, ctx.rules.inCost.data(), x, attributes);
+  }
+  return std::max(cost, 0.0);
+}
+
+double groupArea(const SimplifyContext& ctx) {
+  const auto& s = ctx.scratch;
+  double area = 0.0;
+  for (uint32_t g = 0; g < s.groupCount; ++g) {
+    if (!s.groupSurvives[g]) continue;
+    const double* q = &s.groupQuadrics[size_t(g) * ctx.quadricSize];
+    area += ctx.dense ? denseQuadricArea(q, ctx.rules.m) : q[10];
+  }
+  return area;
+}
+
+}  // namespace
+
+Veto evaluateCandidate(SimplifyContext& ctx, uint32_t halfEdge, Candidate* cand) {
+  const Connectivity& conn = ctx.conn;
+  *cand = Candidate{};
+  cand->halfEdge = halfEdge;
+  const uint32_t twin = conn.opposite[halfEdge];
+  if (twin == kNonManifold) return Veto::NonManifold;
+  cand->v1 = ctx.mesh->cornerVertex(halfEdge);
+  cand->v2 = ctx.mesh->cornerVertex(nextCorner(halfEdge));
+  cand->f1 = faceOf(halfEdge);
+  cand->f2 = isTwin(twin) ? faceOf(twin) : kNone;
+  const uint8_t flags1 = conn.vertexFlags[cand->v1], flags2 = conn.vertexFlags[cand->v2];
+  if ((flags1 | flags2) & kVertexComplex) return Veto::NonManifold;
+  const bool locked1 = flags1 & kVertexLocked, locked2 = flags2 & kVertexLocked;
+  if (locked1 && locked2) return Veto::Locked;
+
+  const Vec3 p1 = positionOf(ctx, cand->v1), p2 = positionOf(ctx, cand->v2);
+  cand->origin = 0.5 * (p1 + p2);
+  gatherWedges(ctx, *cand);
+  unifyWedges(ctx, *cand);
+  GeometricQuadric reduced;
+  assembleGroupQuadrics(ctx, *cand, &reduced);
+  const GeometricQuadric edges = reduced;  // edge quadrics only, so far
+  for (uint32_t g = 0; g < ctx.scratch.groupCount; ++g) {
+    if (!ctx.scratch.groupSurvives[g]) continue;
+    const double* q = &ctx.scratch.groupQuadrics[size_t(g) * ctx.quadricSize];
+    if (ctx.dense) reduceDenseQuadric(q, ctx.rules.m, &reduced);
+    else reduceQuadric(q, ctx.rules.m, ctx.rules.inCost.data(), &reduced);
+  }
+
+  const Vec3 x1 = p1 - cand->origin, x2 = p2 - cand->origin;
+  const bool endpoints = ctx.options.placement == Placement::Endpoints;
+  if (locked1 || locked2 || endpoints) {
+    // Keep one endpoint: the locked one, or the cheaper of the two feasible ones.
+    double best = -1.0;
+    for (uint32_t keep : {cand->v1, cand->v2}) {
+      if ((locked1 && keep != cand->v1) || (locked2 && keep != cand->v2)) continue;
+      const Vec3 x = keep == cand->v1 ? x1 : x2;
+      const double cost = placeAttributesAndCost(ctx, *cand, x, keep, edges);
+      if (cost >= 0.0 && (best < 0.0 || cost < best)) {
+        best = cost;
+        cand->keptEndpoint = keep;
+      }
+    }
+    if (best < 0.0) return locked1 || locked2 ? Veto::Locked : Veto::Seam;
+    cand->offset = cand->keptEndpoint == cand->v1 ? x1 : x2;
+    // Re-run for the chosen endpoint so the scratch holds its attributes.
+    cand->cost = placeAttributesAndCost(ctx, *cand, cand->offset, cand->keptEndpoint, edges);
+  } else {
+    VolumeConstraint volume;
+    if (ctx.options.preserveVolume) volume = volumeConstraint(ctx, *cand);
+    cand->offset = placePosition(reduced, volume, &cand->path);
+    cand->cost = placeAttributesAndCost(ctx, *cand, cand->offset, kNone, edges);
+  }
+  const double area = groupArea(ctx);
+  cand->error = area > 0.0 ? std::sqrt(cand->cost / area) : 0.0;
+  return Veto::None;
+}
+
+}  // namespace lodkit::detail

@@ -1,0 +1,96 @@
+// The veto predicates: each can only refuse a collapse, never change its cost. Checked when a candidate
+// reaches the top of the heap, against the mesh as it is then.
+#include <cmath>
+
+#include "collapse_engine.h"
+
+namespace lodkit::detail {
+namespace {
+
+uint32_t thirdVertex(const SimplifyContext& ctx, uint32_t f, uint32_t a, uint32_t b) {
+  for (uint32_t c = 3 * f; c < 3 * f + 3; ++c) {
+    const uint32_t v = ctx.mesh->cornerVertex(c);
+    if (v != a && v != b) return v;
+  }
+  return kNone;
+}
+
+// Link condition (Dey et al.; Hoppe 1993): the vertices adjacent to both v1 and v2 must be exactly the
+// apexes of the faces on the edge, otherwise the collapse pinches the surface into a non-manifold one.
+// An interior edge whose two ends both lie on a boundary would join two boundary stretches: refused too.
+bool linkConditionHolds(SimplifyContext& ctx, const Candidate& cand, uint32_t apex1, uint32_t apex2) {
+  auto& s = ctx.scratch;
+  const uint32_t mark = ++s.vertexMark;
+  if (cand.f2 != kNone && (ctx.conn.vertexFlags[cand.v1] & kVertexBoundary) &&
+      (ctx.conn.vertexFlags[cand.v2] & kVertexBoundary))
+    return false;
+  forEachCorner(ctx.conn, cand.v1, [&](uint32_t c) {
+    s.vertexStamp[ctx.mesh->cornerVertex(nextCorner(c))] = mark;
+    s.vertexStamp[ctx.mesh->cornerVertex(prevCorner(c))] = mark;
+  });
+  bool holds = true;
+  forEachCorner(ctx.conn, cand.v2, [&](uint32_t c) {
+    for (uint32_t u : {ctx.mesh->cornerVertex(nextCorner(c)), ctx.mesh->cornerVertex(prevCorner(c))})
+      if (u != cand.v1 && s.vertexStamp[u] == mark && u != apex1 && u != apex2) holds = false;
+  });
+  return holds;
+}
+
+bool hasFaceWith(SimplifyContext& ctx, uint32_t vertex, uint32_t a, uint32_t b) {
+  bool found = false;
+  forEachCorner(ctx.conn, vertex, [&](uint32_t c) {
+    const uint32_t u = ctx.mesh->cornerVertex(nextCorner(c)), w = ctx.mesh->cornerVertex(prevCorner(c));
+    found |= (u == a && w == b) || (u == b && w == a);
+  });
+  return found;
+}
+
+// Fold-over: every face that survives around v1 or v2 keeps its orientation within the threshold, and
+// keeps an area. A face counts as degenerate when twice its area falls below 1e-12 of its longest edge
+// squared — far below any sliver a renderer would still draw, but above roundoff.
+Veto checkSurvivingFaces(SimplifyContext& ctx, const Candidate& cand) {
+  const Vec3 target = cand.origin + cand.offset;
+  const double cosLimit = std::cos(ctx.options.maxNormalRotationDeg * 3.14159265358979323846 / 180.0);
+  Veto veto = Veto::None;
+  for (uint32_t vertex : {cand.v1, cand.v2}) {
+    forEachCorner(ctx.conn, vertex, [&](uint32_t c) {
+      if (veto != Veto::None) return;
+      const uint32_t f = faceOf(c);
+      if (f == cand.f1 || f == cand.f2) return;
+      const Vec3 a = positionOf(ctx, ctx.mesh->cornerVertex(nextCorner(c)));
+      const Vec3 b = positionOf(ctx, ctx.mesh->cornerVertex(prevCorner(c)));
+      const Vec3 old = positionOf(ctx, vertex);
+      const Vec3 before = (a - old).cross(b - old);
+      const Vec3 after = (a - target).cross(b - target);
+      const double longest = std::max({(a - target).squaredNorm(), (b - target).squaredNorm(), (a - b).squaredNorm()});
+      const double afterNorm = after.norm();
+      if (!(afterNorm > 1e-12 * longest)) {
+        veto = Veto::DegenerateFace;
+        return;
+      }
+      if (before.dot(after) < cosLimit * before.norm() * afterNorm) veto = Veto::FoldOver;
+    });
+  }
+  return veto;
+}
+
+}  // namespace
+
+Veto checkVetoes(SimplifyContext& ctx, const Candidate& cand) {
+  const uint32_t apex1 = thirdVertex(ctx, cand.f1, cand.v1, cand.v2);
+  const uint32_t apex2 = cand.f2 != kNone ? thirdVertex(ctx, cand.f2, cand.v1, cand.v2) : kNone;
+  if (!linkConditionHolds(ctx, cand, apex1, apex2)) return Veto::LinkCondition;
+  // With the link condition met, only the two apexes can be shared: the collapse duplicates a face when
+  // both v1 and v2 already form a face with them (a tetrahedron, or a valence-3 apex).
+  if (apex2 != kNone && hasFaceWith(ctx, cand.v1, apex1, apex2) && hasFaceWith(ctx, cand.v2, apex1, apex2))
+    return Veto::Tetrahedron;
+  if (!ctx.options.allowComponentRemoval) {
+    bool keepsAFace = false;
+    for (uint32_t vertex : {cand.v1, cand.v2})
+      forEachCorner(ctx.conn, vertex, [&](uint32_t c) { keepsAFace |= faceOf(c) != cand.f1 && faceOf(c) != cand.f2; });
+    if (!keepsAFace) return Veto::ComponentRemoval;
+  }
+  return checkSurvivingFaces(ctx, cand);
+}
+
+}  // namespace lodkit::detail

@@ -1,0 +1,130 @@
+#include "connectivity.h"
+
+#include <algorithm>
+
+namespace lodkit::detail {
+namespace {
+
+struct HalfEdgeKey {
+  uint32_t low, high, corner;
+};
+
+// Twins by sorting half-edges on their unordered vertex pair: a pair seen once is a boundary; twice with
+// opposite directions, twins; anything else is non-manifold.
+void linkTwins(const WedgeMesh& mesh, Connectivity* conn) {
+  const uint32_t corners = uint32_t(mesh.cornerWedge.size());
+  std::vector<HalfEdgeKey> keys(corners);
+  for (uint32_t c = 0; c < corners; ++c) {
+    const uint32_t a = mesh.cornerVertex(c), b = mesh.cornerVertex(nextCorner(c));
+    keys[c] = {std::min(a, b), std::max(a, b), c};
+  }
+  std::sort(keys.begin(), keys.end(), [](const HalfEdgeKey& x, const HalfEdgeKey& y) {
+    if (x.low != y.low) return x.low < y.low;
+    if (x.high != y.high) return x.high < y.high;
+    return x.corner < y.corner;
+  });
+  conn->opposite.assign(corners, kBoundary);
+  for (size_t i = 0; i < keys.size();) {
+    size_t j = i + 1;
+    while (j < keys.size() && keys[j].low == keys[i].low && keys[j].high == keys[i].high) ++j;
+    if (j - i == 2) {
+      const uint32_t c0 = keys[i].corner, c1 = keys[i + 1].corner;
+      const bool opposed = mesh.cornerVertex(c0) == mesh.cornerVertex(nextCorner(c1));
+      conn->opposite[c0] = opposed ? c1 : kNonManifold;
+      conn->opposite[c1] = opposed ? c0 : kNonManifold;
+    } else if (j - i > 2) {
+      for (size_t k = i; k < j; ++k) conn->opposite[keys[k].corner] = kNonManifold;
+    }
+    i = j;
+  }
+}
+
+// A manifold vertex has one fan: walking around it through twins from any corner reaches every corner.
+bool isSingleFan(const Connectivity& conn, uint32_t first, size_t ringSize) {
+  size_t reached = 1;
+  // Forward: across the outgoing half-edge, into the twin's face, where our vertex is next(twin).
+  uint32_t c = first;
+  for (;;) {
+    const uint32_t twin = conn.opposite[c];
+    if (!isTwin(twin)) break;
+    c = nextCorner(twin);
+    if (c == first) return reached == ringSize;
+    ++reached;
+  }
+  // Backward from the start: across the incoming half-edge prev(c); our vertex is the twin's own corner.
+  c = first;
+  for (;;) {
+    const uint32_t twin = conn.opposite[prevCorner(c)];
+    if (!isTwin(twin)) break;
+    c = twin;
+    ++reached;
+  }
+  return reached == ringSize;
+}
+
+}  // namespace
+
+void buildConnectivity(const WedgeMesh& mesh, bool lockBorders, Connectivity* conn) {
+  const uint32_t corners = uint32_t(mesh.cornerWedge.size());
+  const size_t vertices = mesh.vertexCount();
+  linkTwins(mesh, conn);
+
+  conn->faceAlive.assign(mesh.faceCount(), 1);
+  conn->firstCorner.assign(vertices, kNone);
+  conn->nextAroundVertex.assign(corners, kNone);
+  std::vector<uint32_t> lastCorner(vertices, kNone);
+  std::vector<uint32_t> ringSize(vertices, 0);
+  for (uint32_t c = 0; c < corners; ++c) {
+    const uint32_t v = mesh.cornerVertex(c);
+    if (conn->firstCorner[v] == kNone) conn->firstCorner[v] = c;
+    else conn->nextAroundVertex[lastCorner[v]] = c;
+    lastCorner[v] = c;
+    ++ringSize[v];
+  }
+  for (size_t v = 0; v < vertices; ++v)
+    if (lastCorner[v] != kNone) conn->nextAroundVertex[lastCorner[v]] = conn->firstCorner[v];
+
+  conn->vertexFlags.assign(vertices, 0);
+  for (uint32_t c = 0; c < corners; ++c) {
+    const uint32_t a = mesh.cornerVertex(c), b = mesh.cornerVertex(nextCorner(c));
+    if (conn->opposite[c] == kBoundary) {
+      conn->vertexFlags[a] |= kVertexBoundary;
+      conn->vertexFlags[b] |= kVertexBoundary;
+    } else if (conn->opposite[c] == kNonManifold) {
+      conn->vertexFlags[a] |= kVertexComplex;
+      conn->vertexFlags[b] |= kVertexComplex;
+    }
+  }
+  for (size_t v = 0; v < vertices; ++v) {
+    uint8_t& flags = conn->vertexFlags[v];
+    if (conn->firstCorner[v] == kNone) flags |= kVertexDead;
+    else if (!(flags & kVertexComplex) && !isSingleFan(*conn, conn->firstCorner[v], ringSize[v]))
+      flags |= kVertexComplex;
+    if (mesh.vertexLocked[v] || (lockBorders && (flags & kVertexBoundary))) flags |= kVertexLocked;
+  }
+}
+
+void purgeRing(Connectivity& conn, uint32_t vertex) {
+  const uint32_t first = conn.firstCorner[vertex];
+  if (first == kNone) return;
+  uint32_t prev = first;
+  for (uint32_t c = conn.nextAroundVertex[first]; c != first; c = conn.nextAroundVertex[c]) {
+    if (conn.faceAlive[faceOf(c)]) prev = c;
+    else conn.nextAroundVertex[prev] = conn.nextAroundVertex[c];
+  }
+  if (conn.faceAlive[faceOf(first)]) return;
+  if (prev == first) {
+    conn.firstCorner[vertex] = kNone;
+    return;
+  }
+  conn.nextAroundVertex[prev] = conn.nextAroundVertex[first];
+  conn.firstCorner[vertex] = conn.nextAroundVertex[first];
+}
+
+void spliceRings(Connectivity& conn, uint32_t into, uint32_t from) {
+  const uint32_t a = conn.firstCorner[into], b = conn.firstCorner[from];
+  std::swap(conn.nextAroundVertex[a], conn.nextAroundVertex[b]);
+  conn.firstCorner[from] = kNone;
+}
+
+}  // namespace lodkit::detail

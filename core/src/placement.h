@@ -1,0 +1,37 @@
+// Placing the unified vertex of a collapse: the explicit fallback chain of Hoppe 1999, section 6.2.
+//
+//   1. optimal          solve Â x = −b̂ (equation 2 after eliminating the attributes);
+//   2. volume           with preserveVolume, minimize subject to g_VOLᵀx + d_VOL = 0 with one Lagrange
+//                       multiplier: [Â g; gᵀ 0][x; λ] = [−b̂; −d], solved through the Schur complement;
+//   3. midpoint         when Â is ill-conditioned (planar or cylindrical neighbourhoods: "we set
+//                       p = (p1 + p2)/2"), projected onto the volume plane when volume is preserved, so the
+//                       constraint still holds (the projection is our addition: the paper leaves it open).
+// All coordinates are local to the collapse: the origin is the edge midpoint.
+#pragma once
+
+#include <cstdint>
+
+#include "linear_algebra.h"
+
+namespace lodkit::detail {
+
+enum class PlacementPath : uint8_t { Optimal, VolumeConstrained, Midpoint };
+
+struct VolumeConstraint {
+  bool active = false;
+  Vec3 gradient = Vec3::Zero();  // g_VOL: Σ over the faces around the edge of (area/3)·n
+  double offset = 0.0;           // d_VOL in local coordinates
+};
+
+// Â counts as ill-conditioned when its smallest eigenvalue is below this fraction of its largest. A
+// curved neighbourhood of edge length h on a surface of radius R has a ratio of about (h/R)²: 1e-8 keeps
+// optimal placement down to h/R = 1e-4 while floating-point noise on a plane (ratio ≈ 1e-14) falls back.
+constexpr double kIllConditioned = 1e-8;
+
+// The chosen position (local coordinates) and which step of the chain produced it.
+Vec3 placePosition(const GeometricQuadric& reduced, const VolumeConstraint& volume, PlacementPath* path);
+
+// Smallest over largest eigenvalue of a symmetric 3×3 matrix (0 when it is not positive definite).
+double conditionRatio(const Mat3& a);
+
+}  // namespace lodkit::detail

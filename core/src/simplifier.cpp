@@ -1,0 +1,253 @@
+// simplify(): the pipeline of named stages sharing one SimplifyContext.
+//
+//   checkOptions → normalizeToUnitCube → buildConnectivity → deriveAttributeRules → fillQuadrics
+//   → rankAllCollapses → collapseUntilTarget → compact (restoring scale)
+#include <algorithm>
+#include <cmath>
+#include <string>
+
+#include "collapse_engine.h"
+#include "dense_quadric.h"
+#include "lodkit/simplify.h"
+
+namespace lodkit {
+namespace {
+
+using namespace detail;
+
+Status checkOptions(const WedgeMesh& mesh, const SimplifyOptions& options) {
+  const size_t groups = mesh.schema.groups.size();
+  if (!options.attributeWeights.empty() && options.attributeWeights.size() != groups)
+    return Status::failure(StatusCode::SizeMismatch, "attributeWeights has " +
+                                                         std::to_string(options.attributeWeights.size()) +
+                                                         " entries but the schema has " + std::to_string(groups) +
+                                                         " attribute groups");
+  for (size_t g = 0; g < options.attributeWeights.size(); ++g) {
+    const float w = options.attributeWeights[g];
+    if (!(w >= 0.0f) || !std::isfinite(w))
+      return Status::failure(StatusCode::InvalidArgument,
+                             "attributeWeights[" + std::to_string(g) + "] must be a finite number >= 0");
+    if (options.metric == Metric::GH98 && w == 0.0f)
+      return Status::failure(StatusCode::InvalidArgument,
+                             "attributeWeights[" + std::to_string(g) +
+                                 "] is 0: the GH98 metric cannot carry unweighted attributes (use hoppe99)");
+  }
+  if (options.metric == Metric::GH98 && mesh.attributeWidth() > kMaxDenseAttributes)
+    return Status::failure(StatusCode::TooManyAttributes,
+                           "the GH98 metric supports at most " + std::to_string(kMaxDenseAttributes) +
+                               " attribute floats; this mesh has " + std::to_string(mesh.attributeWidth()));
+  if (!(options.targetRatio >= 0.0 && options.targetRatio <= 1.0))
+    return Status::failure(StatusCode::InvalidArgument, "targetRatio must lie in [0, 1]");
+  if (!(options.maxError >= 0.0))
+    return Status::failure(StatusCode::InvalidArgument, "maxError must be >= 0");
+  if (!(options.maxNormalRotationDeg > 0.0 && options.maxNormalRotationDeg <= 180.0))
+    return Status::failure(StatusCode::InvalidArgument, "maxNormalRotationDeg must lie in (0, 180]");
+  if (!(options.boundaryWeight >= 0.0) || !(options.sharpEdgeWeight >= 0.0))
+    return Status::failure(StatusCode::InvalidArgument, "boundaryWeight and sharpEdgeWeight must be >= 0");
+  const size_t corners = mesh.cornerWedge.size();
+  if (corners != 3 * mesh.faceCount() || mesh.wedgeVertex.size() != mesh.wedgeSource.size() ||
+      mesh.wedgeAttributes.size() != mesh.wedgeCount() * mesh.attributeWidth() ||
+      mesh.positions.size() != 3 * mesh.vertexCount())
+    return Status::failure(StatusCode::SizeMismatch, "the wedge mesh's arrays disagree in size");
+  for (size_t c = 0; c < corners; ++c)
+    if (mesh.cornerWedge[c] >= mesh.wedgeCount())
+      return Status::failure(StatusCode::IndexOutOfRange, "cornerWedge[" + std::to_string(c) + "] is out of range");
+  for (size_t w = 0; w < mesh.wedgeCount(); ++w)
+    if (mesh.wedgeVertex[w] >= mesh.vertexCount())
+      return Status::failure(StatusCode::IndexOutOfRange, "wedgeVertex[" + std::to_string(w) + "] is out of range");
+  return Status::success();
+}
+
+// Section 3: "for scale-invariance, the mesh is resized to tightly fit in the unit cube" — here centred
+// on the origin, so stored quadrics stay well conditioned.
+void normalizeToUnitCube(SimplifyContext& ctx) {
+  const WedgeMesh& mesh = *ctx.mesh;
+  Vec3 lo = Vec3::Constant(INFINITY), hi = Vec3::Constant(-INFINITY);
+  for (size_t v = 0; v < mesh.vertexCount(); ++v)
+    for (int k = 0; k < 3; ++k) {
+      lo[k] = std::min(lo[k], mesh.positions[3 * v + k]);
+      hi[k] = std::max(hi[k], mesh.positions[3 * v + k]);
+    }
+  ctx.center = mesh.vertexCount() ? Vec3(0.5 * (lo + hi)) : Vec3::Zero();
+  const double extent = mesh.vertexCount() ? (hi - lo).maxCoeff() : 0.0;
+  ctx.scale = extent > 0.0 ? extent : 1.0;
+  ctx.positions.resize(mesh.positions.size());
+  ctx.positionSource.resize(mesh.vertexCount());
+  for (size_t v = 0; v < mesh.vertexCount(); ++v) {
+    ctx.positionSource[v] = uint32_t(v);
+    for (int k = 0; k < 3; ++k) ctx.positions[3 * v + k] = (mesh.positions[3 * v + k] - ctx.center[k]) / ctx.scale;
+  }
+}
+
+void deriveAttributeRules(SimplifyContext& ctx) {
+  const AttributeSchema& schema = ctx.mesh->schema;
+  AttributeRules& rules = ctx.rules;
+  rules.m = schema.totalWidth();
+  rules.groups = schema.groups;
+  for (size_t g = 0; g < schema.groups.size(); ++g) {
+    const AttributeGroup& group = schema.groups[g];
+    const float weight = ctx.options.attributeWeights.empty() ? defaultAttributeWeight(group.kind)
+                                                              : ctx.options.attributeWeights[g];
+    for (uint32_t k = 0; k < group.width; ++k) {
+      rules.scale.push_back(weight > 0.0f ? double(weight) : 1.0);
+      rules.inCost.push_back(weight > 0.0f && ctx.options.metric != Metric::GH97);
+      rules.lower.push_back(group.lowerBound);
+      rules.upper.push_back(group.upperBound);
+    }
+  }
+  ctx.dense = ctx.options.metric == Metric::GH98;
+  ctx.quadricSize = ctx.dense ? denseQuadricSize(rules.m) : sparseQuadricSize(rules.m);
+}
+
+void allocateScratch(SimplifyContext& ctx) {
+  auto& s = ctx.scratch;
+  const WedgeMesh& mesh = *ctx.mesh;
+  s.wedgeStamp.assign(mesh.wedgeCount(), 0);
+  s.wedgeLocal.assign(mesh.wedgeCount(), 0);
+  s.vertexStamp.assign(mesh.vertexCount(), 0);
+  s.cornerStamp.assign(mesh.cornerWedge.size(), 0);
+  s.translated.assign(ctx.quadricSize, 0.0);
+  s.cornerAttributes.assign(3 * size_t(ctx.rules.m) + 3, 0.0);
+  for (auto* v : {&s.localWedges, &s.parent, &s.localGroup, &s.neighbours, &s.groupRepresentative, &s.edgesToRank})
+    v->reserve(64);
+  s.groupQuadrics.reserve(32 * size_t(ctx.quadricSize));
+  s.groupAttributes.reserve(32 * size_t(ctx.rules.m));
+}
+
+void fillQuadrics(SimplifyContext& ctx) {
+  if (!ctx.options.memoryless) {
+    fillWedgeQuadrics(ctx);
+  } else if (!ctx.dense) {
+    ctx.faceFrames.assign(ctx.mesh->faceCount() * size_t(faceFrameSize(ctx.rules.m)), 0.0f);
+    for (uint32_t f = 0; f < ctx.mesh->faceCount(); ++f) updateFaceFrame(ctx, f);
+  }
+}
+
+void rankAllCollapses(SimplifyContext& ctx) {
+  const uint32_t corners = uint32_t(ctx.mesh->cornerWedge.size());
+  ctx.heap.reset(corners, corners / 2 + 16);
+  Candidate candidate;
+  for (uint32_t c = 0; c < corners; ++c) {
+    if (canonicalHalfEdge(ctx.conn, c) != c) continue;
+    const Veto veto = evaluateCandidate(ctx, c, &candidate);
+    if (veto == Veto::None) ctx.heap.set(c, candidate.cost);
+    else countVeto(ctx, veto);
+  }
+}
+
+size_t targetFaceCount(const SimplifyOptions& options, size_t faces) {
+  if (options.targetFaces > 0) return options.targetFaces;
+  if (options.targetRatio > 0.0) return size_t(std::llround(options.targetRatio * double(faces)));
+  return 0;
+}
+
+// The main loop: pop the cheapest candidate, refresh it (memoryless costs go stale as neighbours move),
+// veto, apply. Returns false when the progress callback asked to stop.
+bool collapseUntilTarget(SimplifyContext& ctx, size_t target) {
+  const size_t initial = ctx.liveFaces;
+  const double planned = double(initial > target ? initial - target : 1);
+  size_t nextReport = 0;
+  Candidate cand;
+  while (ctx.liveFaces > target && !ctx.heap.empty()) {
+    const uint32_t h = ctx.heap.topId();
+    const double key = ctx.heap.topCost();
+    const Veto staticVeto = evaluateCandidate(ctx, h, &cand);
+    if (staticVeto != Veto::None) {
+      countVeto(ctx, staticVeto);
+      ctx.heap.remove(h);
+      continue;
+    }
+    if (cand.cost > key) {  // stale and now dearer: file it again, and carry on if it is still the cheapest
+      ctx.heap.set(h, cand.cost);
+      if (ctx.heap.topId() != h) continue;
+    }
+    if (cand.error > ctx.options.maxError) {
+      ctx.heap.remove(h);
+      continue;
+    }
+    const Veto veto = checkVetoes(ctx, cand);
+    if (veto != Veto::None) {
+      countVeto(ctx, veto);
+      ctx.heap.remove(h);
+      continue;
+    }
+    applyCollapse(ctx, cand);
+    if (ctx.options.progress && ctx.collapses >= nextReport) {
+      nextReport = ctx.collapses + 4096;
+      if (!ctx.options.progress(std::min(1.0, double(initial - ctx.liveFaces) / planned))) return false;
+    }
+  }
+  return true;
+}
+
+// Drops dead faces and unused wedges and vertices (renumbered by first use) and maps positions back to
+// input units. Vertices that still sit exactly where an input vertex was keep its bits exactly.
+void compact(SimplifyContext& ctx) {
+  WedgeMesh& mesh = *ctx.mesh;
+  const uint32_t m = ctx.rules.m;
+  WedgeMesh out;
+  out.schema = mesh.schema;
+  std::vector<uint32_t> wedgeId(mesh.wedgeCount(), kNone), vertexId(mesh.vertexCount(), kNone);
+  for (uint32_t f = 0; f < mesh.faceCount(); ++f) {
+    if (!ctx.conn.faceAlive[f]) continue;
+    out.faceMaterial.push_back(mesh.faceMaterial[f]);
+    for (uint32_t c = 3 * f; c < 3 * f + 3; ++c) {
+      const uint32_t w = mesh.cornerWedge[c];
+      if (wedgeId[w] == kNone) {
+        const uint32_t v = mesh.wedgeVertex[w];
+        if (vertexId[v] == kNone) {
+          vertexId[v] = uint32_t(out.vertexLocked.size());
+          const uint32_t source = ctx.positionSource[v];
+          for (int k = 0; k < 3; ++k)
+            out.positions.push_back(source != kNone ? mesh.positions[3 * size_t(source) + k]
+                                                    : ctx.positions[3 * size_t(v) + k] * ctx.scale + ctx.center[k]);
+          out.vertexLocked.push_back(mesh.vertexLocked[v]);
+        }
+        wedgeId[w] = uint32_t(out.wedgeVertex.size());
+        out.wedgeVertex.push_back(vertexId[v]);
+        out.wedgeSource.push_back(mesh.wedgeSource[w]);
+        for (uint32_t j = 0; j < m; ++j) out.wedgeAttributes.push_back(mesh.wedgeAttributes[size_t(w) * m + j]);
+      }
+      out.cornerWedge.push_back(wedgeId[w]);
+    }
+  }
+  mesh = std::move(out);
+}
+
+}  // namespace
+
+SimplifyResult simplify(WedgeMesh* mesh, const SimplifyOptions& options) {
+  SimplifyResult result;
+  if (!mesh) {
+    result.status = Status::failure(StatusCode::InvalidArgument, "mesh is null");
+    return result;
+  }
+  result.status = checkOptions(*mesh, options);
+  if (!result.status.ok()) return result;
+  result.initialFaces = result.finalFaces = mesh->faceCount();
+  if (mesh->faceCount() == 0) return result;
+
+  SimplifyContext ctx;
+  ctx.mesh = mesh;
+  ctx.options = options;
+  normalizeToUnitCube(ctx);
+  buildConnectivity(*mesh, options.lockBorders, &ctx.conn);
+  deriveAttributeRules(ctx);
+  allocateScratch(ctx);
+  fillQuadrics(ctx);
+  ctx.liveFaces = mesh->faceCount();
+  rankAllCollapses(ctx);
+  const bool finished = collapseUntilTarget(ctx, targetFaceCount(options, mesh->faceCount()));
+  compact(ctx);
+
+  result.finalFaces = mesh->faceCount();
+  result.collapses = ctx.collapses;
+  result.finalError = ctx.lastError;
+  result.maxError = ctx.worstError;
+  result.scale = ctx.scale;
+  result.rejected = ctx.rejected;
+  if (!finished) result.status = Status::failure(StatusCode::Cancelled, "cancelled by the progress callback");
+  return result;
+}
+
+}  // namespace lodkit

@@ -1,0 +1,76 @@
+// The sparse attribute quadric of Hoppe 1999, section 4 — 11 + 4m numbers (paper, Table 1).
+//
+// For a face with unit normal n and, per attribute j, the linear field s_j(p) = g_jᵀp + d_j with nᵀg_j = 0
+// (the 4×4 system of section 4: the field interpolates the three corners and is constant along n), the
+// face quadric measures squared distance to the face plane plus squared attribute deviation at the
+// projection of p onto that plane:
+//
+//   Q_f(p, s) = (nᵀp + d)² + Σ_j (g_jᵀp + d_j − s_j)²
+//             = pᵀA p + 2bᵀp + c + α sᵀs − 2 sᵀ(Bᵀp + e)
+//   with  A = nnᵀ + Σ g_j g_jᵀ,  b = d n + Σ d_j g_j,  c = d² + Σ d_j²,
+//         α = 1 (the identity block), B = [g_1 … g_m] (3×m), e = (d_1 … d_m).
+//
+// Summed over faces with weight area(f) (equations 1 and 3), A is 6 numbers, b 3, c 1, α 1, B 3m, e m:
+// 11 + 4m. Attributes are pre-scaled by their weight α_j (the paper's "simpler approach").
+//
+// Layout of one quadric in a flat double array:
+//   [0..5] A (xx xy xz yy yz zz) · [6..8] b · [9] c · [10] α · [11 .. 11+3m) B by attribute · [11+3m .. 11+4m) e
+//
+// Attributes outside the cost (GH97 mode, or weight 0) still get B and e — they are placed by the same
+// projection s_j = (B_jᵀp + e_j)/α — but contribute nothing to A, b, c or the reduction.
+#pragma once
+
+#include <cstdint>
+
+#include "linear_algebra.h"
+
+namespace lodkit::detail {
+
+inline uint32_t sparseQuadricSize(uint32_t m) { return 11 + 4 * m; }
+
+// The geometry and attribute gradients of one face, which is all its quadric needs besides the values at
+// its reference corner: the "cached area·Q_f" of section 6.1 in factored form (4 + 3m floats).
+struct FaceFrameView {
+  float* data;  // [0] area, [1..3] unit normal, [4 .. 4+3m) gradient g_j of each scaled attribute
+  uint32_t m;
+  float area() const { return data[0]; }
+  Vec3 normal() const { return {data[1], data[2], data[3]}; }
+  Vec3 gradient(uint32_t j) const { return {data[4 + 3 * j], data[5 + 3 * j], data[6 + 3 * j]}; }
+};
+inline uint32_t faceFrameSize(uint32_t m) { return 4 + 3 * m; }
+
+// Fills a face frame from the positions and scaled attributes of the face's three corners. The gradient
+// solves the section-4 4×4 system in closed form: with e1 = p2 − p1, e2 = p3 − p1 and the dual basis
+// u1 = (e2 × n)/(e1·(e2 × n)), u2 = (n × e1)/(e1·(e2 × n)), the field g = Δs_2 u1 + Δs_3 u2 satisfies
+// g·e1 = Δs_2, g·e2 = Δs_3 and g·n = 0.
+void computeFaceFrame(const Vec3& p1, const Vec3& p2, const Vec3& p3, const double* s1, const double* s2,
+                      const double* s3, FaceFrameView frame);
+
+// Adds area·Q_f, written in local coordinates x = p − origin, to quadric q. `reference` is the face's
+// first corner (position and scaled attributes) from which the frame's planes are anchored.
+void addFaceQuadric(double* q, uint32_t m, const FaceFrameView& frame, const Vec3& reference,
+                    const double* referenceAttributes, const Vec3& origin, const uint8_t* inCost);
+
+// q += other, coefficient by coefficient (wedge unification: "we sum together their wedge quadrics").
+void addQuadric(double* q, const double* other, uint32_t m);
+
+// Writes `q` re-expressed about a new origin: p = origin + x. Used to bring stored (memory-mode) quadrics
+// into the local frame of a collapse, where the numbers are small.
+void translateQuadric(const double* q, uint32_t m, const Vec3& origin, double* out);
+
+// Eliminates the attributes analytically (their block is α·I): adds to the 3×3 system the quadric
+// minimized over s, i.e. A − BBᵀ/α, b − Be/α, c − eᵀe/α (over the attributes in the cost).
+void reduceQuadric(const double* q, uint32_t m, const uint8_t* inCost, GeometricQuadric* reduced);
+
+// The optimal (scaled) attributes at position x: s_j = (B_jᵀx + e_j)/α. Returns false when α is 0.
+bool solveAttributes(const double* q, uint32_t m, const Vec3& x, double* s);
+
+// Q(x, s) with the attributes outside the cost ignored.
+double evaluateQuadric(const double* q, uint32_t m, const uint8_t* inCost, const Vec3& x, const double* s);
+
+}  // namespace lodkit::detail
+
+namespace lodkit::detail {
+// Adds a purely geometric quadric (an edge quadric, section 5) to q's position part.
+void addGeometricToQuadric(double* q, const GeometricQuadric& g);
+}  // namespace lodkit::detail

@@ -1,0 +1,283 @@
+// Building the wedge mesh from an indexed triangle list, and converting back.
+//
+// Stages: validate → weld positions into vertices → merge identical corners into wedges → drop
+// degenerate faces → number vertices and wedges by first use. Every grouping step sorts keys rather than
+// hashing them, so the numbering never depends on addresses or hash seeds (determinism, issue 2 item 8).
+#include <algorithm>
+#include <cmath>
+#include <cstring>
+#include <numeric>
+#include <string>
+
+#include "lodkit/wedge_mesh.h"
+
+namespace lodkit {
+namespace {
+
+constexpr uint32_t kUnused = 0xffffffffu;
+
+// Bit pattern of a float with -0 folded onto +0, so the two weld together.
+uint32_t canonicalBits(float value) {
+  if (value == 0.0f) value = 0.0f;
+  uint32_t bits;
+  std::memcpy(&bits, &value, sizeof bits);
+  return bits;
+}
+
+Status validate(const IndexedMeshView& in) {
+  const uint32_t m = in.schema.totalWidth();
+  for (size_t g = 0; g < in.schema.groups.size(); ++g) {
+    const uint32_t width = in.schema.groups[g].width;
+    if (width == 0 || width > 16)
+      return Status::failure(StatusCode::InvalidArgument, "schema.groups[" + std::to_string(g) +
+                                                              "].width = " + std::to_string(width) +
+                                                              " (must be 1..16)");
+  }
+  if (in.indexCount % 3 != 0)
+    return Status::failure(StatusCode::SizeMismatch, "indexCount = " + std::to_string(in.indexCount) +
+                                                         " is not a multiple of 3");
+  if (in.vertexCount > 0 && !in.positions)
+    return Status::failure(StatusCode::InvalidArgument, "positions is null but vertexCount > 0");
+  if (in.indexCount > 0 && !in.indices)
+    return Status::failure(StatusCode::InvalidArgument, "indices is null but indexCount > 0");
+  if (m > 0 && in.vertexCount > 0 && !in.attributes)
+    return Status::failure(StatusCode::InvalidArgument,
+                           "attributes is null but the schema has " + std::to_string(m) + " floats per vertex");
+  if (in.vertexCount >= kUnused)
+    return Status::failure(StatusCode::InvalidArgument, "more than 2^32 - 2 vertices");
+  for (size_t i = 0; i < in.indexCount; ++i) {
+    if (in.indices[i] >= in.vertexCount)
+      return Status::failure(StatusCode::IndexOutOfRange,
+                             "indices[" + std::to_string(i) + "] = " + std::to_string(in.indices[i]) +
+                                 " but there are " + std::to_string(in.vertexCount) + " vertices");
+  }
+  for (size_t i = 0; i < in.vertexCount * 3; ++i) {
+    if (!std::isfinite(in.positions[i]))
+      return Status::failure(StatusCode::NonFinite, "positions[" + std::to_string(i / 3) + "]." +
+                                                        "xyz"[i % 3] + " is not finite");
+  }
+  for (size_t i = 0; i < in.vertexCount * m; ++i) {
+    if (!std::isfinite(in.attributes[i]))
+      return Status::failure(StatusCode::NonFinite, "attributes of vertex " + std::to_string(i / m) +
+                                                        ", float " + std::to_string(i % m) + " is not finite");
+  }
+  return Status::success();
+}
+
+// Welded vertex id per input vertex (ids are cluster representatives: the lowest input index).
+std::vector<uint32_t> weldPositions(const IndexedMeshView& in, double epsilon) {
+  const size_t n = in.vertexCount;
+  std::vector<uint32_t> order(n);
+  std::iota(order.begin(), order.end(), 0u);
+  std::vector<uint32_t> representative(n);
+  if (epsilon <= 0.0) {
+    auto key = [&](uint32_t v, int axis) { return canonicalBits(in.positions[3 * v + axis]); };
+    std::sort(order.begin(), order.end(), [&](uint32_t a, uint32_t b) {
+      for (int axis = 0; axis < 3; ++axis)
+        if (key(a, axis) != key(b, axis)) return key(a, axis) < key(b, axis);
+      return a < b;
+    });
+    for (size_t i = 0; i < n;) {
+      size_t j = i + 1;
+      while (j < n && key(order[i], 0) == key(order[j], 0) && key(order[i], 1) == key(order[j], 1) &&
+             key(order[i], 2) == key(order[j], 2))
+        ++j;
+      for (size_t k = i; k < j; ++k) representative[order[k]] = order[i];  // order[i] is the lowest index
+      i = j;
+    }
+    return representative;
+  }
+  // Epsilon welding: cells of size epsilon; a vertex joins the lowest-indexed earlier representative
+  // within epsilon (per axis) found in its own or a neighbouring cell, else founds a cluster.
+  auto cellOf = [&](uint32_t v, int axis) {
+    return static_cast<int64_t>(std::floor(static_cast<double>(in.positions[3 * v + axis]) / epsilon));
+  };
+  struct CellEntry {
+    int64_t x, y, z;
+    uint32_t vertex;
+  };
+  std::vector<CellEntry> cells(n);
+  for (uint32_t v = 0; v < n; ++v) cells[v] = {cellOf(v, 0), cellOf(v, 1), cellOf(v, 2), v};
+  auto less = [](const CellEntry& a, const CellEntry& b) {
+    if (a.x != b.x) return a.x < b.x;
+    if (a.y != b.y) return a.y < b.y;
+    if (a.z != b.z) return a.z < b.z;
+    return a.vertex < b.vertex;
+  };
+  std::sort(cells.begin(), cells.end(), less);
+  for (uint32_t v = 0; v < n; ++v) {
+    representative[v] = v;
+    const int64_t cx = cellOf(v, 0), cy = cellOf(v, 1), cz = cellOf(v, 2);
+    uint32_t best = v;
+    for (int64_t dx = -1; dx <= 1; ++dx)
+      for (int64_t dy = -1; dy <= 1; ++dy)
+        for (int64_t dz = -1; dz <= 1; ++dz) {
+          CellEntry probe{cx + dx, cy + dy, cz + dz, 0};
+          for (auto it = std::lower_bound(cells.begin(), cells.end(), probe, less);
+               it != cells.end() && it->x == probe.x && it->y == probe.y && it->z == probe.z && it->vertex < v;
+               ++it) {
+            const uint32_t u = it->vertex;
+            if (representative[u] != u) continue;
+            bool close = true;
+            for (int axis = 0; axis < 3; ++axis)
+              close = close && std::fabs(static_cast<double>(in.positions[3 * u + axis]) -
+                                         in.positions[3 * v + axis]) <= epsilon;
+            if (close && u < best) best = u;
+          }
+        }
+    representative[v] = best;
+  }
+  return representative;
+}
+
+// Attribute class per input vertex: input vertices of one welded vertex with bitwise-equal attributes
+// share a class, named by its lowest input index.
+std::vector<uint32_t> classifyAttributes(const IndexedMeshView& in, const std::vector<uint32_t>& welded) {
+  const uint32_t m = in.schema.totalWidth();
+  const size_t n = in.vertexCount;
+  std::vector<uint32_t> order(n);
+  std::iota(order.begin(), order.end(), 0u);
+  auto compare = [&](uint32_t a, uint32_t b) {
+    if (welded[a] != welded[b]) return welded[a] < welded[b] ? -1 : 1;
+    for (uint32_t j = 0; j < m; ++j) {
+      const uint32_t ka = canonicalBits(in.attributes[size_t(a) * m + j]);
+      const uint32_t kb = canonicalBits(in.attributes[size_t(b) * m + j]);
+      if (ka != kb) return ka < kb ? -1 : 1;
+    }
+    return 0;
+  };
+  std::sort(order.begin(), order.end(), [&](uint32_t a, uint32_t b) {
+    const int c = compare(a, b);
+    return c != 0 ? c < 0 : a < b;
+  });
+  std::vector<uint32_t> cls(n);
+  for (size_t i = 0; i < n;) {
+    size_t j = i + 1;
+    while (j < n && compare(order[i], order[j]) == 0) ++j;
+    for (size_t k = i; k < j; ++k) cls[order[k]] = order[i];
+    i = j;
+  }
+  return cls;
+}
+
+bool hasZeroArea(const float* positions, uint32_t a, uint32_t b, uint32_t c) {
+  double e1[3], e2[3];
+  for (int k = 0; k < 3; ++k) {
+    e1[k] = double(positions[3 * b + k]) - positions[3 * a + k];
+    e2[k] = double(positions[3 * c + k]) - positions[3 * a + k];
+  }
+  const double nx = e1[1] * e2[2] - e1[2] * e2[1];
+  const double ny = e1[2] * e2[0] - e1[0] * e2[2];
+  const double nz = e1[0] * e2[1] - e1[1] * e2[0];
+  return nx == 0.0 && ny == 0.0 && nz == 0.0;
+}
+
+}  // namespace
+
+Status buildWedgeMesh(const IndexedMeshView& in, const WeldOptions& weld, WedgeMesh* mesh, BuildReport* report) {
+  if (!mesh) return Status::failure(StatusCode::InvalidArgument, "mesh (the output) is null");
+  *mesh = WedgeMesh{};
+  Status status = validate(in);
+  if (!status.ok()) return status;
+
+  const uint32_t m = in.schema.totalWidth();
+  const std::vector<uint32_t> welded = weldPositions(in, weld.epsilon);
+  const std::vector<uint32_t> attributeClass = classifyAttributes(in, welded);
+
+  // Keep faces whose three corners lie on three distinct welded vertices and span a non-zero area.
+  const size_t inputFaces = in.indexCount / 3;
+  std::vector<uint32_t> keptFaces;
+  keptFaces.reserve(inputFaces);
+  for (size_t f = 0; f < inputFaces; ++f) {
+    const uint32_t* tri = in.indices + 3 * f;
+    const uint32_t a = welded[tri[0]], b = welded[tri[1]], c = welded[tri[2]];
+    if (a == b || b == c || a == c) continue;
+    if (hasZeroArea(in.positions, a, b, c)) continue;
+    keptFaces.push_back(uint32_t(f));
+  }
+
+  // A wedge is a distinct (attribute class, material) pair among the kept corners. Sort the pairs, then
+  // number wedges and vertices by first use so the layout follows the face order.
+  struct CornerKey {
+    uint32_t attributeClass, material, corner;
+  };
+  std::vector<CornerKey> keys;
+  keys.reserve(keptFaces.size() * 3);
+  for (size_t i = 0; i < keptFaces.size(); ++i) {
+    const uint32_t f = keptFaces[i];
+    const uint32_t material = in.faceMaterials ? in.faceMaterials[f] : 0u;
+    for (uint32_t k = 0; k < 3; ++k)
+      keys.push_back({attributeClass[in.indices[3 * f + k]], material, uint32_t(3 * i + k)});
+  }
+  std::sort(keys.begin(), keys.end(), [](const CornerKey& a, const CornerKey& b) {
+    if (a.attributeClass != b.attributeClass) return a.attributeClass < b.attributeClass;
+    if (a.material != b.material) return a.material < b.material;
+    return a.corner < b.corner;
+  });
+  std::vector<uint32_t> cornerGroup(keys.size());
+  std::vector<uint32_t> groupClass;
+  for (size_t i = 0; i < keys.size(); ++i) {
+    if (i == 0 || keys[i].attributeClass != keys[i - 1].attributeClass || keys[i].material != keys[i - 1].material)
+      groupClass.push_back(keys[i].attributeClass);
+    cornerGroup[keys[i].corner] = uint32_t(groupClass.size() - 1);
+  }
+
+  std::vector<uint32_t> groupWedge(groupClass.size(), kUnused);
+  std::vector<uint32_t> vertexId(in.vertexCount, kUnused);
+  mesh->schema = in.schema;
+  mesh->cornerWedge.resize(keys.size());
+  mesh->faceMaterial.resize(keptFaces.size());
+  for (size_t corner = 0; corner < keys.size(); ++corner) {
+    const uint32_t group = cornerGroup[corner];
+    if (groupWedge[group] == kUnused) {
+      const uint32_t source = groupClass[group];
+      const uint32_t weldedVertex = welded[source];
+      if (vertexId[weldedVertex] == kUnused) {
+        vertexId[weldedVertex] = uint32_t(mesh->vertexLocked.size());
+        for (int k = 0; k < 3; ++k) mesh->positions.push_back(in.positions[3 * size_t(weldedVertex) + k]);
+        mesh->vertexLocked.push_back(0);
+      }
+      groupWedge[group] = uint32_t(mesh->wedgeVertex.size());
+      mesh->wedgeVertex.push_back(vertexId[weldedVertex]);
+      mesh->wedgeSource.push_back(source);
+      for (uint32_t j = 0; j < m; ++j) mesh->wedgeAttributes.push_back(in.attributes[size_t(source) * m + j]);
+    }
+    mesh->cornerWedge[corner] = groupWedge[group];
+  }
+  for (size_t i = 0; i < keptFaces.size(); ++i)
+    mesh->faceMaterial[i] = in.faceMaterials ? in.faceMaterials[keptFaces[i]] : 0u;
+  if (in.vertexLocked) {
+    for (size_t v = 0; v < in.vertexCount; ++v)
+      if (in.vertexLocked[v] && vertexId[welded[v]] != kUnused) mesh->vertexLocked[vertexId[welded[v]]] = 1;
+  }
+
+  if (report) {
+    report->inputVertices = in.vertexCount;
+    report->vertices = mesh->vertexCount();
+    report->wedges = mesh->wedgeCount();
+    report->faces = mesh->faceCount();
+    report->degenerateFaces = inputFaces - keptFaces.size();
+  }
+  return Status::success();
+}
+
+void toIndexedMesh(const WedgeMesh& mesh, IndexedMesh* out) {
+  const uint32_t m = mesh.attributeWidth();
+  *out = IndexedMesh{};
+  out->schema = mesh.schema;
+  std::vector<uint32_t> outputVertex(mesh.wedgeCount(), kUnused);
+  out->indices.reserve(mesh.cornerWedge.size());
+  for (uint32_t wedge : mesh.cornerWedge) {
+    if (outputVertex[wedge] == kUnused) {
+      outputVertex[wedge] = uint32_t(out->sourceVertex.size());
+      const uint32_t v = mesh.wedgeVertex[wedge];
+      for (int k = 0; k < 3; ++k) out->positions.push_back(float(mesh.positions[3 * size_t(v) + k]));
+      for (uint32_t j = 0; j < m; ++j) out->attributes.push_back(mesh.wedgeAttributes[size_t(wedge) * m + j]);
+      out->sourceVertex.push_back(mesh.wedgeSource[wedge]);
+    }
+    out->indices.push_back(outputVertex[wedge]);
+  }
+  out->faceMaterials = mesh.faceMaterial;
+}
+
+}  // namespace lodkit

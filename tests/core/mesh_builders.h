@@ -1,0 +1,81 @@
+// Small meshes built in code for the core tests.
+#pragma once
+
+#include <cmath>
+#include <vector>
+
+#include "lodkit/wedge_mesh.h"
+
+namespace lodkit::test {
+
+// An indexed mesh owning its arrays, viewable as an IndexedMeshView.
+struct OwnedMesh {
+  std::vector<float> positions, attributes;
+  std::vector<uint32_t> indices, materials;
+  std::vector<uint8_t> locked;
+  AttributeSchema schema;
+
+  IndexedMeshView view() const {
+    IndexedMeshView v;
+    v.positions = positions.data();
+    v.attributes = attributes.empty() ? nullptr : attributes.data();
+    v.vertexCount = positions.size() / 3;
+    v.indices = indices.data();
+    v.indexCount = indices.size();
+    v.faceMaterials = materials.empty() ? nullptr : materials.data();
+    v.vertexLocked = locked.empty() ? nullptr : locked.data();
+    v.schema = schema;
+    return v;
+  }
+};
+
+// An n × n grid of quads (2n² triangles) on [0,1]² in the z = 0 plane, with attribute(x, y) per vertex.
+template <class Field>
+OwnedMesh makeGrid(int n, uint32_t width, Field field) {
+  OwnedMesh mesh;
+  for (int j = 0; j <= n; ++j)
+    for (int i = 0; i <= n; ++i) {
+      const float x = float(i) / float(n), y = float(j) / float(n);
+      mesh.positions.insert(mesh.positions.end(), {x, y, 0.0f});
+      std::vector<float> values(width);
+      field(x, y, values.data());
+      mesh.attributes.insert(mesh.attributes.end(), values.begin(), values.end());
+    }
+  for (int j = 0; j < n; ++j)
+    for (int i = 0; i < n; ++i) {
+      const uint32_t a = uint32_t(j * (n + 1) + i), b = a + 1, c = a + uint32_t(n + 1), d = c + 1;
+      mesh.indices.insert(mesh.indices.end(), {a, b, d, a, d, c});
+    }
+  return mesh;
+}
+
+// A UV sphere of radius r (closed, manifold) with outward normals as attributes when withNormals.
+inline OwnedMesh makeSphere(int stacks, int slices, float r, bool withNormals) {
+  OwnedMesh mesh;
+  const double pi = 3.14159265358979323846;
+  auto add = [&](double x, double y, double z) {
+    mesh.positions.insert(mesh.positions.end(), {float(r * x), float(r * y), float(r * z)});
+    if (withNormals) mesh.attributes.insert(mesh.attributes.end(), {float(x), float(y), float(z)});
+  };
+  add(0, 0, 1);
+  for (int i = 1; i < stacks; ++i)
+    for (int j = 0; j < slices; ++j) {
+      const double theta = pi * i / stacks, phi = 2 * pi * j / slices;
+      add(std::sin(theta) * std::cos(phi), std::sin(theta) * std::sin(phi), std::cos(theta));
+    }
+  add(0, 0, -1);
+  const uint32_t south = uint32_t(1 + (stacks - 1) * slices);
+  auto ring = [&](int i, int j) { return uint32_t(1 + (i - 1) * slices + (j % slices)); };
+  for (int j = 0; j < slices; ++j) mesh.indices.insert(mesh.indices.end(), {0u, ring(1, j), ring(1, j + 1)});
+  for (int i = 1; i < stacks - 1; ++i)
+    for (int j = 0; j < slices; ++j) {
+      const uint32_t a = ring(i, j), b = ring(i + 1, j), c = ring(i + 1, j + 1), d = ring(i, j + 1);
+      mesh.indices.insert(mesh.indices.end(), {a, b, c, a, c, d});
+    }
+  for (int j = 0; j < slices; ++j)
+    mesh.indices.insert(mesh.indices.end(), {ring(stacks - 1, j), south, ring(stacks - 1, j + 1)});
+  if (withNormals) mesh.schema.groups.push_back(makeAttributeGroup(AttributeKind::Normal, 3));
+  return mesh;
+}
+
+}  // namespace lodkit::test
