@@ -1,0 +1,37 @@
+// lodkit/writers.h — writing simplified meshes and LOD chains as glTF/GLB or OBJ.
+//
+// glTF output starts from the input document and keeps everything the pipeline did not change
+// (materials, textures, images, samplers, nodes, animations, skins, cameras, extras, unknown
+// extensions). All binary data is repacked into one buffer (the GLB's BIN chunk, or a data: URI in a
+// .gltf): images are embedded as bufferViews, accessors that meshes do not own (animation, skin,
+// points and lines) are copied densely (sparse substitution applied, EXT_meshopt_compression decoded),
+// mesh data is written as floats (positions, normals, tangents, texcoords, colours, weights, morph
+// deltas), 16-bit joints and 16/32-bit indices. EXT_meshopt_compression and KHR_draco_mesh_compression
+// are removed from the extension lists, KHR_mesh_quantization is kept only when copied accessors still
+// need it. Accessors referenced only from unknown extensions are not preserved.
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "lodkit/asset.h"
+#include "lodkit/pipeline.h"
+#include "lodkit/status.h"
+
+namespace lodkit {
+
+enum class OutputFormat : uint8_t { Gltf, Glb, Obj };
+
+// The format an output path's extension asks for; false when it is none of .gltf, .glb, .obj.
+bool outputFormatFromPath(const std::string& path, OutputFormat* format);
+
+// Writes the asset with each chained mesh replaced by its levels. One level per chain: the mesh is
+// simply replaced. Several: level 0 replaces the mesh and the others are linked per `layout`
+// (lodkit/pipeline.h). OBJ output writes every level of every mesh as its own object "<mesh>_LOD<i>"
+// (level 0 keeps the mesh's name) with usemtl per primitive; texture coordinates are flipped back to
+// OBJ's convention. Output bytes go to *out; nothing is written to disk here.
+Status writeAsset(const Asset& asset, const std::vector<MeshLods>& lods, LodLayout layout, OutputFormat format,
+                  std::vector<uint8_t>* out);
+
+}  // namespace lodkit
