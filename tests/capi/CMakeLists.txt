@@ -1,0 +1,44 @@
+# The C ABI's tests (issue 7): the ABI from C, misuse, drop-in parity with meshoptimizer on the shared
+# meshes, the exported symbols of liblodkit.so, the samples, and an external CMake project built
+# against a `cmake --install` of the package.
+if(NOT TARGET lodkit_shared)
+  return()
+endif()
+
+# Compiled as C (C99), not C++.
+add_executable(capi_abi_c abi_test.c)
+set_target_properties(capi_abi_c PROPERTIES C_STANDARD 99 C_STANDARD_REQUIRED ON C_EXTENSIONS OFF)
+target_compile_options(capi_abi_c PRIVATE -Wall -Wextra -pedantic)
+target_compile_definitions(capi_abi_c PRIVATE LODKIT_SHARED_DATA="${LODKIT_SHARED_DATA}")
+target_link_libraries(capi_abi_c PRIVATE lodkit_shared m)
+add_test(NAME capi_abi_c COMMAND capi_abi_c)
+
+lodkit_add_test(capi_misuse SOURCES misuse_test.cpp LIBS lodkit_shared)
+
+# Parity with Debian's meshoptimizer 0.18: the test asserts, the figures program prints.
+add_library(capi_parity_support STATIC parity_support.cpp)
+target_link_libraries(capi_parity_support PUBLIC lodkit_shared lodkit_pipeline ${LODKIT_MESHOPTIMIZER_LIBRARY})
+lodkit_add_test(capi_drop_in_parity SOURCES drop_in_parity_test.cpp LIBS capi_parity_support)
+add_executable(capi_drop_in_figures drop_in_figures.cpp)
+target_link_libraries(capi_drop_in_figures PRIVATE capi_parity_support)
+
+add_test(NAME capi_exported_symbols
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/check_exported_symbols.sh $<TARGET_FILE:lodkit_shared>)
+
+add_test(NAME capi_install_consumer
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/run_consumer.sh ${CMAKE_BINARY_DIR} ${CMAKE_CURRENT_SOURCE_DIR}/consumer
+          ${CMAKE_CURRENT_BINARY_DIR}/consumer_work ${CMAKE_C_COMPILER})
+
+# The samples, on the shared data when it is there (exit code 77: skipped).
+if(TARGET lodkit_import_hook)
+  add_test(NAME capi_example_import_hook
+    COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/run_if_present.sh ${LODKIT_SHARED_DATA}/gltf/2CylinderEngine.glb
+            $<TARGET_FILE:lodkit_import_hook>)
+  set_tests_properties(capi_example_import_hook PROPERTIES SKIP_RETURN_CODE 77)
+endif()
+if(TARGET lodkit_swap_meshopt)
+  add_test(NAME capi_example_swap_meshopt
+    COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/run_if_present.sh ${LODKIT_SHARED_DATA}/meshes/cow.off
+            $<TARGET_FILE:lodkit_swap_meshopt>)
+  set_tests_properties(capi_example_swap_meshopt PROPERTIES SKIP_RETURN_CODE 77)
+endif()

@@ -1,0 +1,430 @@
+/* abi_test.c — the C ABI exercised from C99 (compiled as C, linked against liblodkit.so).
+ *
+ * The micro mesh is a flat square grid, GRID × GRID vertices on z = 0, split into two submeshes (left
+ * and right half) with their own materials:
+ *
+ *   y
+ *   ^  +---+---+---+        every cell is two triangles; cells with x < (GRID-1)/2 are submesh 0
+ *   |  | / | / | / |        (material 7), the others submesh 1 (material 9). The surface is planar,
+ *   |  +---+---+---+        so it can be simplified with zero error down to a few triangles, and
+ *   |  | / | / | / |        the border between the submeshes stays a seam.
+ *   +--------------> x
+ */
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "lodkit.h"
+
+#define GRID 9
+#define VERTICES (GRID * GRID)
+#define TRIANGLES (2 * (GRID - 1) * (GRID - 1))
+
+static int failures = 0;
+
+#define CHECK(condition)                                                    \
+  do {                                                                      \
+    if (!(condition)) {                                                     \
+      fprintf(stderr, "%s:%d: CHECK failed: %s\n", __FILE__, __LINE__, #condition); \
+      ++failures;                                                           \
+    }                                                                       \
+  } while (0)
+
+/* One interleaved engine vertex: float position, float normal, float uv, unorm8 colour, uint8 joints. */
+typedef struct Vertex {
+  float position[3];
+  float normal[3];
+  float uv[2];
+  unsigned char color[4];
+  unsigned char joints[4];
+} Vertex;
+
+typedef struct Grid {
+  Vertex vertices[VERTICES];
+  unsigned short indices[3 * TRIANGLES];
+  lodkit_submesh submeshes[2];
+  lodkit_vertex_stream streams[5];
+} Grid;
+
+static void buildGrid(Grid* grid) {
+  int x, y, s;
+  size_t cursor = 0;
+  for (y = 0; y < GRID; ++y) {
+    for (x = 0; x < GRID; ++x) {
+      Vertex* v = &grid->vertices[y * GRID + x];
+      v->position[0] = (float)x;
+      v->position[1] = (float)y;
+      v->position[2] = 0.0f;
+      v->normal[0] = 0.0f;
+      v->normal[1] = 0.0f;
+      v->normal[2] = 1.0f;
+      v->uv[0] = (float)x / (GRID - 1);
+      v->uv[1] = (float)y / (GRID - 1);
+      v->color[0] = 255;
+      v->color[1] = 128;
+      v->color[2] = 0;
+      v->color[3] = 255;
+      v->joints[0] = 3;
+      v->joints[1] = 1;
+      v->joints[2] = 0;
+      v->joints[3] = 0;
+    }
+  }
+  /* left half first (submesh 0), then the right half (submesh 1) */
+  for (s = 0; s < 2; ++s) {
+    grid->submeshes[s].index_offset = cursor;
+    for (y = 0; y < GRID - 1; ++y) {
+      for (x = 0; x < GRID - 1; ++x) {
+        unsigned short a = (unsigned short)(y * GRID + x), b = (unsigned short)(a + 1);
+        unsigned short c = (unsigned short)(a + GRID), d = (unsigned short)(c + 1);
+        if ((x < (GRID - 1) / 2) != (s == 0)) continue;
+        grid->indices[cursor++] = a;
+        grid->indices[cursor++] = b;
+        grid->indices[cursor++] = d;
+        grid->indices[cursor++] = a;
+        grid->indices[cursor++] = d;
+        grid->indices[cursor++] = c;
+      }
+    }
+    grid->submeshes[s].index_count = cursor - grid->submeshes[s].index_offset;
+    grid->submeshes[s].material_id = s == 0 ? 7u : 9u;
+  }
+  {
+    lodkit_vertex_stream streams[5] = {
+        {LODKIT_SEMANTIC_POSITION, 0, LODKIT_COMPONENT_FLOAT32, 3, grid->vertices[0].position, sizeof(Vertex), 0.0f, 0},
+        {LODKIT_SEMANTIC_NORMAL, 0, LODKIT_COMPONENT_FLOAT32, 3, grid->vertices[0].normal, sizeof(Vertex), 0.0f, 0},
+        {LODKIT_SEMANTIC_TEXCOORD, 0, LODKIT_COMPONENT_FLOAT32, 2, grid->vertices[0].uv, sizeof(Vertex), 0.0f, 0},
+        {LODKIT_SEMANTIC_COLOR, 0, LODKIT_COMPONENT_UNORM8, 4, grid->vertices[0].color, sizeof(Vertex), 0.0f, 0},
+        {LODKIT_SEMANTIC_JOINTS, 0, LODKIT_COMPONENT_UINT8, 4, grid->vertices[0].joints, sizeof(Vertex), 0.0f, 0}};
+    memcpy(grid->streams, streams, sizeof(streams));
+  }
+}
+
+static void describe(Grid* grid, lodkit_mesh_desc* mesh) {
+  lodkit_mesh_desc_init(mesh);
+  mesh->vertex_count = VERTICES;
+  mesh->streams = grid->streams;
+  mesh->stream_count = 5;
+  mesh->indices = grid->indices;
+  mesh->index_count = 3 * TRIANGLES;
+  mesh->index_type = LODKIT_INDEX_UINT16;
+  mesh->submeshes = grid->submeshes;
+  mesh->submesh_count = 2;
+}
+
+/* An allocator that counts what is outstanding, to prove every result goes through it and comes back. */
+typedef struct Counter {
+  long outstanding;
+  long total;
+} Counter;
+
+static void* countingAllocate(void* user, size_t size) {
+  Counter* counter = (Counter*)user;
+  ++counter->outstanding;
+  ++counter->total;
+  return malloc(size);
+}
+
+static void countingRelease(void* user, void* pointer) {
+  Counter* counter = (Counter*)user;
+  --counter->outstanding;
+  free(pointer);
+}
+
+static int cancelAtOnce(void* user, double fraction) {
+  (void)fraction;
+  ++*(int*)user;
+  return 0;
+}
+
+static int countProgress(void* user, double fraction) {
+  double* last = (double*)user;
+  CHECK(fraction >= *last && fraction <= 1.0);
+  *last = fraction;
+  return 1;
+}
+
+static void testVersion(void) {
+  char expected[32];
+  CHECK(lodkit_version() == LODKIT_VERSION);
+  snprintf(expected, sizeof(expected), "%d.%d.%d", LODKIT_VERSION_MAJOR, LODKIT_VERSION_MINOR, LODKIT_VERSION_PATCH);
+  CHECK(strcmp(lodkit_version_string(), expected) == 0);
+  CHECK(strcmp(lodkit_result_name(LODKIT_ERROR_CANCELLED), "cancelled") == 0);
+  CHECK(strcmp(lodkit_result_name((lodkit_result)999), "unknown") == 0);
+}
+
+/* Levels of the planar grid: every level valid, submesh ranges partition the index buffer, colours and
+ * joints come back in the caller's formats, and a planar square reaches 4 triangles with no error
+ * (2 per submesh: the seam between them keeps its two end vertices, and nothing else is needed). */
+static void testChain(void) {
+  static Grid grid;
+  lodkit_mesh_desc mesh;
+  lodkit_chain_options options;
+  lodkit_context* context = NULL;
+  lodkit_chain* chain = NULL;
+  lodkit_allocator allocator;
+  Counter counter = {0, 0};
+  double targets[2] = {0.5, 0.0};
+  double lastProgress = 0.0;
+  uint32_t level;
+
+  buildGrid(&grid);
+  describe(&grid, &mesh);
+  allocator.allocate = countingAllocate;
+  allocator.deallocate = countingRelease;
+  allocator.user_data = &counter;
+  CHECK(lodkit_context_create(&allocator, &context) == LODKIT_OK);
+  CHECK(counter.outstanding == 1);
+
+  lodkit_chain_options_init(&options);
+  options.targets = targets;
+  options.target_count = 2;
+  options.max_error = 1e-6;
+  options.progress = countProgress;
+  options.progress_user_data = &lastProgress;
+  CHECK(lodkit_generate_chain(context, &mesh, &options, &chain) == LODKIT_OK);
+  CHECK(strcmp(lodkit_last_error(context), "") == 0);
+  CHECK(lastProgress == 1.0);
+  CHECK(lodkit_chain_level_count(chain) == 3);
+  CHECK(counter.outstanding > 1);
+
+  for (level = 0; level < lodkit_chain_level_count(chain); ++level) {
+    lodkit_level_info info;
+    static unsigned short indices[3 * TRIANGLES];
+    /* output vertices are wedges: the seam column x = 4 has two per position (one per material) */
+    static float positions[VERTICES + GRID][3];
+    static unsigned char colors[VERTICES + GRID][4];
+    static unsigned short joints[VERTICES + GRID][4];
+    static uint32_t sources[VERTICES + GRID];
+    lodkit_submesh submeshes[2];
+    lodkit_output_stream position = {LODKIT_SEMANTIC_POSITION, 0, LODKIT_COMPONENT_FLOAT32, 3, positions, 12};
+    lodkit_output_stream color = {LODKIT_SEMANTIC_COLOR, 0, LODKIT_COMPONENT_UNORM8, 4, colors, 4};
+    lodkit_output_stream joint = {LODKIT_SEMANTIC_JOINTS, 0, LODKIT_COMPONENT_UINT16, 4, joints, 8};
+    size_t i;
+    info.struct_size = sizeof(info);
+    CHECK(lodkit_chain_level_info(chain, level, &info) == LODKIT_OK);
+    CHECK(info.triangle_count * 3 == info.index_count);
+    CHECK(info.vertex_count <= VERTICES + GRID);
+    CHECK(info.submesh_count == 2);
+    CHECK(lodkit_chain_copy_indices(chain, level, LODKIT_INDEX_UINT16, indices, 3 * TRIANGLES) == LODKIT_OK);
+    for (i = 0; i < info.index_count; ++i) CHECK(indices[i] < info.vertex_count);
+    CHECK(lodkit_chain_copy_submeshes(chain, level, submeshes, 2) == LODKIT_OK);
+    CHECK(submeshes[0].index_offset == 0 && submeshes[0].material_id == 7);
+    CHECK(submeshes[1].index_offset == submeshes[0].index_count && submeshes[1].material_id == 9);
+    CHECK(submeshes[0].index_count + submeshes[1].index_count == info.index_count);
+    CHECK(lodkit_chain_copy_stream(chain, level, &position) == LODKIT_OK);
+    CHECK(lodkit_chain_copy_stream(chain, level, &color) == LODKIT_OK);
+    CHECK(lodkit_chain_copy_stream(chain, level, &joint) == LODKIT_OK);
+    CHECK(lodkit_chain_copy_source_vertices(chain, level, sources, VERTICES + GRID) == LODKIT_OK);
+    for (i = 0; i < info.vertex_count; ++i) {
+      CHECK(fabsf(positions[i][2]) < 1e-5f);
+      CHECK(positions[i][0] >= -1e-4f && positions[i][0] <= GRID - 1 + 1e-4f);
+      CHECK(colors[i][0] == 255 && colors[i][1] == 128 && colors[i][2] == 0 && colors[i][3] == 255);
+      CHECK(joints[i][0] == 3 && joints[i][1] == 1 && joints[i][2] == 0 && joints[i][3] == 0);
+      CHECK(sources[i] < VERTICES);
+    }
+    if (level == 0) {
+      CHECK(info.triangle_count == TRIANGLES);
+      CHECK(info.vertex_count == VERTICES + GRID);
+      CHECK(info.error_absolute == 0.0 && info.screen_size == 1.0);
+    } else {
+      lodkit_level_info previous;
+      previous.struct_size = sizeof(previous);
+      CHECK(lodkit_chain_level_info(chain, level - 1, &previous) == LODKIT_OK);
+      CHECK(info.triangle_count <= previous.triangle_count);
+      CHECK(info.screen_size <= previous.screen_size);
+      CHECK(info.error_relative < 1e-4);
+    }
+    /* a collapse removes one or two triangles, so the first count at or under the target is one of two */
+    if (level == 1) CHECK(info.triangle_count == TRIANGLES / 2 || info.triangle_count == TRIANGLES / 2 - 1);
+    if (level == 2) CHECK(info.triangle_count == 4);
+  }
+  {
+    lodkit_level_info info;
+    info.struct_size = sizeof(info);
+    CHECK(lodkit_chain_level_info(chain, 3, &info) == LODKIT_ERROR_INDEX_OUT_OF_RANGE);
+    CHECK(strstr(lodkit_last_error(context), "level 3") != NULL);
+  }
+  lodkit_chain_destroy(chain);
+  CHECK(counter.outstanding == 1);
+  lodkit_context_destroy(context);
+  CHECK(counter.outstanding == 0);
+  CHECK(counter.total > 5);
+}
+
+/* Cancelling from the progress callback fails the call, creates no chain and frees everything. */
+static void testCancellation(void) {
+  static Grid grid;
+  lodkit_mesh_desc mesh;
+  lodkit_chain_options options;
+  lodkit_context* context = NULL;
+  lodkit_chain* chain = (lodkit_chain*)&grid; /* must be reset to NULL */
+  lodkit_allocator allocator;
+  Counter counter = {0, 0};
+  int calls = 0;
+  buildGrid(&grid);
+  describe(&grid, &mesh);
+  allocator.allocate = countingAllocate;
+  allocator.deallocate = countingRelease;
+  allocator.user_data = &counter;
+  CHECK(lodkit_context_create(&allocator, &context) == LODKIT_OK);
+  lodkit_chain_options_init(&options);
+  options.progress = cancelAtOnce;
+  options.progress_user_data = &calls;
+  CHECK(lodkit_generate_chain(context, &mesh, &options, &chain) == LODKIT_ERROR_CANCELLED);
+  CHECK(chain == NULL);
+  CHECK(calls >= 1);
+  CHECK(strstr(lodkit_last_error(context), "cancel") != NULL);
+  CHECK(counter.outstanding == 1);
+  lodkit_context_destroy(context);
+  CHECK(counter.outstanding == 0);
+}
+
+/* A caller built against a newer header passes a larger struct: accepted, the known part is read.
+ * One built against nothing (struct_size 0) is refused with a message. */
+static void testStructSize(void) {
+  static Grid grid;
+  lodkit_mesh_desc mesh;
+  struct {
+    lodkit_chain_options known;
+    double fieldOfAFutureVersion;
+  } grown;
+  lodkit_context* context = NULL;
+  lodkit_chain* chain = NULL;
+  double target = 0.25;
+  buildGrid(&grid);
+  describe(&grid, &mesh);
+  CHECK(lodkit_context_create(NULL, &context) == LODKIT_OK);
+  lodkit_chain_options_init(&grown.known);
+  grown.known.struct_size = sizeof(grown);
+  grown.known.targets = &target;
+  grown.known.target_count = 1;
+  grown.fieldOfAFutureVersion = 42.0;
+  CHECK(lodkit_generate_chain(context, &mesh, &grown.known, &chain) == LODKIT_OK);
+  CHECK(lodkit_chain_level_count(chain) == 2);
+  lodkit_chain_destroy(chain);
+  grown.known.struct_size = 0;
+  CHECK(lodkit_generate_chain(context, &mesh, &grown.known, &chain) == LODKIT_ERROR_INVALID_ARGUMENT);
+  CHECK(strstr(lodkit_last_error(context), "struct_size") != NULL);
+  lodkit_context_destroy(context);
+}
+
+/* The drop-in on the same grid: indices into the caller's 81 vertices. With the triangles in row-major
+ * order the planar square goes down to the 2 triangles spanning its corners with zero error; in the
+ * two-submesh order of the grid above the greedy order differs and the simplifier stops at 4 triangles
+ * (all remaining vertices on the border, still zero error). */
+static void testDropIn(void) {
+  static Grid grid;
+  static unsigned int indices[3 * TRIANGLES];
+  static unsigned int destination[3 * TRIANGLES];
+  float positions[VERTICES][3];
+  float error = -1.0f;
+  size_t count, i;
+  int x, y;
+  buildGrid(&grid);
+  for (i = 0; i < VERTICES; ++i) memcpy(positions[i], grid.vertices[i].position, sizeof(positions[i]));
+  count = 0;
+  for (y = 0; y < GRID - 1; ++y) {
+    for (x = 0; x < GRID - 1; ++x) {
+      unsigned int a = (unsigned int)(y * GRID + x), b = a + 1, c = a + GRID, d = c + 1;
+      unsigned int quad[6];
+      quad[0] = a, quad[1] = b, quad[2] = d, quad[3] = a, quad[4] = d, quad[5] = c;
+      memcpy(&indices[count], quad, sizeof(quad));
+      count += 6;
+    }
+  }
+  count = lodkit_simplify(destination, indices, 3 * TRIANGLES, &positions[0][0], VERTICES, sizeof(positions[0]), 6,
+                          0.001f, 0, &error);
+  CHECK(count == 6);
+  CHECK(error >= 0.0f && error < 1e-5f);
+  CHECK(strcmp(lodkit_simplify_last_error(), "") == 0);
+  /* the four corners are the only vertices left */
+  for (i = 0; i < count; ++i) {
+    unsigned int v = destination[i];
+    CHECK(v == 0 || v == GRID - 1 || v == VERTICES - GRID || v == VERTICES - 1);
+  }
+  for (i = 0; i < 3 * TRIANGLES; ++i) indices[i] = grid.indices[i];
+  count = lodkit_simplify(destination, indices, 3 * TRIANGLES, &positions[0][0], VERTICES, sizeof(positions[0]), 6,
+                          0.001f, 0, &error);
+  CHECK(count == 12);
+  CHECK(error >= 0.0f && error < 1e-5f);
+  for (i = 0; i < count; ++i) {
+    unsigned int v = destination[i], vx = v % GRID, vy = v / GRID;
+    CHECK(vx == 0 || vx == GRID - 1 || vy == 0 || vy == GRID - 1);
+  }
+  /* interleaved attributes, in place (destination == indices) */
+  count = lodkit_simplifyWithAttributes(indices, indices, 3 * TRIANGLES, grid.vertices[0].position, VERTICES,
+                                        sizeof(Vertex), grid.vertices[0].normal, sizeof(Vertex),
+                                        (const float[]){1.0f, 1.0f, 1.0f}, 3, NULL, 0, 0.001f,
+                                        lodkit_SimplifyLockBorder, &error);
+  CHECK(count > 0 && count % 3 == 0 && count < 3 * TRIANGLES);
+  for (i = 0; i < count; ++i) CHECK(indices[i] < VERTICES);
+  /* with the border locked, every border vertex survives */
+  {
+    int seen[VERTICES] = {0};
+    int x;
+    for (i = 0; i < count; ++i) seen[indices[i]] = 1;
+    for (x = 0; x < GRID; ++x) {
+      CHECK(seen[x] && seen[VERTICES - GRID + x] && seen[x * GRID] && seen[x * GRID + GRID - 1]);
+    }
+  }
+}
+
+#ifndef LODKIT_SHARED_DATA
+#define LODKIT_SHARED_DATA ""
+#endif
+
+/* lodkit_asset_load on a real glTF, when the shared data is there. */
+static void testAsset(void) {
+  char path[1024];
+  FILE* probe;
+  lodkit_context* context = NULL;
+  lodkit_asset* asset = NULL;
+  lodkit_asset_mesh_info meshInfo;
+  lodkit_asset_primitive_info primitiveInfo;
+  lodkit_mesh_desc mesh;
+  lodkit_chain* chain = NULL;
+  snprintf(path, sizeof(path), "%s/gltf/BoxTextured.glb", LODKIT_SHARED_DATA);
+  probe = fopen(path, "rb");
+  CHECK(lodkit_context_create(NULL, &context) == LODKIT_OK);
+  CHECK(lodkit_asset_load(context, "/nonexistent/file.glb", &asset) == LODKIT_ERROR_IO);
+  CHECK(asset == NULL && strlen(lodkit_last_error(context)) > 0);
+  if (probe == NULL) {
+    printf("skipped: %s is absent\n", path);
+    lodkit_context_destroy(context);
+    return;
+  }
+  fclose(probe);
+  CHECK(lodkit_asset_load(context, path, &asset) == LODKIT_OK);
+  CHECK(lodkit_asset_mesh_count(asset) == 1);
+  meshInfo.struct_size = sizeof(meshInfo);
+  CHECK(lodkit_asset_mesh(asset, 0, &meshInfo) == LODKIT_OK);
+  CHECK(meshInfo.primitive_count == 1 && meshInfo.triangle_count == 12);
+  primitiveInfo.struct_size = sizeof(primitiveInfo);
+  CHECK(lodkit_asset_primitive(asset, 0, 0, &mesh, &primitiveInfo) == LODKIT_OK);
+  CHECK(primitiveInfo.vertex_count == 24 && primitiveInfo.triangle_count == 12);
+  CHECK(mesh.stream_count == 3); /* POSITION, NORMAL, TEXCOORD_0 */
+  CHECK(lodkit_asset_primitive(asset, 0, 1, &mesh, NULL) == LODKIT_ERROR_INDEX_OUT_OF_RANGE);
+  CHECK(lodkit_asset_primitive(asset, 0, 0, &mesh, NULL) == LODKIT_OK);
+  CHECK(lodkit_generate_chain(context, &mesh, NULL, &chain) == LODKIT_OK);
+  CHECK(lodkit_chain_level_count(chain) == 5);
+  lodkit_chain_destroy(chain);
+  lodkit_asset_destroy(asset);
+  lodkit_context_destroy(context);
+}
+
+int main(void) {
+  testVersion();
+  testChain();
+  testCancellation();
+  testStructSize();
+  testDropIn();
+  testAsset();
+  if (failures > 0) {
+    fprintf(stderr, "%d check(s) failed\n", failures);
+    return 1;
+  }
+  printf("all C ABI checks passed\n");
+  return 0;
+}

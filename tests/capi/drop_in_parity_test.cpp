@@ -1,0 +1,53 @@
+// drop_in_parity_test.cpp — the drop-in against Debian's meshoptimizer 0.18 on the shared meshes, on the
+// same call (same indices, positions, target index count and target error, options 0):
+//   - the index buffer is valid and refers to the caller's vertices (no index out of range, no triangle
+//     repeating a vertex);
+//   - it reaches the target like meshoptimizer does: at most 5 % more triangles than meshopt_simplify;
+//   - its measured geometric error (two-sided sampled distance, lodkit/measure.h) is no worse than
+//     meshopt_simplify's, for lodkit_simplify and for lodkit_simplifyWithAttributes given normals.
+#include <doctest/doctest.h>
+
+#include <string>
+
+#include "parity_support.h"
+#include "shared_data.h"
+
+namespace {
+
+using lodkit::test::ParityRun;
+using lodkit::test::Simplifier;
+
+constexpr size_t kSamples = 200000;
+constexpr float kUnboundedError = 1.0f;  // the whole extent: only the target count stops the simplifier
+constexpr float kNormalWeight = 0.5f;
+
+void checkMesh(const std::string& relative) {
+  std::string path = lodkit::test::sharedData(relative);
+  if (path.empty()) return;
+  lodkit::test::CallerMesh mesh;
+  std::string error;
+  REQUIRE_MESSAGE(lodkit::test::loadCallerMesh(path, &mesh, &error), error);
+  for (double ratio : {0.5, 0.1, 0.02}) {
+    size_t target = size_t(double(mesh.indices.size() / 3) * ratio) * 3;
+    ParityRun reference = runParity(mesh, Simplifier::MeshoptSimplify, target, kUnboundedError, kNormalWeight, kSamples);
+    REQUIRE(reference.valid);
+    for (Simplifier ours : {Simplifier::LodkitSimplify, Simplifier::LodkitSimplifyWithNormals}) {
+      ParityRun run = runParity(mesh, ours, target, kUnboundedError, kNormalWeight, kSamples);
+      INFO(mesh.name << " ratio " << ratio << " " << simplifierName(ours) << ": " << run.triangles() << " triangles (meshopt "
+                     << reference.triangles() << "), rms " << run.rmsDistance << " (meshopt " << reference.rmsDistance
+                     << "), max " << run.maxDistance << " (meshopt " << reference.maxDistance << ")");
+      CHECK(run.valid);
+      CHECK(double(run.triangles()) <= 1.05 * double(reference.triangles()));
+      CHECK(run.rmsDistance <= reference.rmsDistance);
+      CHECK(run.resultError >= 0.0f);
+    }
+  }
+}
+
+}  // namespace
+
+TEST_CASE("drop-in parity: bunny") { checkMesh("meshes/bunny00.off"); }
+TEST_CASE("drop-in parity: armadillo") { checkMesh("meshes/armadillo.off"); }
+TEST_CASE("drop-in parity: fandisk (sharp creases)") { checkMesh("meshes/fandisk.off"); }
+TEST_CASE("drop-in parity: cow") { checkMesh("meshes/cow.off"); }
+TEST_CASE("drop-in parity: mesh with an open border") { checkMesh("meshes/mesh_with_border.off"); }
