@@ -149,7 +149,9 @@ double squaredDistanceToBox(const BvhNode& node, const double query[3]) {
   return sum;
 }
 
-double dot(const double* u, const double* v) { return u[0] * v[0] + u[1] * v[1] + u[2] * v[2]; }
+double dot(const double* u, const double* v) {
+  return u[0] * v[0] + u[1] * v[1] + u[2] * v[2];
+}
 
 void subtract(const double* u, const double* v, double* out) {
   for (int axis = 0; axis < 3; ++axis) out[axis] = u[axis] - v[axis];
@@ -299,8 +301,8 @@ void buildTriangleBvh(const float* positions, const uint32_t* indices, size_t fa
     if (count > kAlwaysLeafSize && task.depth < kSahDepthLimit && bounds.halfArea() > 0.0) {
       const Split split = findSahSplit(primitives, task.begin, task.end, centroidBox);
       // SAH with unit traversal and intersection costs: splitting costs 1 + Σ area_side/area × count_side.
-      const double splitCost = split.axis < 0 ? std::numeric_limits<double>::infinity()
-                                              : 1.0 + split.cost / bounds.halfArea();
+      const double splitCost =
+          split.axis < 0 ? std::numeric_limits<double>::infinity() : 1.0 + split.cost / bounds.halfArea();
       if (count <= kMaxLeafSize && splitCost >= count) {
         middle = task.begin;
       } else if (split.axis >= 0) {
@@ -381,7 +383,8 @@ ClosestPoint findClosestPoint(const TriangleBvh& bvh, const double query[3], uin
   for (;;) {
     const BvhNode& node = bvh.nodes[current];
     if (node.count > 0) {
-      for (uint32_t slot = node.first; slot < node.first + node.count; ++slot) testSlot(bvh, query, slot, &best);
+      for (uint32_t slot = node.first; slot < node.first + node.count; ++slot)
+        testSlot(bvh, query, slot, &best);
     } else {
       uint32_t nearChild = node.first;
       uint32_t farChild = node.first + 1;

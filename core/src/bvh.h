@@ -22,9 +22,9 @@ struct BvhNode {
 };
 
 struct TriangleBvh {
-  std::vector<BvhNode> nodes;          // nodes[0] is the root
-  std::vector<float> slotCorners;      // per slot (leaf order): 9 floats, corners 0, 1, 2 of its face
-  std::vector<uint32_t> slotFace;      // per slot: the face index in the input
+  std::vector<BvhNode> nodes;      // nodes[0] is the root
+  std::vector<float> slotCorners;  // per slot (leaf order): 9 floats, corners 0, 1, 2 of its face
+  std::vector<uint32_t> slotFace;  // per slot: the face index in the input
 };
 
 // Builds the hierarchy over faceCount triangles (indices[3f..3f+2] into xyz-packed positions; the

@@ -38,9 +38,9 @@ std::string describeGroup(const AttributeGroup& group) {
 Status validateMesh(const IndexedMesh& mesh, const char* name) {
   const std::string prefix = std::string(name) + " mesh: ";
   if (mesh.positions.size() % 3 != 0)
-    return Status::failure(StatusCode::SizeMismatch, prefix + "positions has " +
-                                                         std::to_string(mesh.positions.size()) +
-                                                         " floats, not a multiple of 3");
+    return Status::failure(
+        StatusCode::SizeMismatch,
+        prefix + "positions has " + std::to_string(mesh.positions.size()) + " floats, not a multiple of 3");
   const size_t vertexCount = mesh.vertexCount();
   const size_t width = mesh.schema.totalWidth();
   if (mesh.attributes.size() != vertexCount * width)
@@ -50,22 +50,21 @@ Status validateMesh(const IndexedMesh& mesh, const char* name) {
                                std::to_string(width) + " attribute floats need " +
                                std::to_string(vertexCount * width));
   if (mesh.indices.size() % 3 != 0)
-    return Status::failure(StatusCode::SizeMismatch, prefix + "indices has " +
-                                                         std::to_string(mesh.indices.size()) +
-                                                         " entries, not a multiple of 3");
+    return Status::failure(
+        StatusCode::SizeMismatch,
+        prefix + "indices has " + std::to_string(mesh.indices.size()) + " entries, not a multiple of 3");
   if (mesh.indices.empty()) return Status::failure(StatusCode::EmptyMesh, prefix + "has no faces");
   for (size_t i = 0; i < mesh.indices.size(); ++i) {
     if (mesh.indices[i] >= vertexCount)
-      return Status::failure(StatusCode::IndexOutOfRange,
-                             prefix + "indices[" + std::to_string(i) + "] = " +
-                                 std::to_string(mesh.indices[i]) + " but there are " +
-                                 std::to_string(vertexCount) + " vertices");
+      return Status::failure(StatusCode::IndexOutOfRange, prefix + "indices[" + std::to_string(i) +
+                                                              "] = " + std::to_string(mesh.indices[i]) +
+                                                              " but there are " +
+                                                              std::to_string(vertexCount) + " vertices");
   }
   for (size_t i = 0; i < mesh.positions.size(); ++i) {
     if (!std::isfinite(mesh.positions[i]))
-      return Status::failure(StatusCode::NonFinite, prefix + "positions[" + std::to_string(i) +
-                                                        "] (vertex " + std::to_string(i / 3) +
-                                                        ") is not finite");
+      return Status::failure(StatusCode::NonFinite, prefix + "positions[" + std::to_string(i) + "] (vertex " +
+                                                        std::to_string(i / 3) + ") is not finite");
   }
   for (size_t i = 0; i < mesh.attributes.size(); ++i) {
     if (!std::isfinite(mesh.attributes[i]))
@@ -78,10 +77,10 @@ Status validateMesh(const IndexedMesh& mesh, const char* name) {
 
 Status validateSchemas(const AttributeSchema& original, const AttributeSchema& simplified) {
   if (original.groups.size() != simplified.groups.size())
-    return Status::failure(StatusCode::InvalidArgument,
-                           "schema mismatch: the original mesh has " + std::to_string(original.groups.size()) +
-                               " attribute groups but the simplified mesh has " +
-                               std::to_string(simplified.groups.size()));
+    return Status::failure(StatusCode::InvalidArgument, "schema mismatch: the original mesh has " +
+                                                            std::to_string(original.groups.size()) +
+                                                            " attribute groups but the simplified mesh has " +
+                                                            std::to_string(simplified.groups.size()));
   for (size_t group = 0; group < original.groups.size(); ++group) {
     const AttributeGroup& a = original.groups[group];
     const AttributeGroup& b = simplified.groups[group];
@@ -106,7 +105,8 @@ struct MeasuredMesh {
 void prepareMesh(const IndexedMesh& mesh, MeasuredMesh* prepared) {
   prepared->mesh = &mesh;
   const size_t faceCount = mesh.indices.size() / 3;
-  detail::buildCumulativeArea(mesh.positions.data(), mesh.indices.data(), faceCount, &prepared->cumulativeArea);
+  detail::buildCumulativeArea(mesh.positions.data(), mesh.indices.data(), faceCount,
+                              &prepared->cumulativeArea);
   detail::buildTriangleBvh(mesh.positions.data(), mesh.indices.data(), faceCount, &prepared->bvh);
   // The root box bounds exactly the vertices that faces use.
   for (int axis = 0; axis < 3; ++axis) {
@@ -131,11 +131,12 @@ struct DirectionSums {
 };
 
 // Attribute vector of a mesh at a point of one face: Σ barycentric[k] × value of corner k's vertex.
-void interpolateAttributes(const IndexedMesh& mesh, uint32_t face, const double barycentric[3], uint32_t width,
-                           double* out) {
+void interpolateAttributes(const IndexedMesh& mesh, uint32_t face, const double barycentric[3],
+                           uint32_t width, double* out) {
   for (uint32_t i = 0; i < width; ++i) out[i] = 0.0;
   for (int corner = 0; corner < 3; ++corner) {
-    const float* values = &mesh.attributes[static_cast<size_t>(mesh.indices[3 * static_cast<size_t>(face) + corner]) * width];
+    const float* values =
+        &mesh.attributes[static_cast<size_t>(mesh.indices[3 * static_cast<size_t>(face) + corner]) * width];
     for (uint32_t i = 0; i < width; ++i) out[i] += barycentric[corner] * values[i];
   }
 }
@@ -167,7 +168,8 @@ constexpr double kDegreesPerRadian = 57.295779513082320876798154814105;
 void accumulateGroup(const AttributeGroup& group, double* a, double* b, GroupSums* sums) {
   double deviation = 0.0;
   if (group.kind == AttributeKind::Normal || group.kind == AttributeKind::Tangent) {
-    const uint32_t count = group.kind == AttributeKind::Tangent ? std::min<uint32_t>(group.width, 3) : group.width;
+    const uint32_t count =
+        group.kind == AttributeKind::Tangent ? std::min<uint32_t>(group.width, 3) : group.width;
     const bool aHasDirection = normalizeInPlace(a, count);
     const bool bHasDirection = normalizeInPlace(b, count);
     deviation = euclideanDistance(a, b, count);
@@ -261,7 +263,9 @@ void measureDirection(const MeasuredMesh& from, const MeasuredMesh& to, size_t c
   sums->samples += count;
 }
 
-bool hasArea(const MeasuredMesh& mesh) { return mesh.cumulativeArea.back() > 0.0; }
+bool hasArea(const MeasuredMesh& mesh) {
+  return mesh.cumulativeArea.back() > 0.0;
+}
 
 }  // namespace
 
@@ -269,7 +273,8 @@ MeasureResult measureDeviation(const IndexedMesh& original, const IndexedMesh& s
                                const MeasureOptions& options) {
   MeasureResult result;
   if (options.samples == 0) {
-    result.status = Status::failure(StatusCode::InvalidArgument, "MeasureOptions::samples is 0; at least 1 is needed");
+    result.status =
+        Status::failure(StatusCode::InvalidArgument, "MeasureOptions::samples is 0; at least 1 is needed");
     return result;
   }
   Status status = validateMesh(original, "original");
@@ -305,7 +310,8 @@ MeasureResult measureDeviation(const IndexedMesh& original, const IndexedMesh& s
   SplitMix64 seedMixer{options.seed ^ kReverseStreamKey};
   SplitMix64 backwardStream{seedMixer.next()};
   measureDirection(measuredOriginal, measuredSimplified, options.samples, &forwardStream, &buffers, &forward);
-  measureDirection(measuredSimplified, measuredOriginal, options.samples, &backwardStream, &buffers, &backward);
+  measureDirection(measuredSimplified, measuredOriginal, options.samples, &backwardStream, &buffers,
+                   &backward);
 
   const double total = static_cast<double>(forward.samples + backward.samples);
   result.originalToSimplified = {forward.samples, std::sqrt(forward.squaredDistance / forward.samples),

@@ -13,7 +13,9 @@ uint64_t SplitMix64::next() {
   return z ^ (z >> 31);
 }
 
-double SplitMix64::nextUnit() { return static_cast<double>(next() >> 11) * 0x1.0p-53; }
+double SplitMix64::nextUnit() {
+  return static_cast<double>(next() >> 11) * 0x1.0p-53;
+}
 
 namespace {
 
@@ -51,7 +53,8 @@ SurfaceSample drawSurfaceSample(const float* positions, const uint32_t* indices,
   auto chosen = std::upper_bound(cumulativeArea.begin(), cumulativeArea.end(), target);
   // u·total rounds to total when u is within an ulp of 1; the last face of non-zero area is then
   // the one upper_bound would have found with exact arithmetic.
-  if (chosen == cumulativeArea.end()) chosen = std::lower_bound(cumulativeArea.begin(), cumulativeArea.end(), total);
+  if (chosen == cumulativeArea.end())
+    chosen = std::lower_bound(cumulativeArea.begin(), cumulativeArea.end(), total);
 
   SurfaceSample sample;
   sample.face = static_cast<uint32_t>(chosen - cumulativeArea.begin());

@@ -5,7 +5,8 @@ lodkit_add_test(measure_tests
   LIBS lodkit_core)
 target_include_directories(measure_tests PRIVATE ${CMAKE_SOURCE_DIR}/core/src)
 
-# Not a test: prints how long measuring takes on a subdivided bunny (see measure_timing.cpp).
+# Not a test: prints how long measuring takes on a subdivided bunny (see measure_timing.cpp); uses
+# Debian's libmeshoptimizer-dev to make a 1 % LOD to measure against.
 add_executable(measure_timing measure_timing.cpp)
-target_link_libraries(measure_timing PRIVATE lodkit_core)
+target_link_libraries(measure_timing PRIVATE lodkit_core meshoptimizer)
 target_compile_definitions(measure_timing PRIVATE LODKIT_SHARED_DATA="${LODKIT_SHARED_DATA}")

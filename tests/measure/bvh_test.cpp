@@ -1,5 +1,7 @@
 // The closest-point BVH (core/src/bvh.h): exact region cases, structure invariants, and agreement with
 // brute force on random soups and on the bunny.
+#include "bvh.h"
+
 #include <doctest/doctest.h>
 
 #include <algorithm>
@@ -7,7 +9,6 @@
 #include <limits>
 #include <vector>
 
-#include "bvh.h"
 #include "off_reader.h"
 #include "sampling.h"
 #include "shared_data.h"
@@ -20,8 +21,8 @@ struct Projection {
   double barycentric[3];
 };
 
-Projection project(std::initializer_list<double> p, std::initializer_list<double> a, std::initializer_list<double> b,
-                   std::initializer_list<double> c) {
+Projection project(std::initializer_list<double> p, std::initializer_list<double> a,
+                   std::initializer_list<double> b, std::initializer_list<double> c) {
   Projection result{};
   closestPointOnTriangle(p.begin(), a.begin(), b.begin(), c.begin(), result.point, result.barycentric);
   return result;
@@ -29,8 +30,10 @@ Projection project(std::initializer_list<double> p, std::initializer_list<double
 
 void checkProjection(const Projection& got, std::initializer_list<double> point,
                      std::initializer_list<double> barycentric) {
-  for (int axis = 0; axis < 3; ++axis) CHECK(got.point[axis] == doctest::Approx(point.begin()[axis]).epsilon(1e-15));
-  for (int k = 0; k < 3; ++k) CHECK(got.barycentric[k] == doctest::Approx(barycentric.begin()[k]).epsilon(1e-15));
+  for (int axis = 0; axis < 3; ++axis)
+    CHECK(got.point[axis] == doctest::Approx(point.begin()[axis]).epsilon(1e-15));
+  for (int k = 0; k < 3; ++k)
+    CHECK(got.barycentric[k] == doctest::Approx(barycentric.begin()[k]).epsilon(1e-15));
 }
 
 TEST_CASE("closest point on a triangle, one query per Voronoi region") {
@@ -40,12 +43,12 @@ TEST_CASE("closest point on a triangle, one query per Voronoi region") {
   //   a --- b = (1,0,0)
   const std::initializer_list<double> a = {0, 0, 0}, b = {1, 0, 0}, c = {0, 1, 0};
   checkProjection(project({0.25, 0.25, 1}, a, b, c), {0.25, 0.25, 0}, {0.5, 0.25, 0.25});  // face
-  checkProjection(project({-1, -1, 0.5}, a, b, c), {0, 0, 0}, {1, 0, 0});                 // vertex a
-  checkProjection(project({2, -1, 3}, a, b, c), {1, 0, 0}, {0, 1, 0});                    // vertex b
-  checkProjection(project({-1, 2, 0}, a, b, c), {0, 1, 0}, {0, 0, 1});                    // vertex c
-  checkProjection(project({0.5, -1, 0}, a, b, c), {0.5, 0, 0}, {0.5, 0.5, 0});            // edge ab
-  checkProjection(project({-1, 0.75, -2}, a, b, c), {0, 0.75, 0}, {0.25, 0, 0.75});       // edge ac
-  checkProjection(project({1, 1, 0}, a, b, c), {0.5, 0.5, 0}, {0, 0.5, 0.5});             // edge bc
+  checkProjection(project({-1, -1, 0.5}, a, b, c), {0, 0, 0}, {1, 0, 0});                  // vertex a
+  checkProjection(project({2, -1, 3}, a, b, c), {1, 0, 0}, {0, 1, 0});                     // vertex b
+  checkProjection(project({-1, 2, 0}, a, b, c), {0, 1, 0}, {0, 0, 1});                     // vertex c
+  checkProjection(project({0.5, -1, 0}, a, b, c), {0.5, 0, 0}, {0.5, 0.5, 0});             // edge ab
+  checkProjection(project({-1, 0.75, -2}, a, b, c), {0, 0.75, 0}, {0.25, 0, 0.75});        // edge ac
+  checkProjection(project({1, 1, 0}, a, b, c), {0.5, 0.5, 0}, {0, 0.5, 0.5});              // edge bc
 }
 
 TEST_CASE("closest point on degenerate triangles falls back to the edges") {
@@ -72,7 +75,8 @@ Soup randomSoup(size_t faceCount, double size, uint64_t seed) {
     for (double& coordinate : first) coordinate = rng.nextUnit();
     for (int corner = 0; corner < 3; ++corner) {
       for (int axis = 0; axis < 3; ++axis)
-        soup.positions.push_back(static_cast<float>(corner == 0 ? first[axis] : first[axis] + size * (rng.nextUnit() - 0.5)));
+        soup.positions.push_back(
+            static_cast<float>(corner == 0 ? first[axis] : first[axis] + size * (rng.nextUnit() - 0.5)));
       soup.indices.push_back(static_cast<uint32_t>(soup.indices.size()));
     }
   }
@@ -85,11 +89,13 @@ double bruteForceSquaredDistance(const std::vector<float>& positions, const std:
   for (size_t face = 0; face < indices.size() / 3; ++face) {
     double corners[3][3];
     for (int corner = 0; corner < 3; ++corner)
-      for (int axis = 0; axis < 3; ++axis) corners[corner][axis] = positions[3 * indices[3 * face + corner] + axis];
+      for (int axis = 0; axis < 3; ++axis)
+        corners[corner][axis] = positions[3 * indices[3 * face + corner] + axis];
     double point[3], barycentric[3];
     closestPointOnTriangle(query, corners[0], corners[1], corners[2], point, barycentric);
     double distance = 0.0;
-    for (int axis = 0; axis < 3; ++axis) distance += (query[axis] - point[axis]) * (query[axis] - point[axis]);
+    for (int axis = 0; axis < 3; ++axis)
+      distance += (query[axis] - point[axis]) * (query[axis] - point[axis]);
     best = std::min(best, distance);
   }
   return best;
@@ -146,7 +152,8 @@ TEST_CASE("BVH queries agree exactly with brute force on random soups") {
       for (int axis = 0; axis < 3; ++axis) {
         double combined = 0.0;
         for (int corner = 0; corner < 3; ++corner)
-          combined += withHint.barycentric[corner] * soup.positions[3 * soup.indices[3 * withHint.face + corner] + axis];
+          combined += withHint.barycentric[corner] *
+                      soup.positions[3 * soup.indices[3 * withHint.face + corner] + axis];
         CHECK(combined == doctest::Approx(withHint.point[axis]).epsilon(1e-12));
       }
     }

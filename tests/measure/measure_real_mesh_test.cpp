@@ -20,7 +20,8 @@ std::vector<double> vertexNormals(const IndexedMesh& mesh) {
     const float* c = &mesh.positions[3 * mesh.indices[3 * face + 2]];
     const double ab[3] = {double(b[0]) - a[0], double(b[1]) - a[1], double(b[2]) - a[2]};
     const double ac[3] = {double(c[0]) - a[0], double(c[1]) - a[1], double(c[2]) - a[2]};
-    const double n[3] = {ab[1] * ac[2] - ab[2] * ac[1], ab[2] * ac[0] - ab[0] * ac[2], ab[0] * ac[1] - ab[1] * ac[0]};
+    const double n[3] = {ab[1] * ac[2] - ab[2] * ac[1], ab[2] * ac[0] - ab[0] * ac[2],
+                         ab[0] * ac[1] - ab[1] * ac[0]};
     for (int corner = 0; corner < 3; ++corner)
       for (int axis = 0; axis < 3; ++axis) normals[3 * mesh.indices[3 * face + corner] + axis] += n[axis];
   }
@@ -52,11 +53,13 @@ TEST_CASE("bunny displaced along its normals by delta measures about delta, neve
     const double delta = fraction * self.diagonal;
     IndexedMesh displaced = bunny;
     double largestMove = 0.0;  // what the floats actually hold
-    for (size_t i = 0; i < displaced.positions.size(); ++i) displaced.positions[i] += float(delta * normals[i]);
+    for (size_t i = 0; i < displaced.positions.size(); ++i)
+      displaced.positions[i] += float(delta * normals[i]);
     for (size_t vertex = 0; vertex < bunny.vertexCount(); ++vertex) {
       double move2 = 0.0;
       for (int axis = 0; axis < 3; ++axis) {
-        const double move = double(displaced.positions[3 * vertex + axis]) - bunny.positions[3 * vertex + axis];
+        const double move =
+            double(displaced.positions[3 * vertex + axis]) - bunny.positions[3 * vertex + axis];
         move2 += move * move;
       }
       largestMove = std::max(largestMove, std::sqrt(move2));
@@ -65,7 +68,8 @@ TEST_CASE("bunny displaced along its normals by delta measures about delta, neve
     const MeasureResult result = measureDeviation(bunny, displaced, options);
     REQUIRE(result.status.ok());
     MESSAGE("delta = " << delta << ": rms " << result.rmsDistance << " (" << result.rmsDistance / delta
-                       << " delta), max " << result.maxDistance << " (" << result.maxDistance / delta << " delta)");
+                       << " delta), max " << result.maxDistance << " (" << result.maxDistance / delta
+                       << " delta)");
     // Upper bound, exact: a point Σwᵢvᵢ' of a displaced face is |Σwᵢ(vᵢ' − vᵢ)| ≤ max|vᵢ' − vᵢ| from
     // the point Σwᵢvᵢ of the original face, and vice versa; the closest point can only be closer.
     CHECK(result.maxDistance <= largestMove * (1.0 + 1e-9));

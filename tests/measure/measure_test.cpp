@@ -1,10 +1,10 @@
 // Closed-form cases of the error measure (lodkit/measure.h) on hand-built unit squares.
+#include "lodkit/measure.h"
+
 #include <doctest/doctest.h>
 
 #include <cmath>
 #include <cstring>
-
-#include "lodkit/measure.h"
 
 namespace lodkit {
 namespace {
@@ -43,10 +43,12 @@ TEST_CASE("identical meshes measure zero") {
   // A bent strip (not planar, so closest points are not trivially above the sample) with colours and
   // normals that differ per vertex.
   IndexedMesh mesh;
-  mesh.schema = schemaOf({makeAttributeGroup(AttributeKind::Color, 3), makeAttributeGroup(AttributeKind::Normal, 3)});
+  mesh.schema =
+      schemaOf({makeAttributeGroup(AttributeKind::Color, 3), makeAttributeGroup(AttributeKind::Normal, 3)});
   mesh.positions = {0, 0, 0, 1, 0, 0, 1, 1, 0.5f, 0, 1, 0.5f, 2, 0, 0.25f, 2, 1, 1};
-  mesh.attributes = {0.1f, 0.2f, 0.3f, 0, 0, 1,     0.9f, 0.1f, 0.4f, 0, 0.6f, 0.8f, 0.5f, 0.5f, 0.5f, 0.6f, 0, 0.8f,
-                     0.2f, 0.7f, 0.1f, 0, -0.6f, 0.8f, 1, 1, 0, 1, 0, 0,              0, 0, 1, 0.8f, 0.6f, 0};
+  mesh.attributes = {0.1f, 0.2f, 0.3f, 0,    0, 1,    0.9f, 0.1f, 0.4f, 0,    0.6f,  0.8f,
+                     0.5f, 0.5f, 0.5f, 0.6f, 0, 0.8f, 0.2f, 0.7f, 0.1f, 0,    -0.6f, 0.8f,
+                     1,    1,    0,    1,    0, 0,    0,    0,    1,    0.8f, 0.6f,  0};
   mesh.indices = {0, 1, 2, 0, 2, 3, 1, 4, 5, 1, 5, 2};
 
   const MeasureResult result = measureDeviation(mesh, mesh, fewSamples());
@@ -88,7 +90,7 @@ TEST_CASE("a colour offset by c on every vertex measures |c|") {
   const AttributeSchema schema = schemaOf({makeAttributeGroup(AttributeKind::Color, 3)});
   // Colours and offset are multiples of 1/64, so every sum is exact in float and the offset colours
   // differ from the originals by exactly c = (0.125, 0.25, 0.0625), |c| = √0.08203125 ≈ 0.2864.
-  const std::vector<float> colours = {0.125f, 0.25f, 0.375f, 0.5f,  0.25f, 0.125f,
+  const std::vector<float> colours = {0.125f, 0.25f, 0.375f, 0.5f,  0.25f,  0.125f,
                                       0.75f,  0.5f,  0.0f,   0.25f, 0.375f, 0.5f};
   const float offset[3] = {0.125f, 0.25f, 0.0625f};
   std::vector<float> shifted = colours;
@@ -155,7 +157,8 @@ TEST_CASE("normals are compared after renormalizing, tangents on xyz only") {
     a.insert(a.end(), {1.0f, 0.0f, 0.0f, 1.0f});
     b.insert(b.end(), {0.5f, 0.0f, 0.0f, -1.0f});
   }
-  const MeasureResult result = measureDeviation(makeSquare(0.0f, schema, a), makeSquare(0.0f, schema, b), fewSamples());
+  const MeasureResult result =
+      measureDeviation(makeSquare(0.0f, schema, a), makeSquare(0.0f, schema, b), fewSamples());
   REQUIRE(result.status.ok());
   REQUIRE(result.attributes.size() == 2);
   for (const AttributeDeviation& deviation : result.attributes) {
@@ -213,7 +216,9 @@ TEST_CASE("one-sided distances: a square against its left half") {
   CHECK(result.rmsDistance == doctest::Approx(std::sqrt(1.0 / 48.0)).epsilon(0.005));
 }
 
-bool bitIdentical(double a, double b) { return std::memcmp(&a, &b, sizeof a) == 0; }
+bool bitIdentical(double a, double b) {
+  return std::memcmp(&a, &b, sizeof a) == 0;
+}
 
 TEST_CASE("two runs with the same seed are bit-identical; another seed differs a little") {
   const AttributeSchema schema = schemaOf({makeAttributeGroup(AttributeKind::Normal, 3)});
@@ -299,7 +304,8 @@ TEST_CASE("bad input gets a status naming the mesh, array and element") {
   const AttributeSchema colour = schemaOf({makeAttributeGroup(AttributeKind::Color, 3)});
   IndexedMesh infiniteColour = makeSquare(0.0f, colour, std::vector<float>(12, 0.5f));
   infiniteColour.attributes[5] = INFINITY;
-  result = measureDeviation(infiniteColour, makeSquare(0.0f, colour, std::vector<float>(12, 0.5f)), fewSamples());
+  result =
+      measureDeviation(infiniteColour, makeSquare(0.0f, colour, std::vector<float>(12, 0.5f)), fewSamples());
   CHECK(result.status.code == StatusCode::NonFinite);
   CHECK(result.status.message == "original mesh: attributes[5] (vertex 1) is not finite");
 

@@ -3,13 +3,20 @@
 // Usage: measure_timing [OFF file, default ../shared/data/meshes/bunny00.off] [subdivisions, default 2]
 //                       [samples, default 1000000] [runs, default 3]
 // Subdivides the mesh 1 → 4 per level (bunny00: 75,408 → 1,206,528 faces at 2 levels), then times, for
-// each of `runs` runs, two measurements and prints each and the median:
-//   fine vs coarse: the subdivided mesh against the original (the usual original-vs-LOD shape);
-//   fine vs fine:   the subdivided mesh against a copy displaced by 0.1 % of the diagonal along z.
+// each of `runs` runs, two measurements and prints each run (wall-clock and process CPU seconds) and
+// the medians:
+//   fine vs 1 % LOD:   the subdivided mesh against meshoptimizer's simplification of it to 1 % of its
+//                      faces (the shape of a real original-vs-LOD comparison);
+//   fine vs displaced: the subdivided mesh against a copy moved by 0.01 % of the diagonal along its
+//                      vertex normals (two million-face meshes, every query a true search).
+#include <meshoptimizer.h>
+
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <ctime>
 #include <map>
 #include <utility>
 #include <vector>
@@ -42,13 +49,58 @@ lodkit::IndexedMesh subdivide(const lodkit::IndexedMesh& mesh) {
   return fine;
 }
 
-double timeMeasure(const lodkit::IndexedMesh& a, const lodkit::IndexedMesh& b, size_t samples,
+lodkit::IndexedMesh simplifyWithMeshoptimizer(const lodkit::IndexedMesh& mesh, double ratio) {
+  lodkit::IndexedMesh lod = mesh;
+  const size_t target = static_cast<size_t>(ratio * mesh.indices.size()) / 3 * 3;
+  lod.indices.resize(meshopt_simplify(lod.indices.data(), mesh.indices.data(), mesh.indices.size(),
+                                      mesh.positions.data(), mesh.vertexCount(), 3 * sizeof(float), target,
+                                      1.0f));
+  return lod;
+}
+
+lodkit::IndexedMesh displaceAlongNormals(const lodkit::IndexedMesh& mesh, double distance) {
+  std::vector<double> normals(mesh.positions.size(), 0.0);
+  for (size_t face = 0; face < mesh.indices.size() / 3; ++face) {
+    const float* a = &mesh.positions[3 * mesh.indices[3 * face]];
+    const float* b = &mesh.positions[3 * mesh.indices[3 * face + 1]];
+    const float* c = &mesh.positions[3 * mesh.indices[3 * face + 2]];
+    const double ab[3] = {double(b[0]) - a[0], double(b[1]) - a[1], double(b[2]) - a[2]};
+    const double ac[3] = {double(c[0]) - a[0], double(c[1]) - a[1], double(c[2]) - a[2]};
+    const double n[3] = {ab[1] * ac[2] - ab[2] * ac[1], ab[2] * ac[0] - ab[0] * ac[2],
+                         ab[0] * ac[1] - ab[1] * ac[0]};
+    for (int corner = 0; corner < 3; ++corner)
+      for (int axis = 0; axis < 3; ++axis) normals[3 * mesh.indices[3 * face + corner] + axis] += n[axis];
+  }
+  lodkit::IndexedMesh displaced = mesh;
+  for (size_t vertex = 0; vertex < mesh.vertexCount(); ++vertex) {
+    const double* n = &normals[3 * vertex];
+    const double length = std::sqrt(n[0] * n[0] + n[1] * n[1] + n[2] * n[2]);
+    if (length > 0.0)
+      for (int axis = 0; axis < 3; ++axis)
+        displaced.positions[3 * vertex + axis] += static_cast<float>(distance * n[axis] / length);
+  }
+  return displaced;
+}
+
+struct Timing {
+  double wallSeconds;
+  double cpuSeconds;
+};
+
+Timing timeMeasure(const lodkit::IndexedMesh& a, const lodkit::IndexedMesh& b, size_t samples,
                    lodkit::MeasureResult* result) {
   lodkit::MeasureOptions options;
   options.samples = samples;
-  const auto start = std::chrono::steady_clock::now();
+  const std::clock_t cpuStart = std::clock();
+  const auto wallStart = std::chrono::steady_clock::now();
   *result = lodkit::measureDeviation(a, b, options);
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - wallStart).count();
+  return {wall, static_cast<double>(std::clock() - cpuStart) / CLOCKS_PER_SEC};
+}
+
+double median(std::vector<double> values) {
+  std::sort(values.begin(), values.end());
+  return values[values.size() / 2];
 }
 
 }  // namespace
@@ -65,29 +117,32 @@ int main(int argc, char** argv) {
   }
   lodkit::IndexedMesh fine = coarse;
   for (int level = 0; level < levels; ++level) fine = subdivide(fine);
-  lodkit::IndexedMesh displaced = fine;
   lodkit::MeasureResult result;
   timeMeasure(fine, fine, 1, &result);
-  for (size_t vertex = 0; vertex < displaced.vertexCount(); ++vertex)
-    displaced.positions[3 * vertex + 2] += static_cast<float>(1e-3 * result.diagonal);
-  std::printf("%s: %zu faces, subdivided %d times: %zu faces; %zu samples per direction\n", path.c_str(),
-              coarse.indices.size() / 3, levels, fine.indices.size() / 3, samples);
+  const lodkit::IndexedMesh lod = simplifyWithMeshoptimizer(fine, 0.01);
+  const lodkit::IndexedMesh displaced = displaceAlongNormals(fine, 1e-4 * result.diagonal);
+  std::printf(
+      "%s: %zu faces, subdivided %d times: %zu faces; 1 %% LOD %zu faces; %zu samples per direction\n",
+      path.c_str(), coarse.indices.size() / 3, levels, fine.indices.size() / 3, lod.indices.size() / 3,
+      samples);
 
-  const std::pair<const char*, const lodkit::IndexedMesh*> cases[] = {{"fine vs coarse", &coarse},
-                                                                      {"fine vs fine", &displaced}};
+  const std::pair<const char*, const lodkit::IndexedMesh*> cases[] = {{"fine vs 1 % LOD", &lod},
+                                                                      {"fine vs displaced", &displaced}};
   for (const auto& [name, other] : cases) {
-    std::vector<double> seconds;
+    std::vector<double> wall, cpu;
     for (int run = 0; run < runs; ++run) {
-      seconds.push_back(timeMeasure(fine, *other, samples, &result));
+      const Timing timing = timeMeasure(fine, *other, samples, &result);
       if (!result.status.ok()) {
         std::fprintf(stderr, "%s\n", result.status.message.c_str());
         return 1;
       }
-      std::printf("  %-15s run %d: %.3f s  (rms %.6g, max %.6g, relative rms %.6g)\n", name, run + 1,
-                  seconds.back(), result.rmsDistance, result.maxDistance, result.relativeRmsDistance);
+      wall.push_back(timing.wallSeconds);
+      cpu.push_back(timing.cpuSeconds);
+      std::printf("  %-17s run %d: %.3f s wall, %.3f s cpu  (rms %.6g, max %.6g, relative rms %.6g)\n", name,
+                  run + 1, timing.wallSeconds, timing.cpuSeconds, result.rmsDistance, result.maxDistance,
+                  result.relativeRmsDistance);
     }
-    std::sort(seconds.begin(), seconds.end());
-    std::printf("  %-15s median of %d: %.3f s\n", name, runs, seconds[seconds.size() / 2]);
+    std::printf("  %-17s median of %d: %.3f s wall, %.3f s cpu\n", name, runs, median(wall), median(cpu));
   }
   return 0;
 }

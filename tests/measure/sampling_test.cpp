@@ -1,10 +1,10 @@
 // The seeded area sampler (core/src/sampling.h).
+#include "sampling.h"
+
 #include <doctest/doctest.h>
 
 #include <cmath>
 #include <vector>
-
-#include "sampling.h"
 
 namespace lodkit::detail {
 namespace {
@@ -33,9 +33,15 @@ TEST_CASE("nextUnit stays in [0, 1) with the right mean") {
 // Three triangles in the plane z = 0: face 0 of area 1/2, face 1 of area 0 (collinear), face 2 of
 // area 3/2 (the first scaled by √3 in each direction and moved away).
 struct ThreeFaces {
-  std::vector<float> positions = {0, 0, 0, 1, 0, 0, 0, 1, 0,             // face 0
-                                  5, 5, 0, 6, 5, 0, 7, 5, 0,             // face 1, degenerate
-                                  10, 0, 0, 10 + 1.7320508f, 0, 0, 10, 1.7320508f, 0};  // face 2
+  std::vector<float> positions = {0,  0, 0,  1,
+                                  0,  0, 0,  1,
+                                  0,  // face 0
+                                  5,  5, 0,  6,
+                                  5,  0, 7,  5,
+                                  0,  // face 1, degenerate
+                                  10, 0, 0,  10 + 1.7320508f,
+                                  0,  0, 10, 1.7320508f,
+                                  0};  // face 2
   std::vector<uint32_t> indices = {0, 1, 2, 3, 4, 5, 6, 7, 8};
 };
 
@@ -54,7 +60,8 @@ TEST_CASE("faces are chosen in proportion to area; zero-area faces never") {
   double centroidFace0[3] = {0, 0, 0};
   int centralQuarter = 0;
   for (int i = 0; i < count; ++i) {
-    const SurfaceSample sample = drawSurfaceSample(mesh.positions.data(), mesh.indices.data(), cumulative, &rng);
+    const SurfaceSample sample =
+        drawSurfaceSample(mesh.positions.data(), mesh.indices.data(), cumulative, &rng);
     ++perFace[sample.face];
     // Barycentrics are a partition of unity, non-negative, and give the point.
     CHECK(sample.barycentric[0] >= 0.0);
@@ -86,7 +93,8 @@ TEST_CASE("the same seed gives the same samples") {
   SplitMix64 first{9}, second{9};
   for (int i = 0; i < 1000; ++i) {
     const SurfaceSample a = drawSurfaceSample(mesh.positions.data(), mesh.indices.data(), cumulative, &first);
-    const SurfaceSample b = drawSurfaceSample(mesh.positions.data(), mesh.indices.data(), cumulative, &second);
+    const SurfaceSample b =
+        drawSurfaceSample(mesh.positions.data(), mesh.indices.data(), cumulative, &second);
     REQUIRE(a.face == b.face);
     for (int axis = 0; axis < 3; ++axis) REQUIRE(a.point[axis] == b.point[axis]);
   }
