@@ -19,13 +19,16 @@ set(LODKIT_WASM_EXPORTS
   _lodkitWasmResultSourceVertex _lodkitWasmResultSourceVertexCount _lodkitWasmResultBytes
   _lodkitWasmResultByteCount _lodkitWasmResultFree)
 
-# The error measure and the glTF pipeline are bound when their modules exist.
+# The error measure and the glTF pipeline are bound when their modules exist. Under em++ the pipeline
+# also needs meshoptimizer's sources (Debian ships it as a native library only): pipeline/ takes them
+# from LODKIT_MESHOPT_SOURCES, and without them generateLods is left out of the module.
 set(LODKIT_WASM_LIBS lodkit_core)
 if(EXISTS ${CMAKE_SOURCE_DIR}/core/include/lodkit/measure.h)
   list(APPEND LODKIT_WASM_COMMON_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/src/measure_exports.cpp)
   list(APPEND LODKIT_WASM_EXPORTS _lodkitWasmMeasure)
 endif()
-if(TARGET lodkit_pipeline)
+if(TARGET lodkit_pipeline AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/src/lods_exports.cpp
+   AND (NOT EMSCRIPTEN OR DEFINED LODKIT_MESHOPT_SOURCES))
   list(APPEND LODKIT_WASM_COMMON_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/src/lods_exports.cpp)
   list(APPEND LODKIT_WASM_EXPORTS _lodkitWasmGenerateLods)
   list(APPEND LODKIT_WASM_LIBS lodkit_pipeline)

@@ -8,6 +8,7 @@ import { LodkitError, loadInstance, withHeap, takeResult, hasExport } from './in
 import { makeLodkitSimplifier } from './meshopt_shaped.mjs';
 
 export { LodkitError };
+export { LodkitWorker } from './worker-client.mjs';
 
 let instance = null;
 let loadOptions = {};

@@ -1,0 +1,235 @@
+// Types of the `lodkit` package (wasm/js/index.mjs, worker-client.mjs).
+
+export type Metric = 'hoppe99' | 'gh98' | 'gh97';
+export type AttributeKind = 'normal' | 'color' | 'texcoord' | 'tangent' | 'weight' | 'generic';
+
+/** One channel group of a vertex's attribute vector; groups are packed in order, `width` floats each (1..16). */
+export interface AttributeGroup {
+  kind: AttributeKind;
+  width: number;
+}
+
+/** α per attribute kind (applied to every group of that kind), or one α per group of attributeLayout. */
+export type AttributeWeights = Partial<Record<AttributeKind, number>> | number[];
+
+/**
+ * Failure of any call. `code` is the core's status name ('InvalidArgument', 'SizeMismatch',
+ * 'IndexOutOfRange', 'NonFinite', 'TooManyAttributes', 'Cancelled', 'EmptyMesh') or one of
+ * 'OutOfMemory', 'Aborted' (the module died and is being reloaded; await `ready`), 'NotReady',
+ * 'Unsupported'. A cancelled call's error has name 'AbortError'.
+ */
+export class LodkitError extends Error {
+  readonly code: string;
+}
+
+export interface SimplifyOptions {
+  /** Target face count as a fraction of the input's (0..1). Used when targetFaces is 0 or absent. */
+  ratio?: number;
+  /** Target face count; 0 = as far as maxError and the validity checks allow. */
+  targetFaces?: number;
+  /** Largest collapse error allowed, relative to the largest bounding-box extent. Default: unbounded. */
+  maxError?: number;
+  /** Default 'hoppe99' (the paper's quadric). */
+  metric?: Metric;
+  /** Quadrics from the mesh simplified so far (paper 6.1). Default true. */
+  memoryless?: boolean;
+  /** Keep the enclosed volume (paper 6.2). Default true. */
+  preserveVolume?: boolean;
+  /** Vertices on open boundaries never move. Default false. */
+  lockBorder?: boolean;
+  /** 'optimal' (default): positions and attributes solved; 'endpoints': output vertices are input vertices. */
+  placement?: 'optimal' | 'endpoints';
+  /** Layout of the attributes array; absent or [] = no attributes. */
+  attributeLayout?: AttributeGroup[];
+  /** Attribute weights α (defaults: the core's defaultAttributeWeight per kind). */
+  weights?: AttributeWeights;
+  /** Per-vertex lock flags (1 = never moves), one per vertex. */
+  vertexLock?: Uint8Array;
+  /** Weld positions closer than this (input units) into one vertex. Default 0: bitwise-equal only. */
+  weldEpsilon?: number;
+  /** Weight of the edge quadrics on open boundaries. Default 1. */
+  boundaryWeight?: number;
+  /** Weight of the edge quadrics on attribute discontinuities (creases, seams). Default 1. */
+  sharpEdgeWeight?: number;
+  /** Veto a collapse that turns a surviving face's normal by more than this. Default 60. */
+  maxNormalRotationDeg?: number;
+  /** Allow collapses that delete the last faces around a vertex. Default false. */
+  allowComponentRemoval?: boolean;
+  /** Corners of different input vertices never share a wedge (kept apart even when equal). Default false. */
+  keepInputVertices?: boolean;
+  /** Called now and then with the fraction done; return false to stop (the call then throws Cancelled). */
+  onProgress?: (fraction: number) => boolean | void;
+}
+
+export interface SimplifyReport {
+  build: { inputVertices: number; vertices: number; wedges: number; faces: number; degenerateFaces: number };
+  initialFaces: number;
+  finalFaces: number;
+  collapses: number;
+  /** Error of the last collapse (relative). */
+  finalError: number;
+  /** Largest error of any collapse (relative). */
+  maxError: number;
+  /** The mesh's largest bounding-box extent: relative × scale = input units. */
+  scale: number;
+  rejected: Record<'linkCondition' | 'foldOver' | 'degenerateFace' | 'tetrahedron' | 'componentRemoval' | 'locked' | 'nonManifold' | 'seam', number>;
+}
+
+export interface SimplifyResult {
+  /** 3 per face, into the output vertices. */
+  indices: Uint32Array;
+  /** 3 per output vertex. */
+  positions: Float32Array;
+  /** m per output vertex in attributeLayout order; null when there is no layout. */
+  attributes: Float32Array | null;
+  /** Largest collapse error, relative to the largest bounding-box extent (report.scale). */
+  error: number;
+  /** Per output vertex, the (lowest) input vertex it came from. */
+  sourceVertex: Uint32Array;
+  report: SimplifyReport;
+}
+
+export interface MeshArrays {
+  indices: Uint32Array;
+  positions: Float32Array;
+  attributes?: Float32Array | null;
+  attributeLayout?: AttributeGroup[];
+}
+
+export interface MeasureOptions {
+  /** Points sampled on each mesh. Default 1,000,000. */
+  samples?: number;
+  /** Default 1; equal seeds give equal samples. */
+  seed?: number;
+}
+
+export interface OneSidedDistance {
+  samples: number;
+  rms: number;
+  max: number;
+}
+
+export interface AttributeDeviation {
+  kind: AttributeKind;
+  width: number;
+  rms: number;
+  max: number;
+  /** Normal and tangent groups only. */
+  meanAngleDeg?: number;
+  maxAngleDeg?: number;
+}
+
+export interface MeasureResult {
+  /** Both directions combined, input units. */
+  geometricRms: number;
+  geometricMax: number;
+  /** The same divided by `diagonal`. */
+  relativeRms: number;
+  relativeMax: number;
+  hausdorff: number;
+  /** Bounding-box diagonal of the original. */
+  diagonal: number;
+  originalToSimplified: OneSidedDistance;
+  simplifiedToOriginal: OneSidedDistance;
+  attributes: AttributeDeviation[];
+}
+
+export interface GenerateLodsOptions {
+  /** Face-count ratios per level, descending; 1 = the original. */
+  levels?: number[];
+  /** Error bounds per level instead (relative); overrides levels. */
+  errors?: number[];
+  layout?: 'msft_lod' | 'nodes' | 'shared-vertices';
+  metric?: Metric;
+  memoryless?: boolean;
+  preserveVolume?: boolean;
+  weights?: Partial<Record<'normal' | 'color' | 'texcoord' | 'tangent' | 'weight' | 'morph', number>>;
+  /** Side files of a .gltf (buffers, images), by URI. */
+  resources?: Record<string, Uint8Array>;
+  /** Name of the input for messages and format detection. Default 'input.glb'. */
+  name?: string;
+  onProgress?: (fraction: number) => boolean | void;
+}
+
+export interface GenerateLodsResult {
+  glb: Uint8Array;
+  report: unknown;
+}
+
+/** Resolves when the module is loaded; replaced by a new promise while it reloads after an abort. */
+export let ready: Promise<void>;
+/** Loads or reloads the module; maximumMemory caps its heap (bytes, 16 MB..2 GB). */
+export function init(options?: { maximumMemory?: number }): Promise<void>;
+
+export function simplify(
+  indices: Uint32Array,
+  positions: Float32Array,
+  attributes: Float32Array | null,
+  options?: SimplifyOptions,
+): SimplifyResult;
+
+export function measure(a: MeshArrays, b: MeshArrays, options?: MeasureOptions): MeasureResult;
+
+export function generateLods(bytes: Uint8Array, options?: GenerateLodsOptions): GenerateLodsResult;
+
+export type SimplifierFlags =
+  | 'LockBorder' | 'Sparse' | 'ErrorAbsolute' | 'Prune' | 'Regularize' | 'Permissive' | 'RegularizeLight'
+  | 'PreserveFolds' | 'ErrorClamped';
+
+/**
+ * Shaped like meshoptimizer's MeshoptSimplifier: output indices refer to the input vertices, strides in
+ * floats, errors relative to the mesh extent unless 'ErrorAbsolute'. 'LockBorder', 'Prune' and
+ * 'ErrorAbsolute' have meshoptimizer's meaning; the other flags are accepted and have no effect.
+ */
+export const LodkitSimplifier: {
+  supported: boolean;
+  readonly ready: Promise<void>;
+  useExperimentalFeatures: boolean;
+  compactMesh: (indices: Uint32Array) => [Uint32Array, number];
+  getScale: (vertex_positions: Float32Array, vertex_positions_stride: number) => number;
+  simplify: (
+    indices: Uint32Array,
+    vertex_positions: Float32Array,
+    vertex_positions_stride: number,
+    target_index_count: number,
+    target_error: number,
+    flags?: SimplifierFlags[],
+  ) => [Uint32Array, number];
+  simplifyWithAttributes: (
+    indices: Uint32Array,
+    vertex_positions: Float32Array,
+    vertex_positions_stride: number,
+    vertex_attributes: Float32Array,
+    vertex_attributes_stride: number,
+    attribute_weights: number[],
+    vertex_lock: Uint8Array | null,
+    target_index_count: number,
+    target_error: number,
+    flags?: SimplifierFlags[],
+  ) => [Uint32Array, number];
+  /** Always throws a LodkitError with code 'Unsupported': LODkit simplifies triangle meshes only. */
+  simplifyPoints: (...args: unknown[]) => never;
+};
+
+export interface CallOptions {
+  onProgress?: (fraction: number) => void;
+  signal?: AbortSignal;
+  /** Move the input arrays' buffers to the worker instead of copying them. Default false. */
+  transfer?: boolean;
+}
+
+/** The same calls in a worker (browser module Worker or node worker_threads), as promises. */
+export class LodkitWorker {
+  constructor(options?: { maximumMemory?: number; url?: string | URL });
+  readonly ready: Promise<void>;
+  simplify(
+    indices: Uint32Array,
+    positions: Float32Array,
+    attributes: Float32Array | null,
+    options?: Omit<SimplifyOptions, 'onProgress'>,
+    call?: CallOptions,
+  ): Promise<SimplifyResult>;
+  measure(a: MeshArrays, b: MeshArrays, options?: MeasureOptions, call?: CallOptions): Promise<MeasureResult>;
+  generateLods(bytes: Uint8Array, options?: Omit<GenerateLodsOptions, 'onProgress'>, call?: CallOptions): Promise<GenerateLodsResult>;
+  terminate(): void;
+}
