@@ -127,7 +127,7 @@ void packMesh(const Mesh& mesh, const CoreLayout& layout, IndexedMesh* packed, s
 }
 
 void unpackMesh(const Mesh& input, const std::vector<VertexOrigin>& origins, const CoreLayout& layout,
-                const IndexedMesh& simplified, Mesh* output, std::vector<std::vector<uint32_t>>* sources) {
+                const IndexedMesh& simplified, Mesh* output) {
   output->name = input.name;
   output->sourceMesh = input.sourceMesh;
   output->primitives.clear();
@@ -143,12 +143,6 @@ void unpackMesh(const Mesh& input, const std::vector<VertexOrigin>& origins, con
         localIndex[v] = uint32_t(members[p].size());
         members[p].push_back(v);
       }
-    }
-  }
-  if (sources) {
-    sources->assign(input.primitives.size(), {});
-    for (size_t p = 0; p < input.primitives.size(); ++p) {
-      for (uint32_t v : members[p]) (*sources)[p].push_back(origins[simplified.sourceVertex[v]].vertex);
     }
   }
   for (size_t p = 0; p < input.primitives.size(); ++p) {
@@ -171,7 +165,8 @@ void unpackMesh(const Mesh& input, const std::vector<VertexOrigin>& origins, con
     for (size_t g = 0; g < layout.groups.size(); ++g) {
       const LayoutGroup& group = layout.groups[g];
       uint32_t offset = layout.schema.offsetOf(g);
-      if (group.joints || startsWith(group.semantic, "WEIGHTS_")) continue;  // copied from the source below
+      bool skinned = startsWith(group.semantic, "WEIGHTS_") && findJoints(source, "JOINTS_" + group.semantic.substr(8));
+      if (group.joints || skinned) continue;  // copied from the source below
       const VertexStream* original = group.target >= 0 ? findDelta(source, group.target, group.semantic)
                                                        : source.findStream(group.semantic);
       if (!original) continue;
@@ -189,24 +184,40 @@ void unpackMesh(const Mesh& input, const std::vector<VertexOrigin>& origins, con
       else out.streams.push_back(std::move(stream));
     }
     // Skin data from the source vertex (see lodkit/pipeline.h): valid joints with weights summing to 1.
-    for (const VertexStream& weights : source.streams) {
-      if (!startsWith(weights.semantic, "WEIGHTS_")) continue;
-      VertexStream stream{weights.semantic, 4, {}};
-      for (uint32_t v : vertices) {
-        const VertexOrigin& origin = origins[simplified.sourceVertex[v]];
-        const float* values = &input.primitives[origin.primitive].findStream(weights.semantic)->values[4 * origin.vertex];
-        stream.values.insert(stream.values.end(), values, values + 4);
-      }
-      out.streams.push_back(std::move(stream));
-    }
     for (const JointStream& joints : source.joints) {
-      JointStream stream{joints.semantic, {}};
+      std::string weightsName = "WEIGHTS_" + joints.semantic.substr(7);
+      const VertexStream* ownWeights = source.findStream(weightsName);
+      size_t jointGroup = 0, weightGroup = 0;
+      for (size_t g = 0; g < layout.groups.size(); ++g) {
+        if (layout.groups[g].joints && layout.groups[g].semantic == joints.semantic) jointGroup = g;
+        if (!layout.groups[g].joints && layout.groups[g].target < 0 && layout.groups[g].semantic == weightsName) weightGroup = g;
+      }
+      JointStream jointStream{joints.semantic, {}};
+      VertexStream weightStream{weightsName, 4, {}};
       for (uint32_t v : vertices) {
         const VertexOrigin& origin = origins[simplified.sourceVertex[v]];
-        const JointStream* from = findJoints(input.primitives[origin.primitive], joints.semantic);
-        stream.values.insert(stream.values.end(), &from->values[4 * origin.vertex], &from->values[4 * origin.vertex + 4]);
+        const Primitive& lender = input.primitives[origin.primitive];
+        const JointStream* fromJoints = findJoints(lender, joints.semantic);
+        const VertexStream* fromWeights = lender.findStream(weightsName);
+        if (origin.primitive == p && fromJoints && (fromWeights || !ownWeights)) {
+          jointStream.values.insert(jointStream.values.end(), &fromJoints->values[4 * origin.vertex], &fromJoints->values[4 * origin.vertex + 4]);
+          if (ownWeights) weightStream.values.insert(weightStream.values.end(), &fromWeights->values[4 * origin.vertex], &fromWeights->values[4 * origin.vertex + 4]);
+          continue;
+        }
+        const float* packedJoints = &simplified.attributes[size_t(v) * width + layout.schema.offsetOf(jointGroup)];
+        const float* packedWeights = &simplified.attributes[size_t(v) * width + layout.schema.offsetOf(weightGroup)];
+        double sum = 0.0;
+        for (int k = 0; k < 4; ++k) {
+          jointStream.values.push_back(uint16_t(std::min(std::max(std::lround(packedJoints[k]), 0L), 65535L)));
+          sum += ownWeights ? std::max(packedWeights[k], 0.0f) : 0.0;
+        }
+        if (!ownWeights) continue;
+        for (int k = 0; k < 4; ++k) {
+          weightStream.values.push_back(sum > 0.0 ? float(std::max(packedWeights[k], 0.0f) / sum) : (k == 0 ? 1.0f : 0.0f));
+        }
       }
-      out.joints.push_back(std::move(stream));
+      out.joints.push_back(std::move(jointStream));
+      if (ownWeights) out.streams.push_back(std::move(weightStream));
     }
     output->primitives.push_back(std::move(out));
   }

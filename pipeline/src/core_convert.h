@@ -40,8 +40,10 @@ void packMesh(const Mesh& mesh, const CoreLayout& layout, IndexedMesh* packed, s
 // Splits a simplified packed mesh back into `input`'s primitives (same count and order; a primitive
 // may end up with no triangles). Streams are trimmed to what each primitive had; joints and weights are
 // copied from each vertex's source (see lodkit/pipeline.h); tangent w is snapped to ±1.
-// *sources (may be null) receives, per output primitive and vertex, the input vertex it came from.
+// A source vertex from another primitive (or one lacking the stream) cannot lend its skin: the
+// vertex then takes the nearest valid skin it can build from its own simplified values (joints
+// rounded, weights clamped and renormalized).
 void unpackMesh(const Mesh& input, const std::vector<VertexOrigin>& origins, const CoreLayout& layout,
-                const IndexedMesh& simplified, Mesh* output, std::vector<std::vector<uint32_t>>* sources);
+                const IndexedMesh& simplified, Mesh* output);
 
 }  // namespace lodkit

@@ -10,6 +10,7 @@
 // the chain first, so thresholds decrease). The last level's threshold is 0: never culled.
 #include <chrono>
 #include <cmath>
+#include <map>
 
 #include "core_convert.h"
 #include "lodkit/measure.h"
@@ -56,45 +57,87 @@ struct ProgressRelay {
   size_t mesh, meshCount, level, levelCount;
 };
 
+// The original vertex each vertex of a level stands for, per primitive (the shared-vertices layout).
+// With endpoint placement a vertex is an input vertex: found by its exact position and attributes in
+// the same primitive (exact equality: no tolerance is needed when nothing moved).
+Status mapToOriginal(const IndexedMesh& original, const std::vector<VertexOrigin>& origins, const IndexedMesh& level,
+                     const Mesh& levelMesh, std::vector<std::vector<uint32_t>>* toOriginal) {
+  uint32_t width = original.schema.totalWidth();
+  auto keyOf = [width](const IndexedMesh& mesh, uint32_t primitive, size_t v) {
+    std::vector<float> key = {float(primitive)};
+    key.insert(key.end(), &mesh.positions[3 * v], &mesh.positions[3 * v + 3]);
+    key.insert(key.end(), mesh.attributes.begin() + long(v * width), mesh.attributes.begin() + long((v + 1) * width));
+    return key;
+  };
+  std::map<std::vector<float>, uint32_t> originalVertex;
+  for (size_t v = 0; v < original.vertexCount(); ++v) originalVertex.emplace(keyOf(original, origins[v].primitive, v), origins[v].vertex);
+  // Packed level vertex of each (primitive, local vertex), in unpackMesh's first-use order.
+  toOriginal->assign(levelMesh.primitives.size(), {});
+  std::vector<std::vector<uint32_t>> packedOf(levelMesh.primitives.size());
+  std::vector<uint8_t> seen(level.vertexCount(), 0);
+  for (size_t f = 0; f < level.faceMaterials.size(); ++f) {
+    for (int c = 0; c < 3; ++c) {
+      uint32_t v = level.indices[3 * f + c];
+      if (!seen[v]) seen[v] = 1, packedOf[level.faceMaterials[f]].push_back(v);
+    }
+  }
+  for (size_t p = 0; p < packedOf.size(); ++p) {
+    for (size_t k = 0; k < packedOf[p].size(); ++k) {
+      auto found = originalVertex.find(keyOf(level, uint32_t(p), packedOf[p][k]));
+      if (found == originalVertex.end()) {
+        return Status::failure(StatusCode::InvalidArgument,
+                               "shared-vertices: a simplified vertex is not an input vertex (primitive " + std::to_string(p) + ")");
+      }
+      (*toOriginal)[p].push_back(found->second);
+    }
+  }
+  return Status::success();
+}
+
 Status buildMeshLods(const Mesh& original, int meshIndex, const LodOptions& options, const ProgressRelay& relay,
                      MeshLods* lods) {
   using Clock = std::chrono::steady_clock;
   lods->mesh = meshIndex;
+  std::string name = "mesh " + std::to_string(meshIndex);
   CoreLayout layout = makeCoreLayout(original, options.weights);
   IndexedMesh originalPacked;
-  std::vector<VertexOrigin> originalOrigins;
-  packMesh(original, layout, &originalPacked, &originalOrigins);
+  std::vector<VertexOrigin> origins;
+  packMesh(original, layout, &originalPacked, &origins);
   size_t originalFaces = originalPacked.indices.size() / 3;
   Bounds bounds = boundsOf(original);
   lods->boundingRadius = bounds.radius;
   lods->diagonal = bounds.diagonal;
   bool byError = !options.errors.empty();
   size_t levelCount = byError ? options.errors.size() + 1 : options.ratios.size();
-  // Per level and primitive: level-0 vertex of each vertex (the shared-vertices layout needs it).
+  // One wedge mesh for the whole chain: each level continues simplifying the previous one, and wedge
+  // sources keep pointing at the original's vertices (no re-welding between levels).
+  IndexedMeshView view;
+  view.positions = originalPacked.positions.data();
+  view.attributes = originalPacked.attributes.empty() ? nullptr : originalPacked.attributes.data();
+  view.vertexCount = originalPacked.vertexCount();
+  view.indices = originalPacked.indices.data();
+  view.indexCount = originalPacked.indices.size();
+  view.faceMaterials = originalPacked.faceMaterials.data();
+  view.schema = originalPacked.schema;
+  WedgeMesh wedges;
+  Status status = buildWedgeMesh(view, WeldOptions(), &wedges, nullptr);
+  if (!status.ok()) return Status::failure(status.code, name + ": " + status.message);
+  // Per level and primitive: the original vertex of each vertex (the shared-vertices layout needs it).
   std::vector<std::vector<std::vector<uint32_t>>> toOriginal(levelCount);
-  Mesh previous = original;
   for (size_t level = 0; level < levelCount; ++level) {
     Clock::time_point start = Clock::now();
     LevelReport report;
     double ratio = byError ? (level == 0 ? 1.0 : 0.0) : options.ratios[level];
-    Mesh current;
-    IndexedMesh simplifiedPacked;
     bool simplified = byError ? level > 0 : ratio < 1.0;
-    if (simplified) {
-      IndexedMesh packed;
-      std::vector<VertexOrigin> origins;
-      packMesh(previous, layout, &packed, &origins);
-      IndexedMeshView view;
-      view.positions = packed.positions.data();
-      view.attributes = packed.attributes.empty() ? nullptr : packed.attributes.data();
-      view.vertexCount = packed.vertexCount();
-      view.indices = packed.indices.data();
-      view.indexCount = packed.indices.size();
-      view.faceMaterials = packed.faceMaterials.data();
-      view.schema = packed.schema;
-      WedgeMesh wedges;
-      Status status = buildWedgeMesh(view, WeldOptions(), &wedges, nullptr);
-      if (!status.ok()) return Status::failure(status.code, "mesh " + std::to_string(meshIndex) + ": " + status.message);
+    Mesh current;
+    if (!simplified) {
+      current = original;
+      for (const Primitive& primitive : current.primitives) {
+        std::vector<uint32_t> identity(primitive.vertexCount());
+        for (size_t v = 0; v < identity.size(); ++v) identity[v] = uint32_t(v);
+        toOriginal[level].push_back(std::move(identity));
+      }
+    } else {
       SimplifyOptions simplifyOptions = options.simplify;
       simplifyOptions.attributeWeights = layout.weights;
       simplifyOptions.targetRatio = 0.0;
@@ -112,37 +155,27 @@ Status buildMeshLods(const Mesh& original, int meshIndex, const LodOptions& opti
         };
       }
       SimplifyResult result;
-      if (wedges.faceCount() > simplifyOptions.targetFaces || byError) result = simplify(&wedges, simplifyOptions);
-      if (!result.status.ok()) {
-        return Status::failure(result.status.code, "mesh " + std::to_string(meshIndex) + ": " + result.status.message);
-      }
+      if (byError || wedges.faceCount() > simplifyOptions.targetFaces) result = simplify(&wedges, simplifyOptions);
+      if (!result.status.ok()) return Status::failure(result.status.code, name + ": " + result.status.message);
       report.simplifierError = result.maxError;
+      IndexedMesh simplifiedPacked;
       toIndexedMesh(wedges, &simplifiedPacked);
-      std::vector<std::vector<uint32_t>> sources;
-      unpackMesh(previous, origins, layout, simplifiedPacked, &current, &sources);
-      toOriginal[level].resize(sources.size());
-      for (size_t p = 0; p < sources.size(); ++p) {
-        for (uint32_t v : sources[p]) toOriginal[level][p].push_back(level == 0 ? v : toOriginal[level - 1][p][v]);
+      unpackMesh(original, origins, layout, simplifiedPacked, &current);
+      if (options.layout == LodLayout::SharedVertices) {
+        status = mapToOriginal(originalPacked, origins, simplifiedPacked, current, &toOriginal[level]);
+        if (!status.ok()) return Status::failure(status.code, name + ": " + status.message);
       }
       MeasureOptions measure;
       measure.samples = options.measureSamples ? options.measureSamples : defaultSamples(originalFaces);
       if (!simplifiedPacked.indices.empty()) {
         MeasureResult deviation = measureDeviation(originalPacked, simplifiedPacked, measure);
         if (!deviation.status.ok()) {
-          return Status::failure(deviation.status.code, "mesh " + std::to_string(meshIndex) + ": measuring level " +
-                                                            std::to_string(level) + ": " + deviation.status.message);
+          return Status::failure(deviation.status.code, name + ": measuring level " + std::to_string(level) + ": " +
+                                                            deviation.status.message);
         }
         report.rmsError = deviation.rmsDistance;
         report.maxError = deviation.maxDistance;
         report.relativeRmsError = deviation.relativeRmsDistance;
-      }
-    } else {
-      current = previous;
-      toOriginal[level].resize(current.primitives.size());
-      for (size_t p = 0; p < current.primitives.size(); ++p) {
-        for (uint32_t v = 0; v < current.primitives[p].vertexCount(); ++v) {
-          toOriginal[level][p].push_back(level == 0 ? v : toOriginal[level - 1][p][v]);
-        }
       }
     }
     for (const Primitive& primitive : current.primitives) {
@@ -151,52 +184,48 @@ Status buildMeshLods(const Mesh& original, int meshIndex, const LodOptions& opti
       report.vertices += primitive.vertexCount();
     }
     report.targetRatio = byError ? double(report.triangles) / double(std::max<size_t>(originalFaces, 1)) : ratio;
-    previous = current;
     report.seconds = std::chrono::duration<double>(Clock::now() - start).count();
     lods->levels.push_back(std::move(current));
     lods->reports.push_back(report);
   }
-  // Optimization and ACMR, after the chain so that each level was simplified from the unreordered
-  // previous level (the vertex order does not change the simplification, but it keeps maps simple).
+  // Optimization and ACMR. Per level, except for shared vertices, where the levels' index lists are
+  // optimized together over the original's vertices.
   for (size_t level = 0; level < levelCount; ++level) {
     Clock::time_point start = Clock::now();
     LevelReport& report = lods->reports[level];
-    Mesh& mesh = lods->levels[level];
     double missesBefore = 0.0;
-    for (size_t p = 0; p < mesh.primitives.size(); ++p) {
-      Primitive& primitive = mesh.primitives[p];
+    for (Primitive& primitive : lods->levels[level].primitives) {
       if (primitive.kind != PrimitiveKind::Triangles) continue;
       missesBefore += averageCacheMissRatio(primitive.indices, primitive.vertexCount()) * double(primitive.triangleCount());
       if (options.layout != LodLayout::SharedVertices) optimizePrimitive(&primitive, options.optimizeOverdraw);
     }
-    if (options.layout == LodLayout::SharedVertices && level == levelCount - 1) {
-      for (size_t p = 0; p < original.primitives.size(); ++p) {
-        if (original.primitives[p].kind != PrimitiveKind::Triangles) continue;
-        std::vector<std::vector<uint32_t>> indexLists(levelCount);
-        for (size_t l = 0; l < levelCount; ++l) {
-          for (uint32_t index : lods->levels[l].primitives[p].indices) indexLists[l].push_back(toOriginal[l][p][index]);
-        }
-        Primitive shared = original.primitives[p];
-        optimizeSharedPrimitive(&shared, &indexLists, options.optimizeOverdraw);
-        for (size_t l = 0; l < levelCount; ++l) {
-          Primitive& primitive = lods->levels[l].primitives[p];
-          primitive = shared;
-          primitive.indices = indexLists[l];
-        }
-      }
-    }
-    if (options.layout != LodLayout::SharedVertices || level == levelCount - 1) {
-      for (size_t l = options.layout == LodLayout::SharedVertices ? 0 : level; l <= level; ++l) {
-        double misses = 0.0;
-        for (const Primitive& primitive : lods->levels[l].primitives) {
-          if (primitive.kind != PrimitiveKind::Triangles) continue;
-          misses += averageCacheMissRatio(primitive.indices, primitive.vertexCount()) * double(primitive.triangleCount());
-        }
-        lods->reports[l].acmrAfter = lods->reports[l].triangles ? misses / double(lods->reports[l].triangles) : 0.0;
-      }
-    }
     report.acmrBefore = report.triangles ? missesBefore / double(report.triangles) : 0.0;
     report.seconds += std::chrono::duration<double>(Clock::now() - start).count();
+  }
+  if (options.layout == LodLayout::SharedVertices) {
+    Clock::time_point start = Clock::now();
+    for (size_t p = 0; p < original.primitives.size(); ++p) {
+      if (original.primitives[p].kind != PrimitiveKind::Triangles) continue;
+      std::vector<std::vector<uint32_t>> indexLists(levelCount);
+      for (size_t l = 0; l < levelCount; ++l) {
+        for (uint32_t index : lods->levels[l].primitives[p].indices) indexLists[l].push_back(toOriginal[l][p][index]);
+      }
+      Primitive shared = original.primitives[p];
+      optimizeSharedPrimitive(&shared, &indexLists, options.optimizeOverdraw);
+      for (size_t l = 0; l < levelCount; ++l) {
+        lods->levels[l].primitives[p] = shared;
+        lods->levels[l].primitives[p].indices = indexLists[l];
+      }
+    }
+    lods->reports[0].seconds += std::chrono::duration<double>(Clock::now() - start).count();
+  }
+  for (size_t level = 0; level < levelCount; ++level) {
+    double misses = 0.0;
+    for (const Primitive& primitive : lods->levels[level].primitives) {
+      if (primitive.kind != PrimitiveKind::Triangles) continue;
+      misses += averageCacheMissRatio(primitive.indices, primitive.vertexCount()) * double(primitive.triangleCount());
+    }
+    lods->reports[level].acmrAfter = lods->reports[level].triangles ? misses / double(lods->reports[level].triangles) : 0.0;
   }
   double worst = 0.0;
   for (size_t level = 0; level < levelCount; ++level) {
