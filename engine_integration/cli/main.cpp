@@ -44,7 +44,7 @@ const char* const kSimplifyOptionsHelp =
     "  --placement optimal|endpoints\n"
     "  --weight K=V,...            attribute weights α, K in normal, color, uv, tangent, weight, morph\n"
     "  --overdraw                  also optimize for overdraw (meshopt_optimizeOverdraw)\n"
-    "  --samples N                 error-measure samples per level (default 20 per face, 10k..1M)\n"
+    "  --samples N                 error-measure samples per level (default 4 per face, 10k..250k)\n"
     "  --force                     overwrite OUT if it exists (never the input)\n"
     "  --json                      print a JSON report on stdout\n";
 

@@ -42,7 +42,8 @@ int main(int argc, char** argv) {
     for (double ratio : {0.5, 0.1, 0.02}) {
       size_t target = size_t(double(mesh.indices.size() / 3) * ratio) * 3;
       for (Simplifier simplifier :
-           {Simplifier::MeshoptSimplify, Simplifier::LodkitSimplify, Simplifier::LodkitSimplifyWithNormals}) {
+           {Simplifier::MeshoptSimplify, Simplifier::LodkitSimplify, Simplifier::LodkitSimplifyWithAttributes,
+            Simplifier::LodkitSimplifyWithNormals}) {
         auto start = std::chrono::steady_clock::now();
         lodkit::test::ParityRun run = runParity(mesh, simplifier, target, 1.0f, normalWeight, samples);
         double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();

@@ -4,7 +4,8 @@
 //     repeating a vertex);
 //   - it reaches the target like meshoptimizer does: at most 5 % more triangles than meshopt_simplify;
 //   - its measured geometric error (two-sided sampled distance, lodkit/measure.h) is no worse than
-//     meshopt_simplify's, for lodkit_simplify and for lodkit_simplifyWithAttributes given normals.
+//     meshopt_simplify's, for lodkit_simplify and lodkit_simplifyWithAttributes without attributes
+//     (the attribute comparison needs meshoptimizer 1.x: see capi_drop_in_figures and the README).
 #include <doctest/doctest.h>
 
 #include <string>
@@ -19,7 +20,6 @@ using lodkit::test::Simplifier;
 
 constexpr size_t kSamples = 200000;
 constexpr float kUnboundedError = 1.0f;  // the whole extent: only the target count stops the simplifier
-constexpr float kNormalWeight = 0.5f;
 
 void checkMesh(const std::string& relative) {
   std::string path = lodkit::test::sharedData(relative);
@@ -29,10 +29,10 @@ void checkMesh(const std::string& relative) {
   REQUIRE_MESSAGE(lodkit::test::loadCallerMesh(path, &mesh, &error), error);
   for (double ratio : {0.5, 0.1, 0.02}) {
     size_t target = size_t(double(mesh.indices.size() / 3) * ratio) * 3;
-    ParityRun reference = runParity(mesh, Simplifier::MeshoptSimplify, target, kUnboundedError, kNormalWeight, kSamples);
+    ParityRun reference = runParity(mesh, Simplifier::MeshoptSimplify, target, kUnboundedError, 0.0f, kSamples);
     REQUIRE(reference.valid);
-    for (Simplifier ours : {Simplifier::LodkitSimplify, Simplifier::LodkitSimplifyWithNormals}) {
-      ParityRun run = runParity(mesh, ours, target, kUnboundedError, kNormalWeight, kSamples);
+    for (Simplifier ours : {Simplifier::LodkitSimplify, Simplifier::LodkitSimplifyWithAttributes}) {
+      ParityRun run = runParity(mesh, ours, target, kUnboundedError, 0.0f, kSamples);
       INFO(mesh.name << " ratio " << ratio << " " << simplifierName(ours) << ": " << run.triangles() << " triangles (meshopt "
                      << reference.triangles() << "), rms " << run.rmsDistance << " (meshopt " << reference.rmsDistance
                      << "), max " << run.maxDistance << " (meshopt " << reference.maxDistance << ")");

@@ -52,6 +52,7 @@ const char* simplifierName(Simplifier simplifier) {
   switch (simplifier) {
     case Simplifier::MeshoptSimplify: return "meshopt_simplify 0.18";
     case Simplifier::LodkitSimplify: return "lodkit_simplify";
+    case Simplifier::LodkitSimplifyWithAttributes: return "lodkit_simplifyWithAttributes(none)";
     case Simplifier::LodkitSimplifyWithNormals: return "lodkit_simplifyWithAttributes(normals)";
   }
   return "?";
@@ -71,6 +72,11 @@ ParityRun runParity(const CallerMesh& mesh, Simplifier simplifier, size_t target
     case Simplifier::LodkitSimplify:
       count = lodkit_simplify(run.indices.data(), mesh.indices.data(), mesh.indices.size(), mesh.positions.data(),
                               mesh.vertexCount(), 12, targetIndexCount, targetError, 0, &run.resultError);
+      break;
+    case Simplifier::LodkitSimplifyWithAttributes:
+      count = lodkit_simplifyWithAttributes(run.indices.data(), mesh.indices.data(), mesh.indices.size(),
+                                            mesh.positions.data(), mesh.vertexCount(), 12, nullptr, 0, nullptr, 0,
+                                            nullptr, targetIndexCount, targetError, 0, &run.resultError);
       break;
     case Simplifier::LodkitSimplifyWithNormals:
       count = lodkit_simplifyWithAttributes(run.indices.data(), mesh.indices.data(), mesh.indices.size(),
