@@ -24,8 +24,10 @@
 namespace lodkit {
 
 struct MeasureOptions {
-  // Points sampled on each mesh (so 2 × samples projections in all). One million keeps the rms of a
-  // typical comparison stable to about three digits between seeds; fewer is faster and noisier.
+  // Points sampled on each mesh (so 2 × samples projections in all). Measured on bunny00 against
+  // meshoptimizer LODs of 1 % and 10 % of its faces, seeds 1–3: at 1 M samples the rms agreed to
+  // 0.03 % and the max to 1.5 %; at 10 K samples to 0.7 % and 15 %. The max is the noisier figure
+  // because it depends on whether a sample lands near the worst spot.
   size_t samples = 1'000'000;
   // Seeds the sampling of both directions (the direction from the simplified mesh back to the original
   // uses a stream derived from it). Equal seeds give equal samples.
@@ -83,8 +85,8 @@ struct MeasureResult {
 //   - each mesh has at least one face of non-zero area — EmptyMesh; options.samples > 0 —
 //     InvalidArgument.
 // Zero-area faces are never sampled but can be the closest point of a sample.
-// Memory: about 60 bytes per face of each mesh plus a fixed block of samples; time about
-// O(samples × log(faces)).
+// Memory: about 85 bytes per face of each mesh (40 more while its BVH is built) plus a fixed block of
+// 65,536 samples (≈ 4.7 MB); time O(faces × log(faces) + samples × log(faces)).
 MeasureResult measureDeviation(const IndexedMesh& original, const IndexedMesh& simplified,
                                const MeasureOptions& options);
 
