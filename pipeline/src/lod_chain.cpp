@@ -47,8 +47,10 @@ Bounds boundsOf(const Mesh& mesh) {
   return bounds;
 }
 
+// Four samples per original face (10 k .. 250 k per direction) keep the rms of a level stable to about
+// two digits; the measure's cost is linear in the samples, and it dominates a chain's time otherwise.
 size_t defaultSamples(size_t faces) {
-  return std::max<size_t>(10'000, std::min<size_t>(1'000'000, 20 * faces));
+  return std::max<size_t>(10'000, std::min<size_t>(250'000, 4 * faces));
 }
 
 struct ProgressRelay {

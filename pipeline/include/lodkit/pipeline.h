@@ -51,7 +51,7 @@ struct LodOptions {
   AttributeWeights weights;
   LodLayout layout = LodLayout::MsftLod;
   bool optimizeOverdraw = false;  // meshopt_optimizeOverdraw after the vertex-cache pass
-  // Samples of the error measure per level and direction: 0 = max(10'000, min(1'000'000, 20 × faces)).
+  // Samples of the error measure per level and direction: 0 = max(10'000, min(250'000, 4 × faces)).
   size_t measureSamples = 0;
   // Screen-coverage thresholds: a level is good enough while its measured error projects to at most
   // `pixelTolerance` pixels on a screen `screenHeightPixels` tall (see LevelReport::screenCoverage).

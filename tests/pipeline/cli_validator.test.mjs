@@ -1,0 +1,226 @@
+// The `lodkit` CLI end to end: every shared asset's output validates with 0 errors (Khronos
+// gltf-validator), bad files have their documented outcomes (exit code, one-line error naming file and
+// JSON pointer, no output file), generated hostile inputs are refused, a skinned and morphed asset keeps
+// valid weights and targets, and outputs never overwrite inputs.
+import { test } from 'node:test';
+import assert from 'node:assert/strict';
+import { spawnSync } from 'node:child_process';
+import { existsSync, mkdtempSync, readFileSync, readdirSync, writeFileSync, copyFileSync, statSync } from 'node:fs';
+import { tmpdir } from 'node:os';
+import { join, dirname } from 'node:path';
+import { fileURLToPath } from 'node:url';
+import { validateBytes } from 'gltf-validator';
+import { Document, NodeIO } from '@gltf-transform/core';
+
+const root = join(dirname(fileURLToPath(import.meta.url)), '..', '..');
+// LODKIT_CLI picks another build of the binary (e.g. build/<yours>/lodkit while experimenting).
+const lodkit = process.env.LODKIT_CLI ?? join(root, 'build', 'native', 'lodkit');
+const shared = join(root, '..', 'shared', 'data');
+const haveBinary = existsSync(lodkit);
+const haveShared = existsSync(shared);
+const work = mkdtempSync(join(tmpdir(), 'lodkit-cli-'));
+
+function run(...args) {
+  const result = spawnSync(lodkit, args, { encoding: 'utf8' });
+  return { code: result.status, stdout: result.stdout, stderr: result.stderr };
+}
+
+async function validate(path) {
+  const bytes = new Uint8Array(readFileSync(path));
+  const report = await validateBytes(bytes, { uri: path, maxIssues: 50 });
+  const errors = report.issues.messages.filter((m) => m.severity === 0);
+  return { errors: report.issues.numErrors, detail: errors.map((m) => `${m.code} ${m.pointer ?? ''} ${m.message}`).join('\n') };
+}
+
+const skipBinary = haveBinary ? false : `skipped: ${lodkit} is not built`;
+const skipShared = !haveBinary ? skipBinary : haveShared ? false : `skipped: ${shared} is absent`;
+
+test('every shared glTF asset and mesh gives validator-clean outputs', { skip: skipShared }, async () => {
+  const inputs = [
+    ...readdirSync(join(shared, 'gltf')).map((f) => join(shared, 'gltf', f)),
+    ...readdirSync(join(shared, 'meshes')).map((f) => join(shared, 'meshes', f)),
+  ];
+  for (const input of inputs) {
+    const name = input.split('/').pop().replace(/\.\w+$/, '');
+    for (const output of [join(work, `${name}.lods.glb`), join(work, `${name}.simplified.gltf`)]) {
+      const command = output.endsWith('.glb') ? ['lods', input, '-o', output] : ['simplify', input, '-o', output, '--ratio', '0.25'];
+      const result = run(...command, '--json');
+      assert.equal(result.code, 0, `${command.join(' ')}: ${result.stderr}`);
+      const report = JSON.parse(result.stdout);
+      assert.equal(report.output, output);
+      assert.ok(report.levels.length >= 1);
+      const { errors, detail } = await validate(output);
+      assert.equal(errors, 0, `${output}:\n${detail}`);
+    }
+  }
+});
+
+test('the nodes and shared-vertices layouts validate too', { skip: skipShared }, async () => {
+  const input = join(shared, 'meshes', 'pirate.obj');
+  for (const layout of ['nodes', 'shared-vertices']) {
+    const output = join(work, `pirate.${layout}.glb`);
+    const result = run('lods', input, '-o', output, '--layout', layout, '--levels', '1,0.5,0.2');
+    assert.equal(result.code, 0, result.stderr);
+    const { errors, detail } = await validate(output);
+    assert.equal(errors, 0, detail);
+  }
+});
+
+test('shared bad files: documented outcomes', { skip: skipShared }, () => {
+  const bad = join(shared, 'bad');
+  // [file, exit code, expected stderr fragment, output written?]
+  const outcomes = [
+    ['BoxBadNormals.glb', 0, 'warning: ' + join(bad, 'BoxBadNormals.glb') + ': /meshes/0/primitives/0/attributes/NORMAL: zero-length normals replaced', true],
+    ['BoxWithInfinites.glb', 2, join(bad, 'BoxWithInfinites.glb') + ': /accessors/2: element 0 component 0 is -infinity', false],
+    ['IndexOutOfRange/IndexOutOfRange.gltf', 0, '/meshes/0/primitives/0/indices: dropped 1 of 12 triangles', true],
+    ['IndexOutOfRange/AllIndicesOutOfRange.gltf', 2, '/meshes/0/primitives/0/indices: all 12 triangles', false],
+    ['MissingBin/BoxTextured.gltf', 2, '/buffers/0/uri: cannot open', false],
+    ['NoScene.gltf', 3, 'no triangle meshes to simplify', false],
+  ];
+  for (const [file, code, fragment, written] of outcomes) {
+    const output = join(work, 'bad-' + file.replace(/\//g, '_') + '.glb');
+    const result = run('lods', join(bad, file), '-o', output);
+    assert.equal(result.code, code, `${file}: ${result.stderr}`);
+    assert.ok(result.stderr.includes(fragment), `${file}: ${result.stderr}`);
+    assert.equal(existsSync(output), written, file);
+    if (code !== 0) assert.equal(result.stderr.trim().split('\n').length, 1, `one line: ${result.stderr}`);
+  }
+});
+
+test('generated hostile inputs are refused with one line and no output', { skip: skipBinary }, () => {
+  const square = { asset: { version: '2.0' }, buffers: [{ byteLength: 36, uri: '../../etc/passwd' }] };
+  const cases = [
+    ['traversal.gltf', JSON.stringify(square), "/buffers/0/uri: refused URI '../../etc/passwd'"],
+    ['fileuri.gltf', JSON.stringify({ ...square, buffers: [{ byteLength: 36, uri: 'file:///etc/passwd' }] }), 'URI scheme'],
+    ['deep.gltf', '{"asset":{"version":"2.0"},"extras":' + '['.repeat(100000) + ']'.repeat(100000) + '}', 'JSON nests deeper than 128 levels'],
+    ['truncated.glb', Buffer.concat([Buffer.from('glTF'), Buffer.from([2, 0, 0, 0, 0, 1, 0, 0])]), 'GLB header: truncated'],
+  ];
+  for (const [name, content, fragment] of cases) {
+    const input = join(work, name);
+    writeFileSync(input, content);
+    const output = join(work, name + '.out.glb');
+    const result = run('simplify', input, '-o', output);
+    assert.equal(result.code, 2, `${name}: ${result.stderr}`);
+    assert.ok(result.stderr.includes(`${input}: `) && result.stderr.includes(fragment), `${name}: ${result.stderr}`);
+    assert.equal(existsSync(output), false);
+  }
+});
+
+test('outputs never overwrite the input, nor an existing file without --force', { skip: skipShared }, () => {
+  const input = join(work, 'box-input.glb');
+  copyFileSync(join(shared, 'gltf', 'BoxTextured.glb'), input);
+  const before = readFileSync(input);
+  let result = run('simplify', input, '-o', input, '--force');
+  assert.equal(result.code, 4);
+  assert.match(result.stderr, /refusing to overwrite the input/);
+  assert.deepEqual(readFileSync(input), before);
+  const output = join(work, 'box-existing.glb');
+  writeFileSync(output, 'keep me');
+  result = run('simplify', input, '-o', output);
+  assert.equal(result.code, 4);
+  assert.equal(readFileSync(output, 'utf8'), 'keep me');
+  result = run('simplify', input, '-o', output, '--force');
+  assert.equal(result.code, 0, result.stderr);
+  assert.ok(statSync(output).size > 100);
+  assert.equal(readdirSync(work).filter((f) => f.includes('.tmp-')).length, 0, 'no temporary files left');
+});
+
+test('every command answers --help; bad usage exits 1', { skip: skipBinary }, () => {
+  for (const command of ['simplify', 'lods', 'measure', 'info']) {
+    const result = run(command, '--help');
+    assert.equal(result.code, 0);
+    assert.match(result.stdout, new RegExp(`usage: lodkit ${command}`));
+  }
+  assert.equal(run('--help').code, 0);
+  assert.equal(run('frobnicate').code, 1);
+  assert.equal(run('simplify', 'a.glb').code, 1);
+  assert.equal(run('lods', 'a.glb', '-o', 'b.fbx').code, 1);
+});
+
+test('measure: identical files are 0 apart; a simplified file is measurably apart', { skip: skipShared }, () => {
+  const input = join(shared, 'meshes', 'fandisk.off');
+  let result = run('measure', input, input, '--samples', '20000', '--json');
+  assert.equal(result.code, 0, result.stderr);
+  let report = JSON.parse(result.stdout);
+  // Closest-point arithmetic leaves round-off far below any real deviation.
+  assert.ok(report.rmsDistance < 1e-9 * report.diagonal, `rms ${report.rmsDistance}`);
+  assert.ok(report.maxDistance < 1e-9 * report.diagonal, `max ${report.maxDistance}`);
+  const output = join(work, 'fandisk.simplified.obj');
+  assert.equal(run('simplify', input, '-o', output, '--ratio', '0.1').code, 0);
+  result = run('measure', input, output, '--samples', '20000', '--json');
+  report = JSON.parse(result.stdout);
+  assert.ok(report.rmsDistance > 0 && report.rmsDistance < 0.01 * report.diagonal, JSON.stringify(report));
+  assert.ok(report.hausdorffDistance >= report.rmsDistance);
+});
+
+test('a skinned and morphed asset keeps weights summing to 1, its joints and its targets', { skip: skipBinary }, async () => {
+  // A 9×9 grid skinned to three joints (left half on joints 0/1, right half on 1/2) with one morph target.
+  const document = new Document();
+  const buffer = document.createBuffer();
+  const n = 9;
+  const positions = [], normals = [], joints = [], weights = [], lift = [], indices = [];
+  for (let half = 0; half < 2; half++) {
+    const base = positions.length / 3;
+    for (let i = 0; i < 5; i++) {
+      for (let j = 0; j < n; j++) {
+        const x = (half * 4 + i) / (n - 1), y = j / (n - 1);
+        positions.push(x, y, 0);
+        normals.push(0, 0, 1);
+        const w = half ? (x - 0.5) * 2 : x * 2;
+        weights.push(1 - w, w, 0, 0);
+        joints.push(half, half + 1, 0, 0);
+        lift.push(0, 0, x);
+      }
+    }
+    for (let i = 0; i < 4; i++) {
+      for (let j = 0; j + 1 < n; j++) {
+        const a = base + i * n + j, b = a + n;
+        indices.push(a, b, b + 1, a, b + 1, a + 1);
+      }
+    }
+  }
+  const accessor = (type, array) => document.createAccessor().setType(type).setArray(array).setBuffer(buffer);
+  const target = document.createPrimitiveTarget().setAttribute('POSITION', accessor('VEC3', new Float32Array(lift)));
+  const primitive = document.createPrimitive()
+    .setAttribute('POSITION', accessor('VEC3', new Float32Array(positions)))
+    .setAttribute('NORMAL', accessor('VEC3', new Float32Array(normals)))
+    .setAttribute('JOINTS_0', accessor('VEC4', new Uint16Array(joints)))
+    .setAttribute('WEIGHTS_0', accessor('VEC4', new Float32Array(weights)))
+    .setIndices(accessor('SCALAR', new Uint16Array(indices)))
+    .addTarget(target);
+  const mesh = document.createMesh('skinned').addPrimitive(primitive).setWeights([0]);
+  const jointNodes = [0, 1, 2].map((k) => document.createNode(`joint${k}`).setTranslation([0.5 * k, 0, 0]));
+  const skin = document.createSkin();
+  for (const joint of jointNodes) skin.addJoint(joint);
+  skin.setInverseBindMatrices(accessor('MAT4', new Float32Array([0, 1, 2].flatMap((k) => [1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, -0.5 * k, 0, 0, 1]))));
+  const body = document.createNode('body').setMesh(mesh).setSkin(skin);
+  jointNodes[0].addChild(jointNodes[1]);
+  jointNodes[1].addChild(jointNodes[2]);
+  document.createScene().addChild(body).addChild(jointNodes[0]);
+  const io = new NodeIO();
+  const input = join(work, 'skinned.glb');
+  writeFileSync(input, await io.writeBinary(document));
+
+  const output = join(work, 'skinned.lods.glb');
+  const result = run('lods', input, '-o', output, '--levels', '1,0.5,0.25,0.1');
+  assert.equal(result.code, 0, result.stderr);
+  const { errors, detail } = await validate(output);
+  assert.equal(errors, 0, detail);
+  const written = await io.readBinary(new Uint8Array(readFileSync(output)));
+  const meshes = written.getRoot().listMeshes();
+  assert.equal(meshes.length, 4);
+  for (const level of meshes) {
+    for (const prim of level.listPrimitives()) {
+      const w = prim.getAttribute('WEIGHTS_0').getArray();
+      const j = prim.getAttribute('JOINTS_0').getArray();
+      for (let v = 0; v < w.length / 4; v++) {
+        const sum = w[4 * v] + w[4 * v + 1] + w[4 * v + 2] + w[4 * v + 3];
+        assert.ok(Math.abs(sum - 1) < 1e-6, `weights sum ${sum}`);
+        for (let k = 0; k < 4; k++) assert.ok(j[4 * v + k] <= 2);
+      }
+      assert.equal(prim.listTargets().length, 1);
+      assert.equal(prim.listTargets()[0].getAttribute('POSITION').getCount(), prim.getAttribute('POSITION').getCount());
+    }
+  }
+  assert.equal(written.getRoot().listSkins().length, 1);
+});
