@@ -23,6 +23,7 @@
 
 #include "lodkit/measure.h"
 #include "off_reader.h"
+#include "test_meshes.h"
 
 namespace {
 
@@ -59,26 +60,10 @@ lodkit::IndexedMesh simplifyWithMeshoptimizer(const lodkit::IndexedMesh& mesh, d
 }
 
 lodkit::IndexedMesh displaceAlongNormals(const lodkit::IndexedMesh& mesh, double distance) {
-  std::vector<double> normals(mesh.positions.size(), 0.0);
-  for (size_t face = 0; face < mesh.indices.size() / 3; ++face) {
-    const float* a = &mesh.positions[3 * mesh.indices[3 * face]];
-    const float* b = &mesh.positions[3 * mesh.indices[3 * face + 1]];
-    const float* c = &mesh.positions[3 * mesh.indices[3 * face + 2]];
-    const double ab[3] = {double(b[0]) - a[0], double(b[1]) - a[1], double(b[2]) - a[2]};
-    const double ac[3] = {double(c[0]) - a[0], double(c[1]) - a[1], double(c[2]) - a[2]};
-    const double n[3] = {ab[1] * ac[2] - ab[2] * ac[1], ab[2] * ac[0] - ab[0] * ac[2],
-                         ab[0] * ac[1] - ab[1] * ac[0]};
-    for (int corner = 0; corner < 3; ++corner)
-      for (int axis = 0; axis < 3; ++axis) normals[3 * mesh.indices[3 * face + corner] + axis] += n[axis];
-  }
+  const std::vector<double> normals = lodkit::test::vertexNormals(mesh);
   lodkit::IndexedMesh displaced = mesh;
-  for (size_t vertex = 0; vertex < mesh.vertexCount(); ++vertex) {
-    const double* n = &normals[3 * vertex];
-    const double length = std::sqrt(n[0] * n[0] + n[1] * n[1] + n[2] * n[2]);
-    if (length > 0.0)
-      for (int axis = 0; axis < 3; ++axis)
-        displaced.positions[3 * vertex + axis] += static_cast<float>(distance * n[axis] / length);
-  }
+  for (size_t i = 0; i < mesh.positions.size(); ++i)
+    displaced.positions[i] += static_cast<float>(distance * normals[i]);
   return displaced;
 }
 
