@@ -28,10 +28,12 @@ struct TriangleBvh {
 };
 
 // Builds the hierarchy over faceCount triangles (indices[3f..3f+2] into xyz-packed positions; the
-// caller has checked the indices). Splits by the surface-area heuristic over 16 centroid bins per axis;
-// leaves hold at most 8 triangles. Below a depth of 40, or when centroids cannot be separated, a node
-// is halved by count instead, which bounds the depth by 40 + 32 (see kBvhStackSize).
-// Memory: about 36 + 4 bytes per triangle plus 32 bytes per node (≤ 2 nodes per triangle).
+// caller has checked the indices). Splits by the surface-area heuristic over 16 centroid bins along
+// the longest centroid axis; leaves hold at most 8 triangles. From a depth of 40 on, or when centroids
+// cannot be separated, a node is halved by count instead, which bounds the depth by 40 + 32 (the
+// traversal stack, kBvhStackSize in bvh.cpp, holds 80). Memory: 36 + 4 bytes per triangle plus 32
+// bytes per node (about 1.2 nodes per triangle on scanned meshes, at most 2), and 40 bytes per
+// triangle while building.
 void buildTriangleBvh(const float* positions, const uint32_t* indices, size_t faceCount, TriangleBvh* bvh);
 
 struct ClosestPoint {
