@@ -82,5 +82,39 @@ TEST_CASE("reordering faces and vertices of the bunny changes nothing but the la
   CHECK(result.maxDistance <= 1e-12);
 }
 
+TEST_CASE("swapping the meshes gives the same figures within sampling noise") {
+  const std::string path = lodkit::test::sharedData("meshes/bunny00.off");
+  if (path.empty()) return;
+  IndexedMesh bunny;
+  REQUIRE(lodkit::test::readOff(path, &bunny));
+
+  // Each vertex moved along its normal by its own amount in [0, 2δ) (a fixed pseudo-random sequence),
+  // so the two one-sided distributions differ and neither is trivial.
+  MeasureOptions options;
+  options.samples = 300000;
+  const double delta = 1e-3 * measureDeviation(bunny, bunny, options).diagonal;
+  const std::vector<double> normals = lodkit::test::vertexNormals(bunny);
+  IndexedMesh bumpy = bunny;
+  uint64_t state = 12345;
+  for (size_t vertex = 0; vertex < bunny.vertexCount(); ++vertex) {
+    state = state * 6364136223846793005ull + 1442695040888963407ull;  // Knuth's MMIX LCG
+    const double amount = 2.0 * delta * static_cast<double>(state >> 11) * 0x1.0p-53;
+    for (int axis = 0; axis < 3; ++axis)
+      bumpy.positions[3 * vertex + axis] += static_cast<float>(amount * normals[3 * vertex + axis]);
+  }
+
+  const MeasureResult forward = measureDeviation(bunny, bumpy, options);
+  const MeasureResult backward = measureDeviation(bumpy, bunny, options);
+  REQUIRE(forward.status.ok());
+  REQUIRE(backward.status.ok());
+  // Independent samples of the same two distributions: σ of an rms estimate from 3·10⁵ samples of a
+  // spread-out distribution is well under 0.5 %.
+  CHECK(backward.rmsDistance == doctest::Approx(forward.rmsDistance).epsilon(0.01));
+  CHECK(backward.simplifiedToOriginal.rms == doctest::Approx(forward.originalToSimplified.rms).epsilon(0.01));
+  CHECK(backward.originalToSimplified.rms == doctest::Approx(forward.simplifiedToOriginal.rms).epsilon(0.01));
+  CHECK(forward.maxDistance <= 2.0 * delta * (1.0 + 1e-6));
+  CHECK(backward.maxDistance <= 2.0 * delta * (1.0 + 1e-6));
+}
+
 }  // namespace
 }  // namespace lodkit

@@ -245,6 +245,40 @@ TEST_CASE("two runs with the same seed are bit-identical; another seed differs a
   CHECK(third.attributes[0].rms == doctest::Approx(first.attributes[0].rms).epsilon(0.02));
 }
 
+TEST_CASE("combined figures are exact functions of the one-sided ones, on random soups") {
+  // Two unrelated soups of random triangles (a tiny LCG fills the cube [0, 1]³): nothing geometric
+  // is known, but with equal sample counts rms² is the mean of the one-sided rms², the max is the
+  // larger one-sided max, and every figure is finite.
+  uint64_t state = 99;
+  auto nextCoordinate = [&state]() {
+    state = state * 6364136223846793005ull + 1442695040888963407ull;
+    return static_cast<float>(static_cast<double>(state >> 40) * 0x1.0p-24);
+  };
+  auto soup = [&](size_t faceCount) {
+    IndexedMesh mesh;
+    for (size_t corner = 0; corner < 3 * faceCount; ++corner) {
+      for (int axis = 0; axis < 3; ++axis) mesh.positions.push_back(nextCoordinate());
+      mesh.indices.push_back(static_cast<uint32_t>(corner));
+    }
+    return mesh;
+  };
+  const IndexedMesh a = soup(500);
+  const IndexedMesh b = soup(300);
+  const MeasureResult result = measureDeviation(a, b, fewSamples(50000));
+  REQUIRE(result.status.ok());
+  const double forward = result.originalToSimplified.rms;
+  const double backward = result.simplifiedToOriginal.rms;
+  CHECK(std::isfinite(result.rmsDistance));
+  CHECK(result.rmsDistance > 0.0);
+  CHECK(result.rmsDistance ==
+        doctest::Approx(std::sqrt((forward * forward + backward * backward) / 2.0)).epsilon(1e-12));
+  CHECK(result.maxDistance == std::max(result.originalToSimplified.max, result.simplifiedToOriginal.max));
+  CHECK(result.hausdorffDistance == result.maxDistance);
+  CHECK(result.originalToSimplified.rms <= result.originalToSimplified.max);
+  CHECK(result.simplifiedToOriginal.rms <= result.simplifiedToOriginal.max);
+  CHECK(result.relativeMaxDistance == result.maxDistance / result.diagonal);
+}
+
 TEST_CASE("schemas that differ are refused with a message naming the group") {
   const AttributeSchema colour = schemaOf({makeAttributeGroup(AttributeKind::Color, 3)});
   const AttributeSchema rgba = schemaOf({makeAttributeGroup(AttributeKind::Color, 4)});
