@@ -2,12 +2,14 @@
 // same call (same indices, positions, target index count and target error, options 0):
 //   - the index buffer is valid and refers to the caller's vertices (no index out of range, no triangle
 //     repeating a vertex);
-//   - it reaches the target like meshoptimizer does: at most 5 % more triangles than meshopt_simplify;
+//   - it reaches the target like meshoptimizer does: at most 5 % more triangles than meshopt_simplify
+//     (or the target count itself, when meshoptimizer overshoots it);
 //   - its measured geometric error (two-sided sampled distance, lodkit/measure.h) is no worse than
 //     meshopt_simplify's, for lodkit_simplify and lodkit_simplifyWithAttributes without attributes
 //     (the attribute comparison needs meshoptimizer 1.x: see capi_drop_in_figures and the README).
 #include <doctest/doctest.h>
 
+#include <algorithm>
 #include <string>
 
 #include "parity_support.h"
@@ -33,11 +35,12 @@ void checkMesh(const std::string& relative) {
     REQUIRE(reference.valid);
     for (Simplifier ours : {Simplifier::LodkitSimplify, Simplifier::LodkitSimplifyWithAttributes}) {
       ParityRun run = runParity(mesh, ours, target, kUnboundedError, 0.0f, kSamples);
-      INFO(mesh.name << " ratio " << ratio << " " << simplifierName(ours) << ": " << run.triangles() << " triangles (meshopt "
+      INFO(mesh.name << " ratio " << ratio << " " << std::string(simplifierName(ours)) << ": " << run.triangles() << " triangles (meshopt "
                      << reference.triangles() << "), rms " << run.rmsDistance << " (meshopt " << reference.rmsDistance
                      << "), max " << run.maxDistance << " (meshopt " << reference.maxDistance << ")");
       CHECK(run.valid);
-      CHECK(double(run.triangles()) <= 1.05 * double(reference.triangles()));
+      // Reaching the target itself is never worse than meshoptimizer, which may overshoot it.
+      CHECK(double(run.triangles()) <= std::max(double(target / 3), 1.05 * double(reference.triangles())));
       CHECK(run.rmsDistance <= reference.rmsDistance);
       CHECK(run.resultError >= 0.0f);
     }

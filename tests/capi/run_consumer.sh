@@ -7,12 +7,12 @@ build=$1 source=$2 work=$3 cc=$4
 rm -rf "$work"
 prefix=$work/prefix
 cmake --install "$build" --component lodkit --prefix "$prefix" >/dev/null
-for file in include/lodkit.h lib/liblodkit.a lib/cmake/lodkit/lodkitConfig.cmake lib/pkgconfig/lodkit.pc; do
-  found=$(ls -d "$prefix"/$file "$prefix"/lib/*/"${file#lib/}" 2>/dev/null | head -1 || true)
-  if [ -z "$found" ]; then echo "FAIL: the install has no $file"; exit 1; fi
+pc=$(find "$prefix" -name lodkit.pc | head -1)
+if [ -z "$pc" ]; then echo "FAIL: the install has no lodkit.pc"; exit 1; fi
+libdir=$(dirname "$(dirname "$pc")")
+for file in "$prefix/include/lodkit.h" "$libdir/liblodkit.a" "$libdir/liblodkit.so" "$libdir/cmake/lodkit/lodkitConfig.cmake"; do
+  if [ ! -e "$file" ]; then echo "FAIL: the install has no $file"; exit 1; fi
 done
-ls "$prefix"/lib*/liblodkit.so* "$prefix"/lib/*/liblodkit.so* 2>/dev/null | head -1 | grep -q . ||
-  { echo "FAIL: the install has no liblodkit.so"; exit 1; }
 
 cmake -S "$source" -B "$work/build" -DCMAKE_PREFIX_PATH="$prefix" -DCMAKE_C_COMPILER="$cc" >/dev/null
 cmake --build "$work/build" >/dev/null
@@ -22,8 +22,10 @@ if ldd "$work/build/consumer_static" | grep -q liblodkit; then
   echo "FAIL: consumer_static loads liblodkit.so"; exit 1
 fi
 
-pcdir=$(dirname "$(ls "$prefix"/lib*/pkgconfig/lodkit.pc "$prefix"/lib/*/pkgconfig/lodkit.pc 2>/dev/null | head -1)")
-export PKG_CONFIG_PATH=$pcdir
+export PKG_CONFIG_PATH=$libdir/pkgconfig
 "$cc" "$source/main.c" -o "$work/consumer_pkgconfig" $(pkg-config --cflags --libs lodkit)
 LD_LIBRARY_PATH=$(pkg-config --variable=libdir lodkit) "$work/consumer_pkgconfig"
+"$cc" "$source/main.c" -o "$work/consumer_pkgconfig_static" -static-libgcc $(pkg-config --cflags lodkit) \
+  "$libdir/liblodkit.a" $(pkg-config --static --libs-only-l lodkit | sed 's/-llodkit//')
+"$work/consumer_pkgconfig_static"
 echo "ok: installed package consumed through find_package (shared, static) and pkg-config"
