@@ -42,3 +42,6 @@ if(TARGET lodkit_swap_meshopt)
             $<TARGET_FILE:lodkit_swap_meshopt>)
   set_tests_properties(capi_example_swap_meshopt PROPERTIES SKIP_RETURN_CODE 77)
 endif()
+
+find_package(Threads REQUIRED)
+lodkit_add_test(capi_threads SOURCES threads_test.cpp LIBS lodkit_shared Threads::Threads)
