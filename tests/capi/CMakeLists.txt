@@ -21,6 +21,9 @@ target_link_libraries(capi_parity_support PUBLIC lodkit_shared lodkit_pipeline $
 lodkit_add_test(capi_drop_in_parity SOURCES drop_in_parity_test.cpp LIBS capi_parity_support)
 add_executable(capi_drop_in_figures drop_in_figures.cpp)
 target_link_libraries(capi_drop_in_figures PRIVATE capi_parity_support)
+# Run by drop_in_attributes.test.mjs (node's test runner) to compare with npm meshoptimizer 1.x.
+add_executable(capi_drop_in_tool drop_in_tool.cpp)
+target_link_libraries(capi_drop_in_tool PRIVATE capi_parity_support)
 
 add_test(NAME capi_exported_symbols
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/check_exported_symbols.sh $<TARGET_FILE:lodkit_shared>)

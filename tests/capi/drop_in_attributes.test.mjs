@@ -1,0 +1,74 @@
+// drop_in_attributes.test.mjs — lodkit_simplifyWithAttributes against npm meshoptimizer 1.x's
+// simplifyWithAttributes on the same call (same indices, positions, normals as attributes, weights,
+// target index count, target error, no flags), on the shared meshes. Node cannot load liblodkit, so the
+// native side runs as a program (capi_drop_in_tool, built with the C++ tests); both index buffers are
+// measured by the same native measure (lodkit/measure.h: two-sided sampled distance, normal deviation).
+// Asserted: our index buffer is valid, reaches the target like meshoptimizer (within 5 % of its
+// triangles, or the target itself), and its normal deviation is no worse. The geometric distances are
+// printed alongside (with attributes in the metric both trade geometry for shading).
+import { test } from 'node:test';
+import assert from 'node:assert/strict';
+import { execFileSync } from 'node:child_process';
+import { existsSync, mkdtempSync, readFileSync, writeFileSync, rmSync } from 'node:fs';
+import { tmpdir } from 'node:os';
+import { join, dirname, resolve } from 'node:path';
+import { fileURLToPath } from 'node:url';
+import { MeshoptSimplifier } from 'meshoptimizer';
+
+const root = resolve(dirname(fileURLToPath(import.meta.url)), '../..');
+const tool = join(process.env.LODKIT_NATIVE_BUILD ?? join(root, 'build/native'), 'tests/capi/capi_drop_in_tool');
+const meshes = join(root, '../shared/data/meshes');
+const normalWeight = 1.0; // meshoptimizer's README guidance for normals, as Godot uses it
+const targetError = 1.0; // the whole extent: only the target count stops either simplifier
+
+function runTool(...args) {
+  return execFileSync(tool, args, { encoding: 'utf8', maxBuffer: 1 << 26 });
+}
+
+function readArray(path, Type) {
+  const bytes = readFileSync(path);
+  return new Type(bytes.buffer, bytes.byteOffset, bytes.byteLength / Type.BYTES_PER_ELEMENT);
+}
+
+for (const name of ['cow.off', 'fandisk.off', 'bunny00.off']) {
+  test(`drop-in with normals vs meshoptimizer ${name}`, async (t) => {
+    const file = join(meshes, name);
+    if (!existsSync(tool)) return t.skip(`${tool} is absent (build the C++ tests first)`);
+    if (!existsSync(file)) return t.skip(`${file} is absent`);
+    await MeshoptSimplifier.ready;
+    const dir = mkdtempSync(join(tmpdir(), 'lodkit-dropin-'));
+    try {
+      runTool('export', file, dir);
+      const positions = readArray(join(dir, 'positions.f32'), Float32Array);
+      const normals = readArray(join(dir, 'normals.f32'), Float32Array);
+      const indices = readArray(join(dir, 'indices.u32'), Uint32Array);
+      const problems = [];
+      for (const ratio of [0.5, 0.1, 0.02]) {
+        const target = Math.floor((indices.length / 3) * ratio) * 3;
+        const [theirs, theirError] = MeshoptSimplifier.simplifyWithAttributes(indices, positions, 3, normals, 3,
+          [normalWeight, normalWeight, normalWeight], null, target, targetError, []);
+        writeFileSync(join(dir, 'meshopt.u32'), Buffer.from(theirs.buffer, theirs.byteOffset, theirs.byteLength));
+        const call = JSON.parse(runTool('simplify', file, String(target), String(targetError), String(normalWeight),
+          join(dir, 'lodkit.u32')));
+        const reference = JSON.parse(runTool('measure', file, join(dir, 'meshopt.u32'), '200000'));
+        const ours = JSON.parse(runTool('measure', file, join(dir, 'lodkit.u32'), '200000'));
+        t.diagnostic(`${name} ratio ${ratio}: lodkit ${ours.indices / 3} tris, normal rms ${ours.normalRms?.toFixed(5)}` +
+          ` (${ours.normalMeanAngleDegrees?.toFixed(2)}°), distance rms ${ours.rmsDistance?.toExponential(3)},` +
+          ` result_error ${call.resultError.toFixed(5)};` +
+          ` meshopt ${reference.indices / 3} tris, normal rms ${reference.normalRms.toFixed(5)}` +
+          ` (${reference.normalMeanAngleDegrees.toFixed(2)}°), distance rms ${reference.rmsDistance.toExponential(3)},` +
+          ` result_error ${theirError.toFixed(5)}`);
+        if (!ours.valid) problems.push(`ratio ${ratio}: lodkit's index buffer is invalid`);
+        if (!(ours.indices / 3 <= Math.max(target / 3, 1.05 * (reference.indices / 3)))) {
+          problems.push(`ratio ${ratio}: ${ours.indices / 3} triangles, meshopt ${reference.indices / 3}`);
+        }
+        if (!(ours.normalRms <= reference.normalRms)) {
+          problems.push(`ratio ${ratio}: normal rms ${ours.normalRms} > meshopt's ${reference.normalRms}`);
+        }
+      }
+      assert.deepEqual(problems, [], `${name}: ${problems.join('; ')}`);
+    } finally {
+      rmSync(dir, { recursive: true, force: true });
+    }
+  });
+}
