@@ -3,6 +3,7 @@
 // Exit codes: 0 success, 1 bad command line, 2 unreadable or invalid input, 3 simplification or
 // measurement failed, 4 the output could not be written (or exists and --force was not given).
 // Errors are one line on stderr: "lodkit: <file>: <JSON pointer or line>: <what>".
+#include <sys/stat.h>
 #include <unistd.h>
 
 #include <chrono>
@@ -10,11 +11,9 @@
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
-#include <string>
-#include <sys/stat.h>
-#include <vector>
-
 #include <nlohmann/json.hpp>
+#include <string>
+#include <vector>
 
 #include "lodkit/asset.h"
 #include "lodkit/measure.h"
@@ -45,7 +44,7 @@ const char* const kSimplifyOptionsHelp =
     "  --weight K=V,...            attribute weights α, K in normal, color, uv, tangent, weight, morph\n"
     "  --overdraw                  also optimize for overdraw (meshopt_optimizeOverdraw)\n"
     "  --samples N                 error-measure samples per level (default 4 per face, 10k..250k)\n"
-    "  --force                     overwrite OUT if it exists (never the input)\n"
+    "  --force                     overwrite OUT if it exists (even the input: it is read first)\n"
     "  --json                      print a JSON report on stdout\n";
 
 const char* const kSimplifyHelp =
@@ -76,18 +75,22 @@ struct Arguments {
   std::vector<std::string> positional;
   std::vector<std::pair<std::string, std::string>> options;  // name → value ("" for flags)
   bool has(const std::string& name) const {
-    for (const auto& option : options) if (option.first == name) return true;
+    for (const auto& option : options)
+      if (option.first == name) return true;
     return false;
   }
   std::string value(const std::string& name, const std::string& fallback = "") const {
-    for (const auto& option : options) if (option.first == name) return option.second;
+    for (const auto& option : options)
+      if (option.first == name) return option.second;
     return fallback;
   }
 };
 
 bool isFlag(const std::string& name) {
-  static const char* const kFlags[] = {"--help", "-h", "--no-memoryless", "--no-volume", "--overdraw", "--force", "--json"};
-  for (const char* flag : kFlags) if (name == flag) return true;
+  static const char* const kFlags[] = {"--help",     "-h",      "--no-memoryless", "--no-volume",
+                                       "--overdraw", "--force", "--json"};
+  for (const char* flag : kFlags)
+    if (name == flag) return true;
   return false;
 }
 
@@ -120,7 +123,9 @@ bool parseList(const std::string& text, std::vector<double>* out) {
   while (start <= text.size()) {
     size_t comma = text.find(',', start);
     double value;
-    if (!parseNumber(text.substr(start, comma == std::string::npos ? std::string::npos : comma - start), &value)) return false;
+    if (!parseNumber(text.substr(start, comma == std::string::npos ? std::string::npos : comma - start),
+                     &value))
+      return false;
     out->push_back(value);
     if (comma == std::string::npos) break;
     start = comma + 1;
@@ -131,20 +136,28 @@ bool parseList(const std::string& text, std::vector<double>* out) {
 // Options shared by simplify and lods; returns "" or the problem.
 std::string parseSimplifyOptions(const Arguments& arguments, LodOptions* options) {
   std::string metric = arguments.value("--metric", "hoppe99");
-  if (metric == "hoppe99") options->simplify.metric = Metric::Hoppe99;
-  else if (metric == "gh98") options->simplify.metric = Metric::GH98;
-  else if (metric == "gh97") options->simplify.metric = Metric::GH97;
-  else return "--metric must be hoppe99, gh98 or gh97, not '" + metric + "'";
+  if (metric == "hoppe99")
+    options->simplify.metric = Metric::Hoppe99;
+  else if (metric == "gh98")
+    options->simplify.metric = Metric::GH98;
+  else if (metric == "gh97")
+    options->simplify.metric = Metric::GH97;
+  else
+    return "--metric must be hoppe99, gh98 or gh97, not '" + metric + "'";
   options->simplify.memoryless = !arguments.has("--no-memoryless");
   options->simplify.preserveVolume = !arguments.has("--no-volume");
   std::string placement = arguments.value("--placement", "optimal");
-  if (placement == "optimal") options->simplify.placement = Placement::Optimal;
-  else if (placement == "endpoints") options->simplify.placement = Placement::Endpoints;
-  else return "--placement must be optimal or endpoints";
+  if (placement == "optimal")
+    options->simplify.placement = Placement::Optimal;
+  else if (placement == "endpoints")
+    options->simplify.placement = Placement::Endpoints;
+  else
+    return "--placement must be optimal or endpoints";
   options->optimizeOverdraw = arguments.has("--overdraw");
   if (arguments.has("--samples")) {
     double samples;
-    if (!parseNumber(arguments.value("--samples"), &samples) || samples < 1) return "--samples must be a positive number";
+    if (!parseNumber(arguments.value("--samples"), &samples) || samples < 1)
+      return "--samples must be a positive number";
     options->measureSamples = size_t(samples);
   }
   std::string weights = arguments.value("--weight");
@@ -158,13 +171,20 @@ std::string parseSimplifyOptions(const Arguments& arguments, LodOptions* options
       return "--weight expects KIND=VALUE pairs with VALUE >= 0, got '" + pair + "'";
     }
     std::string kind = pair.substr(0, equals);
-    if (kind == "normal") options->weights.normal = float(value);
-    else if (kind == "color") options->weights.color = float(value);
-    else if (kind == "uv" || kind == "texcoord") options->weights.texcoord = float(value);
-    else if (kind == "tangent") options->weights.tangent = float(value);
-    else if (kind == "weight") options->weights.weight = float(value);
-    else if (kind == "morph") options->weights.morph = float(value);
-    else return "--weight: unknown kind '" + kind + "'";
+    if (kind == "normal")
+      options->weights.normal = float(value);
+    else if (kind == "color")
+      options->weights.color = float(value);
+    else if (kind == "uv" || kind == "texcoord")
+      options->weights.texcoord = float(value);
+    else if (kind == "tangent")
+      options->weights.tangent = float(value);
+    else if (kind == "weight")
+      options->weights.weight = float(value);
+    else if (kind == "morph")
+      options->weights.morph = float(value);
+    else
+      return "--weight: unknown kind '" + kind + "'";
     if (comma == std::string::npos) break;
     start = comma + 1;
   }
@@ -173,7 +193,8 @@ std::string parseSimplifyOptions(const Arguments& arguments, LodOptions* options
 
 bool sameFile(const std::string& a, const std::string& b) {
   struct stat sa, sb;
-  return stat(a.c_str(), &sa) == 0 && stat(b.c_str(), &sb) == 0 && sa.st_dev == sb.st_dev && sa.st_ino == sb.st_ino;
+  return stat(a.c_str(), &sa) == 0 && stat(b.c_str(), &sb) == 0 && sa.st_dev == sb.st_dev &&
+         sa.st_ino == sb.st_ino;
 }
 
 bool showProgress(size_t mesh, size_t meshCount, double fraction, void*) {
@@ -192,25 +213,36 @@ int readInput(const std::string& path, Asset* asset) {
 }
 
 Json levelJson(const LevelReport& report, size_t level) {
-  return {{"level", level}, {"triangles", report.triangles}, {"vertices", report.vertices},
-          {"targetRatio", report.targetRatio}, {"simplifierError", report.simplifierError},
-          {"rmsError", report.rmsError}, {"maxError", report.maxError}, {"relativeRmsError", report.relativeRmsError},
-          {"acmrBefore", report.acmrBefore}, {"acmrAfter", report.acmrAfter}, {"seconds", report.seconds},
+  return {{"level", level},
+          {"triangles", report.triangles},
+          {"vertices", report.vertices},
+          {"targetRatio", report.targetRatio},
+          {"simplifierError", report.simplifierError},
+          {"rmsError", report.rmsError},
+          {"maxError", report.maxError},
+          {"relativeRmsError", report.relativeRmsError},
+          {"acmrBefore", report.acmrBefore},
+          {"acmrAfter", report.acmrAfter},
+          {"seconds", report.seconds},
           {"screenCoverage", report.screenCoverage}};
 }
 
 // simplify and lods: read, build, write atomically, report.
 int runChain(const Arguments& arguments, bool lodsCommand) {
   if (arguments.positional.size() != 1 || !arguments.has("--output")) {
-    return fail(kUsage, std::string("expected one input and -o OUT (see lodkit ") + (lodsCommand ? "lods" : "simplify") + " --help)");
+    return fail(kUsage, std::string("expected one input and -o OUT (see lodkit ") +
+                            (lodsCommand ? "lods" : "simplify") + " --help)");
   }
   std::string input = arguments.positional[0], output = arguments.value("--output");
   OutputFormat format;
-  if (!outputFormatFromPath(output, &format)) return fail(kUsage, output + ": output must end in .glb, .gltf or .obj");
-  if (sameFile(input, output)) return fail(kOutput, output + ": refusing to overwrite the input");
+  if (!outputFormatFromPath(output, &format))
+    return fail(kUsage, output + ": output must end in .glb, .gltf or .obj");
+  // The input is read whole before anything is written, and the output replaces the file atomically,
+  // so even overwriting the input with --force can never leave it half-written.
   struct stat existing;
   if (stat(output.c_str(), &existing) == 0 && !arguments.has("--force")) {
-    return fail(kOutput, output + ": exists (use --force to overwrite)");
+    return fail(kOutput, output + (sameFile(input, output) ? ": is the input (use --force to overwrite it)"
+                                                           : ": exists (use --force to overwrite)"));
   }
   LodOptions options;
   std::string problem = parseSimplifyOptions(arguments, &options);
@@ -226,8 +258,10 @@ int runChain(const Arguments& arguments, bool lodsCommand) {
       return fail(kUsage, "--errors expects comma-separated numbers");
     }
     std::string layout = arguments.value("--layout", "msft_lod");
-    if (layout == "msft_lod") options.layout = LodLayout::MsftLod;
-    else if (layout == "nodes") options.layout = LodLayout::Nodes;
+    if (layout == "msft_lod")
+      options.layout = LodLayout::MsftLod;
+    else if (layout == "nodes")
+      options.layout = LodLayout::Nodes;
     else if (layout == "shared-vertices") {
       options.layout = LodLayout::SharedVertices;
       if (!arguments.has("--placement")) options.simplify.placement = Placement::Endpoints;
@@ -236,25 +270,29 @@ int runChain(const Arguments& arguments, bool lodsCommand) {
     }
   } else {
     double ratio = 0.5;
-    if (arguments.has("--ratio") && (!parseNumber(arguments.value("--ratio"), &ratio) || ratio <= 0 || ratio > 1)) {
+    if (arguments.has("--ratio") &&
+        (!parseNumber(arguments.value("--ratio"), &ratio) || ratio <= 0 || ratio > 1)) {
       return fail(kUsage, "--ratio must be in (0, 1]");
     }
     if (arguments.has("--faces")) {
       double faces;
       size_t total = 0;
       for (const Mesh& mesh : asset.meshes) total += mesh.triangleCount();
-      if (!parseNumber(arguments.value("--faces"), &faces) || faces < 1) return fail(kUsage, "--faces must be at least 1");
+      if (!parseNumber(arguments.value("--faces"), &faces) || faces < 1)
+        return fail(kUsage, "--faces must be at least 1");
       ratio = total ? std::min(1.0, faces / double(total)) : 1.0;
     }
     options.ratios = {ratio};
     if (arguments.has("--error")) {
       double error;
-      if (!parseNumber(arguments.value("--error"), &error) || error < 0) return fail(kUsage, "--error must be >= 0");
+      if (!parseNumber(arguments.value("--error"), &error) || error < 0)
+        return fail(kUsage, "--error must be >= 0");
       options.simplify.maxError = error;
       if (!arguments.has("--ratio") && !arguments.has("--faces")) options.ratios = {1e-9};
     }
   }
-  for (const std::string& warning : asset.warnings) std::fprintf(stderr, "lodkit: warning: %s\n", warning.c_str());
+  for (const std::string& warning : asset.warnings)
+    std::fprintf(stderr, "lodkit: warning: %s\n", warning.c_str());
   bool progress = isatty(2) != 0;
   std::vector<MeshLods> lods;
   auto start = std::chrono::steady_clock::now();
@@ -293,33 +331,41 @@ int runChain(const Arguments& arguments, bool lodsCommand) {
   }
   for (const MeshLods& chain : lods) {
     Json reports = Json::array();
-    for (size_t level = 0; level < chain.reports.size(); ++level) reports.push_back(levelJson(chain.reports[level], level));
-    meshes.push_back({{"mesh", chain.mesh}, {"name", asset.meshes[size_t(chain.mesh)].name},
-                      {"boundingRadius", chain.boundingRadius}, {"levels", reports}});
+    for (size_t level = 0; level < chain.reports.size(); ++level)
+      reports.push_back(levelJson(chain.reports[level], level));
+    meshes.push_back({{"mesh", chain.mesh},
+                      {"name", asset.meshes[size_t(chain.mesh)].name},
+                      {"boundingRadius", chain.boundingRadius},
+                      {"levels", reports}});
   }
   if (arguments.has("--json")) {
-    Json report = {{"input", input}, {"output", output}, {"outputBytes", bytes.size()}, {"seconds", seconds},
-                   {"warnings", asset.warnings}, {"levels", levels}, {"meshes", meshes}};
+    Json report = {{"input", input},     {"output", output},           {"outputBytes", bytes.size()},
+                   {"seconds", seconds}, {"warnings", asset.warnings}, {"levels", levels},
+                   {"meshes", meshes}};
     std::printf("%s\n", report.dump(2, ' ', false, Json::error_handler_t::replace).c_str());
     return kOk;
   }
   std::printf("%s -> %s (%zu bytes, %.2f s)\n", input.c_str(), output.c_str(), bytes.size(), seconds);
-  std::printf("level  triangles   vertices  max error    rms error  rel. rms   ACMR before  after    time s\n");
+  std::printf(
+      "level  triangles   vertices  max error    rms error  rel. rms   ACMR before  after    time s\n");
   for (const Json& level : levels) {
     std::printf("%5d %10zu %10zu %10.4g %12.4g %9.3g %12.3f %6.3f %9.3f\n", level["level"].get<int>(),
-                level["triangles"].get<size_t>(), level["vertices"].get<size_t>(), level["maxError"].get<double>(),
-                level["rmsError"].get<double>(), level["relativeRmsError"].get<double>(), level["acmrBefore"].get<double>(),
+                level["triangles"].get<size_t>(), level["vertices"].get<size_t>(),
+                level["maxError"].get<double>(), level["rmsError"].get<double>(),
+                level["relativeRmsError"].get<double>(), level["acmrBefore"].get<double>(),
                 level["acmrAfter"].get<double>(), level["seconds"].get<double>());
   }
   return kOk;
 }
 
 int runMeasure(const Arguments& arguments) {
-  if (arguments.positional.size() != 2) return fail(kUsage, "expected ORIGINAL and SIMPLIFIED (see lodkit measure --help)");
+  if (arguments.positional.size() != 2)
+    return fail(kUsage, "expected ORIGINAL and SIMPLIFIED (see lodkit measure --help)");
   MeasureOptions options;
   if (arguments.has("--samples")) {
     double samples;
-    if (!parseNumber(arguments.value("--samples"), &samples) || samples < 1) return fail(kUsage, "--samples must be a positive number");
+    if (!parseNumber(arguments.value("--samples"), &samples) || samples < 1)
+      return fail(kUsage, "--samples must be a positive number");
     options.samples = size_t(samples);
   }
   Asset a, b;
@@ -332,8 +378,10 @@ int runMeasure(const Arguments& arguments) {
   Json attributes = Json::array();
   for (size_t g = 0; g < result.attributes.size(); ++g) {
     const AttributeDeviation& deviation = result.attributes[g];
-    Json entry = {{"semantic", g < semantics.size() ? semantics[g] : ""}, {"kind", attributeKindName(deviation.kind)},
-                  {"rms", deviation.rms}, {"max", deviation.max}};
+    Json entry = {{"semantic", g < semantics.size() ? semantics[g] : ""},
+                  {"kind", attributeKindName(deviation.kind)},
+                  {"rms", deviation.rms},
+                  {"max", deviation.max}};
     if (deviation.kind == AttributeKind::Normal || deviation.kind == AttributeKind::Tangent) {
       entry["meanAngleDegrees"] = deviation.meanAngleDegrees;
       entry["maxAngleDegrees"] = deviation.maxAngleDegrees;
@@ -341,23 +389,33 @@ int runMeasure(const Arguments& arguments) {
     attributes.push_back(entry);
   }
   if (arguments.has("--json")) {
-    Json report = {{"original", arguments.positional[0]}, {"simplified", arguments.positional[1]},
-                   {"samples", options.samples}, {"rmsDistance", result.rmsDistance}, {"maxDistance", result.maxDistance},
-                   {"relativeRmsDistance", result.relativeRmsDistance}, {"relativeMaxDistance", result.relativeMaxDistance},
-                   {"hausdorffDistance", result.hausdorffDistance}, {"diagonal", result.diagonal},
-                   {"originalToSimplified", {{"rms", result.originalToSimplified.rms}, {"max", result.originalToSimplified.max}}},
-                   {"simplifiedToOriginal", {{"rms", result.simplifiedToOriginal.rms}, {"max", result.simplifiedToOriginal.max}}},
+    Json report = {{"original", arguments.positional[0]},
+                   {"simplified", arguments.positional[1]},
+                   {"samples", options.samples},
+                   {"rmsDistance", result.rmsDistance},
+                   {"maxDistance", result.maxDistance},
+                   {"relativeRmsDistance", result.relativeRmsDistance},
+                   {"relativeMaxDistance", result.relativeMaxDistance},
+                   {"hausdorffDistance", result.hausdorffDistance},
+                   {"diagonal", result.diagonal},
+                   {"originalToSimplified",
+                    {{"rms", result.originalToSimplified.rms}, {"max", result.originalToSimplified.max}}},
+                   {"simplifiedToOriginal",
+                    {{"rms", result.simplifiedToOriginal.rms}, {"max", result.simplifiedToOriginal.max}}},
                    {"attributes", attributes}};
     std::printf("%s\n", report.dump(2, ' ', false, Json::error_handler_t::replace).c_str());
     return kOk;
   }
-  std::printf("geometry: rms %.6g, max %.6g (relative to diagonal %.6g: rms %.4g, max %.4g), Hausdorff %.6g\n",
-              result.rmsDistance, result.maxDistance, result.diagonal, result.relativeRmsDistance,
-              result.relativeMaxDistance, result.hausdorffDistance);
+  std::printf(
+      "geometry: rms %.6g, max %.6g (relative to diagonal %.6g: rms %.4g, max %.4g), Hausdorff %.6g\n",
+      result.rmsDistance, result.maxDistance, result.diagonal, result.relativeRmsDistance,
+      result.relativeMaxDistance, result.hausdorffDistance);
   for (const Json& entry : attributes) {
     std::printf("%-12s %-9s rms %.6g  max %.6g", entry["semantic"].get<std::string>().c_str(),
-                entry["kind"].get<std::string>().c_str(), entry["rms"].get<double>(), entry["max"].get<double>());
-    if (entry.contains("meanAngleDegrees")) std::printf("  mean angle %.3g°", entry["meanAngleDegrees"].get<double>());
+                entry["kind"].get<std::string>().c_str(), entry["rms"].get<double>(),
+                entry["max"].get<double>());
+    if (entry.contains("meanAngleDegrees"))
+      std::printf("  mean angle %.3g°", entry["meanAngleDegrees"].get<double>());
     std::printf("\n");
   }
   return kOk;
@@ -375,39 +433,55 @@ int runInfo(const Arguments& arguments) {
       Json attributes = Json::array({"POSITION"});
       for (const VertexStream& stream : primitive.streams) attributes.push_back(stream.semantic);
       for (const JointStream& joints : primitive.joints) attributes.push_back(joints.semantic);
-      primitives.push_back({{"kind", primitive.kind == PrimitiveKind::Triangles ? "triangles" : "points/lines"},
-                            {"material", primitive.material}, {"vertices", primitive.vertexCount()},
-                            {"triangles", primitive.triangleCount()}, {"attributes", attributes},
-                            {"morphTargets", primitive.targets.size()}});
+      primitives.push_back(
+          {{"kind", primitive.kind == PrimitiveKind::Triangles ? "triangles" : "points/lines"},
+           {"material", primitive.material},
+           {"vertices", primitive.vertexCount()},
+           {"triangles", primitive.triangleCount()},
+           {"attributes", attributes},
+           {"morphTargets", primitive.targets.size()}});
     }
     // Wedges per vertex: how many attribute variants share a position (1 = no seams at all).
     double wedgesPerVertex = 0.0;
     size_t vertices = 0, wedges = 0;
-    if (countWedges(mesh, &vertices, &wedges).ok() && vertices) wedgesPerVertex = double(wedges) / double(vertices);
-    meshes.push_back({{"name", mesh.name}, {"triangles", mesh.triangleCount()}, {"vertices", vertices},
-                      {"wedges", wedges}, {"wedgesPerVertex", wedgesPerVertex}, {"primitives", primitives}});
+    if (countWedges(mesh, &vertices, &wedges).ok() && vertices)
+      wedgesPerVertex = double(wedges) / double(vertices);
+    meshes.push_back({{"name", mesh.name},
+                      {"triangles", mesh.triangleCount()},
+                      {"vertices", vertices},
+                      {"wedges", wedges},
+                      {"wedgesPerVertex", wedgesPerVertex},
+                      {"primitives", primitives}});
   }
   if (arguments.has("--json")) {
-    Json report = {{"input", arguments.positional[0]}, {"meshes", meshes}, {"materials", asset.materialNames},
+    Json report = {{"input", arguments.positional[0]},
+                   {"meshes", meshes},
+                   {"materials", asset.materialNames},
                    {"warnings", asset.warnings}};
     std::printf("%s\n", report.dump(2, ' ', false, Json::error_handler_t::replace).c_str());
     return kOk;
   }
-  for (const std::string& warning : asset.warnings) std::fprintf(stderr, "lodkit: warning: %s\n", warning.c_str());
-  std::printf("%s: %zu meshes, %zu materials\n", arguments.positional[0].c_str(), asset.meshes.size(), asset.materialNames.size());
+  for (const std::string& warning : asset.warnings)
+    std::fprintf(stderr, "lodkit: warning: %s\n", warning.c_str());
+  std::printf("%s: %zu meshes, %zu materials\n", arguments.positional[0].c_str(), asset.meshes.size(),
+              asset.materialNames.size());
   for (size_t m = 0; m < meshes.size(); ++m) {
     const Json& mesh = meshes[m];
     std::printf("mesh %zu '%s': %zu triangles, %zu vertices, %.3f wedges per vertex\n", m,
-                mesh["name"].get<std::string>().c_str(), mesh["triangles"].get<size_t>(), mesh["vertices"].get<size_t>(),
-                mesh["wedgesPerVertex"].get<double>());
+                mesh["name"].get<std::string>().c_str(), mesh["triangles"].get<size_t>(),
+                mesh["vertices"].get<size_t>(), mesh["wedgesPerVertex"].get<double>());
     for (size_t p = 0; p < mesh["primitives"].size(); ++p) {
       const Json& primitive = mesh["primitives"][p];
       std::string attributes;
-      for (const Json& name : primitive["attributes"]) attributes += (attributes.empty() ? "" : " ") + name.get<std::string>();
-      std::printf("  primitive %zu: %s, material %d, %zu vertices, %zu triangles, %s%s\n", p,
-                  primitive["kind"].get<std::string>().c_str(), primitive["material"].get<int>(),
-                  primitive["vertices"].get<size_t>(), primitive["triangles"].get<size_t>(), attributes.c_str(),
-                  primitive["morphTargets"].get<size_t>() ? (", " + std::to_string(primitive["morphTargets"].get<size_t>()) + " morph targets").c_str() : "");
+      for (const Json& name : primitive["attributes"])
+        attributes += (attributes.empty() ? "" : " ") + name.get<std::string>();
+      std::printf(
+          "  primitive %zu: %s, material %d, %zu vertices, %zu triangles, %s%s\n", p,
+          primitive["kind"].get<std::string>().c_str(), primitive["material"].get<int>(),
+          primitive["vertices"].get<size_t>(), primitive["triangles"].get<size_t>(), attributes.c_str(),
+          primitive["morphTargets"].get<size_t>()
+              ? (", " + std::to_string(primitive["morphTargets"].get<size_t>()) + " morph targets").c_str()
+              : "");
     }
   }
   return kOk;
@@ -416,7 +490,8 @@ int runInfo(const Arguments& arguments) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  if (argc < 2 || std::strcmp(argv[1], "--help") == 0 || std::strcmp(argv[1], "-h") == 0 || std::strcmp(argv[1], "help") == 0) {
+  if (argc < 2 || std::strcmp(argv[1], "--help") == 0 || std::strcmp(argv[1], "-h") == 0 ||
+      std::strcmp(argv[1], "help") == 0) {
     std::fputs(kMainHelp, argc < 2 ? stderr : stdout);
     return argc < 2 ? kUsage : kOk;
   }

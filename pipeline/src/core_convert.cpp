@@ -6,7 +6,9 @@
 namespace lodkit {
 namespace {
 
-bool startsWith(const std::string& text, const char* prefix) { return text.rfind(prefix, 0) == 0; }
+bool startsWith(const std::string& text, const char* prefix) {
+  return text.rfind(prefix, 0) == 0;
+}
 
 AttributeKind kindOf(const std::string& semantic, int target) {
   if (target >= 0) return AttributeKind::Generic;
@@ -21,12 +23,24 @@ AttributeKind kindOf(const std::string& semantic, int target) {
 float weightOf(AttributeKind kind, const AttributeWeights& weights) {
   float chosen = -1.0f;
   switch (kind) {
-    case AttributeKind::Normal: chosen = weights.normal; break;
-    case AttributeKind::Color: chosen = weights.color; break;
-    case AttributeKind::Texcoord: chosen = weights.texcoord; break;
-    case AttributeKind::Tangent: chosen = weights.tangent; break;
-    case AttributeKind::Weight: chosen = weights.weight; break;
-    case AttributeKind::Generic: chosen = weights.morph; break;
+    case AttributeKind::Normal:
+      chosen = weights.normal;
+      break;
+    case AttributeKind::Color:
+      chosen = weights.color;
+      break;
+    case AttributeKind::Texcoord:
+      chosen = weights.texcoord;
+      break;
+    case AttributeKind::Tangent:
+      chosen = weights.tangent;
+      break;
+    case AttributeKind::Weight:
+      chosen = weights.weight;
+      break;
+    case AttributeKind::Generic:
+      chosen = weights.morph;
+      break;
   }
   return chosen >= 0.0f ? chosen : defaultAttributeWeight(kind);
 }
@@ -40,7 +54,8 @@ const VertexStream* findDelta(const Primitive& primitive, int target, const std:
 }
 
 const JointStream* findJoints(const Primitive& primitive, const std::string& semantic) {
-  for (const JointStream& joints : primitive.joints) if (joints.semantic == semantic) return &joints;
+  for (const JointStream& joints : primitive.joints)
+    if (joints.semantic == semantic) return &joints;
   return nullptr;
 }
 
@@ -48,7 +63,8 @@ const JointStream* findJoints(const Primitive& primitive, const std::string& sem
 void addGroup(CoreLayout* layout, const LayoutGroup& group, AttributeKind kind, uint32_t width) {
   for (size_t g = 0; g < layout->groups.size(); ++g) {
     const LayoutGroup& existing = layout->groups[g];
-    if (existing.semantic == group.semantic && existing.target == group.target && existing.joints == group.joints) {
+    if (existing.semantic == group.semantic && existing.target == group.target &&
+        existing.joints == group.joints) {
       layout->schema.groups[g].width = std::max(layout->schema.groups[g].width, width);
       return;
     }
@@ -74,7 +90,8 @@ CoreLayout makeCoreLayout(const Mesh& mesh, const AttributeWeights& weights) {
     for (const VertexStream& stream : primitive.streams) {
       addGroup(&layout, {stream.semantic, -1, false}, kindOf(stream.semantic, -1), stream.width);
     }
-    for (const JointStream& joints : primitive.joints) addGroup(&layout, {joints.semantic, -1, true}, AttributeKind::Generic, 4);
+    for (const JointStream& joints : primitive.joints)
+      addGroup(&layout, {joints.semantic, -1, true}, AttributeKind::Generic, 4);
     for (size_t t = 0; t < primitive.targets.size(); ++t) {
       for (const VertexStream& delta : primitive.targets[t].deltas) {
         addGroup(&layout, {delta.semantic, int(t), false}, AttributeKind::Generic, 3);
@@ -82,12 +99,14 @@ CoreLayout makeCoreLayout(const Mesh& mesh, const AttributeWeights& weights) {
     }
   }
   for (size_t g = 0; g < layout.groups.size(); ++g) {
-    layout.weights.push_back(layout.groups[g].joints ? 0.0f : weightOf(layout.schema.groups[g].kind, weights));
+    layout.weights.push_back(layout.groups[g].joints ? 0.0f
+                                                     : weightOf(layout.schema.groups[g].kind, weights));
   }
   return layout;
 }
 
-void packMesh(const Mesh& mesh, const CoreLayout& layout, IndexedMesh* packed, std::vector<VertexOrigin>* origins) {
+void packMesh(const Mesh& mesh, const CoreLayout& layout, IndexedMesh* packed,
+              std::vector<VertexOrigin>* origins) {
   *packed = IndexedMesh();
   packed->schema = layout.schema;
   origins->clear();
@@ -104,7 +123,7 @@ void packMesh(const Mesh& mesh, const CoreLayout& layout, IndexedMesh* packed, s
       const LayoutGroup& group = layout.groups[g];
       const AttributeGroup& schemaGroup = layout.schema.groups[g];
       uint32_t offset = layout.schema.offsetOf(g);
-      const VertexStream* stream = group.joints ? nullptr
+      const VertexStream* stream = group.joints        ? nullptr
                                    : group.target >= 0 ? findDelta(primitive, group.target, group.semantic)
                                                        : primitive.findStream(group.semantic);
       const JointStream* joints = group.joints ? findJoints(primitive, group.semantic) : nullptr;
@@ -156,7 +175,9 @@ void unpackMesh(const Mesh& input, const std::vector<VertexOrigin>& origins, con
       continue;
     }
     const std::vector<uint32_t>& vertices = members[p];
-    for (uint32_t v : vertices) out.positions.insert(out.positions.end(), &simplified.positions[3 * v], &simplified.positions[3 * v + 3]);
+    for (uint32_t v : vertices)
+      out.positions.insert(out.positions.end(), &simplified.positions[3 * v],
+                           &simplified.positions[3 * v + 3]);
     for (size_t f = 0; f < simplified.faceMaterials.size(); ++f) {
       if (simplified.faceMaterials[f] != p) continue;
       for (int c = 0; c < 3; ++c) out.indices.push_back(localIndex[simplified.indices[3 * f + c]]);
@@ -165,7 +186,8 @@ void unpackMesh(const Mesh& input, const std::vector<VertexOrigin>& origins, con
     for (size_t g = 0; g < layout.groups.size(); ++g) {
       const LayoutGroup& group = layout.groups[g];
       uint32_t offset = layout.schema.offsetOf(g);
-      bool skinned = startsWith(group.semantic, "WEIGHTS_") && findJoints(source, "JOINTS_" + group.semantic.substr(8));
+      bool skinned =
+          startsWith(group.semantic, "WEIGHTS_") && findJoints(source, "JOINTS_" + group.semantic.substr(8));
       if (group.joints || skinned) continue;  // copied from the source below
       const VertexStream* original = group.target >= 0 ? findDelta(source, group.target, group.semantic)
                                                        : source.findStream(group.semantic);
@@ -180,8 +202,10 @@ void unpackMesh(const Mesh& input, const std::vector<VertexOrigin>& origins, con
           w = w < 0.0f ? -1.0f : 1.0f;
         }
       }
-      if (group.target >= 0) out.targets[size_t(group.target)].deltas.push_back(std::move(stream));
-      else out.streams.push_back(std::move(stream));
+      if (group.target >= 0)
+        out.targets[size_t(group.target)].deltas.push_back(std::move(stream));
+      else
+        out.streams.push_back(std::move(stream));
     }
     // Skin data from the source vertex (see lodkit/pipeline.h): valid joints with weights summing to 1.
     for (const JointStream& joints : source.joints) {
@@ -190,7 +214,9 @@ void unpackMesh(const Mesh& input, const std::vector<VertexOrigin>& origins, con
       size_t jointGroup = 0, weightGroup = 0;
       for (size_t g = 0; g < layout.groups.size(); ++g) {
         if (layout.groups[g].joints && layout.groups[g].semantic == joints.semantic) jointGroup = g;
-        if (!layout.groups[g].joints && layout.groups[g].target < 0 && layout.groups[g].semantic == weightsName) weightGroup = g;
+        if (!layout.groups[g].joints && layout.groups[g].target < 0 &&
+            layout.groups[g].semantic == weightsName)
+          weightGroup = g;
       }
       JointStream jointStream{joints.semantic, {}};
       VertexStream weightStream{weightsName, 4, {}};
@@ -200,20 +226,27 @@ void unpackMesh(const Mesh& input, const std::vector<VertexOrigin>& origins, con
         const JointStream* fromJoints = findJoints(lender, joints.semantic);
         const VertexStream* fromWeights = lender.findStream(weightsName);
         if (origin.primitive == p && fromJoints && (fromWeights || !ownWeights)) {
-          jointStream.values.insert(jointStream.values.end(), &fromJoints->values[4 * origin.vertex], &fromJoints->values[4 * origin.vertex + 4]);
-          if (ownWeights) weightStream.values.insert(weightStream.values.end(), &fromWeights->values[4 * origin.vertex], &fromWeights->values[4 * origin.vertex + 4]);
+          jointStream.values.insert(jointStream.values.end(), &fromJoints->values[4 * origin.vertex],
+                                    &fromJoints->values[4 * origin.vertex + 4]);
+          if (ownWeights)
+            weightStream.values.insert(weightStream.values.end(), &fromWeights->values[4 * origin.vertex],
+                                       &fromWeights->values[4 * origin.vertex + 4]);
           continue;
         }
-        const float* packedJoints = &simplified.attributes[size_t(v) * width + layout.schema.offsetOf(jointGroup)];
-        const float* packedWeights = &simplified.attributes[size_t(v) * width + layout.schema.offsetOf(weightGroup)];
+        const float* packedJoints =
+            &simplified.attributes[size_t(v) * width + layout.schema.offsetOf(jointGroup)];
+        const float* packedWeights =
+            &simplified.attributes[size_t(v) * width + layout.schema.offsetOf(weightGroup)];
         double sum = 0.0;
         for (int k = 0; k < 4; ++k) {
-          jointStream.values.push_back(uint16_t(std::min(std::max(std::lround(packedJoints[k]), 0L), 65535L)));
+          jointStream.values.push_back(
+              uint16_t(std::min(std::max(std::lround(packedJoints[k]), 0L), 65535L)));
           sum += ownWeights ? std::max(packedWeights[k], 0.0f) : 0.0;
         }
         if (!ownWeights) continue;
         for (int k = 0; k < 4; ++k) {
-          weightStream.values.push_back(sum > 0.0 ? float(std::max(packedWeights[k], 0.0f) / sum) : (k == 0 ? 1.0f : 0.0f));
+          weightStream.values.push_back(sum > 0.0 ? float(std::max(packedWeights[k], 0.0f) / sum)
+                                                  : (k == 0 ? 1.0f : 0.0f));
         }
       }
       out.joints.push_back(std::move(jointStream));

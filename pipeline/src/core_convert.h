@@ -35,7 +35,8 @@ CoreLayout makeCoreLayout(const Mesh& mesh, const AttributeWeights& weights);
 
 // Packs the triangle primitives of `mesh` (faceMaterials = primitive index). Streams a primitive lacks
 // get neutral values (normal +z, tangent +x, colour and weight 1 at the first) that only the core sees.
-void packMesh(const Mesh& mesh, const CoreLayout& layout, IndexedMesh* packed, std::vector<VertexOrigin>* origins);
+void packMesh(const Mesh& mesh, const CoreLayout& layout, IndexedMesh* packed,
+              std::vector<VertexOrigin>* origins);
 
 // Splits a simplified packed mesh back into `input`'s primitives (same count and order; a primitive
 // may end up with no triangles). Streams are trimmed to what each primitive had; joints and weights are

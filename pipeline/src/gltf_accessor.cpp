@@ -9,9 +9,15 @@ namespace {
 
 size_t componentSize(int componentType) {
   switch (componentType) {
-    case kByte: case kUnsignedByte: return 1;
-    case kShort: case kUnsignedShort: return 2;
-    case kUnsignedInt: case kFloat: return 4;
+    case kByte:
+    case kUnsignedByte:
+      return 1;
+    case kShort:
+    case kUnsignedShort:
+      return 2;
+    case kUnsignedInt:
+    case kFloat:
+      return 4;
   }
   return 0;
 }
@@ -48,10 +54,12 @@ Status copyElements(const std::string& file, const std::string& pointer, const B
   uint64_t last = uint64_t(offset) + uint64_t(stride) * (uint64_t(count) - 1) + elementSize;
   if (uint64_t(offset) > view.size || uint64_t(count) > view.size || stride > view.size + elementSize ||
       last > view.size) {
-    return gltfError(file, pointer, "elements run past the end of their bufferView (" +
-                                        std::to_string(view.size) + " bytes)");
+    return gltfError(
+        file, pointer,
+        "elements run past the end of their bufferView (" + std::to_string(view.size) + " bytes)");
   }
-  for (size_t i = 0; i < count; ++i) std::memcpy(out + i * elementSize, view.data + offset + i * stride, elementSize);
+  for (size_t i = 0; i < count; ++i)
+    std::memcpy(out + i * elementSize, view.data + offset + i * stride, elementSize);
   return Status::success();
 }
 
@@ -70,13 +78,15 @@ Status viewOf(const GltfSource& source, const Json& object, const std::string& p
   return Status::success();
 }
 
-Status applySparse(const GltfSource& source, const Json& sparse, const std::string& pointer, AccessorData* out) {
+Status applySparse(const GltfSource& source, const Json& sparse, const std::string& pointer,
+                   AccessorData* out) {
   const std::string& file = source.name;
   Status status;
   int64_t count = -1;
   getIndex(sparse, "count", &count, file, pointer + "/count", &status);
   if (!status.ok()) return status;
-  if (count < 1 || size_t(count) > out->count) return gltfError(file, pointer + "/count", "must be in 1..accessor count");
+  if (count < 1 || size_t(count) > out->count)
+    return gltfError(file, pointer + "/count", "must be in 1..accessor count");
   if (!sparse.contains("indices") || !sparse["indices"].is_object() || !sparse.contains("values") ||
       !sparse["values"].is_object()) {
     return gltfError(file, pointer, "needs indices and values objects");
@@ -108,15 +118,22 @@ Status applySparse(const GltfSource& source, const Json& sparse, const std::stri
   int64_t previous = -1;
   for (size_t i = 0; i < size_t(count); ++i) {
     uint32_t index = 0;
-    if (indexSize == 1) index = rawIndices[i];
-    else if (indexSize == 2) { uint16_t v; std::memcpy(&v, &rawIndices[i * 2], 2); index = v; }
-    else std::memcpy(&index, &rawIndices[i * 4], 4);
+    if (indexSize == 1)
+      index = rawIndices[i];
+    else if (indexSize == 2) {
+      uint16_t v;
+      std::memcpy(&v, &rawIndices[i * 2], 2);
+      index = v;
+    } else
+      std::memcpy(&index, &rawIndices[i * 4], 4);
     if (index >= out->count || int64_t(index) <= previous) {
-      return gltfError(file, pointer + "/indices", "index " + std::to_string(i) + " = " + std::to_string(index) +
-                                                       " is out of range or not increasing");
+      return gltfError(file, pointer + "/indices",
+                       "index " + std::to_string(i) + " = " + std::to_string(index) +
+                           " is out of range or not increasing");
     }
     previous = index;
-    std::memcpy(&out->bytes[size_t(index) * out->elementSize], &rawValues[i * out->elementSize], out->elementSize);
+    std::memcpy(&out->bytes[size_t(index) * out->elementSize], &rawValues[i * out->elementSize],
+                out->elementSize);
   }
   return Status::success();
 }
@@ -142,7 +159,8 @@ Status readAccessor(const GltfSource& source, int64_t index, AccessorData* out) 
   size_t component = componentSize(int(componentType));
   if (component == 0) return gltfError(file, pointer + "/componentType", "not a glTF component type");
   if (count < 1) return gltfError(file, pointer + "/count", "missing or less than 1");
-  std::string type = accessor.contains("type") && accessor["type"].is_string() ? accessor["type"].get<std::string>() : "";
+  std::string type =
+      accessor.contains("type") && accessor["type"].is_string() ? accessor["type"].get<std::string>() : "";
   if (componentsOf(type) == 0) return gltfError(file, pointer + "/type", "missing or unknown '" + type + "'");
   if (byteOffset % int64_t(component) != 0) {
     return gltfError(file, pointer + "/byteOffset", "not a multiple of the component size");
@@ -153,7 +171,8 @@ Status readAccessor(const GltfSource& source, int64_t index, AccessorData* out) 
   out->components = componentsOf(type);
   out->elementSize = elementSizeOf(type, component);
   out->count = size_t(count);
-  if (uint64_t(count) * out->elementSize > kMaxResourceBytes) return gltfError(file, pointer + "/count", "too large");
+  if (uint64_t(count) * out->elementSize > kMaxResourceBytes)
+    return gltfError(file, pointer + "/count", "too large");
   out->bytes.assign(out->count * out->elementSize, 0);
   if (accessor.contains("bufferView")) {
     ByteSpan view;
@@ -161,7 +180,8 @@ Status readAccessor(const GltfSource& source, int64_t index, AccessorData* out) 
     status = viewOf(source, accessor, pointer, &view, &stride);
     if (!status.ok()) return status;
     size_t step = stride > 0 ? size_t(stride) : out->elementSize;
-    if (step < out->elementSize) return gltfError(file, pointer, "bufferView byteStride is smaller than one element");
+    if (step < out->elementSize)
+      return gltfError(file, pointer, "bufferView byteStride is smaller than one element");
     status = copyElements(file, pointer + "/byteOffset", view, byteOffset, step, out->elementSize, out->count,
                           out->bytes.data());
     if (!status.ok()) return status;
@@ -177,9 +197,12 @@ Status readAccessor(const GltfSource& source, int64_t index, AccessorData* out) 
       float value;
       std::memcpy(&value, &out->bytes[i * 4], 4);
       if (!std::isfinite(value)) {
-        return gltfError(file, pointer, "element " + std::to_string(i / out->components) + " component " +
-                                            std::to_string(i % out->components) + " is " +
-                                            (std::isnan(value) ? "NaN" : value > 0 ? "+infinity" : "-infinity"));
+        return gltfError(file, pointer,
+                         "element " + std::to_string(i / out->components) + " component " +
+                             std::to_string(i % out->components) + " is " +
+                             (std::isnan(value) ? "NaN"
+                              : value > 0       ? "+infinity"
+                                                : "-infinity"));
       }
     }
   }
@@ -196,12 +219,36 @@ std::vector<float> accessorFloats(const AccessorData& data) {
       float value = 0.0f;
       // Normalized integers → float, glTF 2.0 section 3.11 (signed: max(c / (2^(n-1) - 1), -1)).
       switch (data.componentType) {
-        case kByte: { int8_t v; std::memcpy(&v, p, 1); value = data.normalized ? std::max(v / 127.0f, -1.0f) : v; break; }
-        case kUnsignedByte: value = data.normalized ? *p / 255.0f : *p; break;
-        case kShort: { int16_t v; std::memcpy(&v, p, 2); value = data.normalized ? std::max(v / 32767.0f, -1.0f) : v; break; }
-        case kUnsignedShort: { uint16_t v; std::memcpy(&v, p, 2); value = data.normalized ? v / 65535.0f : v; break; }
-        case kUnsignedInt: { uint32_t v; std::memcpy(&v, p, 4); value = float(v); break; }
-        default: std::memcpy(&value, p, 4); break;
+        case kByte: {
+          int8_t v;
+          std::memcpy(&v, p, 1);
+          value = data.normalized ? std::max(v / 127.0f, -1.0f) : v;
+          break;
+        }
+        case kUnsignedByte:
+          value = data.normalized ? *p / 255.0f : *p;
+          break;
+        case kShort: {
+          int16_t v;
+          std::memcpy(&v, p, 2);
+          value = data.normalized ? std::max(v / 32767.0f, -1.0f) : v;
+          break;
+        }
+        case kUnsignedShort: {
+          uint16_t v;
+          std::memcpy(&v, p, 2);
+          value = data.normalized ? v / 65535.0f : v;
+          break;
+        }
+        case kUnsignedInt: {
+          uint32_t v;
+          std::memcpy(&v, p, 4);
+          value = float(v);
+          break;
+        }
+        default:
+          std::memcpy(&value, p, 4);
+          break;
       }
       values[e * data.components + c] = value;
     }
@@ -216,9 +263,14 @@ std::vector<uint32_t> accessorUnsigned(const AccessorData& data) {
     for (uint32_t c = 0; c < data.components; ++c) {
       const uint8_t* p = &data.bytes[e * data.elementSize + c * component];
       uint32_t value = 0;
-      if (component == 1) value = *p;
-      else if (component == 2) { uint16_t v; std::memcpy(&v, p, 2); value = v; }
-      else std::memcpy(&value, p, 4);
+      if (component == 1)
+        value = *p;
+      else if (component == 2) {
+        uint16_t v;
+        std::memcpy(&v, p, 2);
+        value = v;
+      } else
+        std::memcpy(&value, p, 4);
       values[e * data.components + c] = value;
     }
   }

@@ -12,7 +12,8 @@ struct PrimitiveReader {
   std::vector<std::string>* warnings;
   std::string pointer;  // "/meshes/m/primitives/p"
 
-  Status accessorOf(const Json& object, const std::string& key, const std::string& where, AccessorData* data) {
+  Status accessorOf(const Json& object, const std::string& key, const std::string& where,
+                    AccessorData* data) {
     Status status;
     int64_t index = -1;
     getIndex(object, key.c_str(), &index, source.name, where, &status);
@@ -30,12 +31,15 @@ struct PrimitiveReader {
     Status status = accessorOf(attributes, semantic, where, &data);
     if (!status.ok()) return status;
     if (data.count != vertexCount) {
-      return gltfError(source.name, where, "count " + std::to_string(data.count) + " differs from POSITION's " +
-                                               std::to_string(vertexCount));
+      return gltfError(
+          source.name, where,
+          "count " + std::to_string(data.count) + " differs from POSITION's " + std::to_string(vertexCount));
     }
-    if (width != 0 && data.components != width && !(semantic.compare(0, 6, "COLOR_") == 0 && data.components == 3)) {
-      return gltfError(source.name, where, "has " + std::to_string(data.components) + " components, expected " +
-                                               std::to_string(width));
+    if (width != 0 && data.components != width &&
+        !(semantic.compare(0, 6, "COLOR_") == 0 && data.components == 3)) {
+      return gltfError(
+          source.name, where,
+          "has " + std::to_string(data.components) + " components, expected " + std::to_string(width));
     }
     stream->semantic = semantic;
     stream->width = data.components;
@@ -81,9 +85,12 @@ struct PrimitiveReader {
     out.resize(kept * 3);
     if (kept < triangles) {
       std::string what = std::to_string(triangles - kept) + " of " + std::to_string(triangles) +
-                         " triangles: they name vertices that do not exist (e.g. index " + std::to_string(firstBad) +
-                         ", but there are " + std::to_string(vertexCount) + " vertices)";
-      if (kept == 0) return gltfError(source.name, pointer + "/indices", "all " + what.substr(what.find("of ") + 3) + "; nothing left to load");
+                         " triangles: they name vertices that do not exist (e.g. index " +
+                         std::to_string(firstBad) + ", but there are " + std::to_string(vertexCount) +
+                         " vertices)";
+      if (kept == 0)
+        return gltfError(source.name, pointer + "/indices",
+                         "all " + what.substr(what.find("of ") + 3) + "; nothing left to load");
       warnings->push_back(source.name + ": " + pointer + "/indices: dropped " + what);
     }
     return Status::success();
@@ -103,7 +110,8 @@ struct PrimitiveReader {
     if (!status.ok()) return status;
     if (mode > 6) return gltfError(file, pointer + "/mode", "unknown mode " + std::to_string(mode));
     size_t materials = source.document.contains("materials") ? source.document["materials"].size() : 0;
-    if (material >= 0 && size_t(material) >= materials) return gltfError(file, pointer + "/material", "no such material");
+    if (material >= 0 && size_t(material) >= materials)
+      return gltfError(file, pointer + "/material", "no such material");
     primitive->material = int(material);
     if (!json.contains("attributes") || !json["attributes"].is_object()) {
       return gltfError(file, pointer + "/attributes", "missing");
@@ -146,8 +154,12 @@ struct PrimitiveReader {
         primitive->joints.push_back({semantic, std::vector<uint16_t>(values.begin(), values.end())});
         continue;
       }
-      uint32_t width = semantic == "NORMAL" ? 3 : semantic == "TANGENT" ? 4 : semantic.compare(0, 9, "TEXCOORD_") == 0 ? 2
-                       : semantic.compare(0, 6, "COLOR_") == 0 ? 4 : semantic.compare(0, 8, "WEIGHTS_") == 0 ? 4 : 0;
+      uint32_t width = semantic == "NORMAL"                       ? 3
+                       : semantic == "TANGENT"                    ? 4
+                       : semantic.compare(0, 9, "TEXCOORD_") == 0 ? 2
+                       : semantic.compare(0, 6, "COLOR_") == 0    ? 4
+                       : semantic.compare(0, 8, "WEIGHTS_") == 0  ? 4
+                                                                  : 0;
       VertexStream stream;
       status = readStream(attributes, semantic, vertexCount, width, &stream);
       if (!status.ok()) return status;
@@ -178,7 +190,8 @@ struct PrimitiveReader {
       if (!targets.is_array()) return gltfError(file, pointer + "/targets", "not an array");
       for (size_t t = 0; t < targets.size(); ++t) {
         MorphTarget target;
-        if (!targets[t].is_object()) return gltfError(file, pointer + "/targets/" + std::to_string(t), "not an object");
+        if (!targets[t].is_object())
+          return gltfError(file, pointer + "/targets/" + std::to_string(t), "not an object");
         for (auto it = targets[t].begin(); it != targets[t].end(); ++it) {
           VertexStream delta;
           std::string where = pointer + "/targets/" + std::to_string(t) + "/" + it.key();
@@ -203,20 +216,22 @@ struct PrimitiveReader {
 
 }  // namespace
 
-Status readGltfAsset(const std::string& name, const std::vector<uint8_t>& bytes, const ResourceProvider* resources,
-                     Asset* asset) {
+Status readGltfAsset(const std::string& name, const std::vector<uint8_t>& bytes,
+                     const ResourceProvider* resources, Asset* asset) {
   auto source = std::make_shared<GltfSource>();
   Status status = loadGltfSource(name, bytes, resources, source.get(), &asset->warnings);
   if (!status.ok()) return status;
   const Json& document = source->document;
-  asset->format = bytes.size() >= 4 && bytes[0] == 'g' && bytes[1] == 'l' && bytes[2] == 'T' && bytes[3] == 'F'
-                      ? AssetFormat::Glb
-                      : AssetFormat::Gltf;
+  asset->format =
+      bytes.size() >= 4 && bytes[0] == 'g' && bytes[1] == 'l' && bytes[2] == 'T' && bytes[3] == 'F'
+          ? AssetFormat::Glb
+          : AssetFormat::Gltf;
   if (document.contains("materials") && document["materials"].is_array()) {
     for (size_t i = 0; i < document["materials"].size(); ++i) {
       const Json& material = document["materials"][i];
       bool named = material.is_object() && material.contains("name") && material["name"].is_string();
-      asset->materialNames.push_back(named ? material["name"].get<std::string>() : "material_" + std::to_string(i));
+      asset->materialNames.push_back(named ? material["name"].get<std::string>()
+                                           : "material_" + std::to_string(i));
     }
   }
   if (document.contains("meshes")) {
@@ -224,12 +239,14 @@ Status readGltfAsset(const std::string& name, const std::vector<uint8_t>& bytes,
     if (!meshes.is_array()) return gltfError(name, "/meshes", "not an array");
     for (size_t m = 0; m < meshes.size(); ++m) {
       std::string pointer = "/meshes/" + std::to_string(m);
-      if (!meshes[m].is_object() || !meshes[m].contains("primitives") || !meshes[m]["primitives"].is_array()) {
+      if (!meshes[m].is_object() || !meshes[m].contains("primitives") ||
+          !meshes[m]["primitives"].is_array()) {
         return gltfError(name, pointer + "/primitives", "missing");
       }
       Mesh mesh;
       mesh.sourceMesh = int(m);
-      if (meshes[m].contains("name") && meshes[m]["name"].is_string()) mesh.name = meshes[m]["name"].get<std::string>();
+      if (meshes[m].contains("name") && meshes[m]["name"].is_string())
+        mesh.name = meshes[m]["name"].get<std::string>();
       const Json& primitives = meshes[m]["primitives"];
       for (size_t p = 0; p < primitives.size(); ++p) {
         PrimitiveReader reader{*source, &asset->warnings, pointer + "/primitives/" + std::to_string(p)};

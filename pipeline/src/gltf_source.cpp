@@ -6,10 +6,10 @@
 // which tinygltf itself parses with, is used directly, without exceptions (JSON_NOEXCEPTION).
 #include "gltf_source.h"
 
+#include <meshoptimizer.h>
+
 #include <cmath>
 #include <cstring>
-
-#include <meshoptimizer.h>
 
 namespace lodkit {
 namespace {
@@ -100,7 +100,9 @@ std::string mimeFromName(const std::string& name) {
   return "";
 }
 
-std::string at(const std::string& array, size_t index) { return "/" + array + "/" + std::to_string(index); }
+std::string at(const std::string& array, size_t index) {
+  return "/" + array + "/" + std::to_string(index);
+}
 
 Status loadUri(const std::string& file, const std::string& pointer, const std::string& uri,
                const ResourceProvider* resources, std::string* mime, std::vector<uint8_t>* out) {
@@ -129,13 +131,15 @@ Status decodeMeshoptView(const std::string& file, const std::string& pointer, co
   getIndex(extension, "byteStride", &stride, file, ext + "/byteStride", &status);
   getIndex(extension, "count", &count, file, ext + "/count", &status);
   if (!status.ok()) return status;
-  if (buffer < 0 || size_t(buffer) >= source.buffers.size()) return gltfError(file, ext + "/buffer", "no such buffer");
-  if (length < 0 || stride <= 0 || count < 0) return gltfError(file, ext, "byteLength, byteStride and count are required");
+  if (buffer < 0 || size_t(buffer) >= source.buffers.size())
+    return gltfError(file, ext + "/buffer", "no such buffer");
+  if (length < 0 || stride <= 0 || count < 0)
+    return gltfError(file, ext, "byteLength, byteStride and count are required");
   const std::vector<uint8_t>& bytes = source.buffers[size_t(buffer)];
   if (uint64_t(offset) + uint64_t(length) > bytes.size()) {
-    return gltfError(file, ext + "/byteLength", "range " + std::to_string(offset) + "+" + std::to_string(length) +
-                                                    " exceeds buffer " + std::to_string(buffer) + " (" +
-                                                    std::to_string(bytes.size()) + " bytes)");
+    return gltfError(file, ext + "/byteLength",
+                     "range " + std::to_string(offset) + "+" + std::to_string(length) + " exceeds buffer " +
+                         std::to_string(buffer) + " (" + std::to_string(bytes.size()) + " bytes)");
   }
   if (stride > 256 || uint64_t(count) * uint64_t(stride) > kMaxResourceBytes) {
     return gltfError(file, ext + "/count", "decoded size too large");
@@ -143,24 +147,31 @@ Status decodeMeshoptView(const std::string& file, const std::string& pointer, co
   if (uint64_t(count) * uint64_t(stride) > uint64_t(viewByteLength)) {
     return gltfError(file, pointer + "/byteLength", "smaller than the decoded count × byteStride");
   }
-  std::string mode = extension.contains("mode") && extension["mode"].is_string() ? extension["mode"].get<std::string>() : "";
-  std::string filter = extension.contains("filter") && extension["filter"].is_string() ? extension["filter"].get<std::string>() : "NONE";
+  std::string mode =
+      extension.contains("mode") && extension["mode"].is_string() ? extension["mode"].get<std::string>() : "";
+  std::string filter = extension.contains("filter") && extension["filter"].is_string()
+                           ? extension["filter"].get<std::string>()
+                           : "NONE";
   out->assign(size_t(viewByteLength), 0);
   const uint8_t* compressed = bytes.data() + offset;
   int result = -1;
   if (mode == "ATTRIBUTES") {
-    if (stride % 4 != 0) return gltfError(file, ext + "/byteStride", "must be a multiple of 4 for ATTRIBUTES");
-    result = meshopt_decodeVertexBuffer(out->data(), size_t(count), size_t(stride), compressed, size_t(length));
+    if (stride % 4 != 0)
+      return gltfError(file, ext + "/byteStride", "must be a multiple of 4 for ATTRIBUTES");
+    result =
+        meshopt_decodeVertexBuffer(out->data(), size_t(count), size_t(stride), compressed, size_t(length));
   } else if (mode == "TRIANGLES" || mode == "INDICES") {
     if (stride != 2 && stride != 4) return gltfError(file, ext + "/byteStride", "must be 2 or 4 for indices");
     if (mode == "TRIANGLES" && count % 3 != 0) return gltfError(file, ext + "/count", "not a multiple of 3");
-    result = mode == "TRIANGLES"
-                 ? meshopt_decodeIndexBuffer(out->data(), size_t(count), size_t(stride), compressed, size_t(length))
-                 : meshopt_decodeIndexSequence(out->data(), size_t(count), size_t(stride), compressed, size_t(length));
+    result = mode == "TRIANGLES" ? meshopt_decodeIndexBuffer(out->data(), size_t(count), size_t(stride),
+                                                             compressed, size_t(length))
+                                 : meshopt_decodeIndexSequence(out->data(), size_t(count), size_t(stride),
+                                                               compressed, size_t(length));
   } else {
     return gltfError(file, ext + "/mode", "unknown mode '" + mode + "'");
   }
-  if (result != 0) return gltfError(file, ext, "meshopt decoding failed (code " + std::to_string(result) + ")");
+  if (result != 0)
+    return gltfError(file, ext, "meshopt decoding failed (code " + std::to_string(result) + ")");
   if (filter == "OCTAHEDRAL") {
     if (stride != 4 && stride != 8) return gltfError(file, ext + "/byteStride", "OCTAHEDRAL needs 4 or 8");
     meshopt_decodeFilterOct(out->data(), size_t(count), size_t(stride));
@@ -192,7 +203,8 @@ Status loadBuffers(const std::string& file, const ByteSpan& binChunk, bool isGlb
     getIndex(buffer, "byteLength", &byteLength, file, pointer + "/byteLength", &status);
     if (!status.ok()) return status;
     if (byteLength < 1) return gltfError(file, pointer + "/byteLength", "missing or less than 1");
-    if (uint64_t(byteLength) > kMaxResourceBytes) return gltfError(file, pointer + "/byteLength", "too large");
+    if (uint64_t(byteLength) > kMaxResourceBytes)
+      return gltfError(file, pointer + "/byteLength", "too large");
     std::vector<uint8_t>& bytes = source->buffers[i];
     if (buffer.contains("uri")) {
       if (!buffer["uri"].is_string()) return gltfError(file, pointer + "/uri", "not a string");
@@ -205,11 +217,13 @@ Status loadBuffers(const std::string& file, const ByteSpan& binChunk, bool isGlb
       bytes.clear();  // a fallback: only decoded views refer to it
       continue;
     } else {
-      return gltfError(file, pointer + "/uri", isGlb && i == 0 ? "no uri and the GLB has no BIN chunk" : "missing");
+      return gltfError(file, pointer + "/uri",
+                       isGlb && i == 0 ? "no uri and the GLB has no BIN chunk" : "missing");
     }
     if (bytes.size() < uint64_t(byteLength)) {
-      return gltfError(file, pointer + "/byteLength", std::to_string(byteLength) + " but the data has only " +
-                                                          std::to_string(bytes.size()) + " bytes");
+      return gltfError(
+          file, pointer + "/byteLength",
+          std::to_string(byteLength) + " but the data has only " + std::to_string(bytes.size()) + " bytes");
     }
     bytes.resize(size_t(byteLength));
   }
@@ -244,8 +258,8 @@ Status loadViews(const std::string& file, GltfSource* source) {
     }
     source->viewStrides[i] = stride;
     if (view.contains("extensions") && view["extensions"].contains("EXT_meshopt_compression")) {
-      status = decodeMeshoptView(file, pointer, view["extensions"]["EXT_meshopt_compression"], *source, length,
-                                 &source->decodedViews[i]);
+      status = decodeMeshoptView(file, pointer, view["extensions"]["EXT_meshopt_compression"], *source,
+                                 length, &source->decodedViews[i]);
       if (!status.ok()) return status;
       source->views[i] = {source->decodedViews[i].data(), source->decodedViews[i].size()};
       continue;
@@ -282,7 +296,8 @@ Status loadImages(const std::string& file, const ResourceProvider* resources, Gl
     getIndex(image, "bufferView", &view, file, pointer + "/bufferView", &status);
     if (!status.ok()) return status;
     if (view >= 0) {
-      if (size_t(view) >= source->views.size()) return gltfError(file, pointer + "/bufferView", "no such bufferView");
+      if (size_t(view) >= source->views.size())
+        return gltfError(file, pointer + "/bufferView", "no such bufferView");
       const ByteSpan& span = source->views[size_t(view)];
       source->imageBytes[i].assign(span.data, span.data + span.size);
     } else if (image.contains("uri") && image["uri"].is_string()) {
@@ -309,11 +324,14 @@ Status checkDepth(const std::string& file, const uint8_t* text, size_t size) {
   for (size_t i = 0; i < size; ++i) {
     uint8_t c = text[i];
     if (inString) {
-      if (c == '\\') ++i;
-      else if (c == '"') inString = false;
+      if (c == '\\')
+        ++i;
+      else if (c == '"')
+        inString = false;
       continue;
     }
-    if (c == '"') inString = true;
+    if (c == '"')
+      inString = true;
     else if (c == '[' || c == '{') {
       if (++depth > kMaxJsonDepth) {
         return gltfError(file, "byte " + std::to_string(i),
@@ -326,11 +344,13 @@ Status checkDepth(const std::string& file, const uint8_t* text, size_t size) {
   return Status::success();
 }
 
-Status checkRequiredExtensions(const std::string& file, const Json& document, std::vector<std::string>* warnings) {
+Status checkRequiredExtensions(const std::string& file, const Json& document,
+                               std::vector<std::string>* warnings) {
   static const char* const kUnderstood[] = {"KHR_mesh_quantization", "EXT_meshopt_compression"};
-  static const char* const kGeometryUntouched[] = {
-      "KHR_materials_", "KHR_texture_", "EXT_texture_", "KHR_lights_punctual", "KHR_mesh_quantization"};
-  if (!document.contains("extensionsRequired") || !document["extensionsRequired"].is_array()) return Status::success();
+  static const char* const kGeometryUntouched[] = {"KHR_materials_", "KHR_texture_", "EXT_texture_",
+                                                   "KHR_lights_punctual", "KHR_mesh_quantization"};
+  if (!document.contains("extensionsRequired") || !document["extensionsRequired"].is_array())
+    return Status::success();
   const Json& required = document["extensionsRequired"];
   for (size_t i = 0; i < required.size(); ++i) {
     if (!required[i].is_string()) continue;
@@ -342,9 +362,11 @@ Status checkRequiredExtensions(const std::string& file, const Json& document, st
     }
     bool known = false;
     for (const char* understood : kUnderstood) known = known || name == understood;
-    for (const char* prefix : kGeometryUntouched) known = known || name.compare(0, std::strlen(prefix), prefix) == 0;
-    if (!known) warnings->push_back(file + ": /extensionsRequired/" + std::to_string(i) + ": '" + name +
-                                    "' is not understood; passed through unchanged");
+    for (const char* prefix : kGeometryUntouched)
+      known = known || name.compare(0, std::strlen(prefix), prefix) == 0;
+    if (!known)
+      warnings->push_back(file + ": /extensionsRequired/" + std::to_string(i) + ": '" + name +
+                          "' is not understood; passed through unchanged");
   }
   return Status::success();
 }
@@ -381,41 +403,51 @@ Status parseJson(const std::string& file, const uint8_t* text, size_t size, Json
   bool parsed = Json::sax_parse(text, text + size, &builder, nlohmann::detail::input_format_t::json, true);
   if (!parsed || builder.is_errored()) {
     *out = Json();
-    return gltfError(file, "byte " + std::to_string(builder.errorPosition),
-                     "invalid JSON" + (builder.errorText.empty() ? std::string() : " (" + builder.errorText + ")"));
+    return gltfError(
+        file, "byte " + std::to_string(builder.errorPosition),
+        "invalid JSON" + (builder.errorText.empty() ? std::string() : " (" + builder.errorText + ")"));
   }
   return Status::success();
 }
 
 Status loadGltfSource(const std::string& file, const std::vector<uint8_t>& bytes,
-                      const ResourceProvider* resources, GltfSource* source, std::vector<std::string>* warnings) {
+                      const ResourceProvider* resources, GltfSource* source,
+                      std::vector<std::string>* warnings) {
   source->name = file;
   ByteSpan jsonText{bytes.data(), bytes.size()};
   ByteSpan binChunk;
   bool isGlb = bytes.size() >= 4 && std::memcmp(bytes.data(), "glTF", 4) == 0;
   if (isGlb) {
     // GLB layout (glTF 2.0, section 4.4): 12-byte header, then chunks of (length, type, data).
-    if (bytes.size() < 20) return gltfError(file, "GLB header", "truncated: only " + std::to_string(bytes.size()) + " bytes");
+    if (bytes.size() < 20)
+      return gltfError(file, "GLB header", "truncated: only " + std::to_string(bytes.size()) + " bytes");
     uint32_t version = readLittle32(bytes.data() + 4), length = readLittle32(bytes.data() + 8);
-    if (version != 2) return gltfError(file, "GLB header", "version " + std::to_string(version) + ", expected 2");
+    if (version != 2)
+      return gltfError(file, "GLB header", "version " + std::to_string(version) + ", expected 2");
     if (length != bytes.size()) {
-      return gltfError(file, "GLB header", "declares " + std::to_string(length) + " bytes but the file has " +
-                                               std::to_string(bytes.size()) + (length > bytes.size() ? " (truncated)" : ""));
+      return gltfError(file, "GLB header",
+                       "declares " + std::to_string(length) + " bytes but the file has " +
+                           std::to_string(bytes.size()) + (length > bytes.size() ? " (truncated)" : ""));
     }
     uint64_t offset = 12;
     int chunkIndex = 0;
     jsonText = {};
     while (offset < bytes.size()) {
-      if (offset + 8 > bytes.size()) return gltfError(file, "GLB chunk " + std::to_string(chunkIndex), "truncated chunk header");
-      uint32_t chunkLength = readLittle32(bytes.data() + offset), chunkType = readLittle32(bytes.data() + offset + 4);
+      if (offset + 8 > bytes.size())
+        return gltfError(file, "GLB chunk " + std::to_string(chunkIndex), "truncated chunk header");
+      uint32_t chunkLength = readLittle32(bytes.data() + offset),
+               chunkType = readLittle32(bytes.data() + offset + 4);
       if (offset + 8 + uint64_t(chunkLength) > bytes.size()) {
         return gltfError(file, "GLB chunk " + std::to_string(chunkIndex),
                          "length " + std::to_string(chunkLength) + " runs past the end of the file");
       }
       ByteSpan data{bytes.data() + offset + 8, chunkLength};
-      if (chunkIndex == 0 && chunkType != 0x4E4F534Au) return gltfError(file, "GLB chunk 0", "first chunk is not JSON");
-      if (chunkIndex == 0) jsonText = data;
-      else if (chunkType == 0x004E4942u && !binChunk.data) binChunk = data;
+      if (chunkIndex == 0 && chunkType != 0x4E4F534Au)
+        return gltfError(file, "GLB chunk 0", "first chunk is not JSON");
+      if (chunkIndex == 0)
+        jsonText = data;
+      else if (chunkType == 0x004E4942u && !binChunk.data)
+        binChunk = data;
       offset += 8 + uint64_t(chunkLength);
       ++chunkIndex;
     }
@@ -425,12 +457,13 @@ Status loadGltfSource(const std::string& file, const std::vector<uint8_t>& bytes
   if (!status.ok()) return status;
   const Json& document = source->document;
   if (!document.is_object()) return gltfError(file, "", "the document is not a JSON object");
-  if (!document.contains("asset") || !document["asset"].is_object() || !document["asset"].contains("version") ||
-      !document["asset"]["version"].is_string()) {
+  if (!document.contains("asset") || !document["asset"].is_object() ||
+      !document["asset"].contains("version") || !document["asset"]["version"].is_string()) {
     return gltfError(file, "/asset/version", "missing");
   }
   std::string version = document["asset"]["version"].get<std::string>();
-  if (version.compare(0, 2, "2.") != 0) return gltfError(file, "/asset/version", "'" + version + "' is not glTF 2.x");
+  if (version.compare(0, 2, "2.") != 0)
+    return gltfError(file, "/asset/version", "'" + version + "' is not glTF 2.x");
   status = checkRequiredExtensions(file, document, warnings);
   if (!status.ok()) return status;
   status = loadBuffers(file, binChunk, isGlb, resources, source);

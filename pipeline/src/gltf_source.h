@@ -7,10 +7,9 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
-
-#include <nlohmann/json.hpp>
 
 #include "lodkit/asset.h"
 #include "lodkit/resources.h"
@@ -28,12 +27,12 @@ struct ByteSpan {
 struct GltfSource {
   std::string name;  // file name for messages
   Json document;
-  std::vector<std::vector<uint8_t>> buffers;     // buffer i's bytes (empty for a meshopt fallback)
-  std::vector<std::vector<uint8_t>> decodedViews; // EXT_meshopt_compression views, decoded
-  std::vector<ByteSpan> views;                    // bytes of bufferView i (into buffers or decodedViews)
-  std::vector<int64_t> viewStrides;               // byteStride of bufferView i, 0 when absent
-  std::vector<std::vector<uint8_t>> imageBytes;   // encoded bytes of image i (empty: unavailable)
-  std::vector<std::string> imageMimeTypes;        // "image/png", ...; "" when unknown
+  std::vector<std::vector<uint8_t>> buffers;       // buffer i's bytes (empty for a meshopt fallback)
+  std::vector<std::vector<uint8_t>> decodedViews;  // EXT_meshopt_compression views, decoded
+  std::vector<ByteSpan> views;                     // bytes of bufferView i (into buffers or decodedViews)
+  std::vector<int64_t> viewStrides;                // byteStride of bufferView i, 0 when absent
+  std::vector<std::vector<uint8_t>> imageBytes;    // encoded bytes of image i (empty: unavailable)
+  std::vector<std::string> imageMimeTypes;         // "image/png", ...; "" when unknown
 };
 
 // Component types of glTF 2.0, section 3.6.2.2.
@@ -45,8 +44,8 @@ constexpr int kByte = 5120, kUnsignedByte = 5121, kShort = 5122, kUnsignedShort 
 struct AccessorData {
   int componentType = kFloat;
   bool normalized = false;
-  uint32_t components = 0;   // 1 SCALAR, 2 VEC2, ..., 16 MAT4
-  size_t elementSize = 0;    // bytes per element in `bytes`
+  uint32_t components = 0;  // 1 SCALAR, 2 VEC2, ..., 16 MAT4
+  size_t elementSize = 0;   // bytes per element in `bytes`
   size_t count = 0;
   std::vector<uint8_t> bytes;
 };
@@ -62,7 +61,8 @@ Status parseJson(const std::string& file, const uint8_t* text, size_t size, Json
 // Builds a source from the bytes of a .gltf or .glb: container, JSON, buffers (data: URIs, side files
 // through `resources`, the GLB BIN chunk), bufferViews (EXT_meshopt_compression decoded), images' bytes.
 Status loadGltfSource(const std::string& file, const std::vector<uint8_t>& bytes,
-                      const ResourceProvider* resources, GltfSource* source, std::vector<std::string>* warnings);
+                      const ResourceProvider* resources, GltfSource* source,
+                      std::vector<std::string>* warnings);
 
 // Reads accessor `index` into *out, checking its every field and byte range (messages name
 // /accessors/<index>/...). Float components must be finite.

@@ -30,12 +30,18 @@ std::string base64Encode(const std::vector<uint8_t>& bytes) {
 
 const char* typeOf(uint32_t components) {
   switch (components) {
-    case 1: return "SCALAR";
-    case 2: return "VEC2";
-    case 3: return "VEC3";
-    case 4: return "VEC4";
-    case 9: return "MAT3";
-    case 16: return "MAT4";
+    case 1:
+      return "SCALAR";
+    case 2:
+      return "VEC2";
+    case 3:
+      return "VEC3";
+    case 4:
+      return "VEC4";
+    case 9:
+      return "MAT3";
+    case 16:
+      return "MAT4";
   }
   return "SCALAR";
 }
@@ -59,8 +65,10 @@ class BinaryBuilder {
 
   int addFloats(const std::vector<float>& values, uint32_t width, bool bounds) {
     size_t count = values.size() / width;
-    int view = addView(reinterpret_cast<const uint8_t*>(values.data()), values.size() * sizeof(float), kArrayBuffer, 0);
-    Json accessor = {{"bufferView", view}, {"componentType", kFloat}, {"count", count}, {"type", typeOf(width)}};
+    int view = addView(reinterpret_cast<const uint8_t*>(values.data()), values.size() * sizeof(float),
+                       kArrayBuffer, 0);
+    Json accessor = {
+        {"bufferView", view}, {"componentType", kFloat}, {"count", count}, {"type", typeOf(width)}};
     if (bounds) {
       Json lo = Json::array(), hi = Json::array();
       for (uint32_t k = 0; k < width; ++k) {
@@ -81,7 +89,10 @@ class BinaryBuilder {
 
   int addJoints(const std::vector<uint16_t>& values) {
     int view = addView(reinterpret_cast<const uint8_t*>(values.data()), values.size() * 2, kArrayBuffer, 0);
-    accessors.push_back({{"bufferView", view}, {"componentType", kUnsignedShort}, {"count", values.size() / 4}, {"type", "VEC4"}});
+    accessors.push_back({{"bufferView", view},
+                         {"componentType", kUnsignedShort},
+                         {"count", values.size() / 4},
+                         {"type", "VEC4"}});
     return int(accessors.size()) - 1;
   }
 
@@ -90,13 +101,18 @@ class BinaryBuilder {
     int componentType;
     if (vertexCount <= 65535) {
       std::vector<uint16_t> narrow(indices.begin(), indices.end());
-      view = addView(reinterpret_cast<const uint8_t*>(narrow.data()), narrow.size() * 2, kElementArrayBuffer, 0);
+      view =
+          addView(reinterpret_cast<const uint8_t*>(narrow.data()), narrow.size() * 2, kElementArrayBuffer, 0);
       componentType = kUnsignedShort;
     } else {
-      view = addView(reinterpret_cast<const uint8_t*>(indices.data()), indices.size() * 4, kElementArrayBuffer, 0);
+      view = addView(reinterpret_cast<const uint8_t*>(indices.data()), indices.size() * 4,
+                     kElementArrayBuffer, 0);
       componentType = kUnsignedInt;
     }
-    accessors.push_back({{"bufferView", view}, {"componentType", componentType}, {"count", indices.size()}, {"type", "SCALAR"}});
+    accessors.push_back({{"bufferView", view},
+                         {"componentType", componentType},
+                         {"count", indices.size()},
+                         {"type", "SCALAR"}});
     return int(accessors.size()) - 1;
   }
 };
@@ -109,8 +125,10 @@ struct PrimitiveAccessors {
 PrimitiveAccessors writeVertices(const Primitive& primitive, BinaryBuilder* builder) {
   PrimitiveAccessors out;
   out.attributes["POSITION"] = builder->addFloats(primitive.positions, 3, true);
-  for (const VertexStream& stream : primitive.streams) out.attributes[stream.semantic] = builder->addFloats(stream.values, stream.width, false);
-  for (const JointStream& joints : primitive.joints) out.attributes[joints.semantic] = builder->addJoints(joints.values);
+  for (const VertexStream& stream : primitive.streams)
+    out.attributes[stream.semantic] = builder->addFloats(stream.values, stream.width, false);
+  for (const JointStream& joints : primitive.joints)
+    out.attributes[joints.semantic] = builder->addJoints(joints.values);
   for (const MorphTarget& target : primitive.targets) {
     Json deltas = Json::object();
     for (const VertexStream& delta : target.deltas) {
@@ -145,9 +163,11 @@ struct Writer {
       // Vertex attribute strides must be multiples of 4 (glTF 2.0, section 3.6.2.4).
       stride = (data.elementSize + 3) / 4 * 4;
       bytes.assign(data.count * stride, 0);
-      for (size_t e = 0; e < data.count; ++e) std::memcpy(&bytes[e * stride], &data.bytes[e * data.elementSize], data.elementSize);
+      for (size_t e = 0; e < data.count; ++e)
+        std::memcpy(&bytes[e * stride], &data.bytes[e * data.elementSize], data.elementSize);
     }
-    accessor["bufferView"] = builder.addView(bytes.data(), bytes.size(), vertexAttribute ? kArrayBuffer : 0, stride);
+    accessor["bufferView"] =
+        builder.addView(bytes.data(), bytes.size(), vertexAttribute ? kArrayBuffer : 0, stride);
     keptQuantized = keptQuantized || (vertexAttribute && data.componentType != kFloat);
     builder.accessors.push_back(std::move(accessor));
     *newIndex = int(builder.accessors.size()) - 1;
@@ -156,7 +176,8 @@ struct Writer {
   }
 
   Status keepField(Json* object, const char* key, bool vertexAttribute) {
-    if (!object->is_object() || !object->contains(key) || !(*object)[key].is_number_integer()) return Status::success();
+    if (!object->is_object() || !object->contains(key) || !(*object)[key].is_number_integer())
+      return Status::success();
     int newIndex = -1;
     Status status = keep((*object)[key].get<int64_t>(), vertexAttribute, &newIndex);
     if (status.ok()) (*object)[key] = newIndex;
@@ -197,7 +218,8 @@ struct Writer {
     }
     if (doc.contains("animations") && doc["animations"].is_array()) {
       for (Json& animation : doc["animations"]) {
-        if (!animation.is_object() || !animation.contains("samplers") || !animation["samplers"].is_array()) continue;
+        if (!animation.is_object() || !animation.contains("samplers") || !animation["samplers"].is_array())
+          continue;
         for (Json& sampler : animation["samplers"]) {
           Status status = keepField(&sampler, "input", false);
           if (status.ok()) status = keepField(&sampler, "output", false);
@@ -210,7 +232,8 @@ struct Writer {
         if (!node.is_object() || !node.contains("extensions")) continue;
         Json& extensions = node["extensions"];
         if (extensions.is_object() && extensions.contains("EXT_mesh_gpu_instancing") &&
-            extensions["EXT_mesh_gpu_instancing"].is_object() && extensions["EXT_mesh_gpu_instancing"].contains("attributes")) {
+            extensions["EXT_mesh_gpu_instancing"].is_object() &&
+            extensions["EXT_mesh_gpu_instancing"].contains("attributes")) {
           Status status = keepAll(&extensions["EXT_mesh_gpu_instancing"]["attributes"], false);
           if (!status.ok()) return status;
         }
@@ -254,8 +277,10 @@ struct Writer {
       }
       PrimitiveAccessors accessors = shared ? (*shared)[p] : writeVertices(primitive, &builder);
       json["attributes"] = accessors.attributes;
-      if (accessors.targets.empty()) json.erase("targets");
-      else json["targets"] = accessors.targets;
+      if (accessors.targets.empty())
+        json.erase("targets");
+      else
+        json["targets"] = accessors.targets;
       json["indices"] = builder.addIndices(primitive.indices, primitive.vertexCount());
       json["mode"] = 4;
       if (primitive.material >= 0) json["material"] = primitive.material;
@@ -269,14 +294,18 @@ struct Writer {
 void removeExtension(Json* document, const char* list, const std::string& name) {
   if (!document->contains(list) || !(*document)[list].is_array()) return;
   Json kept = Json::array();
-  for (const Json& entry : (*document)[list]) if (!(entry.is_string() && entry.get<std::string>() == name)) kept.push_back(entry);
-  if (kept.empty()) document->erase(list);
-  else (*document)[list] = kept;
+  for (const Json& entry : (*document)[list])
+    if (!(entry.is_string() && entry.get<std::string>() == name)) kept.push_back(entry);
+  if (kept.empty())
+    document->erase(list);
+  else
+    (*document)[list] = kept;
 }
 
 void addExtension(Json* document, const char* list, const std::string& name) {
   if (!document->contains(list) || !(*document)[list].is_array()) (*document)[list] = Json::array();
-  for (const Json& entry : (*document)[list]) if (entry.is_string() && entry.get<std::string>() == name) return;
+  for (const Json& entry : (*document)[list])
+    if (entry.is_string() && entry.get<std::string>() == name) return;
   (*document)[list].push_back(name);
 }
 
@@ -303,7 +332,8 @@ Json synthesizedDocument(const Asset& asset) {
 
 Status writeGltfAsset(const Asset& asset, const std::vector<MeshLods>& lods, LodLayout layout, bool binary,
                       std::vector<uint8_t>* out) {
-  Writer writer{asset, asset.gltf.get(), asset.gltf ? asset.gltf->document : synthesizedDocument(asset), {}, {}, false};
+  Writer writer{
+      asset, asset.gltf.get(), asset.gltf ? asset.gltf->document : synthesizedDocument(asset), {}, {}, false};
   Json& document = writer.document;
   Status status = writer.source ? writer.copyNonMeshAccessors() : Status::success();
   if (!status.ok()) return status;
@@ -313,14 +343,18 @@ Status writeGltfAsset(const Asset& asset, const std::vector<MeshLods>& lods, Lod
   size_t originalMeshCount = meshes.size();
   std::vector<std::vector<int>> levelMeshIndex(originalMeshCount);  // per source mesh: JSON mesh per level
   std::map<int, const MeshLods*> chainOf;
-  for (const MeshLods& chain : lods) chainOf[asset.meshes[size_t(chain.mesh)].sourceMesh >= 0 ? asset.meshes[size_t(chain.mesh)].sourceMesh : chain.mesh] = &chain;
+  for (const MeshLods& chain : lods)
+    chainOf[asset.meshes[size_t(chain.mesh)].sourceMesh >= 0 ? asset.meshes[size_t(chain.mesh)].sourceMesh
+                                                             : chain.mesh] = &chain;
   for (size_t m = 0; m < originalMeshCount; ++m) {
     Json sourceMesh = meshes[m];
     // Pass-through primitives (points, lines) keep their JSON with accessors copied.
     std::vector<Json> passThrough;
     if (writer.source && sourceMesh.contains("primitives") && sourceMesh["primitives"].is_array()) {
       for (Json primitive : sourceMesh["primitives"]) {
-        int64_t mode = primitive.contains("mode") && primitive["mode"].is_number_integer() ? primitive["mode"].get<int64_t>() : 4;
+        int64_t mode = primitive.contains("mode") && primitive["mode"].is_number_integer()
+                           ? primitive["mode"].get<int64_t>()
+                           : 4;
         if (mode < 4) {
           status = writer.keepPassThrough(&primitive);
           if (!status.ok()) return status;
@@ -334,7 +368,8 @@ Status writeGltfAsset(const Asset& asset, const std::vector<MeshLods>& lods, Lod
     if (found == chainOf.end()) {
       Json mesh = sourceMesh;
       Json primitives = Json::array();
-      for (const Json& primitive : passThrough) if (!primitive.is_null()) primitives.push_back(primitive);
+      for (const Json& primitive : passThrough)
+        if (!primitive.is_null()) primitives.push_back(primitive);
       mesh["primitives"] = primitives;
       meshes[m] = mesh;
       levelMeshIndex[m] = {int(m)};
@@ -357,11 +392,14 @@ Status writeGltfAsset(const Asset& asset, const std::vector<MeshLods>& lods, Lod
       }
       Json json = writer.levelMesh(mesh, sourceMesh, passThrough, sharedAccessors);
       if (json["primitives"].empty()) {
-        if (level == 0) return Status::failure(StatusCode::EmptyMesh, asset.sourceName + ": /meshes/" + std::to_string(m) + ": simplified to nothing");
+        if (level == 0)
+          return Status::failure(StatusCode::EmptyMesh, asset.sourceName + ": /meshes/" + std::to_string(m) +
+                                                            ": simplified to nothing");
         continue;  // a level with no triangles left is not written
       }
       if (level > 0) {
-        if (json.contains("name") && json["name"].is_string()) json["name"] = json["name"].get<std::string>() + "_LOD" + std::to_string(level);
+        if (json.contains("name") && json["name"].is_string())
+          json["name"] = json["name"].get<std::string>() + "_LOD" + std::to_string(level);
         meshes.push_back(std::move(json));
         levelMeshIndex[m].push_back(int(meshes.size()) - 1);
       } else {
@@ -376,7 +414,8 @@ Status writeGltfAsset(const Asset& asset, const std::vector<MeshLods>& lods, Lod
     Json& nodes = document["nodes"];
     size_t originalNodes = nodes.size();
     for (size_t n = 0; n < originalNodes; ++n) {
-      if (!nodes[n].is_object() || !nodes[n].contains("mesh") || !nodes[n]["mesh"].is_number_integer()) continue;
+      if (!nodes[n].is_object() || !nodes[n].contains("mesh") || !nodes[n]["mesh"].is_number_integer())
+        continue;
       int64_t m = nodes[n]["mesh"].get<int64_t>();
       if (m < 0 || size_t(m) >= originalMeshCount || levelMeshIndex[size_t(m)].size() < 2) continue;
       const MeshLods& chain = *chainOf[int(m)];
@@ -384,17 +423,22 @@ Status writeGltfAsset(const Asset& asset, const std::vector<MeshLods>& lods, Lod
       for (size_t level = 1; level < levelMeshIndex[size_t(m)].size(); ++level) {
         Json lodNode = nodes[n];
         lodNode.erase("children");
-        if (lodNode.contains("extensions") && lodNode["extensions"].is_object()) lodNode["extensions"].erase("MSFT_lod");
+        if (lodNode.contains("extensions") && lodNode["extensions"].is_object())
+          lodNode["extensions"].erase("MSFT_lod");
         lodNode.erase("extras");
         lodNode["mesh"] = levelMeshIndex[size_t(m)][level];
-        std::string name = nodes[n].contains("name") && nodes[n]["name"].is_string() ? nodes[n]["name"].get<std::string>() : "node" + std::to_string(n);
+        std::string name = nodes[n].contains("name") && nodes[n]["name"].is_string()
+                               ? nodes[n]["name"].get<std::string>()
+                               : "node" + std::to_string(n);
         lodNode["name"] = name + "_LOD" + std::to_string(level);
         nodes.push_back(lodNode);
         ids.push_back(nodes.size() - 1);
         const LevelReport& report = chain.reports[std::min(level, chain.reports.size() - 1)];
-        listing.push_back({{"node", nodes.size() - 1}, {"triangles", report.triangles}, {"maxError", report.maxError}});
+        listing.push_back(
+            {{"node", nodes.size() - 1}, {"triangles", report.triangles}, {"maxError", report.maxError}});
       }
-      for (size_t level = 0; level < levelMeshIndex[size_t(m)].size(); ++level) coverage.push_back(chain.reports[level].screenCoverage);
+      for (size_t level = 0; level < levelMeshIndex[size_t(m)].size(); ++level)
+        coverage.push_back(chain.reports[level].screenCoverage);
       Json& host = nodes[n];
       if (host.contains("extras") && !host["extras"].is_object()) continue;  // never overwrite foreign extras
       if (layout == LodLayout::Nodes) {
@@ -433,7 +477,8 @@ Status writeGltfAsset(const Asset& asset, const std::vector<MeshLods>& lods, Lod
   while (text.size() % 4) text.push_back(' ');
   const std::vector<uint8_t>& bin = writer.builder.bytes;
   uint64_t total = 12 + 8 + text.size() + (bin.empty() ? 0 : 8 + bin.size());
-  if (total > UINT32_MAX) return Status::failure(StatusCode::InvalidArgument, "output exceeds the 4 GiB a GLB can hold");
+  if (total > UINT32_MAX)
+    return Status::failure(StatusCode::InvalidArgument, "output exceeds the 4 GiB a GLB can hold");
   auto put32 = [out](uint32_t value) {
     for (int k = 0; k < 4; ++k) out->push_back(uint8_t(value >> (8 * k)));
   };

@@ -40,7 +40,8 @@ Bounds boundsOf(const Mesh& mesh) {
   for (const Primitive& primitive : mesh.primitives) {
     for (size_t v = 0; v < primitive.vertexCount(); ++v) {
       double d2 = 0.0;
-      for (int k = 0; k < 3; ++k) d2 += (primitive.positions[3 * v + k] - centre[k]) * (primitive.positions[3 * v + k] - centre[k]);
+      for (int k = 0; k < 3; ++k)
+        d2 += (primitive.positions[3 * v + k] - centre[k]) * (primitive.positions[3 * v + k] - centre[k]);
       bounds.radius = std::max(bounds.radius, std::sqrt(d2));
     }
   }
@@ -62,17 +63,20 @@ struct ProgressRelay {
 // The original vertex each vertex of a level stands for, per primitive (the shared-vertices layout).
 // With endpoint placement a vertex is an input vertex: found by its exact position and attributes in
 // the same primitive (exact equality: no tolerance is needed when nothing moved).
-Status mapToOriginal(const IndexedMesh& original, const std::vector<VertexOrigin>& origins, const IndexedMesh& level,
-                     const Mesh& levelMesh, std::vector<std::vector<uint32_t>>* toOriginal) {
+Status mapToOriginal(const IndexedMesh& original, const std::vector<VertexOrigin>& origins,
+                     const IndexedMesh& level, const Mesh& levelMesh,
+                     std::vector<std::vector<uint32_t>>* toOriginal) {
   uint32_t width = original.schema.totalWidth();
   auto keyOf = [width](const IndexedMesh& mesh, uint32_t primitive, size_t v) {
     std::vector<float> key = {float(primitive)};
     key.insert(key.end(), &mesh.positions[3 * v], &mesh.positions[3 * v + 3]);
-    key.insert(key.end(), mesh.attributes.begin() + long(v * width), mesh.attributes.begin() + long((v + 1) * width));
+    key.insert(key.end(), mesh.attributes.begin() + long(v * width),
+               mesh.attributes.begin() + long((v + 1) * width));
     return key;
   };
   std::map<std::vector<float>, uint32_t> originalVertex;
-  for (size_t v = 0; v < original.vertexCount(); ++v) originalVertex.emplace(keyOf(original, origins[v].primitive, v), origins[v].vertex);
+  for (size_t v = 0; v < original.vertexCount(); ++v)
+    originalVertex.emplace(keyOf(original, origins[v].primitive, v), origins[v].vertex);
   // Packed level vertex of each (primitive, local vertex), in unpackMesh's first-use order.
   toOriginal->assign(levelMesh.primitives.size(), {});
   std::vector<std::vector<uint32_t>> packedOf(levelMesh.primitives.size());
@@ -88,7 +92,8 @@ Status mapToOriginal(const IndexedMesh& original, const std::vector<VertexOrigin
       auto found = originalVertex.find(keyOf(level, uint32_t(p), packedOf[p][k]));
       if (found == originalVertex.end()) {
         return Status::failure(StatusCode::InvalidArgument,
-                               "shared-vertices: a simplified vertex is not an input vertex (primitive " + std::to_string(p) + ")");
+                               "shared-vertices: a simplified vertex is not an input vertex (primitive " +
+                                   std::to_string(p) + ")");
       }
       (*toOriginal)[p].push_back(found->second);
     }
@@ -96,8 +101,8 @@ Status mapToOriginal(const IndexedMesh& original, const std::vector<VertexOrigin
   return Status::success();
 }
 
-Status buildMeshLods(const Mesh& original, int meshIndex, const LodOptions& options, const ProgressRelay& relay,
-                     MeshLods* lods) {
+Status buildMeshLods(const Mesh& original, int meshIndex, const LodOptions& options,
+                     const ProgressRelay& relay, MeshLods* lods) {
   using Clock = std::chrono::steady_clock;
   lods->mesh = meshIndex;
   std::string name = "mesh " + std::to_string(meshIndex);
@@ -148,17 +153,20 @@ Status buildMeshLods(const Mesh& original, int meshIndex, const LodOptions& opti
         simplifyOptions.targetFaces = 0;
         report.errorBound = simplifyOptions.maxError;
       } else {
-        simplifyOptions.targetFaces = std::max<size_t>(1, size_t(std::llround(ratio * double(originalFaces))));
+        simplifyOptions.targetFaces =
+            std::max<size_t>(1, size_t(std::llround(ratio * double(originalFaces))));
       }
       if (relay.progress) {
         simplifyOptions.progress = [&relay, level](double fraction) {
-          return relay.progress(relay.mesh, relay.meshCount, (double(level) + fraction) / double(relay.levelCount),
-                                relay.user);
+          return relay.progress(relay.mesh, relay.meshCount,
+                                (double(level) + fraction) / double(relay.levelCount), relay.user);
         };
       }
       SimplifyResult result;
-      if (byError || wedges.faceCount() > simplifyOptions.targetFaces) result = simplify(&wedges, simplifyOptions);
-      if (!result.status.ok()) return Status::failure(result.status.code, name + ": " + result.status.message);
+      if (byError || wedges.faceCount() > simplifyOptions.targetFaces)
+        result = simplify(&wedges, simplifyOptions);
+      if (!result.status.ok())
+        return Status::failure(result.status.code, name + ": " + result.status.message);
       report.simplifierError = result.maxError;
       IndexedMesh simplifiedPacked;
       toIndexedMesh(wedges, &simplifiedPacked);
@@ -172,8 +180,8 @@ Status buildMeshLods(const Mesh& original, int meshIndex, const LodOptions& opti
       if (!simplifiedPacked.indices.empty()) {
         MeasureResult deviation = measureDeviation(originalPacked, simplifiedPacked, measure);
         if (!deviation.status.ok()) {
-          return Status::failure(deviation.status.code, name + ": measuring level " + std::to_string(level) + ": " +
-                                                            deviation.status.message);
+          return Status::failure(deviation.status.code, name + ": measuring level " + std::to_string(level) +
+                                                            ": " + deviation.status.message);
         }
         report.rmsError = deviation.rmsDistance;
         report.maxError = deviation.maxDistance;
@@ -185,7 +193,8 @@ Status buildMeshLods(const Mesh& original, int meshIndex, const LodOptions& opti
       report.triangles += primitive.triangleCount();
       report.vertices += primitive.vertexCount();
     }
-    report.targetRatio = byError ? double(report.triangles) / double(std::max<size_t>(originalFaces, 1)) : ratio;
+    report.targetRatio =
+        byError ? double(report.triangles) / double(std::max<size_t>(originalFaces, 1)) : ratio;
     report.seconds = std::chrono::duration<double>(Clock::now() - start).count();
     lods->levels.push_back(std::move(current));
     lods->reports.push_back(report);
@@ -198,8 +207,10 @@ Status buildMeshLods(const Mesh& original, int meshIndex, const LodOptions& opti
     double missesBefore = 0.0;
     for (Primitive& primitive : lods->levels[level].primitives) {
       if (primitive.kind != PrimitiveKind::Triangles) continue;
-      missesBefore += averageCacheMissRatio(primitive.indices, primitive.vertexCount()) * double(primitive.triangleCount());
-      if (options.layout != LodLayout::SharedVertices) optimizePrimitive(&primitive, options.optimizeOverdraw);
+      missesBefore += averageCacheMissRatio(primitive.indices, primitive.vertexCount()) *
+                      double(primitive.triangleCount());
+      if (options.layout != LodLayout::SharedVertices)
+        optimizePrimitive(&primitive, options.optimizeOverdraw);
     }
     report.acmrBefore = report.triangles ? missesBefore / double(report.triangles) : 0.0;
     report.seconds += std::chrono::duration<double>(Clock::now() - start).count();
@@ -210,7 +221,8 @@ Status buildMeshLods(const Mesh& original, int meshIndex, const LodOptions& opti
       if (original.primitives[p].kind != PrimitiveKind::Triangles) continue;
       std::vector<std::vector<uint32_t>> indexLists(levelCount);
       for (size_t l = 0; l < levelCount; ++l) {
-        for (uint32_t index : lods->levels[l].primitives[p].indices) indexLists[l].push_back(toOriginal[l][p][index]);
+        for (uint32_t index : lods->levels[l].primitives[p].indices)
+          indexLists[l].push_back(toOriginal[l][p][index]);
       }
       Primitive shared = original.primitives[p];
       optimizeSharedPrimitive(&shared, &indexLists, options.optimizeOverdraw);
@@ -225,9 +237,11 @@ Status buildMeshLods(const Mesh& original, int meshIndex, const LodOptions& opti
     double misses = 0.0;
     for (const Primitive& primitive : lods->levels[level].primitives) {
       if (primitive.kind != PrimitiveKind::Triangles) continue;
-      misses += averageCacheMissRatio(primitive.indices, primitive.vertexCount()) * double(primitive.triangleCount());
+      misses += averageCacheMissRatio(primitive.indices, primitive.vertexCount()) *
+                double(primitive.triangleCount());
     }
-    lods->reports[level].acmrAfter = lods->reports[level].triangles ? misses / double(lods->reports[level].triangles) : 0.0;
+    lods->reports[level].acmrAfter =
+        lods->reports[level].triangles ? misses / double(lods->reports[level].triangles) : 0.0;
   }
   double worst = 0.0;
   for (size_t level = 0; level < levelCount; ++level) {
@@ -235,7 +249,9 @@ Status buildMeshLods(const Mesh& original, int meshIndex, const LodOptions& opti
     worst = std::max(worst, next);
     double threshold = 0.0;
     if (next >= 0.0) {
-      threshold = worst > 0.0 ? 2.0 * bounds.radius * options.pixelTolerance / (worst * options.screenHeightPixels) : 1.0;
+      threshold = worst > 0.0
+                      ? 2.0 * bounds.radius * options.pixelTolerance / (worst * options.screenHeightPixels)
+                      : 1.0;
       threshold = std::min(threshold, 1.0);
     }
     lods->reports[level].screenCoverage = threshold;
@@ -248,9 +264,11 @@ Status buildMeshLods(const Mesh& original, int meshIndex, const LodOptions& opti
 Status buildLods(const Asset& asset, const LodOptions& options, std::vector<MeshLods>* lods,
                  PipelineProgress progress, void* progressUser) {
   lods->clear();
-  if (options.errors.empty() && options.ratios.empty()) return Status::failure(StatusCode::InvalidArgument, "no levels asked for");
+  if (options.errors.empty() && options.ratios.empty())
+    return Status::failure(StatusCode::InvalidArgument, "no levels asked for");
   for (size_t i = 0; i < options.ratios.size(); ++i) {
-    if (!(options.ratios[i] > 0.0 && options.ratios[i] <= 1.0) || (i > 0 && options.ratios[i] > options.ratios[i - 1])) {
+    if (!(options.ratios[i] > 0.0 && options.ratios[i] <= 1.0) ||
+        (i > 0 && options.ratios[i] > options.ratios[i - 1])) {
       return Status::failure(StatusCode::InvalidArgument, "--levels must be descending ratios in (0, 1]");
     }
   }
@@ -260,11 +278,13 @@ Status buildLods(const Asset& asset, const LodOptions& options, std::vector<Mesh
     }
   }
   if (options.layout == LodLayout::SharedVertices && options.simplify.placement != Placement::Endpoints) {
-    return Status::failure(StatusCode::InvalidArgument, "the shared-vertices layout needs endpoint placement");
+    return Status::failure(StatusCode::InvalidArgument,
+                           "the shared-vertices layout needs endpoint placement");
   }
   size_t meshCount = 0;
   for (const Mesh& mesh : asset.meshes) meshCount += mesh.triangleCount() > 0;
-  if (meshCount == 0) return Status::failure(StatusCode::EmptyMesh, asset.sourceName + ": no triangle meshes to simplify");
+  if (meshCount == 0)
+    return Status::failure(StatusCode::EmptyMesh, asset.sourceName + ": no triangle meshes to simplify");
   size_t levelCount = options.errors.empty() ? options.ratios.size() : options.errors.size() + 1;
   size_t done = 0;
   for (size_t m = 0; m < asset.meshes.size(); ++m) {

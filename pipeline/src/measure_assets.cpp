@@ -11,7 +11,9 @@ namespace {
 
 using Matrix = std::array<double, 16>;  // column-major, as glTF stores it
 
-Matrix identity() { return {1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1}; }
+Matrix identity() {
+  return {1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1};
+}
 
 Matrix multiply(const Matrix& a, const Matrix& b) {
   Matrix c{};
@@ -42,10 +44,22 @@ Matrix localMatrix(const Json& node) {
   const Json& s = node.contains("scale") ? node["scale"] : empty;
   double x = numberAt(r, 0, 0), y = numberAt(r, 1, 0), z = numberAt(r, 2, 0), w = numberAt(r, 3, 1);
   double sx = numberAt(s, 0, 1), sy = numberAt(s, 1, 1), sz = numberAt(s, 2, 1);
-  Matrix m = {(1 - 2 * (y * y + z * z)) * sx, (2 * (x * y + z * w)) * sx, (2 * (x * z - y * w)) * sx, 0,
-              (2 * (x * y - z * w)) * sy, (1 - 2 * (x * x + z * z)) * sy, (2 * (y * z + x * w)) * sy, 0,
-              (2 * (x * z + y * w)) * sz, (2 * (y * z - x * w)) * sz, (1 - 2 * (x * x + y * y)) * sz, 0,
-              numberAt(t, 0, 0), numberAt(t, 1, 0), numberAt(t, 2, 0), 1};
+  Matrix m = {(1 - 2 * (y * y + z * z)) * sx,
+              (2 * (x * y + z * w)) * sx,
+              (2 * (x * z - y * w)) * sx,
+              0,
+              (2 * (x * y - z * w)) * sy,
+              (1 - 2 * (x * x + z * z)) * sy,
+              (2 * (y * z + x * w)) * sy,
+              0,
+              (2 * (x * z + y * w)) * sz,
+              (2 * (y * z - x * w)) * sz,
+              (1 - 2 * (x * x + y * y)) * sz,
+              0,
+              numberAt(t, 0, 0),
+              numberAt(t, 1, 0),
+              numberAt(t, 2, 0),
+              1};
   return m;
 }
 
@@ -61,7 +75,8 @@ void appendInstance(const Mesh& mesh, const Matrix& m, Mesh* out) {
     primitive.targets.clear();
     for (size_t v = 0; v < primitive.vertexCount(); ++v) {
       const float* p = &source.positions[3 * v];
-      for (int k = 0; k < 3; ++k) primitive.positions[3 * v + k] = float(m[k] * p[0] + m[4 + k] * p[1] + m[8 + k] * p[2] + m[12 + k]);
+      for (int k = 0; k < 3; ++k)
+        primitive.positions[3 * v + k] = float(m[k] * p[0] + m[4 + k] * p[1] + m[8 + k] * p[2] + m[12 + k]);
     }
     for (VertexStream& stream : primitive.streams) {
       if (stream.semantic != "NORMAL") continue;
@@ -70,7 +85,8 @@ void appendInstance(const Mesh& mesh, const Matrix& m, Mesh* out) {
         double r[3];
         for (int k = 0; k < 3; ++k) r[k] = cof[k] * n[0] + cof[3 + k] * n[1] + cof[6 + k] * n[2];
         double length = std::sqrt(r[0] * r[0] + r[1] * r[1] + r[2] * r[2]);
-        if (length > 0) for (int k = 0; k < 3; ++k) n[k] = float(r[k] / length);
+        if (length > 0)
+          for (int k = 0; k < 3; ++k) n[k] = float(r[k] / length);
       }
     }
     primitive.material = int(out->primitives.size());
@@ -84,7 +100,8 @@ void visit(const Asset& asset, const Json& nodes, int64_t index, const Matrix& p
   Matrix world = multiply(parent, localMatrix(node));
   if (node.contains("mesh") && node["mesh"].is_number_integer()) {
     int64_t mesh = node["mesh"].get<int64_t>();
-    if (mesh >= 0 && size_t(mesh) < asset.meshes.size()) appendInstance(asset.meshes[size_t(mesh)], world, out);
+    if (mesh >= 0 && size_t(mesh) < asset.meshes.size())
+      appendInstance(asset.meshes[size_t(mesh)], world, out);
   }
   if (node.contains("children") && node["children"].is_array()) {
     for (const Json& child : node["children"]) {
@@ -105,19 +122,25 @@ Mesh flattenScene(const Asset& asset) {
   const Json& document = asset.gltf->document;
   const Json& nodes = document["nodes"];
   std::vector<int64_t> roots;
-  int64_t scene = document.contains("scene") && document["scene"].is_number_integer() ? document["scene"].get<int64_t>() : 0;
-  if (document.contains("scenes") && document["scenes"].is_array() && scene >= 0 && size_t(scene) < document["scenes"].size() &&
-      document["scenes"][size_t(scene)].contains("nodes")) {
-    for (const Json& root : document["scenes"][size_t(scene)]["nodes"]) if (root.is_number_integer()) roots.push_back(root.get<int64_t>());
+  int64_t scene = document.contains("scene") && document["scene"].is_number_integer()
+                      ? document["scene"].get<int64_t>()
+                      : 0;
+  if (document.contains("scenes") && document["scenes"].is_array() && scene >= 0 &&
+      size_t(scene) < document["scenes"].size() && document["scenes"][size_t(scene)].contains("nodes")) {
+    for (const Json& root : document["scenes"][size_t(scene)]["nodes"])
+      if (root.is_number_integer()) roots.push_back(root.get<int64_t>());
   } else {
     std::vector<bool> isChild(nodes.size(), false);
     for (const Json& node : nodes) {
       if (!node.is_object() || !node.contains("children") || !node["children"].is_array()) continue;
       for (const Json& child : node["children"]) {
-        if (child.is_number_integer() && child.get<int64_t>() >= 0 && size_t(child.get<int64_t>()) < nodes.size()) isChild[size_t(child.get<int64_t>())] = true;
+        if (child.is_number_integer() && child.get<int64_t>() >= 0 &&
+            size_t(child.get<int64_t>()) < nodes.size())
+          isChild[size_t(child.get<int64_t>())] = true;
       }
     }
-    for (size_t n = 0; n < nodes.size(); ++n) if (!isChild[n]) roots.push_back(int64_t(n));
+    for (size_t n = 0; n < nodes.size(); ++n)
+      if (!isChild[n]) roots.push_back(int64_t(n));
   }
   for (int64_t root : roots) visit(asset, nodes, root, identity(), 0, &out);
   return out;
@@ -152,7 +175,8 @@ MeasureResult measureAssets(const Asset& original, const Asset& simplified, cons
   CoreLayout layout = makeCoreLayout(a, AttributeWeights());
   layoutSemantics->clear();
   for (const LayoutGroup& group : layout.groups) {
-    layoutSemantics->push_back(group.target >= 0 ? "target" + std::to_string(group.target) + "/" + group.semantic : group.semantic);
+    layoutSemantics->push_back(
+        group.target >= 0 ? "target" + std::to_string(group.target) + "/" + group.semantic : group.semantic);
   }
   IndexedMesh packedA, packedB;
   std::vector<VertexOrigin> origins;
@@ -160,7 +184,8 @@ MeasureResult measureAssets(const Asset& original, const Asset& simplified, cons
   packMesh(b, layout, &packedB, &origins);
   MeasureResult result = measureDeviation(packedA, packedB, options);
   if (!result.status.ok()) {
-    result.status.message = original.sourceName + " vs " + simplified.sourceName + ": " + result.status.message;
+    result.status.message =
+        original.sourceName + " vs " + simplified.sourceName + ": " + result.status.message;
   }
   return result;
 }

@@ -25,8 +25,10 @@ void faceNormals(const Primitive& primitive, std::vector<double>* sums) {
       e2[k] = double(p[3 * c + k]) - p[3 * a + k];
     }
     // The cross product's length is twice the area: an area-weighted sum.
-    double n[3] = {e1[1] * e2[2] - e1[2] * e2[1], e1[2] * e2[0] - e1[0] * e2[2], e1[0] * e2[1] - e1[1] * e2[0]};
-    for (uint32_t v : {a, b, c}) for (int k = 0; k < 3; ++k) (*sums)[3 * v + k] += n[k];
+    double n[3] = {e1[1] * e2[2] - e1[2] * e2[1], e1[2] * e2[0] - e1[0] * e2[2],
+                   e1[0] * e2[1] - e1[1] * e2[0]};
+    for (uint32_t v : {a, b, c})
+      for (int k = 0; k < 3; ++k) (*sums)[3 * v + k] += n[k];
   }
 }
 
@@ -38,7 +40,8 @@ bool normalize3(float* v) {
   return true;
 }
 
-void note(const std::string& context, const std::string& what, size_t count, std::vector<std::string>* warnings) {
+void note(const std::string& context, const std::string& what, size_t count,
+          std::vector<std::string>* warnings) {
   if (count) warnings->push_back(context + ": " + what + " (" + std::to_string(count) + " vertices)");
 }
 
@@ -85,7 +88,8 @@ void repairPrimitive(const std::string& context, Primitive* primitive, std::vect
         float* w = &stream.values[4 * v];
         double sum = 0.0;
         for (int k = 0; k < 4; ++k) sum += std::max(w[k], 0.0f);
-        if (std::fabs(sum - 1.0) <= kUnitTolerance && w[0] >= 0 && w[1] >= 0 && w[2] >= 0 && w[3] >= 0) continue;
+        if (std::fabs(sum - 1.0) <= kUnitTolerance && w[0] >= 0 && w[1] >= 0 && w[2] >= 0 && w[3] >= 0)
+          continue;
         ++repaired;
         if (sum <= 0.0) {
           w[0] = 1.0f, w[1] = w[2] = w[3] = 0.0f;

@@ -31,10 +31,13 @@ void remapStream(std::vector<T>* values, size_t width, const std::vector<uint32_
 void remapVertices(Primitive* primitive, const std::vector<uint32_t>& remap, size_t uniqueCount) {
   size_t vertexCount = primitive->vertexCount();
   remapStream(&primitive->positions, 3, remap, vertexCount, uniqueCount);
-  for (VertexStream& stream : primitive->streams) remapStream(&stream.values, stream.width, remap, vertexCount, uniqueCount);
-  for (JointStream& joints : primitive->joints) remapStream(&joints.values, 4, remap, vertexCount, uniqueCount);
+  for (VertexStream& stream : primitive->streams)
+    remapStream(&stream.values, stream.width, remap, vertexCount, uniqueCount);
+  for (JointStream& joints : primitive->joints)
+    remapStream(&joints.values, 4, remap, vertexCount, uniqueCount);
   for (MorphTarget& target : primitive->targets) {
-    for (VertexStream& delta : target.deltas) remapStream(&delta.values, delta.width, remap, vertexCount, uniqueCount);
+    for (VertexStream& delta : target.deltas)
+      remapStream(&delta.values, delta.width, remap, vertexCount, uniqueCount);
   }
 }
 
@@ -51,10 +54,11 @@ void optimizePrimitive(Primitive* primitive, bool overdraw) {
   std::vector<uint32_t> remap(primitive->vertexCount());
   size_t unique = primitive->indices.empty()
                       ? 0
-                      : meshopt_optimizeVertexFetchRemap(remap.data(), primitive->indices.data(), primitive->indices.size(),
-                                                         primitive->vertexCount());
+                      : meshopt_optimizeVertexFetchRemap(remap.data(), primitive->indices.data(),
+                                                         primitive->indices.size(), primitive->vertexCount());
   if (primitive->indices.empty()) remap.assign(remap.size(), UINT32_MAX);
-  meshopt_remapIndexBuffer(primitive->indices.data(), primitive->indices.data(), primitive->indices.size(), remap.data());
+  meshopt_remapIndexBuffer(primitive->indices.data(), primitive->indices.data(), primitive->indices.size(),
+                           remap.data());
   remapVertices(primitive, remap, unique);
 }
 
@@ -65,7 +69,9 @@ void optimizeSharedPrimitive(Primitive* vertices, std::vector<std::vector<uint32
     all.insert(all.end(), indices.begin(), indices.end());
   }
   std::vector<uint32_t> remap(vertices->vertexCount(), UINT32_MAX);
-  size_t unique = all.empty() ? 0 : meshopt_optimizeVertexFetchRemap(remap.data(), all.data(), all.size(), vertices->vertexCount());
+  size_t unique = all.empty() ? 0
+                              : meshopt_optimizeVertexFetchRemap(remap.data(), all.data(), all.size(),
+                                                                 vertices->vertexCount());
   for (std::vector<uint32_t>& indices : *levels) {
     meshopt_remapIndexBuffer(indices.data(), indices.data(), indices.size(), remap.data());
   }

@@ -1,14 +1,17 @@
 #include "lodkit/resources.h"
 
-#include <cstdio>
-#include <string>
 #include <sys/stat.h>
 #include <unistd.h>
+
+#include <cstdio>
+#include <string>
 
 namespace lodkit {
 namespace {
 
-Status fileError(const std::string& message) { return Status::failure(StatusCode::InvalidArgument, message); }
+Status fileError(const std::string& message) {
+  return Status::failure(StatusCode::InvalidArgument, message);
+}
 
 class FolderResources final : public ResourceProvider {
  public:
@@ -77,8 +80,8 @@ Status readWholeFile(const std::string& path, size_t maxBytes, std::vector<uint8
   if (stat(path.c_str(), &info) != 0) return fileError("cannot open '" + path + "': no such file");
   if (!S_ISREG(info.st_mode)) return fileError("'" + path + "' is not a regular file");
   if (static_cast<unsigned long long>(info.st_size) > maxBytes) {
-    return fileError("'" + path + "' has " + std::to_string(info.st_size) + " bytes, more than the limit of " +
-                     std::to_string(maxBytes));
+    return fileError("'" + path + "' has " + std::to_string(info.st_size) +
+                     " bytes, more than the limit of " + std::to_string(maxBytes));
   }
   FILE* file = std::fopen(path.c_str(), "rb");
   if (!file) return fileError("cannot open '" + path + "'");

@@ -100,11 +100,13 @@ Status readObj(const std::string& file, const std::vector<uint8_t>& bytes, Asset
     size_t line = scanner.line();
     if (keyword == "v" || keyword == "vn" || keyword == "vt") {
       size_t needed = keyword == "vt" ? 2 : 3;
-      if (tokens.size() < needed + 1) return lineError(file, line, "'" + keyword + "' needs " + std::to_string(needed) + " numbers");
+      if (tokens.size() < needed + 1)
+        return lineError(file, line, "'" + keyword + "' needs " + std::to_string(needed) + " numbers");
       float values[6] = {0, 0, 0, 1, 1, 1};
       size_t count = std::min<size_t>(tokens.size() - 1, keyword == "v" ? 6 : needed);
       for (size_t i = 0; i < count; ++i) {
-        if (!parseFloat(tokens[i + 1], &values[i])) return lineError(file, line, "'" + tokens[i + 1] + "' is not a finite number");
+        if (!parseFloat(tokens[i + 1], &values[i]))
+          return lineError(file, line, "'" + tokens[i + 1] + "' is not a finite number");
       }
       if (keyword == "v") {
         obj.positions.insert(obj.positions.end(), values, values + 3);
@@ -126,19 +128,22 @@ Status readObj(const std::string& file, const std::vector<uint8_t>& bytes, Asset
         size_t start = 0;
         for (int part = 0; part < 3 && start <= tokens[i].size(); ++part) {
           size_t slash = tokens[i].find('/', start);
-          std::string piece = tokens[i].substr(start, slash == std::string::npos ? std::string::npos : slash - start);
+          std::string piece =
+              tokens[i].substr(start, slash == std::string::npos ? std::string::npos : slash - start);
           start = slash == std::string::npos ? tokens[i].size() + 1 : slash + 1;
           if (piece.empty()) {
             if (part == 0) return lineError(file, line, "corner '" + tokens[i] + "' has no vertex index");
             continue;
           }
           long long index = 0;
-          if (!parseInteger(piece, &index) || index == 0) return lineError(file, line, "bad index '" + piece + "'");
+          if (!parseInteger(piece, &index) || index == 0)
+            return lineError(file, line, "bad index '" + piece + "'");
           long long resolved = index > 0 ? index - 1 : (long long)counts[part] + index;  // negative: relative
           if (resolved < 0 || resolved >= (long long)counts[part]) {
             static const char* const kNames[3] = {"vertex", "texture coordinate", "normal"};
-            return lineError(file, line, std::string(kNames[part]) + " index " + piece + " but only " +
-                                             std::to_string(counts[part]) + " defined so far");
+            return lineError(file, line,
+                             std::string(kNames[part]) + " index " + piece + " but only " +
+                                 std::to_string(counts[part]) + " defined so far");
           }
           corner[part] = resolved;
         }
@@ -162,7 +167,8 @@ Status readObj(const std::string& file, const std::vector<uint8_t>& bytes, Asset
         vertexOfCorner.push_back(found->second);
       }
       for (size_t i = 1; i + 1 < vertexOfCorner.size(); ++i) {
-        primitive.indices.insert(primitive.indices.end(), {vertexOfCorner[0], vertexOfCorner[i], vertexOfCorner[i + 1]});
+        primitive.indices.insert(primitive.indices.end(),
+                                 {vertexOfCorner[0], vertexOfCorner[i], vertexOfCorner[i + 1]});
       }
     }
   }
@@ -184,7 +190,8 @@ Status readObj(const std::string& file, const std::vector<uint8_t>& bytes, Asset
         color.values[3 * v + k] = std::min(std::max(obj.colors[3 * corner[0] + k], 0.0f), 1.0f);
         if (corner[2] >= 0) normal.values[3 * v + k] = obj.normals[3 * corner[2] + k];
       }
-      if (corner[1] >= 0) for (int k = 0; k < 2; ++k) texcoord.values[2 * v + k] = obj.texcoords[2 * corner[1] + k];
+      if (corner[1] >= 0)
+        for (int k = 0; k < 2; ++k) texcoord.values[2 * v + k] = obj.texcoords[2 * corner[1] + k];
     }
     if (anyNormal) primitive.streams.push_back(std::move(normal));
     if (anyTexcoord) primitive.streams.push_back(std::move(texcoord));
@@ -192,10 +199,12 @@ Status readObj(const std::string& file, const std::vector<uint8_t>& bytes, Asset
     repairPrimitive(file + ": material '" + obj.materialNames[m] + "'", &primitive, &asset->warnings);
   }
   if (anyTexcoord && missingTexcoord) {
-    asset->warnings.push_back(file + ": " + std::to_string(missingTexcoord) + " face corners without vt got (0, 0)");
+    asset->warnings.push_back(file + ": " + std::to_string(missingTexcoord) +
+                              " face corners without vt got (0, 0)");
   }
   if (anyNormal && missingNormal) {
-    asset->warnings.push_back(file + ": " + std::to_string(missingNormal) + " face corners without vn got face normals");
+    asset->warnings.push_back(file + ": " + std::to_string(missingNormal) +
+                              " face corners without vn got face normals");
   }
   Mesh mesh;
   mesh.name = "mesh";
@@ -222,7 +231,8 @@ Status readOff(const std::string& file, const std::vector<uint8_t>& bytes, Asset
   long long counts[3];
   for (long long& count : counts) {
     if (cursor >= all.size() || !parseInteger(all[cursor], &count) || count < 0 || count > (1LL << 40)) {
-      return lineError(file, cursor < lineOf.size() ? lineOf[cursor] : scanner.line(), "bad vertex/face/edge counts");
+      return lineError(file, cursor < lineOf.size() ? lineOf[cursor] : scanner.line(),
+                       "bad vertex/face/edge counts");
     }
     ++cursor;
   }
@@ -245,7 +255,8 @@ Status readOff(const std::string& file, const std::vector<uint8_t>& bytes, Asset
     primitive.positions.insert(primitive.positions.end(), values, values + 3);
     if (colored) {
       // COFF colours are 0..255 integers or 0..1 floats; either way they end up in [0, 1].
-      for (size_t k = 3; k < 7; ++k) color.values.push_back(std::min(values[k] > 1.0f ? values[k] / 255.0f : values[k], 1.0f));
+      for (size_t k = 3; k < 7; ++k)
+        color.values.push_back(std::min(values[k] > 1.0f ? values[k] / 255.0f : values[k], 1.0f));
     }
     cursor += width;
   }
@@ -253,19 +264,22 @@ Status readOff(const std::string& file, const std::vector<uint8_t>& bytes, Asset
     long long corners = 0;
     if (cursor >= all.size() || !parseInteger(all[cursor], &corners) || corners < 3 ||
         cursor + 1 + size_t(corners) > all.size()) {
-      return lineError(file, cursor < lineOf.size() ? lineOf[cursor] : scanner.line(), "bad face " + std::to_string(f));
+      return lineError(file, cursor < lineOf.size() ? lineOf[cursor] : scanner.line(),
+                       "bad face " + std::to_string(f));
     }
     size_t line = lineOf[cursor];
     std::vector<uint32_t> face;
     for (long long c = 0; c < corners; ++c) {
       long long index = -1;
       if (!parseInteger(all[cursor + 1 + size_t(c)], &index) || index < 0 || index >= counts[0]) {
-        return lineError(file, line, "face " + std::to_string(f) + " names vertex " + all[cursor + 1 + size_t(c)] +
-                                         " but there are " + std::to_string(counts[0]));
+        return lineError(file, line,
+                         "face " + std::to_string(f) + " names vertex " + all[cursor + 1 + size_t(c)] +
+                             " but there are " + std::to_string(counts[0]));
       }
       face.push_back(uint32_t(index));
     }
-    for (size_t i = 1; i + 1 < face.size(); ++i) primitive.indices.insert(primitive.indices.end(), {face[0], face[i], face[i + 1]});
+    for (size_t i = 1; i + 1 < face.size(); ++i)
+      primitive.indices.insert(primitive.indices.end(), {face[0], face[i], face[i + 1]});
     cursor += 1 + size_t(corners);
     // Skip an optional per-face colour: the rest of that line.
     while (cursor < all.size() && lineOf[cursor] == line) ++cursor;
@@ -292,11 +306,12 @@ bool endsWith(const std::string& name, const char* suffix) {
 
 }  // namespace
 
-Status readGltfAsset(const std::string& name, const std::vector<uint8_t>& bytes, const ResourceProvider* resources,
-                     Asset* asset);
+Status readGltfAsset(const std::string& name, const std::vector<uint8_t>& bytes,
+                     const ResourceProvider* resources, Asset* asset);
 
 const VertexStream* Primitive::findStream(const std::string& semantic) const {
-  for (const VertexStream& stream : streams) if (stream.semantic == semantic) return &stream;
+  for (const VertexStream& stream : streams)
+    if (stream.semantic == semantic) return &stream;
   return nullptr;
 }
 
@@ -306,8 +321,8 @@ size_t Mesh::triangleCount() const {
   return total;
 }
 
-Status readAsset(const std::string& name, const std::vector<uint8_t>& bytes, const ResourceProvider* resources,
-                 Asset* asset) {
+Status readAsset(const std::string& name, const std::vector<uint8_t>& bytes,
+                 const ResourceProvider* resources, Asset* asset) {
   *asset = Asset();
   asset->sourceName = name;
   bool glb = bytes.size() >= 4 && std::memcmp(bytes.data(), "glTF", 4) == 0;
@@ -319,7 +334,8 @@ Status readAsset(const std::string& name, const std::vector<uint8_t>& bytes, con
   } else if (endsWith(name, ".off")) {
     status = readOff(name, bytes, asset);
   } else {
-    status = Status::failure(StatusCode::InvalidArgument, name + ": unknown format (expected .gltf, .glb, .obj or .off)");
+    status = Status::failure(StatusCode::InvalidArgument,
+                             name + ": unknown format (expected .gltf, .glb, .obj or .off)");
   }
   if (!status.ok()) {
     *asset = Asset();

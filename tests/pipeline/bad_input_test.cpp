@@ -40,18 +40,28 @@ void put32(std::vector<uint8_t>* bytes, size_t offset, uint32_t value) {
 TEST_CASE("shared bad files: documented outcomes") {
   struct Outcome {
     const char* file;
-    const char* error;     // expected message after the path, "" when the file loads
-    const char* warning;   // expected start of the first warning after the path, "" for none
+    const char* error;    // expected message after the path, "" when the file loads
+    const char* warning;  // expected start of the first warning after the path, "" for none
   };
   // BoxBadNormals: zero and short normals are repaired (recoverable). BoxWithInfinites: infinite
   // positions cannot be repaired (error). IndexOutOfRange: the triangle naming vertex 255 is dropped
   // (recoverable); AllIndicesOutOfRange: nothing would be left (error). MissingBin: the buffer is
   // required (error). NoScene: loads with no meshes; simplify/lods then fail (checked below).
   const Outcome outcomes[] = {
-      {"bad/BoxBadNormals.glb", "", ": /meshes/0/primitives/0/attributes/NORMAL: zero-length normals replaced by face normals (4 vertices)"},
-      {"bad/BoxWithInfinites.glb", ": /accessors/2: element 0 component 0 is -infinity (used by /meshes/0/primitives/0/attributes/POSITION)", ""},
-      {"bad/IndexOutOfRange/IndexOutOfRange.gltf", "", ": /meshes/0/primitives/0/indices: dropped 1 of 12 triangles: they name vertices that do not exist (e.g. index 255, but there are 24 vertices)"},
-      {"bad/IndexOutOfRange/AllIndicesOutOfRange.gltf", ": /meshes/0/primitives/0/indices: all 12 triangles: they name vertices that do not exist (e.g. index 65535, but there are 24 vertices); nothing left to load", ""},
+      {"bad/BoxBadNormals.glb", "",
+       ": /meshes/0/primitives/0/attributes/NORMAL: zero-length normals replaced by face normals (4 "
+       "vertices)"},
+      {"bad/BoxWithInfinites.glb",
+       ": /accessors/2: element 0 component 0 is -infinity (used by "
+       "/meshes/0/primitives/0/attributes/POSITION)",
+       ""},
+      {"bad/IndexOutOfRange/IndexOutOfRange.gltf", "",
+       ": /meshes/0/primitives/0/indices: dropped 1 of 12 triangles: they name vertices that do not exist "
+       "(e.g. index 255, but there are 24 vertices)"},
+      {"bad/IndexOutOfRange/AllIndicesOutOfRange.gltf",
+       ": /meshes/0/primitives/0/indices: all 12 triangles: they name vertices that do not exist (e.g. index "
+       "65535, but there are 24 vertices); nothing left to load",
+       ""},
       {"bad/MissingBin/BoxTextured.gltf", ": /buffers/0/uri: cannot open '", ""},
       {"bad/NoScene.gltf", "", ""},
   };
@@ -89,13 +99,14 @@ TEST_CASE("GLB chunk lengths that lie") {
   std::vector<uint8_t> good = triangleBuilder().glb();
   std::vector<uint8_t> bytes = good;
   put32(&bytes, 8, uint32_t(good.size() + 100));
-  CHECK(errorOf(bytes) == "bad.glb: GLB header: declares " + std::to_string(good.size() + 100) + " bytes but the file has " +
-                              std::to_string(good.size()) + " (truncated)");
+  CHECK(errorOf(bytes) == "bad.glb: GLB header: declares " + std::to_string(good.size() + 100) +
+                              " bytes but the file has " + std::to_string(good.size()) + " (truncated)");
   bytes = good;
   put32(&bytes, 12, 0xFFFFFFF0u);
   CHECK(errorOf(bytes) == "bad.glb: GLB chunk 0: length 4294967280 runs past the end of the file");
   bytes = good;
-  uint32_t jsonLength = uint32_t(good[12]) | uint32_t(good[13]) << 8 | uint32_t(good[14]) << 16 | uint32_t(good[15]) << 24;
+  uint32_t jsonLength =
+      uint32_t(good[12]) | uint32_t(good[13]) << 8 | uint32_t(good[14]) << 16 | uint32_t(good[15]) << 24;
   put32(&bytes, 20 + jsonLength, 0x7FFFFFFFu);
   CHECK(errorOf(bytes) == "bad.glb: GLB chunk 1: length 2147483647 runs past the end of the file");
   bytes = good;
@@ -107,7 +118,8 @@ TEST_CASE("byte offsets and counts near 2^32 (and 2^53) are range errors, not wr
   {
     GltfBuilder builder = triangleBuilder();
     builder.document["bufferViews"][0]["byteOffset"] = 4294967292u;
-    CHECK(errorOf(builder.glb()).rfind("bad.glb: /bufferViews/0/byteLength: range 4294967292+36 exceeds buffer 0", 0) == 0);
+    CHECK(errorOf(builder.glb())
+              .rfind("bad.glb: /bufferViews/0/byteLength: range 4294967292+36 exceeds buffer 0", 0) == 0);
   }
   {
     GltfBuilder builder = triangleBuilder();
@@ -119,12 +131,14 @@ TEST_CASE("byte offsets and counts near 2^32 (and 2^53) are range errors, not wr
   {
     GltfBuilder builder = triangleBuilder();
     builder.document["accessors"][0]["count"] = 4294967295u;
-    CHECK(errorOf(builder.glb()) == "bad.glb: /accessors/0/count: too large (used by /meshes/0/primitives/0/attributes/POSITION)");
+    CHECK(errorOf(builder.glb()) ==
+          "bad.glb: /accessors/0/count: too large (used by /meshes/0/primitives/0/attributes/POSITION)");
   }
   {
     GltfBuilder builder = triangleBuilder();
     builder.document["accessors"][0]["byteOffset"] = 9007199254740993.0;  // 2^53 + 1: not an exact integer
-    CHECK(errorOf(builder.glb()).find("/accessors/0/byteOffset: not a non-negative integer below 2^53") != std::string::npos);
+    CHECK(errorOf(builder.glb()).find("/accessors/0/byteOffset: not a non-negative integer below 2^53") !=
+          std::string::npos);
   }
   {
     GltfBuilder builder = triangleBuilder();
@@ -138,17 +152,21 @@ TEST_CASE("path-traversal URIs in buffers are refused; in images they cost the i
   auto resources = lodkit::makeMemoryResources({{"t.bin", builder.bin}});
   Asset asset;
   Status status = readAsset("t.gltf", builder.gltfWithSideFile("../../etc/passwd"), resources.get(), &asset);
-  CHECK(status.message == "t.gltf: /buffers/0/uri: refused URI '../../etc/passwd': '..' leaves the asset's folder");
+  CHECK(status.message ==
+        "t.gltf: /buffers/0/uri: refused URI '../../etc/passwd': '..' leaves the asset's folder");
   builder.document["images"] = json::array({{{"uri", "..%2F..%2Fsecret.png"}}});
   REQUIRE(readAsset("t.gltf", builder.gltfWithSideFile("t.bin"), resources.get(), &asset).ok());
   REQUIRE(asset.warnings.size() == 1);
   CHECK(asset.warnings[0] ==
-        "t.gltf: /images/0/uri: refused URI '..%2F..%2Fsecret.png': '..' leaves the asset's folder (image kept as a reference)");
+        "t.gltf: /images/0/uri: refused URI '..%2F..%2Fsecret.png': '..' leaves the asset's folder (image "
+        "kept as a reference)");
 }
 
 TEST_CASE("JSON nested 100,000 deep is rejected before parsing") {
-  std::string text = "{\"asset\":{\"version\":\"2.0\"},\"extras\":" + std::string(100000, '[') + std::string(100000, ']') + "}";
-  CHECK(errorOf(lodkit::test::bytesOf(text), "deep.gltf") == "deep.gltf: byte 163: JSON nests deeper than 128 levels");
+  std::string text = "{\"asset\":{\"version\":\"2.0\"},\"extras\":" + std::string(100000, '[') +
+                     std::string(100000, ']') + "}";
+  CHECK(errorOf(lodkit::test::bytesOf(text), "deep.gltf") ==
+        "deep.gltf: byte 163: JSON nests deeper than 128 levels");
   // Brackets inside strings are not nesting.
   std::string quoted = "{\"asset\":{\"version\":\"2.0\"},\"extras\":\"" + std::string(1000, '[') + "\"}";
   Asset asset;
@@ -158,11 +176,14 @@ TEST_CASE("JSON nested 100,000 deep is rejected before parsing") {
 TEST_CASE("KHR_draco_mesh_compression gives a clear 'not supported'") {
   GltfBuilder builder = triangleBuilder();
   builder.document["extensionsRequired"] = {"KHR_draco_mesh_compression"};
-  CHECK(errorOf(builder.glb()).rfind("bad.glb: /extensionsRequired/0: KHR_draco_mesh_compression is not supported", 0) == 0);
+  CHECK(errorOf(builder.glb())
+            .rfind("bad.glb: /extensionsRequired/0: KHR_draco_mesh_compression is not supported", 0) == 0);
   builder.document.erase("extensionsRequired");
-  builder.document["meshes"][0]["primitives"][0]["extensions"] = {{"KHR_draco_mesh_compression", {{"bufferView", 0}}}};
+  builder.document["meshes"][0]["primitives"][0]["extensions"] = {
+      {"KHR_draco_mesh_compression", {{"bufferView", 0}}}};
   CHECK(errorOf(builder.glb()) ==
-        "bad.glb: /meshes/0/primitives/0/extensions/KHR_draco_mesh_compression: Draco-compressed geometry is not "
+        "bad.glb: /meshes/0/primitives/0/extensions/KHR_draco_mesh_compression: Draco-compressed geometry is "
+        "not "
         "supported (decompress it first)");
 }
 
@@ -201,7 +222,8 @@ TEST_CASE("byte flips in a real GLB never crash the reader") {
       ++loaded;
       // Whatever loads must also write: the writer copies every accessor and image it keeps.
       std::vector<uint8_t> out;
-      Status written = lodkit::writeAsset(asset, {}, lodkit::LodLayout::MsftLod, lodkit::OutputFormat::Glb, &out);
+      Status written =
+          lodkit::writeAsset(asset, {}, lodkit::LodLayout::MsftLod, lodkit::OutputFormat::Glb, &out);
       CHECK((written.ok() ? !out.empty() : written.message.rfind("flipped.glb: ", 0) == 0));
     } else {
       ++refused;

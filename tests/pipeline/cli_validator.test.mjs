@@ -106,13 +106,13 @@ test('generated hostile inputs are refused with one line and no output', { skip:
   }
 });
 
-test('outputs never overwrite the input, nor an existing file without --force', { skip: skipShared }, () => {
+test('outputs never overwrite the input or an existing file without --force', { skip: skipShared }, () => {
   const input = join(work, 'box-input.glb');
   copyFileSync(join(shared, 'gltf', 'BoxTextured.glb'), input);
   const before = readFileSync(input);
-  let result = run('simplify', input, '-o', input, '--force');
+  let result = run('simplify', input, '-o', input);
   assert.equal(result.code, 4);
-  assert.match(result.stderr, /refusing to overwrite the input/);
+  assert.match(result.stderr, /is the input \(use --force to overwrite it\)/);
   assert.deepEqual(readFileSync(input), before);
   const output = join(work, 'box-existing.glb');
   writeFileSync(output, 'keep me');

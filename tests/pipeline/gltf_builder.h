@@ -4,10 +4,9 @@
 
 #include <cstdint>
 #include <cstring>
+#include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
-
-#include <nlohmann/json.hpp>
 
 namespace lodkit::test {
 
@@ -31,8 +30,10 @@ class GltfBuilder {
   int addAccessor(const std::vector<T>& values, int componentType, const char* type, size_t components,
                   bool normalized = false) {
     int view = addView(values.data(), values.size() * sizeof(T));
-    nlohmann::json accessor = {{"bufferView", view}, {"componentType", componentType},
-                               {"count", values.size() / components}, {"type", type}};
+    nlohmann::json accessor = {{"bufferView", view},
+                               {"componentType", componentType},
+                               {"count", values.size() / components},
+                               {"type", type}};
     if (normalized) accessor["normalized"] = true;
     document["accessors"].push_back(accessor);
     return int(document["accessors"].size()) - 1;
@@ -92,6 +93,8 @@ class GltfBuilder {
   }
 };
 
-inline std::vector<uint8_t> bytesOf(const std::string& text) { return std::vector<uint8_t>(text.begin(), text.end()); }
+inline std::vector<uint8_t> bytesOf(const std::string& text) {
+  return std::vector<uint8_t>(text.begin(), text.end());
+}
 
 }  // namespace lodkit::test

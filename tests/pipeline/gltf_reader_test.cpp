@@ -31,9 +31,10 @@ TEST_CASE("strips, fans and non-indexed lists become indexed triangle lists") {
   int positions = builder.addPositions(kSquare);
   int strip = builder.addAccessor(std::vector<uint16_t>{0, 1, 3, 2}, 5123, "SCALAR", 1);
   int fan = builder.addAccessor(std::vector<uint16_t>{0, 1, 2, 3}, 5123, "SCALAR", 1);
-  builder.addMeshNode(json::array({{{"attributes", {{"POSITION", positions}}}, {"indices", strip}, {"mode", 5}},
-                                   {{"attributes", {{"POSITION", positions}}}, {"indices", fan}, {"mode", 6}},
-                                   {{"attributes", {{"POSITION", positions}}}, {"mode", 4}}}));
+  builder.addMeshNode(
+      json::array({{{"attributes", {{"POSITION", positions}}}, {"indices", strip}, {"mode", 5}},
+                   {{"attributes", {{"POSITION", positions}}}, {"indices", fan}, {"mode", 6}},
+                   {{"attributes", {{"POSITION", positions}}}, {"mode", 4}}}));
   Asset asset = load(builder);
   const auto& primitives = asset.meshes[0].primitives;
   // Strip 0 1 3 2: (0 1 3), then the second triangle flips its first two to keep the winding: (3 1 2).
@@ -42,7 +43,8 @@ TEST_CASE("strips, fans and non-indexed lists become indexed triangle lists") {
   // Non-indexed: 4 vertices make one triangle and one incomplete, dropped with a warning.
   CHECK(primitives[2].indices == std::vector<uint32_t>{0, 1, 2});
   REQUIRE(asset.warnings.size() == 1);
-  CHECK(asset.warnings[0] == "test.glb: /meshes/0/primitives/2/indices: 1 trailing indices of an incomplete triangle dropped");
+  CHECK(asset.warnings[0] ==
+        "test.glb: /meshes/0/primitives/2/indices: 1 trailing indices of an incomplete triangle dropped");
 }
 
 TEST_CASE("KHR_mesh_quantization: normalized integers dequantize per glTF 2.0 section 3.11") {
@@ -52,9 +54,11 @@ TEST_CASE("KHR_mesh_quantization: normalized integers dequantize per glTF 2.0 se
   int positions = builder.addAccessor(std::vector<uint16_t>{0, 0, 0, 2, 0, 0, 0, 2, 0, 0}, 5123, "VEC3", 3);
   builder.document["accessors"][0]["min"] = {0, 0, 0};
   builder.document["accessors"][0]["max"] = {2, 2, 0};
-  int normals = builder.addAccessor(std::vector<int8_t>{0, 0, 127, 0, 0, 0, -128, 0, 0}, 5120, "VEC3", 3, true);
+  int normals =
+      builder.addAccessor(std::vector<int8_t>{0, 0, 127, 0, 0, 0, -128, 0, 0}, 5120, "VEC3", 3, true);
   int uvs = builder.addAccessor(std::vector<uint16_t>{0, 65535, 65535, 0, 0, 0}, 5123, "VEC2", 2, true);
-  builder.addMeshNode(json::array({{{"attributes", {{"POSITION", positions}, {"NORMAL", normals}, {"TEXCOORD_0", uvs}}}}}));
+  builder.addMeshNode(
+      json::array({{{"attributes", {{"POSITION", positions}, {"NORMAL", normals}, {"TEXCOORD_0", uvs}}}}}));
   Asset asset = load(builder);
   const auto& primitive = asset.meshes[0].primitives[0];
   CHECK(primitive.positions == std::vector<float>{0, 0, 0, 2, 0, 0, 0, 2, 0});
@@ -64,7 +68,8 @@ TEST_CASE("KHR_mesh_quantization: normalized integers dequantize per glTF 2.0 se
   CHECK(normal->values == std::vector<float>{0, 0, 1, 0, 0, 1, -1, 0, 0});
   REQUIRE(asset.warnings.size() == 1);
   CHECK(asset.warnings[0] ==
-        "test.glb: /meshes/0/primitives/0/attributes/NORMAL: zero-length normals replaced by face normals (1 vertices)");
+        "test.glb: /meshes/0/primitives/0/attributes/NORMAL: zero-length normals replaced by face normals (1 "
+        "vertices)");
   const lodkit::VertexStream* uv = primitive.findStream("TEXCOORD_0");
   CHECK(uv->values == std::vector<float>{0, 1, 1, 0, 0, 0});
 }
@@ -76,7 +81,9 @@ TEST_CASE("sparse accessors substitute the listed elements") {
   std::vector<float> replacement = {5, 6, 7};
   int sparseValues = builder.addView(replacement.data(), 12);
   builder.document["accessors"][size_t(positions)]["sparse"] = {
-      {"count", 1}, {"indices", {{"bufferView", sparseIndices}, {"componentType", 5121}}}, {"values", {{"bufferView", sparseValues}}}};
+      {"count", 1},
+      {"indices", {{"bufferView", sparseIndices}, {"componentType", 5121}}},
+      {"values", {{"bufferView", sparseValues}}}};
   builder.document["accessors"][size_t(positions)]["max"] = {5, 6, 7};
   int indices = builder.addAccessor(std::vector<uint16_t>{0, 1, 2, 0, 2, 3}, 5123, "SCALAR", 1);
   builder.addMeshNode(json::array({{{"attributes", {{"POSITION", positions}}}, {"indices", indices}}}));
@@ -96,7 +103,8 @@ TEST_CASE("points and lines pass through; an index out of range drops its triang
   CHECK(primitives[1].kind == lodkit::PrimitiveKind::PassThrough);
   REQUIRE(asset.warnings.size() == 1);
   CHECK(asset.warnings[0] ==
-        "test.glb: /meshes/0/primitives/0/indices: dropped 1 of 2 triangles: they name vertices that do not exist "
+        "test.glb: /meshes/0/primitives/0/indices: dropped 1 of 2 triangles: they name vertices that do not "
+        "exist "
         "(e.g. index 9, but there are 4 vertices)");
 }
 
@@ -106,11 +114,14 @@ TEST_CASE("a .gltf's side files come from the resource provider, confined to the
   builder.addMeshNode(json::array({{{"attributes", {{"POSITION", positions}}}}}));
   auto resources = lodkit::makeMemoryResources({{"data/square.bin", builder.bin}});
   Asset asset;
-  REQUIRE(readAsset("square.gltf", builder.gltfWithSideFile("data/square.bin"), resources.get(), &asset).ok());
+  REQUIRE(
+      readAsset("square.gltf", builder.gltfWithSideFile("data/square.bin"), resources.get(), &asset).ok());
   CHECK(asset.meshes[0].primitives[0].positions.size() == 12);
   // Percent-encoded names are decoded before the lookup.
-  REQUIRE(readAsset("square.gltf", builder.gltfWithSideFile("data%2Fsquare.bin"), resources.get(), &asset).ok());
-  for (const char* uri : {"../square.bin", "/etc/passwd", "file:///etc/passwd", "data/..%2F..%2Fsecret.bin", "C:\\x.bin"}) {
+  REQUIRE(
+      readAsset("square.gltf", builder.gltfWithSideFile("data%2Fsquare.bin"), resources.get(), &asset).ok());
+  for (const char* uri :
+       {"../square.bin", "/etc/passwd", "file:///etc/passwd", "data/..%2F..%2Fsecret.bin", "C:\\x.bin"}) {
     lodkit::Status status = readAsset("square.gltf", builder.gltfWithSideFile(uri), resources.get(), &asset);
     CHECK_FALSE(status.ok());
     CHECK(status.message.find("square.gltf: /buffers/0/uri: refused URI") == 0);
@@ -127,7 +138,8 @@ TEST_CASE("EXT_meshopt_compression: the shared pirate decodes to its 5010 triang
   CHECK(primitive.vertexCount() == 2887);
   // Positions are unnormalized uint16 (the node's scale dequantizes them): within the accessor's max.
   float maximum[3] = {0, 0, 0};
-  for (size_t i = 0; i < primitive.positions.size(); ++i) maximum[i % 3] = std::max(maximum[i % 3], primitive.positions[i]);
+  for (size_t i = 0; i < primitive.positions.size(); ++i)
+    maximum[i % 3] = std::max(maximum[i % 3], primitive.positions[i]);
   CHECK(maximum[0] == 13081.0f);
   CHECK(maximum[1] == 16383.0f);
   CHECK(maximum[2] == 3915.0f);

@@ -62,18 +62,22 @@ std::vector<uint8_t> skinnedMorphedGrid() {
     normals.insert(normals.end(), {0.0f, 0.0f, 1.0f});
     float w = right ? (x - 0.5f) * 2.0f : x * 2.0f;
     weights.insert(weights.end(), {1.0f - w, w, 0.0f, 0.0f});
-    if (right) joints.insert(joints.end(), {1, 2, 0, 0});
-    else joints.insert(joints.end(), {0, 1, 0, 0});
+    if (right)
+      joints.insert(joints.end(), {1, 2, 0, 0});
+    else
+      joints.insert(joints.end(), {0, 1, 0, 0});
     deltas.insert(deltas.end(), {0.0f, 0.0f, x});
     normalDeltas.insert(normalDeltas.end(), {x * 0.1f, 0.0f, 0.0f});
   };
   // Left half columns 0..4, right half columns 4..8 (column 4 twice: once per joint set).
   for (int half = 0; half < 2; ++half) {
     int base = int(positions.size() / 3);
-    for (int i = 0; i < 5; ++i) for (int j = 0; j < n; ++j) addVertex(half * 4 + i, j, half == 1);
+    for (int i = 0; i < 5; ++i)
+      for (int j = 0; j < n; ++j) addVertex(half * 4 + i, j, half == 1);
     for (int i = 0; i < 4; ++i) {
       for (int j = 0; j + 1 < n; ++j) {
-        uint16_t a = uint16_t(base + i * n + j), b = uint16_t(a + n), c = uint16_t(b + 1), d = uint16_t(a + 1);
+        uint16_t a = uint16_t(base + i * n + j), b = uint16_t(a + n), c = uint16_t(b + 1),
+                 d = uint16_t(a + 1);
         indices.insert(indices.end(), {a, b, c, a, c, d});
       }
     }
@@ -86,7 +90,8 @@ std::vector<uint8_t> skinnedMorphedGrid() {
   int normalDelta = builder.addAccessor(normalDeltas, 5126, "VEC3", 3);
   int index = builder.addAccessor(indices, 5123, "SCALAR", 1);
   std::vector<float> inverseBind;
-  for (int k = 0; k < 3; ++k) inverseBind.insert(inverseBind.end(), {1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, -0.5f * k, 0, 0, 1});
+  for (int k = 0; k < 3; ++k)
+    inverseBind.insert(inverseBind.end(), {1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, -0.5f * k, 0, 0, 1});
   int bind = builder.addAccessor(inverseBind, 5126, "MAT4", 16);
   std::vector<float> times = {0.0f, 1.0f}, angles = {0.0f, 0.5f};
   int input = builder.addAccessor(times, 5126, "SCALAR", 1);
@@ -94,9 +99,14 @@ std::vector<uint8_t> skinnedMorphedGrid() {
   builder.document["accessors"][size_t(input)]["max"] = {1.0};
   int output = builder.addAccessor(angles, 5126, "SCALAR", 1);
   builder.document["meshes"].push_back(
-      {{"name", "skinned"}, {"weights", {0.0}},
-       {"primitives", json::array({{{"attributes", {{"POSITION", position}, {"NORMAL", normal}, {"WEIGHTS_0", weight}, {"JOINTS_0", joint}}},
-                                    {"indices", index}, {"targets", json::array({{{"POSITION", delta}, {"NORMAL", normalDelta}}})}}})}});
+      {{"name", "skinned"},
+       {"weights", {0.0}},
+       {"primitives",
+        json::array(
+            {{{"attributes",
+               {{"POSITION", position}, {"NORMAL", normal}, {"WEIGHTS_0", weight}, {"JOINTS_0", joint}}},
+              {"indices", index},
+              {"targets", json::array({{{"POSITION", delta}, {"NORMAL", normalDelta}}})}}})}});
   builder.document["nodes"] = json::array({{{"name", "body"}, {"mesh", 0}, {"skin", 0}},
                                            {{"name", "root"}, {"children", {2, 3}}},
                                            {{"name", "joint1"}, {"translation", {0.5, 0, 0}}},
@@ -113,7 +123,8 @@ std::vector<uint8_t> skinnedMorphedGrid() {
 }  // namespace
 
 TEST_CASE("seams, creases and material borders stay closed at every level (shared meshes)") {
-  for (const char* file : {"gltf/BoxTextured.glb", "meshes/pirate.obj", "gltf/pirate-meshopt-compressed.glb", "meshes/fandisk.off"}) {
+  for (const char* file : {"gltf/BoxTextured.glb", "meshes/pirate.obj", "gltf/pirate-meshopt-compressed.glb",
+                           "meshes/fandisk.off"}) {
     std::string path = lodkit::test::sharedData(file);
     if (path.empty()) continue;
     CAPTURE(path);
@@ -141,7 +152,8 @@ TEST_CASE("skinned and morphed meshes keep valid skins (weights sum to 1, input 
   std::set<std::vector<float>> inputSkins;
   const lodkit::Primitive& source = asset.meshes[0].primitives[0];
   for (size_t v = 0; v < source.vertexCount(); ++v) {
-    std::vector<float> skin(source.joints[0].values.begin() + 4 * v, source.joints[0].values.begin() + 4 * v + 4);
+    std::vector<float> skin(source.joints[0].values.begin() + 4 * v,
+                            source.joints[0].values.begin() + 4 * v + 4);
     const float* w = &source.findStream("WEIGHTS_0")->values[4 * v];
     skin.insert(skin.end(), w, w + 4);
     inputSkins.insert(skin);
@@ -165,13 +177,15 @@ TEST_CASE("skinned and morphed meshes keep valid skins (weights sum to 1, input 
     REQUIRE(primitive.joints.size() == 1);
     REQUIRE(primitive.targets.size() == 1);
     const lodkit::VertexStream* lift = nullptr;
-    for (const lodkit::VertexStream& delta : primitive.targets[0].deltas) if (delta.semantic == "POSITION") lift = &delta;
+    for (const lodkit::VertexStream& delta : primitive.targets[0].deltas)
+      if (delta.semantic == "POSITION") lift = &delta;
     REQUIRE(lift);
     REQUIRE(lift->values.size() == primitive.positions.size());
     for (size_t v = 0; v < primitive.vertexCount(); ++v) {
       const float* w = &weights->values[4 * v];
       CHECK(std::fabs(double(w[0]) + w[1] + w[2] + w[3] - 1.0) < 1e-6);
-      std::vector<float> skin(primitive.joints[0].values.begin() + 4 * v, primitive.joints[0].values.begin() + 4 * v + 4);
+      std::vector<float> skin(primitive.joints[0].values.begin() + 4 * v,
+                              primitive.joints[0].values.begin() + 4 * v + 4);
       skin.insert(skin.end(), w, w + 4);
       CHECK(inputSkins.count(skin) == 1);
       // The target's lift is linear in x on the input, and the simplified deltas follow it.
@@ -179,7 +193,9 @@ TEST_CASE("skinned and morphed meshes keep valid skins (weights sum to 1, input 
     }
   }
   // The written document keeps the skin, the animation (its accessors copied) and the mesh weights.
-  const json document = json::parse(std::string(glb.begin() + 20, glb.begin() + 20 + (glb[12] | glb[13] << 8 | glb[14] << 16)), nullptr, false);
+  const json document =
+      json::parse(std::string(glb.begin() + 20, glb.begin() + 20 + (glb[12] | glb[13] << 8 | glb[14] << 16)),
+                  nullptr, false);
   REQUIRE(document.is_object());
   CHECK(document["skins"][0]["joints"] == json({1, 2, 3}));
   CHECK(document["animations"][0]["channels"][0]["target"]["path"] == "weights");
@@ -200,7 +216,8 @@ TEST_CASE("MSFT_screencoverage decreases along the chain and follows the documen
   double worst = 0.0;
   for (size_t level = 0; level + 1 < chain.reports.size(); ++level) {
     worst = std::max(worst, chain.reports[level + 1].maxError);
-    double expected = std::min(1.0, 2.0 * chain.boundingRadius * options.pixelTolerance / (worst * options.screenHeightPixels));
+    double expected = std::min(
+        1.0, 2.0 * chain.boundingRadius * options.pixelTolerance / (worst * options.screenHeightPixels));
     CHECK(chain.reports[level].screenCoverage == doctest::Approx(expected));
     CHECK(chain.reports[level].screenCoverage >= chain.reports[level + 1].screenCoverage);
     CHECK(chain.reports[level + 1].maxError > 0.0);
@@ -216,7 +233,8 @@ TEST_CASE("the shared-vertices layout writes index-only levels over level 0's ve
   LodOptions options;
   options.layout = lodkit::LodLayout::SharedVertices;
   std::vector<MeshLods> lods;
-  CHECK(lodkit::buildLods(asset, options, &lods).message == "the shared-vertices layout needs endpoint placement");
+  CHECK(lodkit::buildLods(asset, options, &lods).message ==
+        "the shared-vertices layout needs endpoint placement");
   options.simplify.placement = lodkit::Placement::Endpoints;
   Status status = lodkit::buildLods(asset, options, &lods);
   REQUIRE_MESSAGE(status.ok(), status.message);
@@ -230,12 +248,17 @@ TEST_CASE("the shared-vertices layout writes index-only levels over level 0's ve
     CHECK(chain.reports[level].triangles < chain.reports[level - 1].triangles);
   }
   std::vector<uint8_t> glb;
-  REQUIRE(lodkit::writeAsset(asset, lods, lodkit::LodLayout::SharedVertices, lodkit::OutputFormat::Glb, &glb).ok());
-  const json document = json::parse(std::string(glb.begin() + 20, glb.begin() + 20 + (glb[12] | glb[13] << 8 | glb[14] << 16)), nullptr, false);
+  REQUIRE(lodkit::writeAsset(asset, lods, lodkit::LodLayout::SharedVertices, lodkit::OutputFormat::Glb, &glb)
+              .ok());
+  const json document =
+      json::parse(std::string(glb.begin() + 20, glb.begin() + 20 + (glb[12] | glb[13] << 8 | glb[14] << 16)),
+                  nullptr, false);
   REQUIRE(document["meshes"].size() == chain.levels.size());
   for (size_t level = 1; level < chain.levels.size(); ++level) {
-    CHECK(document["meshes"][level]["primitives"][0]["attributes"] == document["meshes"][0]["primitives"][0]["attributes"]);
-    CHECK(document["meshes"][level]["primitives"][0]["indices"] != document["meshes"][0]["primitives"][0]["indices"]);
+    CHECK(document["meshes"][level]["primitives"][0]["attributes"] ==
+          document["meshes"][0]["primitives"][0]["attributes"]);
+    CHECK(document["meshes"][level]["primitives"][0]["indices"] !=
+          document["meshes"][0]["primitives"][0]["indices"]);
   }
 }
 

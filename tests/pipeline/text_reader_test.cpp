@@ -65,10 +65,15 @@ TEST_CASE("OBJ errors name the line") {
 
 TEST_CASE("OFF: polygons fan-triangulated, COFF colours in [0, 1], lying counts refused") {
   Asset asset;
-  REQUIRE(readAsset("quad.off", bytesOf("OFF\n4 1 0\n0 0 0\n1 0 0\n1 1 0\n0 1 0\n4 0 1 2 3\n"), nullptr, &asset).ok());
+  REQUIRE(
+      readAsset("quad.off", bytesOf("OFF\n4 1 0\n0 0 0\n1 0 0\n1 1 0\n0 1 0\n4 0 1 2 3\n"), nullptr, &asset)
+          .ok());
   CHECK(asset.meshes[0].primitives[0].indices == std::vector<uint32_t>{0, 1, 2, 0, 2, 3});
-  REQUIRE(readAsset("c.off", bytesOf("COFF\n3 1 0\n0 0 0 255 0 0 255\n1 0 0 0 255 0 255\n0 1 0 0 0 255 255\n3 0 1 2\n"),
-                    nullptr, &asset).ok());
+  REQUIRE(
+      readAsset("c.off",
+                bytesOf("COFF\n3 1 0\n0 0 0 255 0 0 255\n1 0 0 0 255 0 255\n0 1 0 0 0 255 255\n3 0 1 2\n"),
+                nullptr, &asset)
+          .ok());
   const lodkit::VertexStream* color = asset.meshes[0].primitives[0].findStream("COLOR_0");
   REQUIRE(color);
   CHECK(color->values == std::vector<float>{1, 0, 0, 1, 0, 1, 0, 1, 0, 0, 1, 1});
@@ -86,8 +91,9 @@ TEST_CASE("shared meshes load with their documented sizes") {
     size_t primitives;
   };
   // Triangle counts after fan triangulation (pirate.obj has quads: 2527 faces → 5010 triangles).
-  for (const Expected& expected : {Expected{"meshes/bunny00.off", 75408, 1}, Expected{"meshes/fandisk.off", 12946, 1},
-                                   Expected{"meshes/pirate.obj", 5010, 7}}) {
+  for (const Expected& expected :
+       {Expected{"meshes/bunny00.off", 75408, 1}, Expected{"meshes/fandisk.off", 12946, 1},
+        Expected{"meshes/pirate.obj", 5010, 7}}) {
     std::string path = lodkit::test::sharedData(expected.file);
     if (path.empty()) continue;
     Asset asset;

@@ -1,9 +1,9 @@
 // Writers: everything else of the document survives, binary data is repacked exactly, OBJ round trips,
 // files are written atomically.
 #include <doctest/doctest.h>
+#include <sys/stat.h>
 
 #include <cstdio>
-#include <sys/stat.h>
 
 #include "gltf_builder.h"
 #include "gltf_source.h"
@@ -63,11 +63,13 @@ TEST_CASE("extras, unknown extensions, animation data and point primitives pass 
   lodkit::test::GltfBuilder builder;
   std::vector<float> grid;
   std::vector<uint16_t> indices;
-  for (int j = 0; j < 6; ++j) for (int i = 0; i < 6; ++i) grid.insert(grid.end(), {float(i), float(j), float(i * j % 3) * 0.1f});
+  for (int j = 0; j < 6; ++j)
+    for (int i = 0; i < 6; ++i) grid.insert(grid.end(), {float(i), float(j), float(i * j % 3) * 0.1f});
   for (int j = 0; j < 5; ++j) {
     for (int i = 0; i < 5; ++i) {
       uint16_t a = uint16_t(j * 6 + i);
-      indices.insert(indices.end(), {a, uint16_t(a + 1), uint16_t(a + 7), a, uint16_t(a + 7), uint16_t(a + 6)});
+      indices.insert(indices.end(),
+                     {a, uint16_t(a + 1), uint16_t(a + 7), a, uint16_t(a + 7), uint16_t(a + 6)});
     }
   }
   int positions = builder.addPositions(grid);
@@ -80,13 +82,15 @@ TEST_CASE("extras, unknown extensions, animation data and point primitives pass 
   builder.document["accessors"][size_t(input)]["min"] = {0.0};
   builder.document["accessors"][size_t(input)]["max"] = {2.0};
   int output = builder.addAccessor(translations, 5126, "VEC3", 3);
-  builder.addMeshNode(json::array({{{"attributes", {{"POSITION", positions}}}, {"indices", index}, {"extras", {{"tag", "kept"}}}},
-                                   {{"attributes", {{"POSITION", pointPositions}, {"COLOR_0", pointColors}}}, {"mode", 0}}}));
+  builder.addMeshNode(json::array(
+      {{{"attributes", {{"POSITION", positions}}}, {"indices", index}, {"extras", {{"tag", "kept"}}}},
+       {{"attributes", {{"POSITION", pointPositions}, {"COLOR_0", pointColors}}}, {"mode", 0}}}));
   builder.document["nodes"][0]["extras"] = {{"gameplay", {{"health", 7}}}};
   builder.document["nodes"][0]["extensions"] = {{"VENDOR_custom", {{"flag", true}}}};
   builder.document["extensionsUsed"] = {"VENDOR_custom"};
-  builder.document["animations"] = json::array({{{"channels", json::array({{{"sampler", 0}, {"target", {{"node", 0}, {"path", "translation"}}}}})},
-                                                 {"samplers", json::array({{{"input", input}, {"output", output}}})}}});
+  builder.document["animations"] = json::array(
+      {{{"channels", json::array({{{"sampler", 0}, {"target", {{"node", 0}, {"path", "translation"}}}}})},
+        {"samplers", json::array({{{"input", input}, {"output", output}}})}}});
   Asset asset;
   REQUIRE(lodkit::readAsset("in.glb", builder.glb(), nullptr, &asset).ok());
   lodkit::GltfSource written = sourceOf(simplified(asset, lodkit::OutputFormat::Glb));
@@ -97,7 +101,9 @@ TEST_CASE("extras, unknown extensions, animation data and point primitives pass 
   CHECK(document["meshes"][0]["primitives"][0]["extras"]["tag"] == "kept");
   // The animation's accessors were copied byte for byte.
   lodkit::AccessorData copied;
-  REQUIRE(lodkit::readAccessor(written, document["animations"][0]["samplers"][0]["output"].get<int64_t>(), &copied).ok());
+  REQUIRE(lodkit::readAccessor(written, document["animations"][0]["samplers"][0]["output"].get<int64_t>(),
+                               &copied)
+              .ok());
   CHECK(lodkit::accessorFloats(copied) == translations);
   // The point primitive kept its mode and its normalized colours (VEC4 bytes, stride 4).
   const json& points = document["meshes"][0]["primitives"][1];
@@ -123,7 +129,8 @@ TEST_CASE("OBJ output reads back with its materials, triangles and flipped textu
   CHECK(back.meshes[0].triangleCount() == lods[0].reports[0].triangles);
   // Primitives left with triangles come back in order, one per usemtl, under their material's name.
   std::vector<const lodkit::Primitive*> kept;
-  for (const lodkit::Primitive& primitive : lods[0].levels[0].primitives) if (!primitive.indices.empty()) kept.push_back(&primitive);
+  for (const lodkit::Primitive& primitive : lods[0].levels[0].primitives)
+    if (!primitive.indices.empty()) kept.push_back(&primitive);
   REQUIRE(back.meshes[0].primitives.size() == kept.size());
   for (size_t p = 0; p < kept.size(); ++p) {
     const lodkit::Primitive& read = back.meshes[0].primitives[p];
@@ -134,7 +141,8 @@ TEST_CASE("OBJ output reads back with its materials, triangles and flipped textu
     const lodkit::VertexStream* uvRead = read.findStream("TEXCOORD_0");
     REQUIRE(uvRead);
     REQUIRE(uvRead->values.size() == uvWritten->values.size());
-    for (size_t i = 0; i < uvRead->values.size(); ++i) CHECK(uvRead->values[i] == doctest::Approx(uvWritten->values[i]).epsilon(1e-6));
+    for (size_t i = 0; i < uvRead->values.size(); ++i)
+      CHECK(uvRead->values[i] == doctest::Approx(uvWritten->values[i]).epsilon(1e-6));
     CHECK(read.positions == kept[p]->positions);
   }
 }

@@ -28,8 +28,8 @@ struct VertexStream {
 
 // JOINTS_n: the four joint indices (into the node's skin) that WEIGHTS_n weighs.
 struct JointStream {
-  std::string semantic;         // "JOINTS_n"
-  std::vector<uint16_t> values; // vertexCount × 4
+  std::string semantic;          // "JOINTS_n"
+  std::vector<uint16_t> values;  // vertexCount × 4
 };
 
 // A morph target: per-vertex deltas named "POSITION", "NORMAL", "TANGENT" (each width 3).
@@ -44,13 +44,13 @@ enum class PrimitiveKind : uint8_t {
 
 struct Primitive {
   PrimitiveKind kind = PrimitiveKind::Triangles;
-  int material = -1;            // index into Asset::materialNames (and the glTF's materials), -1 = none
-  int sourcePrimitive = -1;     // index among the source glTF mesh's primitives (-1 for OBJ/OFF)
-  std::vector<float> positions; // vertexCount × 3
+  int material = -1;             // index into Asset::materialNames (and the glTF's materials), -1 = none
+  int sourcePrimitive = -1;      // index among the source glTF mesh's primitives (-1 for OBJ/OFF)
+  std::vector<float> positions;  // vertexCount × 3
   std::vector<VertexStream> streams;
   std::vector<JointStream> joints;
   std::vector<MorphTarget> targets;
-  std::vector<uint32_t> indices; // 3 per triangle (Triangles only)
+  std::vector<uint32_t> indices;  // 3 per triangle (Triangles only)
 
   size_t vertexCount() const { return positions.size() / 3; }
   size_t triangleCount() const { return indices.size() / 3; }
@@ -70,11 +70,11 @@ struct GltfSource;  // the parsed glTF document and its decoded buffers (pipelin
 
 struct Asset {
   AssetFormat format = AssetFormat::Obj;
-  std::string sourceName;                 // file name for messages
+  std::string sourceName;  // file name for messages
   std::vector<Mesh> meshes;
-  std::vector<std::string> materialNames; // one per material id
-  std::vector<std::string> warnings;      // what a recoverable load dropped or repaired, one line each
-  std::shared_ptr<const GltfSource> gltf; // set for glTF input; the writer keeps everything else from it
+  std::vector<std::string> materialNames;  // one per material id
+  std::vector<std::string> warnings;       // what a recoverable load dropped or repaired, one line each
+  std::shared_ptr<const GltfSource> gltf;  // set for glTF input; the writer keeps everything else from it
 };
 
 // Reads an asset from bytes. `name` is used for messages and to pick the format by extension

@@ -70,17 +70,17 @@ struct LevelReport {
   double relativeRmsError = 0.0;  // rmsError / bounding-box diagonal
   double acmrBefore = 0.0;        // meshopt_analyzeVertexCache, cache 16, before optimization
   double acmrAfter = 0.0;
-  double seconds = 0.0;           // simplification + optimization + measurement of this level
+  double seconds = 0.0;  // simplification + optimization + measurement of this level
   // MSFT_screencoverage value below which the next level takes over (see lod_chain.cpp).
   double screenCoverage = 0.0;
 };
 
 struct MeshLods {
-  int mesh = -1;                    // index into Asset::meshes
-  std::vector<Mesh> levels;         // level 0 first; primitives aligned with the asset mesh's
-  std::vector<LevelReport> reports; // one per level
-  double boundingRadius = 0.0;      // of level 0's bounding sphere (centre = bounding-box centre)
-  double diagonal = 0.0;            // of level 0's bounding box
+  int mesh = -1;                     // index into Asset::meshes
+  std::vector<Mesh> levels;          // level 0 first; primitives aligned with the asset mesh's
+  std::vector<LevelReport> reports;  // one per level
+  double boundingRadius = 0.0;       // of level 0's bounding sphere (centre = bounding-box centre)
+  double diagonal = 0.0;             // of level 0's bounding box
 };
 
 // Called with (mesh number, mesh count, fraction of that mesh done); return false to cancel.

@@ -31,7 +31,7 @@ bool outputFormatFromPath(const std::string& path, OutputFormat* format);
 // (lodkit/pipeline.h). OBJ output writes every level of every mesh as its own object "<mesh>_LOD<i>"
 // (level 0 keeps the mesh's name) with usemtl per primitive; texture coordinates are flipped back to
 // OBJ's convention. Output bytes go to *out; nothing is written to disk here.
-Status writeAsset(const Asset& asset, const std::vector<MeshLods>& lods, LodLayout layout, OutputFormat format,
-                  std::vector<uint8_t>* out);
+Status writeAsset(const Asset& asset, const std::vector<MeshLods>& lods, LodLayout layout,
+                  OutputFormat format, std::vector<uint8_t>* out);
 
 }  // namespace lodkit
