@@ -130,11 +130,12 @@ void applyCollapse(SimplifyContext& ctx, const Candidate& cand) {
     if (dying->face != kNone) stitchTwins(ctx, *dying);
 
   // 3. Corners of v1 and v2 point at the representatives; v2's ring joins v1's.
+  for (uint32_t vertex : {v1, v2, dying1.apex, dying2.apex})
+    if (vertex != kNone) purgeRing(conn, vertex);
   for (uint32_t vertex : {v1, v2})
     forEachCorner(conn, vertex, [&](uint32_t c) {
       mesh.cornerWedge[c] = representative[s.localGroup[s.wedgeLocal[mesh.cornerWedge[c]]]];
     });
-  purgeRing(conn, v2);
   if (conn.firstCorner[v2] != kNone) {
     if (conn.firstCorner[v1] == kNone) {
       conn.firstCorner[v1] = conn.firstCorner[v2];

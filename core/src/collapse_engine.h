@@ -142,3 +142,12 @@ namespace lodkit::detail {
 // Adds one to the rejection counter of a veto.
 void countVeto(SimplifyContext& ctx, Veto veto);
 }  // namespace lodkit::detail
+
+namespace lodkit::detail {
+// Stages 1–6 of simplify(): checks the options, normalizes, builds connectivity and quadrics, ranks every
+// candidate. Exposed for tests that drive single collapses.
+Status prepareSimplification(WedgeMesh* mesh, const SimplifyOptions& options, SimplifyContext* ctx);
+
+// The last stage: compacts the mesh and restores input units.
+void finishSimplification(SimplifyContext* ctx);
+}  // namespace lodkit::detail

@@ -4,7 +4,7 @@
 // vertex(next(c)); `opposite[c]` is the corner of the twin half-edge, kBoundary for an open edge, or
 // kNonManifold when the edge has more than two faces or two faces of the same orientation.
 // Corners around a vertex form a singly-linked circular list (`nextAroundVertex`); an edge collapse
-// splices two lists in O(1). Corners of deleted faces are unlinked lazily by the next walk of the list.
+// splices two lists in O(1). Corners of deleted faces are unlinked by the collapse that deletes them (purgeRing).
 #pragma once
 
 #include <cstdint>
@@ -45,11 +45,10 @@ void buildConnectivity(const WedgeMesh& mesh, bool lockBorders, Connectivity* ou
 // Unlinks the corners of dead faces from the ring of `vertex`; O(ring length).
 void purgeRing(Connectivity& conn, uint32_t vertex);
 
-// Calls visit(corner) for every live corner around `vertex` (purging the ring first). `visit` must not
-// change rings or kill faces.
+// Calls visit(corner) for every corner around `vertex`. Precondition: the ring holds no dead corners —
+// applyCollapse purges the rings of every vertex whose faces it kills. `visit` must not change rings.
 template <class Visit>
-void forEachCorner(Connectivity& conn, uint32_t vertex, Visit&& visit) {
-  purgeRing(conn, vertex);
+void forEachCorner(const Connectivity& conn, uint32_t vertex, Visit&& visit) {
   const uint32_t first = conn.firstCorner[vertex];
   if (first == kNone) return;
   uint32_t c = first;

@@ -27,8 +27,9 @@ using detail::TriangleBvh;
 // Samples drawn, sorted and projected together: large enough that neighbours along the Morton curve
 // are a few triangles apart on million-face meshes, small enough (≈ 4.7 MB) to stay out of the way.
 constexpr size_t kBlockSamples = size_t{1} << 16;
-// The simplified-to-original direction draws from its own stream: the seed mixed with this odd
-// constant (the golden-ratio increment of splitmix64's sibling generators) and passed through one draw.
+// The simplified-to-original direction draws from its own stream: the seed XORed with this constant
+// (any value with well-mixed bits would do; it only has to make the two starting states differ) and
+// passed through one splitmix64 draw, so nearby seeds do not give overlapping streams.
 constexpr uint64_t kReverseStreamKey = 0xD1B54A32D192ED03ull;
 
 std::string describeGroup(const AttributeGroup& group) {

@@ -216,29 +216,39 @@ void compact(SimplifyContext& ctx) {
 
 }  // namespace
 
+namespace detail {
+
+Status prepareSimplification(WedgeMesh* mesh, const SimplifyOptions& options, SimplifyContext* ctx) {
+  Status status = checkOptions(*mesh, options);
+  if (!status.ok()) return status;
+  ctx->mesh = mesh;
+  ctx->options = options;
+  normalizeToUnitCube(*ctx);
+  buildConnectivity(*mesh, options.lockBorders, &ctx->conn);
+  deriveAttributeRules(*ctx);
+  allocateScratch(*ctx);
+  fillQuadrics(*ctx);
+  ctx->liveFaces = mesh->faceCount();
+  rankAllCollapses(*ctx);
+  return Status::success();
+}
+
+void finishSimplification(SimplifyContext* ctx) { compact(*ctx); }
+
+}  // namespace detail
+
 SimplifyResult simplify(WedgeMesh* mesh, const SimplifyOptions& options) {
   SimplifyResult result;
   if (!mesh) {
     result.status = Status::failure(StatusCode::InvalidArgument, "mesh is null");
     return result;
   }
-  result.status = checkOptions(*mesh, options);
-  if (!result.status.ok()) return result;
   result.initialFaces = result.finalFaces = mesh->faceCount();
-  if (mesh->faceCount() == 0) return result;
-
   SimplifyContext ctx;
-  ctx.mesh = mesh;
-  ctx.options = options;
-  normalizeToUnitCube(ctx);
-  buildConnectivity(*mesh, options.lockBorders, &ctx.conn);
-  deriveAttributeRules(ctx);
-  allocateScratch(ctx);
-  fillQuadrics(ctx);
-  ctx.liveFaces = mesh->faceCount();
-  rankAllCollapses(ctx);
+  result.status = prepareSimplification(mesh, options, &ctx);
+  if (!result.status.ok() || mesh->faceCount() == 0) return result;
   const bool finished = collapseUntilTarget(ctx, targetFaceCount(options, mesh->faceCount()));
-  compact(ctx);
+  finishSimplification(&ctx);
 
   result.finalFaces = mesh->faceCount();
   result.collapses = ctx.collapses;
