@@ -1,11 +1,5 @@
 # wasm/: the WebAssembly module behind the `lodkit` npm package (under Emscripten), and natively the
 # reference helper the node tests compare it with (the same C layer, wasm/src, compiled by g++).
-#
-# The module needs the core's simplifier; until core/src/simplifier.cpp exists there is nothing to bind.
-if(NOT EXISTS ${CMAKE_SOURCE_DIR}/core/src/simplifier.cpp)
-  message(STATUS "wasm: core/src/simplifier.cpp is not there yet; the WebAssembly module is not built")
-  return()
-endif()
 
 set(LODKIT_WASM_COMMON_SOURCES
   ${CMAKE_CURRENT_SOURCE_DIR}/src/options_json.cpp
@@ -19,16 +13,40 @@ set(LODKIT_WASM_EXPORTS
   _lodkitWasmResultSourceVertex _lodkitWasmResultSourceVertexCount _lodkitWasmResultBytes
   _lodkitWasmResultByteCount _lodkitWasmResultFree)
 
-# The error measure and the glTF pipeline are bound when their modules exist. Under em++ the pipeline
-# also needs meshoptimizer's sources (Debian ships it as a native library only): pipeline/ takes them
-# from LODKIT_MESHOPT_SOURCES, and without them generateLods is left out of the module.
+# The error measure and the glTF pipeline are bound when their modules exist.
 set(LODKIT_WASM_LIBS lodkit_core)
 if(EXISTS ${CMAKE_SOURCE_DIR}/core/include/lodkit/measure.h)
   list(APPEND LODKIT_WASM_COMMON_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/src/measure_exports.cpp)
   list(APPEND LODKIT_WASM_EXPORTS _lodkitWasmMeasure)
 endif()
-if(TARGET lodkit_pipeline AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/src/lods_exports.cpp
-   AND (NOT EMSCRIPTEN OR DEFINED LODKIT_MESHOPT_SOURCES))
+
+# Under em++ the pipeline needs meshoptimizer's sources, which Debian ships as a native library only.
+# Unless the build names them (LODKIT_MESHOPT_SOURCES, read by pipeline/), Debian's source package of
+# the same version as the native library is fetched once into the build tree
+# (tools/fetch_meshoptimizer_source.sh) and compiled into lodkit_pipeline, so WASM and native run the
+# same meshoptimizer code. Without it the module is built without generateLods.
+set(LODKIT_WASM_PIPELINE OFF)
+if(TARGET lodkit_pipeline AND NOT EMSCRIPTEN)
+  set(LODKIT_WASM_PIPELINE ON)
+elseif(TARGET lodkit_pipeline AND DEFINED LODKIT_MESHOPT_SOURCES)
+  set(LODKIT_WASM_PIPELINE ON)
+elseif(TARGET lodkit_pipeline)
+  set(LODKIT_WASM_MESHOPT_DIR ${CMAKE_BINARY_DIR}/third_party/meshoptimizer-source)
+  if(NOT EXISTS ${LODKIT_WASM_MESHOPT_DIR}/src/meshoptimizer.h)
+    message(STATUS "wasm: fetching Debian's meshoptimizer source for the WASM pipeline")
+    execute_process(COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tools/fetch_meshoptimizer_source.sh ${LODKIT_WASM_MESHOPT_DIR}
+                    RESULT_VARIABLE fetch_result)
+  endif()
+  if(EXISTS ${LODKIT_WASM_MESHOPT_DIR}/src/meshoptimizer.h)
+    file(GLOB meshopt_sources ${LODKIT_WASM_MESHOPT_DIR}/src/*.cpp)
+    target_sources(lodkit_pipeline PRIVATE ${meshopt_sources})
+    target_include_directories(lodkit_pipeline SYSTEM PRIVATE ${LODKIT_WASM_MESHOPT_DIR}/src)
+    set(LODKIT_WASM_PIPELINE ON)
+  else()
+    message(WARNING "wasm: no meshoptimizer source (fetch failed): the module is built without generateLods")
+  endif()
+endif()
+if(LODKIT_WASM_PIPELINE)
   list(APPEND LODKIT_WASM_COMMON_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/src/lods_exports.cpp)
   list(APPEND LODKIT_WASM_EXPORTS _lodkitWasmGenerateLods)
   list(APPEND LODKIT_WASM_LIBS lodkit_pipeline)

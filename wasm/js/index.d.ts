@@ -170,6 +170,9 @@ export function simplify(
 
 export function measure(a: MeshArrays, b: MeshArrays, options?: MeasureOptions): MeasureResult;
 
+/** Whether this build of the module has the glTF pipeline (generateLods); call after `ready`. */
+export function hasPipeline(): boolean;
+
 export function generateLods(bytes: Uint8Array, options?: GenerateLodsOptions): GenerateLodsResult;
 
 export type SimplifierFlags =

@@ -174,6 +174,11 @@ export function measure(a, b, options = {}) {
 const LODS_KEYS = ['levels', 'errors', 'layout', 'metric', 'memoryless', 'preserveVolume', 'weights', 'placement',
   'optimizeOverdraw', 'measureSamples', 'pixelTolerance', 'screenHeightPixels', 'name'];
 
+/** Whether this build of the module has the glTF pipeline (generateLods); needs `ready`. */
+export function hasPipeline() {
+  return hasExport(current('hasPipeline'), 'lodkitWasmGenerateLods');
+}
+
 /**
  * Runs the glTF pipeline on a .glb (or a .gltf with its side files in options.resources, a
  * name → Uint8Array map): every mesh gets a LOD chain, written back as a .glb.

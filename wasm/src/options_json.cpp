@@ -16,6 +16,20 @@ std::string describe(const json& value) { return value.dump(); }
 
 Status invalid(std::string message) { return Status::failure(StatusCode::InvalidArgument, std::move(message)); }
 
+bool kindFromName(const std::string& name, AttributeKind* kind) {
+  const AttributeKind kinds[] = {AttributeKind::Normal,  AttributeKind::Color,  AttributeKind::Texcoord,
+                                 AttributeKind::Tangent, AttributeKind::Weight, AttributeKind::Generic};
+  for (AttributeKind candidate : kinds) {
+    if (name == attributeKindName(candidate)) {
+      *kind = candidate;
+      return true;
+    }
+  }
+  return false;
+}
+
+}  // namespace
+
 // Absent key: *out unchanged. Present: a finite number in [lowest, highest] or an error naming the key.
 Status readNumber(const json& object, const char* key, double lowest, double highest, double* out) {
   auto found = object.find(key);
@@ -37,20 +51,6 @@ Status readBoolean(const json& object, const char* key, bool* out) {
   *out = found->get<bool>();
   return Status::success();
 }
-
-bool kindFromName(const std::string& name, AttributeKind* kind) {
-  const AttributeKind kinds[] = {AttributeKind::Normal,  AttributeKind::Color,  AttributeKind::Texcoord,
-                                 AttributeKind::Tangent, AttributeKind::Weight, AttributeKind::Generic};
-  for (AttributeKind candidate : kinds) {
-    if (name == attributeKindName(candidate)) {
-      *kind = candidate;
-      return true;
-    }
-  }
-  return false;
-}
-
-}  // namespace
 
 Status parseOptionsObject(const char* text, json* object) {
   if (text == nullptr || *text == '\0') {

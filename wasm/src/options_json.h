@@ -19,6 +19,12 @@ namespace lodkit::wasm {
 // Reads a JSON object from text; "" and "null" give an empty object.
 Status parseOptionsObject(const char* text, nlohmann::json* object);
 
+// A finite number in [lowest, highest] under key; absent (or null): *out unchanged.
+Status readNumber(const nlohmann::json& object, const char* key, double lowest, double highest, double* out);
+
+// true or false under key; absent (or null): *out unchanged.
+Status readBoolean(const nlohmann::json& object, const char* key, bool* out);
+
 // attributeLayout: [{kind: "normal"|"color"|"texcoord"|"tangent"|"weight"|"generic", width: 1..16}],
 // under the given key of object (absent: no attributes). prefix names the object in messages.
 Status readAttributeLayout(const nlohmann::json& object, const char* key, const std::string& prefix,

@@ -33,8 +33,9 @@ json rejectionsToJson(const RejectionCounts& rejected) {
           {"nonManifold", rejected.nonManifold}, {"seam", rejected.seam}};
 }
 
-json reportToJson(const BuildReport& build, const SimplifyResult& simplified) {
-  return {{"build",
+json reportToJson(const BuildReport& build, const SimplifyResult& simplified, const std::vector<float>& weights) {
+  return {{"attributeWeights", weights},
+          {"build",
            {{"inputVertices", build.inputVertices}, {"vertices", build.vertices}, {"wedges", build.wedges},
             {"faces", build.faces}, {"degenerateFaces", build.degenerateFaces}}},
           {"initialFaces", simplified.initialFaces},
@@ -97,6 +98,14 @@ void runSimplify(const uint32_t* indices, uint32_t indexCount, const float* posi
   view.vertexLocked = vertexLocked;
   view.schema = request.schema;
 
+  // The α of each group, resolved here (as the core would) so the report can say which were used.
+  if (request.options.attributeWeights.empty()) {
+    for (const AttributeGroup& group : request.schema.groups) {
+      request.options.attributeWeights.push_back(defaultAttributeWeight(group.kind));
+    }
+  }
+  const std::vector<float> weightsUsed = request.options.attributeWeights;
+
   std::vector<float> widened;
   if (request.keepInputVertices) {
     if (vertexCount > kMaxKeptVertices) {
@@ -107,11 +116,6 @@ void runSimplify(const uint32_t* indices, uint32_t indexCount, const float* posi
     widened = withVertexIdentity(attributes, vertexCount, width);
     view.attributes = widened.data();
     view.schema.groups.push_back(makeAttributeGroup(AttributeKind::Generic, 1));
-    if (request.options.attributeWeights.empty()) {
-      for (const AttributeGroup& group : request.schema.groups) {
-        request.options.attributeWeights.push_back(defaultAttributeWeight(group.kind));
-      }
-    }
     request.options.attributeWeights.push_back(0.0f);
   }
   if (request.reportProgress) request.options.progress = hostReportProgress;
@@ -131,7 +135,7 @@ void runSimplify(const uint32_t* indices, uint32_t indexCount, const float* posi
                                                  : std::move(out.attributes);
   result->sourceVertex = std::move(out.sourceVertex);
   result->error = simplified.maxError;
-  result->report = reportToJson(build, simplified).dump();
+  result->report = reportToJson(build, simplified, weightsUsed).dump();
 }
 
 }  // namespace

@@ -58,6 +58,19 @@ LodkitWasmResult* lodkitWasmMeasure(const uint32_t* originalIndices, uint32_t or
                                     const float* simplifiedAttributes, uint32_t simplifiedAttributeCount,
                                     const char* optionsJson);
 
+// Runs the glTF pipeline on an asset in memory: bytes is a .glb or .gltf (byteCount bytes); its side
+// files (buffers, images) are resourceCount arrays resourceData[i] of resourceSizes[i] bytes, named by
+// options.resourceNames[i] (URIs as the glTF writes them). Options: name (for messages and format
+// detection, default "input.glb"), levels (ratios), errors (bounds), layout ("msft_lod" | "nodes" |
+// "shared-vertices"), metric, memoryless, preserveVolume, placement, weights {normal, color, texcoord,
+// tangent, weight, morph}, optimizeOverdraw, measureSamples, reportProgress.
+// Output: the .glb in the result's bytes; the report JSON {meshes: [{mesh, name, boundingRadius,
+// diagonal, levels: [{level, triangles, vertices, targetRatio, errorBound, simplifierError, rmsError,
+// maxError, relativeRmsError, acmrBefore, acmrAfter, seconds, screenCoverage}]}], warnings}.
+LodkitWasmResult* lodkitWasmGenerateLods(const uint8_t* bytes, uint32_t byteCount, const uint8_t* const* resourceData,
+                                         const uint32_t* resourceSizes, uint32_t resourceCount,
+                                         const char* optionsJson);
+
 // Result accessors. Pointers stay valid until lodkitWasmResultFree; counts are in elements.
 int32_t lodkitWasmResultStatus(const LodkitWasmResult* result);  // lodkit::StatusCode as an integer
 const char* lodkitWasmResultMessage(const LodkitWasmResult* result);

@@ -7,11 +7,14 @@
 // Request header: {command: "simplify", options: {...}}, arrays indices (uint32),
 //   positions (float32), optional attributes (float32) and vertexLocked (uint8); or
 //   {command: "measure", options}, arrays originalIndices,
-//   originalPositions, originalAttributes, simplifiedIndices, simplifiedPositions, simplifiedAttributes.
-// Response header: {status, message, error, report}, arrays indices, positions, attributes, sourceVertex.
+//   originalPositions, originalAttributes, simplifiedIndices, simplifiedPositions, simplifiedAttributes;
+//   or {command: "generateLods", options (with resourceNames)}, arrays bytes, resource0, resource1, ...
+// Response header: {status, message, error, report, seconds (wall time of the call, for wasm/bench)},
+//   arrays indices, positions, attributes, sourceVertex, bytes.
 // Exit status: 0 when the response was written (whatever the call's status), 1 on a malformed request.
 #include <nlohmann/json.hpp>
 
+#include <chrono>
 #include <cstdint>
 #include <cstdio>
 #include <cstring>
@@ -98,6 +101,7 @@ int main(int argc, char** argv) {
   const std::string command = commandValue.is_string() ? commandValue.get<std::string>() : std::string();
   const std::string options = request.header.contains("options") ? request.header["options"].dump() : "{}";
   LodkitWasmResult* result = nullptr;
+  const auto started = std::chrono::steady_clock::now();
   if (command == "simplify") {
     result = lodkitWasmSimplify(arrayOrNull<uint32_t>(request, "indices"),
                                 uint32_t(arrayBytes(request, "indices") / 4), arrayOrNull<float>(request, "positions"),
@@ -113,11 +117,25 @@ int main(int argc, char** argv) {
         arrayOrNull<uint32_t>(request, "simplifiedIndices"), floats("simplifiedIndices"),
         arrayOrNull<float>(request, "simplifiedPositions"), floats("simplifiedPositions"),
         arrayOrNull<float>(request, "simplifiedAttributes"), floats("simplifiedAttributes"), options.c_str());
+  } else if (command == "generateLods") {
+    // Side files travel as arrays "resource0", "resource1", ... in options.resourceNames order.
+    const json& names = request.header["options"]["resourceNames"];
+    std::vector<const uint8_t*> data;
+    std::vector<uint32_t> sizes;
+    for (size_t i = 0; names.is_array() && i < names.size(); ++i) {
+      const std::string key = "resource" + std::to_string(i);
+      data.push_back(arrayOrNull<uint8_t>(request, key.c_str()));
+      sizes.push_back(uint32_t(arrayBytes(request, key.c_str())));
+    }
+    result = lodkitWasmGenerateLods(arrayOrNull<uint8_t>(request, "bytes"), uint32_t(arrayBytes(request, "bytes")),
+                                    data.data(), sizes.data(), uint32_t(data.size()), options.c_str());
   } else {
     std::fprintf(stderr, "lodkit_wasm_reference: unknown command '%s'\n", command.c_str());
     return 1;
   }
+  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
   json header = {{"status", lodkitWasmResultStatus(result)},
+                 {"seconds", seconds},
                  {"message", lodkitWasmResultMessage(result)},
                  {"error", lodkitWasmResultError(result)},
                  {"report", json::parse(lodkitWasmResultReport(result), nullptr, false)}};
@@ -126,7 +144,8 @@ int main(int argc, char** argv) {
       {{"indices", bytesOf(lodkitWasmResultIndices(result), lodkitWasmResultIndexCount(result) * 4)},
        {"positions", bytesOf(lodkitWasmResultPositions(result), lodkitWasmResultPositionCount(result) * 4)},
        {"attributes", bytesOf(lodkitWasmResultAttributes(result), lodkitWasmResultAttributeCount(result) * 4)},
-       {"sourceVertex", bytesOf(lodkitWasmResultSourceVertex(result), lodkitWasmResultSourceVertexCount(result) * 4)}});
+       {"sourceVertex", bytesOf(lodkitWasmResultSourceVertex(result), lodkitWasmResultSourceVertexCount(result) * 4)},
+       {"bytes", bytesOf(lodkitWasmResultBytes(result), lodkitWasmResultByteCount(result))}});
   lodkitWasmResultFree(result);
   return written ? 0 : 1;
 }
