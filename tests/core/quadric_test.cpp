@@ -61,8 +61,6 @@ TEST_CASE("Q_f(v) is the squared distance to the plane plus the attribute deviat
     std::vector<float> frameData(faceFrameSize(m));
     FaceFrameView frame{frameData.data(), m};
     computeFaceFrame(p[0], p[1], p[2], s[0], s[1], s[2], frame);
-    // The frame is stored in float; evaluate against a definition that uses the same rounded gradients
-    // by comparing on the float-rounded frame's own area and plane: rebuild the quadric in double here.
     std::vector<double> q(sparseQuadricSize(m), 0.0);
     const Vec3 origin = random.vec() * 0.1;
     addFaceQuadric(q.data(), m, frame, p[0], s[0], origin, inCost);
