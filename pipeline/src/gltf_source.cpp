@@ -8,6 +8,7 @@
 
 #include <meshoptimizer.h>
 
+#include <cctype>
 #include <cmath>
 #include <cstring>
 
@@ -32,12 +33,18 @@ uint32_t readLittle32(const uint8_t* bytes) {
   return uint32_t(bytes[0]) | uint32_t(bytes[1]) << 8 | uint32_t(bytes[2]) << 16 | uint32_t(bytes[3]) << 24;
 }
 
+int hexValue(char c) {
+  if (c >= '0' && c <= '9') return c - '0';
+  if (c >= 'a' && c <= 'f') return c - 'a' + 10;
+  if (c >= 'A' && c <= 'F') return c - 'A' + 10;
+  return -1;
+}
+
 std::string percentDecode(const std::string& uri) {
   std::string decoded;
   for (size_t i = 0; i < uri.size(); ++i) {
-    if (uri[i] == '%' && i + 2 < uri.size() && std::isxdigit(uint8_t(uri[i + 1])) &&
-        std::isxdigit(uint8_t(uri[i + 2]))) {
-      decoded.push_back(char(std::stoi(uri.substr(i + 1, 2), nullptr, 16)));
+    if (uri[i] == '%' && i + 2 < uri.size() && hexValue(uri[i + 1]) >= 0 && hexValue(uri[i + 2]) >= 0) {
+      decoded.push_back(char(hexValue(uri[i + 1]) * 16 + hexValue(uri[i + 2])));
       i += 2;
     } else {
       decoded.push_back(uri[i]);

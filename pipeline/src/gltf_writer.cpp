@@ -341,7 +341,9 @@ Status writeGltfAsset(const Asset& asset, const std::vector<MeshLods>& lods, Lod
   if (!document.contains("meshes")) document["meshes"] = Json::array();
   Json& meshes = document["meshes"];
   size_t originalMeshCount = meshes.size();
-  std::vector<std::vector<int>> levelMeshIndex(originalMeshCount);  // per source mesh: JSON mesh per level
+  // Per source mesh, per written level: the JSON mesh and the chain level it holds (a level left with
+  // no triangles is not written).
+  std::vector<std::vector<std::pair<int, size_t>>> levelMeshIndex(originalMeshCount);
   std::map<int, const MeshLods*> chainOf;
   for (const MeshLods& chain : lods)
     chainOf[asset.meshes[size_t(chain.mesh)].sourceMesh >= 0 ? asset.meshes[size_t(chain.mesh)].sourceMesh
@@ -372,7 +374,7 @@ Status writeGltfAsset(const Asset& asset, const std::vector<MeshLods>& lods, Lod
         if (!primitive.is_null()) primitives.push_back(primitive);
       mesh["primitives"] = primitives;
       meshes[m] = mesh;
-      levelMeshIndex[m] = {int(m)};
+      levelMeshIndex[m] = {{int(m), 0}};
       continue;
     }
     const MeshLods& chain = *found->second;
@@ -401,10 +403,10 @@ Status writeGltfAsset(const Asset& asset, const std::vector<MeshLods>& lods, Lod
         if (json.contains("name") && json["name"].is_string())
           json["name"] = json["name"].get<std::string>() + "_LOD" + std::to_string(level);
         meshes.push_back(std::move(json));
-        levelMeshIndex[m].push_back(int(meshes.size()) - 1);
+        levelMeshIndex[m].push_back({int(meshes.size()) - 1, level});
       } else {
         meshes[m] = std::move(json);
-        levelMeshIndex[m].push_back(int(m));
+        levelMeshIndex[m].push_back({int(m), level});
       }
     }
   }
@@ -418,34 +420,44 @@ Status writeGltfAsset(const Asset& asset, const std::vector<MeshLods>& lods, Lod
         continue;
       int64_t m = nodes[n]["mesh"].get<int64_t>();
       if (m < 0 || size_t(m) >= originalMeshCount || levelMeshIndex[size_t(m)].size() < 2) continue;
+      Json& host = nodes[n];
+      // Never overwrite foreign extras or extensions that are not objects (the spec allows any extras).
+      if ((host.contains("extras") && !host["extras"].is_object()) ||
+          (host.contains("extensions") && !host["extensions"].is_object())) {
+        continue;
+      }
       const MeshLods& chain = *chainOf[int(m)];
+      const std::vector<std::pair<int, size_t>>& written = levelMeshIndex[size_t(m)];
+      std::string name = host.contains("name") && host["name"].is_string() ? host["name"].get<std::string>()
+                                                                           : "node" + std::to_string(n);
+      Json lodNode = host;
+      lodNode.erase("children");
+      lodNode.erase("extras");
+      if (lodNode.contains("extensions")) lodNode["extensions"].erase("MSFT_lod");
+      if (lodNode.contains("extensions") && lodNode["extensions"].empty()) lodNode.erase("extensions");
       Json ids = Json::array(), coverage = Json::array(), listing = Json::array();
-      for (size_t level = 1; level < levelMeshIndex[size_t(m)].size(); ++level) {
-        Json lodNode = nodes[n];
-        lodNode.erase("children");
-        if (lodNode.contains("extensions") && lodNode["extensions"].is_object())
-          lodNode["extensions"].erase("MSFT_lod");
-        lodNode.erase("extras");
-        lodNode["mesh"] = levelMeshIndex[size_t(m)][level];
-        std::string name = nodes[n].contains("name") && nodes[n]["name"].is_string()
-                               ? nodes[n]["name"].get<std::string>()
-                               : "node" + std::to_string(n);
-        lodNode["name"] = name + "_LOD" + std::to_string(level);
+      for (size_t i = 0; i < written.size(); ++i) {
+        // Entry i is shown until the next written level's threshold (see lod_chain.cpp).
+        coverage.push_back(i + 1 < written.size() ? chain.reports[written[i + 1].second - 1].screenCoverage
+                                                  : 0.0);
+        if (i == 0) continue;
+        lodNode["mesh"] = written[i].first;
+        lodNode["name"] = name + "_LOD" + std::to_string(written[i].second);
         nodes.push_back(lodNode);
         ids.push_back(nodes.size() - 1);
-        const LevelReport& report = chain.reports[std::min(level, chain.reports.size() - 1)];
-        listing.push_back(
-            {{"node", nodes.size() - 1}, {"triangles", report.triangles}, {"maxError", report.maxError}});
+        const LevelReport& report = chain.reports[written[i].second];
+        listing.push_back({{"node", nodes.size() - 1},
+                           {"level", written[i].second},
+                           {"triangles", report.triangles},
+                           {"maxError", report.maxError},
+                           {"screenCoverage", coverage[i - 1]}});
       }
-      for (size_t level = 0; level < levelMeshIndex[size_t(m)].size(); ++level)
-        coverage.push_back(chain.reports[level].screenCoverage);
-      Json& host = nodes[n];
-      if (host.contains("extras") && !host["extras"].is_object()) continue;  // never overwrite foreign extras
+      Json& hostNode = nodes[n];  // push_back may have moved the array
       if (layout == LodLayout::Nodes) {
-        host["extras"]["lodkit_lods"] = listing;
+        hostNode["extras"]["lodkit_lods"] = listing;
       } else {
-        host["extensions"]["MSFT_lod"] = {{"ids", ids}};
-        host["extras"]["MSFT_screencoverage"] = coverage;
+        hostNode["extensions"]["MSFT_lod"] = {{"ids", ids}};
+        hostNode["extras"]["MSFT_screencoverage"] = coverage;
         usedLod = true;
       }
     }
