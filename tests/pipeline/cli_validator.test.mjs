@@ -224,3 +224,32 @@ test('a skinned and morphed asset keeps weights summing to 1, its joints and its
   }
   assert.equal(written.getRoot().listSkins().length, 1);
 });
+
+test('info lists meshes, primitives, attributes, triangles and wedges per vertex', { skip: skipShared }, () => {
+  const result = run('info', join(shared, 'gltf', 'BoxTextured.glb'), '--json');
+  assert.equal(result.code, 0, result.stderr);
+  const report = JSON.parse(result.stdout);
+  assert.equal(report.meshes.length, 1);
+  const [mesh] = report.meshes;
+  // A cube with per-face normals and UVs: 8 corners, each with 3 wedges (one per adjacent face).
+  assert.equal(mesh.triangles, 12);
+  assert.equal(mesh.vertices, 8);
+  assert.equal(mesh.wedges, 24);
+  assert.equal(mesh.wedgesPerVertex, 3);
+  assert.deepEqual(mesh.primitives[0].attributes, ['POSITION', 'NORMAL', 'TEXCOORD_0']);
+});
+
+test('--faces and --errors drive the targets', { skip: skipShared }, () => {
+  const input = join(shared, 'meshes', 'bunny00.off');
+  let result = run('simplify', input, '-o', join(work, 'bunny1000.glb'), '--faces', '1000', '--json', '--samples', '10000');
+  assert.equal(result.code, 0, result.stderr);
+  assert.equal(JSON.parse(result.stdout).levels[0].triangles, 1000);
+  result = run('lods', input, '-o', join(work, 'bunny-errors.glb'), '--errors', '0.0005,0.002,0.01', '--json', '--samples', '10000');
+  assert.equal(result.code, 0, result.stderr);
+  const levels = JSON.parse(result.stdout).levels;
+  assert.equal(levels.length, 4);
+  for (let i = 1; i < levels.length; i++) {
+    assert.ok(levels[i].triangles < levels[i - 1].triangles, JSON.stringify(levels));
+    assert.ok(levels[i].simplifierError <= [0.0005, 0.002, 0.01][i - 1]);
+  }
+});
