@@ -1,17 +1,22 @@
 // lodkit_engine.mjs — the demo's side of the LODkit WebAssembly package (/wasm/js/worker-client.mjs,
-// class LodkitWorker: simplify, measure, generateLods returning promises, per call { onProgress, signal }).
+// class LodkitWorker: simplify, measure, generateLods returning promises, per call
+// { onProgress, signal, transfer }). Inputs are copied here and then transferred, so the worker gets its
+// own buffers without a second structured-clone copy on the main thread.
 //
 // The package is built separately (wasm/README.md); when it is missing or fails to start, connectLodkit()
 // says why and the page shows that instead of LODkit results — it never substitutes other numbers.
 
 const WORKER_CLIENT_URL = '/wasm/js/worker-client.mjs';
 
+// Shared arrays (the loaded model, see main.mjs) are shared with the worker as they are; others are
+// copied so that transferring them leaves the caller's arrays intact.
 function copy(array) {
-  return array ? array.slice() : null;
+  if (!array) return null;
+  if (typeof SharedArrayBuffer !== 'undefined' && array.buffer instanceof SharedArrayBuffer) return array;
+  return array.slice();
 }
 
-// A mesh as the package takes it. Arrays are copied, so the caller's model stays intact when the worker
-// takes ownership of (transfers) the buffers.
+// A mesh as the package takes it.
 function packMesh(mesh, layout) {
   return {
     indices: copy(mesh.indices),
@@ -32,18 +37,19 @@ class LodkitEngine {
     const packed = packMesh(mesh, layout);
     const started = performance.now();
     const result = await this.worker.simplify(packed.indices, packed.positions, packed.attributes,
-      { ...options, attributeLayout: layout }, { onProgress, signal });
+      { ...options, attributeLayout: layout }, { onProgress, signal, transfer: true });
     return { ...result, timeMs: performance.now() - started };
   }
 
   // Our measure between the original and a simplified mesh with the same layout.
   async measure(original, simplified, layout, samples, { signal } = {}) {
-    return this.worker.measure(packMesh(original, layout), packMesh(simplified, layout), { samples }, { signal });
+    return this.worker.measure(packMesh(original, layout), packMesh(simplified, layout), { samples },
+      { signal, transfer: true });
   }
 
   // The whole pipeline on the model's file: resolves to { glb: Uint8Array, report }.
   async generateLods(bytes, options, { onProgress, signal } = {}) {
-    return this.worker.generateLods(bytes.slice(), options, { onProgress, signal });
+    return this.worker.generateLods(bytes.slice(), options, { onProgress, signal, transfer: true });
   }
 }
 

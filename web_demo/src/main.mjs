@@ -15,7 +15,7 @@ import { connectLodkit } from './lodkit_engine.mjs';
 import { loadModelFiles } from './model_loader.mjs';
 import { renderPlot } from './plot.mjs';
 import { renderStats } from './stats_panel.mjs';
-import { DualViewer, HEAT_RAMP_CSS, PANES, buildGeometry, heatColor, makeSurfaceMaterial } from './viewer.mjs';
+import { DualViewer, HEAT_RAMP_CSS, PANES, buildGeometry, heatColors, makeSurfaceMaterial } from './viewer.mjs';
 import { WorkerRpc } from './worker_rpc.mjs';
 
 const MEASURE_SAMPLES = 100_000;
@@ -34,6 +34,7 @@ const demo = {
   longTasks: [],
   busyWindows: [],
   messages: [],
+  timeline: [],
   downloads: [],
   runs: 0,
 };
@@ -45,17 +46,25 @@ if (typeof PerformanceObserver !== 'undefined' && PerformanceObserver.supportedE
   }).observe({ type: 'longtask', buffered: true });
 }
 
-function beginBusy(label) {
-  const window = { label, start: performance.now(), end: null };
-  demo.busyWindows.push(window);
-  return window;
+// A timeline of the main thread's own steps (start and end times), to attribute long tasks.
+function mark(what) {
+  demo.timeline.push({ what, at: performance.now() });
 }
 
-function endBusy(window) {
-  window.end = performance.now();
+function beginBusy(label) {
+  const busy = { label, start: performance.now(), end: null };
+  demo.busyWindows.push(busy);
+  return busy;
+}
+
+function endBusy(busy) {
+  busy.end = performance.now();
 }
 
 const viewer = new DualViewer($('viewport'));
+viewer.onRender = (started) => {
+  demo.timeline.push({ what: 'render', at: started }, { what: 'render done', at: performance.now() });
+};
 const meshoptRpc = new WorkerRpc(new URL('./meshopt_worker.mjs', import.meta.url));
 const distanceRpc = new WorkerRpc(new URL('./distance_worker.mjs', import.meta.url));
 let lodkit = null;
@@ -123,32 +132,51 @@ function meshoptWeights(layout) {
 
 // ----- simplify, measure -----
 
+// The model's arrays live in SharedArrayBuffers when the page is cross-origin isolated (serve.mjs sends
+// COOP/COEP): posting them to the three workers then shares memory instead of copying megabytes on the
+// main thread for every call. Nobody writes to them after flattening.
+function shareArray(array) {
+  if (!array || !globalThis.crossOriginIsolated) return array;
+  const shared = new array.constructor(new SharedArrayBuffer(array.byteLength));
+  shared.set(array);
+  return shared;
+}
+
+// What to post for an array: a shared one as it is, else a copy whose buffer is transferred.
+function forWorker(array, transfer) {
+  if (!array) return null;
+  if (typeof SharedArrayBuffer !== 'undefined' && array.buffer instanceof SharedArrayBuffer) return array;
+  const copy = array.slice();
+  transfer.push(copy.buffer);
+  return copy;
+}
+
 function simplifyWithMeshopt(flat, target, onProgress) {
+  const transfer = [];
   const payload = {
-    indices: flat.indices.slice(),
-    positions: flat.positions.slice(),
-    attributes: flat.attributes ? flat.attributes.slice() : null,
+    indices: forWorker(flat.indices, transfer),
+    positions: forWorker(flat.positions, transfer),
+    attributes: forWorker(flat.attributes, transfer),
     attributeStride: flat.attributeStride,
     attributeWeights: meshoptWeights(flat.layout),
     targetTriangles: target,
     lockBorder: $('lock-border').checked,
   };
-  const transfer = [payload.indices.buffer, payload.positions.buffer];
-  if (payload.attributes) transfer.push(payload.attributes.buffer);
   return meshoptRpc.call('simplify', payload, transfer, onProgress);
 }
 
 function heatOf(mesh) {
-  const payload = { indices: mesh.indices.slice(), positions: mesh.positions.slice() };
-  return distanceRpc.call('heat', payload, [payload.indices.buffer, payload.positions.buffer]);
+  const transfer = [];
+  const payload = { indices: forWorker(mesh.indices, transfer), positions: forWorker(mesh.positions, transfer) };
+  return distanceRpc.call('heat', payload, transfer);
 }
 
 // Measures a simplified mesh against the loaded model: our measure (when the wasm package is there) and
-// the heat map, in parallel in their workers.
-async function measureResult(flat, mesh, signal) {
+// the heat map (when wanted, or when it is the only measure), in parallel in their workers.
+async function measureResult(flat, mesh, signal, wantHeat) {
   const [measure, heat] = await Promise.all([
     lodkit ? lodkit.measure(flat, mesh, flat.layout, MEASURE_SAMPLES, { signal }) : null,
-    heatOf(mesh),
+    wantHeat || !lodkit ? heatOf(mesh) : null,
   ]);
   return {
     triangles: mesh.indices.length / 3,
@@ -161,17 +189,20 @@ async function measureResult(flat, mesh, signal) {
   };
 }
 
-async function runSide(side, flat, target, signal) {
+async function runSide(side, flat, target, signal, wantHeat) {
   const progress = $(`progress-${side}`);
   progress.value = 0;
   if (side === 'meshopt') progress.removeAttribute('value'); // no progress callback: indeterminate
   try {
+    mark(`${side}: simplify ${target}`);
     const mesh =
       side === 'lodkit'
         ? await lodkit.simplify(flat, flat.layout, lodkitOptions(target), { signal, onProgress: (f) => (progress.value = f) })
         : await simplifyWithMeshopt(flat, target);
     progress.value = 1;
-    const stats = await measureResult(flat, mesh, signal);
+    mark(`${side}: simplified`);
+    const stats = await measureResult(flat, mesh, signal, wantHeat);
+    mark(`${side}: measured`);
     return { mesh, stats };
   } catch (error) {
     progress.value = 0;
@@ -179,27 +210,17 @@ async function runSide(side, flat, target, signal) {
   }
 }
 
-function heatColorsFor(heat, scale) {
-  const colors = new Float32Array(heat.length * 3);
-  const color = new THREE.Color();
-  for (let v = 0; v < heat.length; v++) {
-    heatColor(scale > 0 ? heat[v] / scale : 0, color);
-    colors[3 * v] = color.r;
-    colors[3 * v + 1] = color.g;
-    colors[3 * v + 2] = color.b;
-  }
-  return colors;
-}
-
-function showResults(model) {
+// Builds both panes' geometry, one pane per task so that neither blocks the page for long.
+async function showResults(model) {
   const scale = Math.max(...PANES.map((pane) => (results[pane] ? results[pane].stats.heat.max : 0)));
   $('heat-max').textContent = scale > 0 ? `${((100 * scale) / model.diagonal).toPrecision(3)} % of diagonal` : '—';
   for (const pane of PANES) {
     const result = results[pane];
     if (!result) continue;
+    await new Promise((resolve) => setTimeout(resolve, 0));
     const geometry = buildGeometry(result.mesh, model.flat.layout);
     viewer.setPane(pane, geometry, makeSurfaceMaterial(model.flat.materials, model.flat.layout),
-      heatColorsFor(result.stats.heat.heat, scale));
+      heatColors(result.stats.heat.heat, scale));
     $(`overlay-${pane}`).textContent = `${result.stats.triangles.toLocaleString('en-US')} triangles`;
   }
 }
@@ -231,10 +252,13 @@ async function runSimplification() {
   const busy = beginBusy('simplify');
   const sides = PANES.map((side) => {
     if (side === 'lodkit' && !lodkit) return Promise.resolve({ unavailable: 'LODkit wasm not available (see the banner above)' });
-    return runSide(side, model.flat, target, signal);
+    return runSide(side, model.flat, target, signal, true);
   });
   const settled = await Promise.allSettled(sides);
-  if (run !== runId) return;
+  if (run !== runId) {
+    endBusy(busy);
+    return;
+  }
   PANES.forEach((side, i) => {
     const outcome = settled[i];
     if (outcome.status === 'rejected') {
@@ -249,8 +273,13 @@ async function runSimplification() {
       demo.stats[side] = outcome.value.stats;
     }
   });
-  showResults(model);
+  mark('showResults');
+  viewer.pauseRendering();
+  await showResults(model);
+  mark('showResults done');
   endBusy(busy);
+  viewer.resumeRendering();
+  if (run !== runId) return;
   updateStats();
   demo.publicStats = {
     originalTriangles: demo.stats.originalTriangles,
@@ -285,8 +314,8 @@ async function runPlot(model, run, signal) {
     for (const [i, target] of targets.entries()) {
       $('plot-caption').textContent = `Error against triangle count: computing ${i + 1} / ${targets.length}…`;
       const sides = await Promise.all([
-        lodkit ? runSide('lodkit', model.flat, target, signal) : null,
-        runSide('meshopt', model.flat, target, signal),
+        lodkit ? runSide('lodkit', model.flat, target, signal, false) : null,
+        runSide('meshopt', model.flat, target, signal, false),
       ]);
       if (run !== runId) return;
       sides.forEach((side, k) => {
@@ -318,6 +347,9 @@ function boundsOf(positions) {
 
 async function setModel({ scene, name, sourceBytes, resources, warnings = [], isDefault = false }) {
   const flat = flattenScene(scene);
+  flat.indices = shareArray(flat.indices);
+  flat.positions = shareArray(flat.positions);
+  flat.attributes = shareArray(flat.attributes);
   const { center, radius, diagonal } = boundsOf(flat.positions);
   if (abortController) abortController.abort();
   runId++;
@@ -336,7 +368,8 @@ async function setModel({ scene, name, sourceBytes, resources, warnings = [], is
   $('download-meshopt').disabled = true;
   typedTarget = 0;
   syncTargetField();
-  await distanceRpc.call('setOriginal', { indices: flat.indices.slice(), positions: flat.positions.slice() });
+  const transfer = [];
+  await distanceRpc.call('setOriginal', { indices: forWorker(flat.indices, transfer), positions: forWorker(flat.positions, transfer) }, transfer);
   runSimplification();
 }
 
@@ -386,7 +419,8 @@ async function downloadMesh(pane) {
   }
 }
 
-// The LOD chain: levels 1..5 at ratio^level of the input, by the wasm package's glTF pipeline.
+// The LOD chain by the wasm package's glTF pipeline: level 0 the original, levels 1..5 at ratio^level
+// of the input (the same targets as the LOD level control).
 async function downloadLodChain() {
   if (!lodkit || !demo.model) return;
   const model = demo.model;
@@ -397,7 +431,7 @@ async function downloadLodChain() {
   try {
     if (!model.sourceBytes) model.sourceBytes = await exportGlb(model.scene);
     const ratio = Number($('ratio').value);
-    const levels = [1, 2, 3, 4, 5].map((level) => ratio ** level);
+    const levels = [0, 1, 2, 3, 4, 5].map((level) => ratio ** level);
     const { glb, report } = await lodkit.generateLods(model.sourceBytes, {
       levels,
       metric: $('metric').value,
@@ -405,7 +439,7 @@ async function downloadLodChain() {
       preserveVolume: $('preserve-volume').checked,
       weights: weights(),
       resources: model.resources || {},
-    });
+    }, { onProgress: (fraction) => ($('progress-lodkit').value = fraction) });
     recordDownload(`${baseName()}-lods.glb`, glb, report);
     setRunStatus(`LOD chain: ${glb.byteLength.toLocaleString('en-US')} bytes`);
   } catch (error) {

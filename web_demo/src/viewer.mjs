@@ -30,6 +30,39 @@ export const HEAT_RAMP_CSS = `linear-gradient(to right, ${HEAT_STOPS.map(
   (s) => `rgb(${s.map((c) => Math.round(c * 255)).join(',')})`,
 ).join(', ')})`;
 
+// A 256-entry table of the ramp in linear RGB (what vertex colours are in), so colouring a mesh is a
+// lookup per vertex rather than a colour-space conversion.
+const HEAT_TABLE = (() => {
+  const table = new Float32Array(256 * 3);
+  const color = new THREE.Color();
+  for (let i = 0; i < 256; i++) {
+    heatColor(i / 255, color);
+    table.set([color.r, color.g, color.b], 3 * i);
+  }
+  return table;
+})();
+
+// Heat colours (rgb per vertex) for distances, 0 … scale mapped onto the ramp.
+export function heatColors(distances, scale) {
+  const colors = new Float32Array(distances.length * 3);
+  const factor = scale > 0 ? 255 / scale : 0;
+  for (let v = 0; v < distances.length; v++) {
+    const entry = 3 * Math.min(255, Math.round(distances[v] * factor));
+    colors[3 * v] = HEAT_TABLE[entry];
+    colors[3 * v + 1] = HEAT_TABLE[entry + 1];
+    colors[3 * v + 2] = HEAT_TABLE[entry + 2];
+  }
+  return colors;
+}
+
+function extractGroup(attributes, stride, offset, width, vertexCount) {
+  const values = new Float32Array(vertexCount * width);
+  for (let v = 0, source = offset, target = 0; v < vertexCount; v++, source += stride) {
+    for (let k = 0; k < width; k++) values[target++] = attributes[source + k];
+  }
+  return values;
+}
+
 // De-interleaves a mesh { indices, positions, attributes } with the flattened layout into a
 // BufferGeometry (normals computed when the layout has none).
 export function buildGeometry(mesh, layout) {
@@ -40,10 +73,7 @@ export function buildGeometry(mesh, layout) {
   const stride = layout.reduce((sum, group) => sum + group.width, 0);
   let offset = 0;
   for (const group of layout) {
-    const values = new Float32Array(vertexCount * group.width);
-    for (let v = 0; v < vertexCount; v++) {
-      for (let k = 0; k < group.width; k++) values[v * group.width + k] = mesh.attributes[v * stride + offset + k];
-    }
+    const values = extractGroup(mesh.attributes, stride, offset, group.width, vertexCount);
     const name = { normal: 'normal', texcoord: 'uv', color: 'color' }[group.kind];
     if (name) geometry.setAttribute(name, new THREE.BufferAttribute(values, group.width));
     offset += group.width;
@@ -92,6 +122,7 @@ export class DualViewer {
     this.scenes = { lodkit: makeScene(), meshopt: makeScene() };
     this.objects = { lodkit: null, meshopt: null };
     this.renderPending = false;
+    this.paused = false;
     this.renderCount = 0;
     new ResizeObserver(() => this.resize()).observe(canvas);
     this.resize();
@@ -106,7 +137,23 @@ export class DualViewer {
     this.requestRender();
   }
 
+  // While paused, render requests are remembered and served on resume (used while new results are put
+  // in place, so a half-updated view is never drawn and drawing never lands inside a simplification).
+  pauseRendering() {
+    this.paused = true;
+  }
+
+  resumeRendering() {
+    this.paused = false;
+    if (this.renderWanted) this.requestRender();
+  }
+
   requestRender() {
+    if (this.paused) {
+      this.renderWanted = true;
+      return;
+    }
+    this.renderWanted = false;
     if (this.renderPending) return;
     this.renderPending = true;
     requestAnimationFrame(() => {
@@ -116,6 +163,7 @@ export class DualViewer {
   }
 
   render() {
+    const started = performance.now();
     const width = this.canvas.clientWidth;
     const height = this.canvas.clientHeight;
     const half = Math.floor(width / 2);
@@ -127,6 +175,7 @@ export class DualViewer {
       this.renderer.render(this.scenes[pane], this.camera);
     });
     this.renderCount++;
+    if (this.onRender) this.onRender(started);
   }
 
   // Shows geometry in a pane with a surface material and, when heatColors (Float32Array, rgb per vertex)

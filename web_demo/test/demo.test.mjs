@@ -71,9 +71,19 @@ async function validateGlb(bytes, name) {
   return report;
 }
 
+// Clicks a download button and returns the file, or fails with the page's message when the page
+// reports an error instead of offering a download.
 async function download(page, buttonId) {
   await page.waitForFunction((id) => !document.getElementById(id).disabled, buttonId, NO_TIMEOUT);
-  const [file] = await Promise.all([page.waitForEvent('download', NO_TIMEOUT), page.click(`#${buttonId}`)]);
+  const before = await page.evaluate(() => ({ downloads: window.lodkitDemo.downloads.length, messages: window.lodkitDemo.messages.length }));
+  const offered = page.waitForEvent('download', NO_TIMEOUT);
+  offered.catch(() => {});
+  await page.click(`#${buttonId}`);
+  await page.waitForFunction((counts) => window.lodkitDemo.downloads.length > counts.downloads ||
+    window.lodkitDemo.messages.length > counts.messages, before, NO_TIMEOUT);
+  const messages = await page.evaluate((count) => window.lodkitDemo.messages.slice(count), before.messages);
+  assert.deepEqual(messages, [], `${buttonId}: the page reported an error instead of a download`);
+  const file = await offered;
   const target = path.join(tmpdir(), `lodkit-demo-${process.pid}-${file.suggestedFilename()}`);
   await file.saveAs(target);
   return { name: file.suggestedFilename(), bytes: readFileSync(target) };
