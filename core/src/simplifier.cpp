@@ -142,11 +142,12 @@ size_t targetFaceCount(const SimplifyOptions& options, size_t faces) {
 }
 
 // The main loop: pop the cheapest candidate, refresh it (memoryless costs go stale as neighbours move),
-// veto, apply. Returns false when the progress callback asked to stop.
-bool collapseUntilTarget(SimplifyContext& ctx, size_t target) {
+// veto, apply. Returns why it stopped.
+StopReason collapseUntilTarget(SimplifyContext& ctx, size_t target) {
   const size_t initial = ctx.liveFaces;
   const double planned = double(initial > target ? initial - target : 1);
   size_t nextReport = 0;
+  bool overErrorBound = false;
   Candidate cand;
   while (ctx.liveFaces > target && !ctx.heap.empty()) {
     const uint32_t h = ctx.heap.topId();
@@ -163,6 +164,7 @@ bool collapseUntilTarget(SimplifyContext& ctx, size_t target) {
     }
     if (cand.error > ctx.options.maxError) {
       ctx.heap.remove(h);
+      overErrorBound = true;
       continue;
     }
     const Veto veto = checkVetoes(ctx, cand);
@@ -174,10 +176,11 @@ bool collapseUntilTarget(SimplifyContext& ctx, size_t target) {
     applyCollapse(ctx, cand);
     if (ctx.options.progress && ctx.collapses >= nextReport) {
       nextReport = ctx.collapses + 4096;
-      if (!ctx.options.progress(std::min(1.0, double(initial - ctx.liveFaces) / planned))) return false;
+      if (!ctx.options.progress(std::min(1.0, double(initial - ctx.liveFaces) / planned))) return StopReason::Cancelled;
     }
   }
-  return true;
+  if (ctx.liveFaces <= target) return StopReason::TargetReached;
+  return overErrorBound ? StopReason::ErrorBound : StopReason::NoValidCollapse;
 }
 
 // Drops dead faces and unused wedges and vertices (renumbered by first use) and maps positions back to
@@ -247,7 +250,7 @@ SimplifyResult simplify(WedgeMesh* mesh, const SimplifyOptions& options) {
   SimplifyContext ctx;
   result.status = prepareSimplification(mesh, options, &ctx);
   if (!result.status.ok() || mesh->faceCount() == 0) return result;
-  const bool finished = collapseUntilTarget(ctx, targetFaceCount(options, mesh->faceCount()));
+  result.stopReason = collapseUntilTarget(ctx, targetFaceCount(options, mesh->faceCount()));
   finishSimplification(&ctx);
 
   result.finalFaces = mesh->faceCount();
@@ -256,7 +259,7 @@ SimplifyResult simplify(WedgeMesh* mesh, const SimplifyOptions& options) {
   result.maxError = ctx.worstError;
   result.scale = ctx.scale;
   result.rejected = ctx.rejected;
-  if (!finished) result.status = Status::failure(StatusCode::Cancelled, "cancelled by the progress callback");
+  if (result.stopReason == StopReason::Cancelled) result.status = Status::failure(StatusCode::Cancelled, "cancelled by the progress callback");
   return result;
 }
 

@@ -77,8 +77,16 @@ struct RejectionCounts {
   }
 };
 
+enum class StopReason : uint8_t {
+  TargetReached,    // the face target was met
+  ErrorBound,       // every remaining collapse would exceed maxError
+  NoValidCollapse,  // every remaining collapse was vetoed (topology, locks, non-manifold input)
+  Cancelled,        // the progress callback asked to stop
+};
+
 struct SimplifyResult {
   Status status;
+  StopReason stopReason = StopReason::TargetReached;
   size_t initialFaces = 0;
   size_t finalFaces = 0;
   size_t collapses = 0;
