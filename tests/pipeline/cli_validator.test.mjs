@@ -44,7 +44,8 @@ test('every shared glTF asset and mesh gives validator-clean outputs', { skip: s
     const name = input.split('/').pop().replace(/\.\w+$/, '');
     for (const output of [join(work, `${name}.lods.glb`), join(work, `${name}.simplified.gltf`)]) {
       const command = output.endsWith('.glb') ? ['lods', input, '-o', output] : ['simplify', input, '-o', output, '--ratio', '0.25'];
-      const result = run(...command, '--json');
+      // Fewer measure samples than the default: the error figures do not matter here, validity does.
+      const result = run(...command, '--json', '--samples', '20000');
       assert.equal(result.code, 0, `${command.join(' ')}: ${result.stderr}`);
       const report = JSON.parse(result.stdout);
       assert.equal(report.output, output);

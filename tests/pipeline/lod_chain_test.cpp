@@ -7,6 +7,7 @@
 #include <set>
 #include <tuple>
 
+#include "core_convert.h"
 #include "gltf_builder.h"
 #include "lodkit/asset.h"
 #include "lodkit/pipeline.h"
@@ -281,4 +282,53 @@ TEST_CASE("--errors levels: larger bounds never keep more triangles; output is d
   REQUIRE(lodkit::writeAsset(asset, first, lodkit::LodLayout::MsftLod, lodkit::OutputFormat::Glb, &a).ok());
   REQUIRE(lodkit::writeAsset(asset, second, lodkit::LodLayout::MsftLod, lodkit::OutputFormat::Glb, &b).ok());
   CHECK(a == b);
+}
+
+TEST_CASE("packing for the core and unpacking is exact: union schema, per-primitive streams, neutral fill") {
+  // Two primitives of one mesh sharing the edge x = 1:   0---1---2 (y = 0), 3---4---5 (y = 1).
+  // Left: COLOR_0 (RGB); right: TEXCOORD_0 and JOINTS_0/WEIGHTS_0.
+  lodkit::Mesh mesh;
+  lodkit::Primitive left, right;
+  left.material = 0, right.material = 1;
+  left.sourcePrimitive = 0, right.sourcePrimitive = 1;
+  left.positions = {0, 0, 0, 1, 0, 0, 1, 1, 0, 0, 1, 0};
+  left.indices = {0, 1, 2, 0, 2, 3};
+  left.streams.push_back({"COLOR_0", 3, {1, 0, 0, 0, 1, 0, 0, 0, 1, 1, 1, 1}});
+  right.positions = {1, 0, 0, 2, 0, 0, 2, 1, 0, 1, 1, 0};
+  right.indices = {0, 1, 2, 0, 2, 3};
+  right.streams.push_back({"TEXCOORD_0", 2, {0, 0, 1, 0, 1, 1, 0, 1}});
+  right.streams.push_back({"WEIGHTS_0", 4, {1, 0, 0, 0, 0.5f, 0.5f, 0, 0, 0.25f, 0.75f, 0, 0, 1, 0, 0, 0}});
+  right.joints.push_back({"JOINTS_0", {0, 1, 0, 0, 0, 1, 0, 0, 2, 3, 0, 0, 0, 1, 0, 0}});
+  mesh.primitives = {left, right};
+  lodkit::CoreLayout layout = lodkit::makeCoreLayout(mesh, lodkit::AttributeWeights());
+  REQUIRE(layout.groups.size() == 4);
+  CHECK(layout.schema.groups[0].kind == lodkit::AttributeKind::Color);
+  CHECK(layout.schema.groups[1].kind == lodkit::AttributeKind::Texcoord);
+  CHECK(layout.schema.groups[2].kind == lodkit::AttributeKind::Weight);
+  CHECK(layout.schema.groups[3].kind == lodkit::AttributeKind::Generic);
+  CHECK(layout.weights[3] == 0.0f);  // joints never enter the quadric
+  lodkit::IndexedMesh packed;
+  std::vector<lodkit::VertexOrigin> origins;
+  lodkit::packMesh(mesh, layout, &packed, &origins);
+  CHECK(packed.vertexCount() == 8);
+  CHECK(packed.faceMaterials == std::vector<uint32_t>{0, 0, 1, 1});
+  CHECK(packed.indices == std::vector<uint32_t>{0, 1, 2, 0, 2, 3, 4, 5, 6, 4, 6, 7});
+  // Left vertex 0: its colour, neutral texcoord (0, 0), neutral weight (1, 0, 0, 0), joints 0.
+  std::vector<float> first(packed.attributes.begin(), packed.attributes.begin() + 13);
+  CHECK(first == std::vector<float>{1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 0, 0, 0});
+  // Right vertex 2 (packed 6): neutral colour white, its texcoord, weights and joints as floats.
+  std::vector<float> sixth(packed.attributes.begin() + 6 * 13, packed.attributes.begin() + 7 * 13);
+  CHECK(sixth == std::vector<float>{1, 1, 1, 1, 1, 0.25f, 0.75f, 0, 0, 2, 3, 0, 0});
+  lodkit::Mesh back;
+  lodkit::unpackMesh(mesh, origins, layout, packed, &back);
+  REQUIRE(back.primitives.size() == 2);
+  CHECK(back.primitives[0].positions == left.positions);
+  CHECK(back.primitives[0].indices == left.indices);
+  REQUIRE(back.primitives[0].streams.size() == 1);
+  CHECK(back.primitives[0].streams[0].values == left.streams[0].values);
+  CHECK(back.primitives[0].joints.empty());
+  CHECK(back.primitives[1].findStream("TEXCOORD_0")->values == right.streams[0].values);
+  CHECK(back.primitives[1].findStream("WEIGHTS_0")->values == right.streams[1].values);
+  CHECK(back.primitives[1].joints[0].values == right.joints[0].values);
+  CHECK(back.primitives[1].findStream("COLOR_0") == nullptr);
 }
