@@ -84,14 +84,13 @@ struct PrimitiveReader {
     }
     out.resize(kept * 3);
     if (kept < triangles) {
-      std::string what = std::to_string(triangles - kept) + " of " + std::to_string(triangles) +
-                         " triangles: they name vertices that do not exist (e.g. index " +
-                         std::to_string(firstBad) + ", but there are " + std::to_string(vertexCount) +
-                         " vertices)";
+      std::string reason =
+          std::to_string(triangles) + " triangles: they name vertices that do not exist (e.g. index " +
+          std::to_string(firstBad) + ", but there are " + std::to_string(vertexCount) + " vertices)";
       if (kept == 0)
-        return gltfError(source.name, pointer + "/indices",
-                         "all " + what.substr(what.find("of ") + 3) + "; nothing left to load");
-      warnings->push_back(source.name + ": " + pointer + "/indices: dropped " + what);
+        return gltfError(source.name, pointer + "/indices", "all " + reason + "; nothing left to load");
+      warnings->push_back(source.name + ": " + pointer + "/indices: dropped " +
+                          std::to_string(triangles - kept) + " of " + reason);
     }
     return Status::success();
   }
