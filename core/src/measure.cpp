@@ -222,6 +222,7 @@ struct OrderedSample {
 // Working memory of one direction, allocated once per call.
 struct BlockBuffers {
   std::vector<SurfaceSample> samples;
+  std::vector<detail::PendingSample> pending;
   std::vector<OrderedSample> order;
   std::vector<double> fromValues, toValues;  // one attribute vector each
 };
@@ -236,11 +237,10 @@ void measureDirection(const MeasuredMesh& from, const MeasuredMesh& to, size_t c
   uint32_t hintSlot = 0;
   for (size_t done = 0; done < count;) {
     const size_t blockSize = std::min(kBlockSamples, count - done);
-    for (size_t i = 0; i < blockSize; ++i) {
-      buffers->samples[i] = detail::drawSurfaceSample(fromMesh.positions.data(), fromMesh.indices.data(),
-                                                      from.cumulativeArea, rng);
+    detail::drawSurfaceSamples(fromMesh.positions.data(), fromMesh.indices.data(), from.cumulativeArea, rng,
+                               blockSize, buffers->samples.data(), &buffers->pending);
+    for (size_t i = 0; i < blockSize; ++i)
       buffers->order[i] = {mortonCode(buffers->samples[i].point, from), static_cast<uint32_t>(i)};
-    }
     std::sort(buffers->order.begin(), buffers->order.begin() + static_cast<std::ptrdiff_t>(blockSize));
 
     for (size_t rank = 0; rank < blockSize; ++rank) {
@@ -300,6 +300,7 @@ MeasureResult measureDeviation(const IndexedMesh& original, const IndexedMesh& s
   BlockBuffers buffers;
   const size_t blockSize = std::min(kBlockSamples, options.samples);
   buffers.samples.resize(blockSize);
+  buffers.pending.reserve(blockSize);
   buffers.order.resize(blockSize);
   buffers.fromValues.resize(schema.totalWidth());
   buffers.toValues.resize(schema.totalWidth());

@@ -46,25 +46,30 @@ void buildCumulativeArea(const float* positions, const uint32_t* indices, size_t
   }
 }
 
-SurfaceSample drawSurfaceSample(const float* positions, const uint32_t* indices,
-                                const std::vector<double>& cumulativeArea, SplitMix64* rng) {
-  const double total = cumulativeArea.back();
-  const double target = rng->nextUnit() * total;
-  auto chosen = std::upper_bound(cumulativeArea.begin(), cumulativeArea.end(), target);
-  // u·total rounds to total when u is within an ulp of 1; the last face of non-zero area is then
-  // the one upper_bound would have found with exact arithmetic.
-  if (chosen == cumulativeArea.end())
-    chosen = std::lower_bound(cumulativeArea.begin(), cumulativeArea.end(), total);
+namespace {
 
+// The first face whose cumulative area exceeds target: std::upper_bound, started at `from` when the
+// caller knows every earlier face's cumulative area is ≤ target. u·total rounds to total when u is
+// within an ulp of 1; the last face of non-zero area (the first whose cumulative area is the total)
+// is then the one exact arithmetic would have chosen.
+uint32_t chooseFace(const std::vector<double>& cumulativeArea, size_t from, double target) {
+  const auto begin = cumulativeArea.begin() + static_cast<std::ptrdiff_t>(from);
+  auto chosen = std::upper_bound(begin, cumulativeArea.end(), target);
+  if (chosen == cumulativeArea.end())
+    chosen = std::lower_bound(begin, cumulativeArea.end(), cumulativeArea.back());
+  return static_cast<uint32_t>(chosen - cumulativeArea.begin());
+}
+
+SurfaceSample sampleInFace(const float* positions, const uint32_t* indices, uint32_t face, double r1,
+                           double r2) {
   SurfaceSample sample;
-  sample.face = static_cast<uint32_t>(chosen - cumulativeArea.begin());
-  const double rootR1 = std::sqrt(rng->nextUnit());
-  const double r2 = rng->nextUnit();
+  sample.face = face;
+  const double rootR1 = std::sqrt(r1);
   sample.barycentric[0] = 1.0 - rootR1;
   sample.barycentric[1] = rootR1 * (1.0 - r2);
   sample.barycentric[2] = rootR1 * r2;
 
-  const uint32_t* corners = indices + 3 * static_cast<size_t>(sample.face);
+  const uint32_t* corners = indices + 3 * static_cast<size_t>(face);
   for (int axis = 0; axis < 3; ++axis) {
     double coordinate = 0.0;
     for (int corner = 0; corner < 3; ++corner)
@@ -72,6 +77,38 @@ SurfaceSample drawSurfaceSample(const float* positions, const uint32_t* indices,
     sample.point[axis] = coordinate;
   }
   return sample;
+}
+
+}  // namespace
+
+SurfaceSample drawSurfaceSample(const float* positions, const uint32_t* indices,
+                                const std::vector<double>& cumulativeArea, SplitMix64* rng) {
+  const double target = rng->nextUnit() * cumulativeArea.back();
+  const double r1 = rng->nextUnit();
+  const double r2 = rng->nextUnit();
+  return sampleInFace(positions, indices, chooseFace(cumulativeArea, 0, target), r1, r2);
+}
+
+void drawSurfaceSamples(const float* positions, const uint32_t* indices,
+                        const std::vector<double>& cumulativeArea, SplitMix64* rng, size_t count,
+                        SurfaceSample* samples, std::vector<PendingSample>* pending) {
+  pending->resize(count);
+  for (size_t i = 0; i < count; ++i) {
+    PendingSample& draw = (*pending)[i];
+    draw.target = rng->nextUnit() * cumulativeArea.back();
+    draw.r1 = rng->nextUnit();
+    draw.r2 = rng->nextUnit();
+    draw.index = static_cast<uint32_t>(i);
+  }
+  // Keys are distinct (the index breaks ties), so the order is the same with any sort algorithm.
+  std::sort(pending->begin(), pending->end(), [](const PendingSample& a, const PendingSample& b) {
+    return a.target != b.target ? a.target < b.target : a.index < b.index;
+  });
+  uint32_t previousFace = 0;
+  for (const PendingSample& draw : *pending) {
+    previousFace = chooseFace(cumulativeArea, previousFace, draw.target);
+    samples[draw.index] = sampleInFace(positions, indices, previousFace, draw.r1, draw.r2);
+  }
 }
 
 }  // namespace lodkit::detail

@@ -40,4 +40,20 @@ struct SurfaceSample {
 SurfaceSample drawSurfaceSample(const float* positions, const uint32_t* indices,
                                 const std::vector<double>& cumulativeArea, SplitMix64* rng);
 
+// The draws of one sample, before its face is chosen (drawSurfaceSamples' working memory).
+struct PendingSample {
+  double target;  // u·total area
+  double r1, r2;
+  uint32_t index;  // position in the output
+};
+
+// The same `count` samples, in the same order, as `count` calls of drawSurfaceSample — but the face
+// searches run in ascending order of their targets, so each starts where the last ended and walks the
+// cumulative areas (and, on meshes stored in a coherent order, the vertices) front to back.
+// samples: count entries, written. pending: resized to count; pass the same vector every call so
+// its memory is reused.
+void drawSurfaceSamples(const float* positions, const uint32_t* indices,
+                        const std::vector<double>& cumulativeArea, SplitMix64* rng, size_t count,
+                        SurfaceSample* samples, std::vector<PendingSample>* pending);
+
 }  // namespace lodkit::detail

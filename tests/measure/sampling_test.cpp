@@ -100,5 +100,38 @@ TEST_CASE("the same seed gives the same samples") {
   }
 }
 
+TEST_CASE("drawing a block gives exactly the samples of drawing one at a time") {
+  // 2,000 faces of random sizes, every fifth of zero area (a repeated corner).
+  SplitMix64 shape{17};
+  std::vector<float> positions;
+  std::vector<uint32_t> indices;
+  for (uint32_t face = 0; face < 2000; ++face) {
+    for (int corner = 0; corner < 3; ++corner) {
+      for (int axis = 0; axis < 3; ++axis) positions.push_back(static_cast<float>(shape.nextUnit()));
+      indices.push_back(face % 5 == 0 && corner == 2 ? 3 * face : 3 * face + corner);
+    }
+  }
+  std::vector<double> cumulative;
+  buildCumulativeArea(positions.data(), indices.data(), 2000, &cumulative);
+
+  SplitMix64 single{23}, block{23};
+  std::vector<SurfaceSample> drawn(5000);
+  std::vector<PendingSample> pending;
+  for (int round = 0; round < 3; ++round) {
+    drawSurfaceSamples(positions.data(), indices.data(), cumulative, &block, drawn.size(), drawn.data(),
+                       &pending);
+    for (const SurfaceSample& fromBlock : drawn) {
+      const SurfaceSample expected = drawSurfaceSample(positions.data(), indices.data(), cumulative, &single);
+      REQUIRE(fromBlock.face == expected.face);
+      REQUIRE(fromBlock.face % 5 != 0);
+      for (int k = 0; k < 3; ++k) {
+        REQUIRE(fromBlock.point[k] == expected.point[k]);
+        REQUIRE(fromBlock.barycentric[k] == expected.barycentric[k]);
+      }
+    }
+  }
+  CHECK(single.state == block.state);
+}
+
 }  // namespace
 }  // namespace lodkit::detail
