@@ -253,6 +253,51 @@ static void testChain(void) {
   CHECK(counter.total > 5);
 }
 
+static size_t trianglesOf(const lodkit_chain* chain, uint32_t level) {
+  lodkit_level_info info;
+  info.struct_size = sizeof(info);
+  if (lodkit_chain_level_info(chain, level, &info) != LODKIT_OK) return (size_t)-1;
+  return info.triangle_count;
+}
+
+/* Targets by triangle count (each level at the target or one under it: a collapse removes one or two
+ * triangles) and by error (a zero-error bound still takes the planar grid down to its 4 triangles);
+ * without measuring, a planar level reports the simplifier's (zero) bound. */
+static void testTargetKinds(void) {
+  static Grid grid;
+  lodkit_mesh_desc mesh;
+  lodkit_chain_options options;
+  lodkit_context* context = NULL;
+  lodkit_chain* chain = NULL;
+  double triangles[2] = {100.0, 40.0};
+  double errors[1] = {1e-6};
+  lodkit_level_info info;
+  buildGrid(&grid);
+  describe(&grid, &mesh);
+  CHECK(lodkit_context_create(NULL, &context) == LODKIT_OK);
+  lodkit_chain_options_init(&options);
+  options.target_kind = LODKIT_TARGET_TRIANGLES;
+  options.targets = triangles;
+  options.target_count = 2;
+  CHECK(lodkit_generate_chain(context, &mesh, &options, &chain) == LODKIT_OK);
+  CHECK(trianglesOf(chain, 1) == 100 || trianglesOf(chain, 1) == 99);
+  CHECK(trianglesOf(chain, 2) == 40 || trianglesOf(chain, 2) == 39);
+  lodkit_chain_destroy(chain);
+
+  options.target_kind = LODKIT_TARGET_ERROR;
+  options.targets = errors;
+  options.target_count = 1;
+  options.measure_error = 0;
+  CHECK(lodkit_generate_chain(context, &mesh, &options, &chain) == LODKIT_OK);
+  CHECK(trianglesOf(chain, 1) == 4);
+  info.struct_size = sizeof(info);
+  CHECK(lodkit_chain_level_info(chain, 1, &info) == LODKIT_OK);
+  /* sqrt(quadric / area) of a planar collapse: rounding of ~1e-16 in the quadric shows as ~1e-8 */
+  CHECK(info.error_absolute < 1e-6 && info.screen_size == 1.0);
+  lodkit_chain_destroy(chain);
+  lodkit_context_destroy(context);
+}
+
 /* Cancelling from the progress callback fails the call, creates no chain and frees everything. */
 static void testCancellation(void) {
   static Grid grid;
@@ -417,6 +462,7 @@ static void testAsset(void) {
 int main(void) {
   testVersion();
   testChain();
+  testTargetKinds();
   testCancellation();
   testStructSize();
   testDropIn();
