@@ -368,12 +368,10 @@ Status writeGltfAsset(const Asset& asset, const std::vector<MeshLods>& lods, Lod
     }
     auto found = chainOf.find(int(m));
     if (found == chainOf.end()) {
-      Json mesh = sourceMesh;
-      Json primitives = Json::array();
-      for (const Json& primitive : passThrough)
-        if (!primitive.is_null()) primitives.push_back(primitive);
-      mesh["primitives"] = primitives;
-      meshes[m] = mesh;
+      // Not simplified: the asset's own primitives are written again (triangles as read, points and
+      // lines passed through), so nothing is lost.
+      const Mesh* own = m < asset.meshes.size() ? &asset.meshes[m] : nullptr;
+      meshes[m] = own ? writer.levelMesh(*own, sourceMesh, passThrough, nullptr) : sourceMesh;
       levelMeshIndex[m] = {{int(m), 0}};
       continue;
     }

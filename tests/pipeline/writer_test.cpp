@@ -164,3 +164,23 @@ TEST_CASE("files are written atomically: no partial or temporary file survives a
   CHECK(::stat((directory + "/missing").c_str(), &info) != 0);
   std::remove(target.c_str());
 }
+
+TEST_CASE("meshes without a chain are written as read, never dropped") {
+  std::string path = lodkit::test::sharedData("gltf/2CylinderEngine.glb");
+  if (path.empty()) return;
+  Asset asset;
+  REQUIRE(lodkit::readAssetFile(path, &asset).ok());
+  std::vector<uint8_t> glb;
+  REQUIRE(lodkit::writeAsset(asset, {}, lodkit::LodLayout::MsftLod, lodkit::OutputFormat::Glb, &glb).ok());
+  Asset back;
+  REQUIRE(lodkit::readAsset("copy.glb", glb, nullptr, &back).ok());
+  REQUIRE(back.meshes.size() == asset.meshes.size());
+  for (size_t m = 0; m < asset.meshes.size(); ++m) {
+    REQUIRE(back.meshes[m].primitives.size() == asset.meshes[m].primitives.size());
+    for (size_t p = 0; p < asset.meshes[m].primitives.size(); ++p) {
+      CHECK(back.meshes[m].primitives[p].indices == asset.meshes[m].primitives[p].indices);
+      CHECK(back.meshes[m].primitives[p].positions == asset.meshes[m].primitives[p].positions);
+      CHECK(back.meshes[m].primitives[p].material == asset.meshes[m].primitives[p].material);
+    }
+  }
+}
