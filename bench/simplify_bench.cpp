@@ -1,0 +1,184 @@
+// simplify_bench — throughput and peak memory of LODkit's simplifier next to Debian's meshoptimizer 0.18
+// meshopt_simplify (geometry only) on the same input in the same run (issue 2). A program, not a test.
+//
+//   build/native/bench/simplify_bench [--runs N] [--ratio R]
+//
+// Inputs (generated, so it runs on a fresh clone): a 2-million-triangle planar grid with a smooth colour
+// field, and a closed bumpy sphere of 1.2 million triangles with normals. Each measurement runs in a
+// forked child so its peak resident memory is its own: bytes per input triangle = (peak RSS − RSS before
+// the call) / input triangles, covering the wedge mesh, the simplifier's working set and the output (the
+// caller's input arrays are excluded). Times are medians of --runs runs (default 3); ratios compare
+// medians measured in this same run.
+#include <meshoptimizer.h>
+#include <sys/resource.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <fstream>
+#include <string>
+#include <vector>
+
+#include "lodkit/simplify.h"
+
+using namespace lodkit;
+
+namespace {
+
+struct Mesh {
+  std::string name;
+  std::vector<float> positions, attributes;
+  std::vector<uint32_t> indices;
+  AttributeSchema schema;
+  size_t faces() const { return indices.size() / 3; }
+};
+
+Mesh colourGrid(int n) {  // n × n vertices
+  Mesh mesh;
+  mesh.name = "colour grid " + std::to_string(n) + "x" + std::to_string(n);
+  for (int j = 0; j < n; ++j)
+    for (int i = 0; i < n; ++i) {
+      const float x = float(i) / float(n - 1), y = float(j) / float(n - 1);
+      mesh.positions.insert(mesh.positions.end(), {x, y, 0.0f});
+      mesh.attributes.insert(mesh.attributes.end(), {0.5f + 0.5f * std::sin(9.0f * x) * std::cos(7.0f * y),
+                                                     0.5f + 0.5f * std::sin(13.0f * x * y), x * y});
+    }
+  for (int j = 0; j + 1 < n; ++j)
+    for (int i = 0; i + 1 < n; ++i) {
+      const uint32_t a = uint32_t(j * n + i), b = a + 1, c = a + uint32_t(n), d = c + 1;
+      mesh.indices.insert(mesh.indices.end(), {a, b, d, a, d, c});
+    }
+  mesh.schema.groups.push_back(makeAttributeGroup(AttributeKind::Color, 3));
+  return mesh;
+}
+
+Mesh bumpySphere(int stacks, int slices) {
+  Mesh mesh;
+  mesh.name = "closed bumpy sphere";
+  const double pi = 3.14159265358979323846;
+  auto radius = [](double theta, double phi) { return 1.0 + 0.05 * std::sin(8 * theta) * std::cos(6 * phi); };
+  auto add = [&](double theta, double phi) {
+    const double r = radius(theta, phi);
+    const double x = std::sin(theta) * std::cos(phi), y = std::sin(theta) * std::sin(phi), z = std::cos(theta);
+    mesh.positions.insert(mesh.positions.end(), {float(r * x), float(r * y), float(r * z)});
+    mesh.attributes.insert(mesh.attributes.end(), {float(x), float(y), float(z)});
+  };
+  add(0, 0);
+  for (int i = 1; i < stacks; ++i)
+    for (int j = 0; j < slices; ++j) add(pi * i / stacks, 2 * pi * j / slices);
+  add(pi, 0);
+  const uint32_t south = uint32_t(1 + (stacks - 1) * slices);
+  auto ring = [&](int i, int j) { return uint32_t(1 + (i - 1) * slices + (j % slices)); };
+  for (int j = 0; j < slices; ++j) mesh.indices.insert(mesh.indices.end(), {0u, ring(1, j), ring(1, j + 1)});
+  for (int i = 1; i < stacks - 1; ++i)
+    for (int j = 0; j < slices; ++j)
+      mesh.indices.insert(mesh.indices.end(),
+                          {ring(i, j), ring(i + 1, j), ring(i + 1, j + 1), ring(i, j), ring(i + 1, j + 1), ring(i, j + 1)});
+  for (int j = 0; j < slices; ++j)
+    mesh.indices.insert(mesh.indices.end(), {ring(stacks - 1, j), south, ring(stacks - 1, j + 1)});
+  mesh.schema.groups.push_back(makeAttributeGroup(AttributeKind::Normal, 3));
+  return mesh;
+}
+
+long residentBytes() {
+  long pages = 0, resident = 0;
+  std::ifstream("/proc/self/statm") >> pages >> resident;
+  return resident * sysconf(_SC_PAGESIZE);
+}
+
+struct Sample {
+  double seconds = 0;
+  double bytesPerTriangle = 0;
+  size_t faces = 0;
+};
+
+enum class Contender { Meshopt, LodkitMemory, LodkitMemoryless };
+
+// Runs one contender in a forked child, so peak memory is measured per run.
+Sample runIsolated(const Mesh& mesh, Contender who, double ratio) {
+  int pipeFds[2];
+  if (pipe(pipeFds) != 0) std::abort();
+  const pid_t child = fork();
+  if (child == 0) {
+    close(pipeFds[0]);
+    const long before = residentBytes();
+    Sample sample;
+    const auto start = std::chrono::steady_clock::now();
+    const size_t target = size_t(ratio * double(mesh.faces()));
+    if (who == Contender::Meshopt) {
+      std::vector<uint32_t> out(mesh.indices.size());
+      sample.faces = meshopt_simplify(out.data(), mesh.indices.data(), mesh.indices.size(), mesh.positions.data(),
+                                      mesh.positions.size() / 3, 12, 3 * target, 1.0f, 0, nullptr) /
+                     3;
+    } else {
+      IndexedMeshView view;
+      view.positions = mesh.positions.data();
+      view.attributes = mesh.attributes.data();
+      view.vertexCount = mesh.positions.size() / 3;
+      view.indices = mesh.indices.data();
+      view.indexCount = mesh.indices.size();
+      view.schema = mesh.schema;
+      WedgeMesh wedges;
+      if (!buildWedgeMesh(view, {}, &wedges, nullptr).ok()) std::abort();
+      SimplifyOptions options;
+      options.targetFaces = target;
+      options.memoryless = who == Contender::LodkitMemoryless;
+      const SimplifyResult result = simplify(&wedges, options);
+      IndexedMesh out;
+      toIndexedMesh(wedges, &out);
+      sample.faces = result.finalFaces;
+    }
+    sample.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    rusage usage;
+    getrusage(RUSAGE_SELF, &usage);
+    sample.bytesPerTriangle = double(usage.ru_maxrss * 1024L - before) / double(mesh.faces());
+    if (write(pipeFds[1], &sample, sizeof sample) != sizeof sample) std::abort();
+    _exit(0);
+  }
+  close(pipeFds[1]);
+  Sample sample;
+  if (read(pipeFds[0], &sample, sizeof sample) != sizeof sample) std::abort();
+  close(pipeFds[0]);
+  waitpid(child, nullptr, 0);
+  return sample;
+}
+
+Sample median(const Mesh& mesh, Contender who, double ratio, int runs) {
+  std::vector<Sample> samples;
+  for (int r = 0; r < runs; ++r) samples.push_back(runIsolated(mesh, who, ratio));
+  std::sort(samples.begin(), samples.end(), [](const Sample& a, const Sample& b) { return a.seconds < b.seconds; });
+  return samples[samples.size() / 2];
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  int runs = 3;
+  double ratio = 0.1;
+  for (int i = 1; i + 1 < argc; i += 2) {
+    if (!std::strcmp(argv[i], "--runs")) runs = std::max(1, std::atoi(argv[i + 1]));
+    else if (!std::strcmp(argv[i], "--ratio")) ratio = std::atof(argv[i + 1]);
+  }
+  std::printf("simplify_bench: median of %d runs, target %.0f %% of the faces, one core\n\n", runs, 100 * ratio);
+  std::printf("| mesh | simplifier | faces in → out | M input tri/s | ratio to meshopt_simplify | peak B/input tri |\n");
+  std::printf("|---|---|---|---|---|---|\n");
+  for (const Mesh& mesh : {colourGrid(1001), bumpySphere(700, 858)}) {
+    const Sample meshopt = median(mesh, Contender::Meshopt, ratio, runs);
+    const Sample memory = median(mesh, Contender::LodkitMemory, ratio, runs);
+    const Sample memoryless = median(mesh, Contender::LodkitMemoryless, ratio, runs);
+    const double input = double(mesh.faces());
+    auto row = [&](const char* who, const Sample& s) {
+      std::printf("| %s | %s | %zu → %zu | %.3f | %.3f | %.0f |\n", mesh.name.c_str(), who, mesh.faces(), s.faces,
+                  input / s.seconds / 1e6, meshopt.seconds / s.seconds, s.bytesPerTriangle);
+    };
+    row("meshopt_simplify 0.18 (geometry only)", meshopt);
+    row("LODkit hoppe99 + volume (memory-based)", memory);
+    row("LODkit hoppe99 + memoryless + volume (default)", memoryless);
+  }
+  return 0;
+}
