@@ -1,9 +1,8 @@
 // drop_in_figures.cpp — prints the drop-in parity figures (not a test): for each shared mesh and target
 // ratio, triangles reached, reported result_error, measured rms and max distance (relative to the bbox
-// diagonal) and time, for Debian's meshopt_simplify 0.18, lodkit_simplify and
+// diagonal) and the simplifier call's time, for Debian's meshopt_simplify 0.18, lodkit_simplify and
 // lodkit_simplifyWithAttributes given normals.
 //   usage: capi_drop_in_figures <mesh file>... [--samples N] [--normal-weight W]
-#include <chrono>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
@@ -15,7 +14,7 @@
 int main(int argc, char** argv) {
   using lodkit::test::Simplifier;
   size_t samples = 200000;
-  float normalWeight = 0.5f;
+  float normalWeight = 1.0f;  // as drop_in_attributes.test.mjs and Godot
   std::vector<std::string> files;
   for (int i = 1; i < argc; ++i) {
     if (std::strcmp(argv[i], "--samples") == 0 && i + 1 < argc) {
@@ -44,9 +43,8 @@ int main(int argc, char** argv) {
       for (Simplifier simplifier :
            {Simplifier::MeshoptSimplify, Simplifier::LodkitSimplify, Simplifier::LodkitSimplifyWithAttributes,
             Simplifier::LodkitSimplifyWithNormals}) {
-        auto start = std::chrono::steady_clock::now();
         lodkit::test::ParityRun run = runParity(mesh, simplifier, target, 1.0f, normalWeight, samples);
-        double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+        double ms = run.simplifyMilliseconds;
         std::printf("%-22s %5.2f  %-40s %8zu %10.5f %10.6f %10.6f %8.0f%s\n", mesh.name.c_str(), ratio,
                     simplifierName(simplifier), run.triangles(), double(run.resultError), run.rmsDistance,
                     run.maxDistance, ms, run.valid ? "" : "  INVALID");

@@ -2,6 +2,7 @@
 
 #include <meshoptimizer.h>
 
+#include <chrono>
 #include <cmath>
 
 #include "lodkit.h"
@@ -49,6 +50,7 @@ bool loadCallerMesh(const std::string& path, CallerMesh* mesh, std::string* erro
 }
 
 const char* simplifierName(Simplifier simplifier) {
+  auto start = std::chrono::steady_clock::now();
   switch (simplifier) {
     case Simplifier::MeshoptSimplify: return "meshopt_simplify 0.18";
     case Simplifier::LodkitSimplify: return "lodkit_simplify";
@@ -64,6 +66,7 @@ ParityRun runParity(const CallerMesh& mesh, Simplifier simplifier, size_t target
   run.indices.resize(mesh.indices.size());
   size_t count = 0;
   const float weights[3] = {normalWeight, normalWeight, normalWeight};
+  auto start = std::chrono::steady_clock::now();
   switch (simplifier) {
     case Simplifier::MeshoptSimplify:
       count = meshopt_simplify(run.indices.data(), mesh.indices.data(), mesh.indices.size(), mesh.positions.data(),
@@ -84,6 +87,8 @@ ParityRun runParity(const CallerMesh& mesh, Simplifier simplifier, size_t target
                                             weights, 3, nullptr, targetIndexCount, targetError, 0, &run.resultError);
       break;
   }
+  run.simplifyMilliseconds =
+      std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
   run.indices.resize(count);
   run.valid = count % 3 == 0;
   for (size_t f = 0; run.valid && f < count; f += 3) {

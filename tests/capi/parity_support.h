@@ -35,6 +35,7 @@ struct ParityRun {
   bool valid = false;                 // every index < vertex count, no triangle repeats a vertex
   double rmsDistance = 0.0;           // measured, two-sided, relative to the input's bbox diagonal
   double maxDistance = 0.0;
+  double simplifyMilliseconds = 0.0;  // the simplifier call alone (steady clock)
   size_t triangles() const { return indices.size() / 3; }
 };
 
