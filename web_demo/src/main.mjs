@@ -11,14 +11,12 @@ import * as THREE from 'three';
 import { createDefaultModel } from './default_model.mjs';
 import { exportGlb, downloadBytes } from './export.mjs';
 import { flattenScene } from './flatten.mjs';
-import { connectLodkit } from './lodkit_engine.mjs';
 import { loadModelFiles } from './model_loader.mjs';
 import { renderPlot } from './plot.mjs';
 import { renderStats } from './stats_panel.mjs';
 import { DualViewer, HEAT_RAMP_CSS, PANES, buildGeometry, heatColors, makeSurfaceMaterial } from './viewer.mjs';
 import { WorkerRpc } from './worker_rpc.mjs';
 
-const MEASURE_SAMPLES = 100_000;
 const PLOT_RATIOS = [0.5, 0.25, 0.1, 0.05, 0.02, 0.01];
 const MIN_PLOT_TRIANGLES = 8;
 
@@ -65,12 +63,10 @@ const viewer = new DualViewer($('viewport'));
 viewer.onRender = (started) => {
   demo.timeline.push({ what: 'render', at: started }, { what: 'render done', at: performance.now() });
 };
-const meshoptRpc = new WorkerRpc(new URL('./meshopt_worker.mjs', import.meta.url));
-const distanceRpc = new WorkerRpc(new URL('./distance_worker.mjs', import.meta.url));
-let lodkit = null;
+const compareRpc = new WorkerRpc(new URL('./compare_worker.mjs', import.meta.url));
+let lodkitAvailable = false;
 let runId = 0;
 let typedTarget = 0; // a triangle count typed by the user; 0 = use ratio^level
-let abortController = null;
 const results = { lodkit: null, meshopt: null };
 
 function showMessage(text) {
@@ -113,9 +109,8 @@ function weights() {
   };
 }
 
-function lodkitOptions(target) {
+function lodkitOptions() {
   return {
-    targetFaces: target,
     metric: $('metric').value,
     memoryless: $('memoryless').checked,
     preserveVolume: $('preserve-volume').checked,
@@ -151,59 +146,27 @@ function forWorker(array, transfer) {
   return copy;
 }
 
-function simplifyWithMeshopt(flat, target, onProgress) {
-  const transfer = [];
-  const payload = {
-    indices: forWorker(flat.indices, transfer),
-    positions: forWorker(flat.positions, transfer),
-    attributes: forWorker(flat.attributes, transfer),
-    attributeStride: flat.attributeStride,
-    attributeWeights: meshoptWeights(flat.layout),
-    targetTriangles: target,
-    lockBorder: $('lock-border').checked,
-  };
-  return meshoptRpc.call('simplify', payload, transfer, onProgress);
-}
-
-function heatOf(mesh) {
-  const transfer = [];
-  const payload = { indices: forWorker(mesh.indices, transfer), positions: forWorker(mesh.positions, transfer) };
-  return distanceRpc.call('heat', payload, transfer);
-}
-
-// Measures a simplified mesh against the loaded model: our measure (when the wasm package is there) and
-// the heat map (when wanted, or when it is the only measure), in parallel in their workers.
-async function measureResult(flat, mesh, signal, wantHeat) {
-  const [measure, heat] = await Promise.all([
-    lodkit ? lodkit.measure(flat, mesh, flat.layout, MEASURE_SAMPLES, { signal }) : null,
-    wantHeat || !lodkit ? heatOf(mesh) : null,
-  ]);
-  return {
-    triangles: mesh.indices.length / 3,
-    vertices: mesh.positions.length / 3,
-    timeMs: mesh.timeMs,
-    reportedError: mesh.error,
-    measure,
-    measureNote: lodkit ? '' : 'needs the LODkit wasm package',
-    heat,
-  };
-}
-
-async function runSide(side, flat, target, signal, wantHeat) {
+// One side of the comparison, simplified and measured in the comparison worker. wantHeat: also the heat
+// map; wantMesh: send the mesh back (for the views), not just its statistics (for the plot).
+async function runSide(side, target, wantHeat, wantMesh) {
+  // meshoptimizer reports no progress: its bar goes from 0 to 1. (An indeterminate bar would animate,
+  // repainting the page every frame while the workers run.)
   const progress = $(`progress-${side}`);
   progress.value = 0;
-  if (side === 'meshopt') progress.removeAttribute('value'); // no progress callback: indeterminate
+  mark(`${side}: simplify ${target}`);
   try {
-    mark(`${side}: simplify ${target}`);
-    const mesh =
-      side === 'lodkit'
-        ? await lodkit.simplify(flat, flat.layout, lodkitOptions(target), { signal, onProgress: (f) => (progress.value = f) })
-        : await simplifyWithMeshopt(flat, target);
+    const result = await compareRpc.call('side', {
+      side,
+      target,
+      lodkitOptions: lodkitOptions(),
+      meshoptWeights: meshoptWeights(demo.model.flat.layout),
+      lockBorder: $('lock-border').checked,
+      wantHeat,
+      wantMesh,
+    }, [], (fraction) => (progress.value = fraction));
     progress.value = 1;
-    mark(`${side}: simplified`);
-    const stats = await measureResult(flat, mesh, signal, wantHeat);
     mark(`${side}: measured`);
-    return { mesh, stats };
+    return result;
   } catch (error) {
     progress.value = 0;
     throw error;
@@ -239,9 +202,7 @@ async function runSimplification() {
   const model = demo.model;
   if (!model) return;
   const run = ++runId;
-  if (abortController) abortController.abort();
-  abortController = new AbortController();
-  const { signal } = abortController;
+  compareRpc.call('cancel', {});
   const target = targetTriangles();
   demo.phase = 'simplifying';
   demo.plot = { status: 'pending', yLabel: '', series: [] };
@@ -251,8 +212,8 @@ async function runSimplification() {
   setRunStatus(`simplifying to ${target.toLocaleString('en-US')} triangles…`);
   const busy = beginBusy('simplify');
   const sides = PANES.map((side) => {
-    if (side === 'lodkit' && !lodkit) return Promise.resolve({ unavailable: 'LODkit wasm not available (see the banner above)' });
-    return runSide(side, model.flat, target, signal, true);
+    if (side === 'lodkit' && !lodkitAvailable) return Promise.resolve({ unavailable: 'LODkit wasm not available (see the banner above)' });
+    return runSide(side, target, true, true);
   });
   const settled = await Promise.allSettled(sides);
   if (run !== runId) {
@@ -293,13 +254,13 @@ async function runSimplification() {
   setRunStatus(`done · ${target.toLocaleString('en-US')} triangles targeted`);
   // Let the new meshes render before the plot's runs start, so rendering and simplifying stay apart.
   await new Promise((resolve) => requestAnimationFrame(() => requestAnimationFrame(resolve)));
-  if (run === runId) await runPlot(model, run, signal);
+  if (run === runId) await runPlot(model, run);
 }
 
 // Error against triangle count for both simplifiers on the loaded model. y: geometric RMS of our
 // measure when the wasm package is there, else the heat map's RMS vertex distance (labelled as such).
-async function runPlot(model, run, signal) {
-  const useMeasure = Boolean(lodkit);
+async function runPlot(model, run) {
+  const useMeasure = lodkitAvailable;
   const yLabel = useMeasure ? 'geometric RMS / diagonal' : 'heat-map RMS / diagonal';
   const targets = PLOT_RATIOS.map((ratio) => Math.round(model.flat.triangleCount * ratio)).filter((t) => t >= MIN_PLOT_TRIANGLES);
   const series = [
@@ -308,14 +269,14 @@ async function runPlot(model, run, signal) {
   ];
   demo.plot = { status: 'running', yLabel, series };
   const busy = beginBusy('plot');
-  const draw = () => renderPlot($('plot'), lodkit ? series : series.slice(1), { yLabel, marker: targetTriangles() });
+  const draw = () => renderPlot($('plot'), lodkitAvailable ? series : series.slice(1), { yLabel, marker: targetTriangles() });
   const errorOf = (stats) => (useMeasure ? stats.measure.geometricRms / stats.measure.diagonal : stats.heat.rms / stats.heat.diagonal);
   try {
     for (const [i, target] of targets.entries()) {
       $('plot-caption').textContent = `Error against triangle count: computing ${i + 1} / ${targets.length}…`;
       const sides = await Promise.all([
-        lodkit ? runSide('lodkit', model.flat, target, signal, false) : null,
-        runSide('meshopt', model.flat, target, signal, false),
+        lodkitAvailable ? runSide('lodkit', target, false, false) : null,
+        runSide('meshopt', target, false, false),
       ]);
       if (run !== runId) return;
       sides.forEach((side, k) => {
@@ -326,7 +287,7 @@ async function runPlot(model, run, signal) {
     demo.plot.status = 'done';
     const source = useMeasure ? 'our measure' : 'vertex distances of the heat map';
     $('plot-caption').textContent = `${yLabel} (${source}) against the triangles reached, for targets of ` +
-      `${PLOT_RATIOS.join(', ')} × the input` + (lodkit ? '.' : ' (meshoptimizer only: LODkit wasm not built).');
+      `${PLOT_RATIOS.join(', ')} × the input` + (lodkitAvailable ? '.' : ' (meshoptimizer only: LODkit wasm not built).');
   } catch (error) {
     if (run !== runId) return;
     demo.plot.status = 'failed';
@@ -351,7 +312,7 @@ async function setModel({ scene, name, sourceBytes, resources, warnings = [], is
   flat.positions = shareArray(flat.positions);
   flat.attributes = shareArray(flat.attributes);
   const { center, radius, diagonal } = boundsOf(flat.positions);
-  if (abortController) abortController.abort();
+  compareRpc.call('cancel', {});
   runId++;
   demo.model = { name, flat, scene, sourceBytes, resources, isDefault, diagonal };
   for (const pane of PANES) {
@@ -363,13 +324,21 @@ async function setModel({ scene, name, sourceBytes, resources, warnings = [], is
   $('model-name').textContent = `${name} · ${flat.triangleCount.toLocaleString('en-US')} triangles · ` +
     `${flat.layout.map((g) => g.kind).join(', ') || 'positions only'}`;
   showWarnings([...warnings, ...flat.warnings]);
-  $('download-lods').disabled = !lodkit;
+  $('download-lods').disabled = !lodkitAvailable;
   $('download-lodkit').disabled = true;
   $('download-meshopt').disabled = true;
   typedTarget = 0;
   syncTargetField();
   const transfer = [];
-  await distanceRpc.call('setOriginal', { indices: forWorker(flat.indices, transfer), positions: forWorker(flat.positions, transfer) }, transfer);
+  await compareRpc.call('setModel', {
+    indices: forWorker(flat.indices, transfer),
+    positions: forWorker(flat.positions, transfer),
+    attributes: forWorker(flat.attributes, transfer),
+    layout: flat.layout,
+    attributeStride: flat.attributeStride,
+  }, transfer);
+  // Let the new model render first, so that drawing it does not fall into the simplification.
+  await new Promise((resolve) => requestAnimationFrame(() => requestAnimationFrame(resolve)));
   runSimplification();
 }
 
@@ -422,7 +391,7 @@ async function downloadMesh(pane) {
 // The LOD chain by the wasm package's glTF pipeline: level 0 the original, levels 1..5 at ratio^level
 // of the input (the same targets as the LOD level control).
 async function downloadLodChain() {
-  if (!lodkit || !demo.model) return;
+  if (!lodkitAvailable || !demo.model) return;
   const model = demo.model;
   const button = $('download-lods');
   button.disabled = true;
@@ -432,14 +401,15 @@ async function downloadLodChain() {
     if (!model.sourceBytes) model.sourceBytes = await exportGlb(model.scene);
     const ratio = Number($('ratio').value);
     const levels = [0, 1, 2, 3, 4, 5].map((level) => ratio ** level);
-    const { glb, report } = await lodkit.generateLods(model.sourceBytes, {
+    const bytes = model.sourceBytes.slice();
+    const { glb, report } = await compareRpc.call('generateLods', { bytes, options: {
       levels,
       metric: $('metric').value,
       memoryless: $('memoryless').checked,
       preserveVolume: $('preserve-volume').checked,
       weights: weights(),
       resources: model.resources || {},
-    }, { onProgress: (fraction) => ($('progress-lodkit').value = fraction) });
+    } }, [bytes.buffer], (fraction) => ($('progress-lodkit').value = fraction));
     recordDownload(`${baseName()}-lods.glb`, glb, report);
     setRunStatus(`LOD chain: ${glb.byteLength.toLocaleString('en-US')} bytes`);
   } catch (error) {
@@ -502,13 +472,13 @@ function wireControls() {
 
 async function start() {
   wireControls();
-  const connection = await connectLodkit();
-  lodkit = connection.engine;
-  demo.lodkitAvailable = Boolean(lodkit);
-  demo.lodkitReason = connection.reason || '';
+  const connection = await compareRpc.call('connect', {});
+  lodkitAvailable = connection.available;
+  demo.lodkitAvailable = lodkitAvailable;
+  demo.lodkitReason = connection.reason;
   const status = $('engine-status');
-  status.textContent = lodkit ? 'LODkit WebAssembly: ready' : `LODkit WebAssembly ${connection.reason}`;
-  status.className = `engine-status ${lodkit ? 'ok' : 'missing'}`;
+  status.textContent = lodkitAvailable ? 'LODkit WebAssembly: ready' : `LODkit WebAssembly ${connection.reason}`;
+  status.className = `engine-status ${lodkitAvailable ? 'ok' : 'missing'}`;
   await loadDefault();
 }
 

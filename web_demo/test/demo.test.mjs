@@ -65,7 +65,7 @@ function assertPositiveFinite(name, value) {
 }
 
 async function validateGlb(bytes, name) {
-  const report = await validator.validateBytes(new Uint8Array(bytes), { uri: name, maxIssues: 50 });
+  const report = await validator.validateBytes(new Uint8Array(bytes), { uri: name });
   const errors = report.issues.messages.filter((m) => m.severity === 0).map((m) => `${m.code} ${m.pointer || ''}: ${m.message}`);
   assert.equal(report.issues.numErrors, 0, `${name}: gltf-validator errors:\n${errors.join('\n')}`);
   return report;
@@ -171,8 +171,9 @@ test('browser demo end to end', { skip: !existsSync(CHROMIUM) && `no ${CHROMIUM}
   });
 
   await t.test('no main-thread long task over 100 ms while simplifying', async () => {
-    const { longTasks, busyWindows } = await page.evaluate(() => ({
+    const { longTasks, busyWindows, timeline } = await page.evaluate(() => ({
       longTasks: window.lodkitDemo.longTasks,
+      timeline: window.lodkitDemo.timeline,
       busyWindows: window.lodkitDemo.busyWindows.filter((w) => w.label === 'simplify' || w.label === 'plot'),
     }));
     assert.ok(busyWindows.length >= 2 && busyWindows.every((w) => w.end !== null));
@@ -181,6 +182,10 @@ test('browser demo end to end', { skip: !existsSync(CHROMIUM) && `no ${CHROMIUM}
     const busyMs = busyWindows.reduce((sum, w) => sum + (w.end - w.start), 0);
     t.diagnostic(`${busyWindows.length} simplification windows, ${busyMs.toFixed(0)} ms in total; ` +
       `${longTasks.length} long tasks on the page in all`);
+    for (const task of offending) {
+      const near = timeline.filter((e) => e.at >= task.start - 50 && e.at <= task.start + task.duration).map((e) => e.what);
+      t.diagnostic(`long task ${task.duration} ms at ${task.start.toFixed(0)} ms; page steps in it: ${near.join(', ') || 'none'}`);
+    }
     assert.deepEqual(offending, [], 'long tasks overlapping a simplification');
   });
 
