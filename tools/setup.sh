@@ -5,7 +5,10 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 
 packages=(build-essential cmake pkg-config libeigen3-dev libtinygltf-dev nlohmann-json3-dev libstb-dev
-          libmeshoptimizer-dev doctest-dev emscripten nodejs npm chromium)
+          libmeshoptimizer-dev doctest-dev emscripten chromium)
+# Node.js 20 and npm come with the machine image; Debian's own are only a fallback when node is missing
+# (installing Debian's npm next to the image's node would conflict).
+command -v node >/dev/null || packages+=(nodejs npm)
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
