@@ -100,16 +100,17 @@ void assembleGroupQuadrics(SimplifyContext& ctx, const Candidate& cand, Geometri
   const uint32_t size = ctx.quadricSize, m = ctx.rules.m;
   s.groupQuadrics.assign(size_t(s.groupCount) * size, 0.0);
   if (!ctx.options.memoryless) {
+    // Sum the members in the stored (normalized) frame, then move each group's sum to the local frame.
     for (size_t i = 0; i < s.localWedges.size(); ++i) {
       const double* stored = &ctx.wedgeQuadrics[size_t(s.localWedges[i]) * size];
       double* group = &s.groupQuadrics[size_t(s.localGroup[i]) * size];
-      if (ctx.dense) {
-        translateDenseQuadric(stored, m, cand.origin, s.translated.data());
-        addDenseQuadric(group, s.translated.data(), m);
-      } else {
-        translateQuadric(stored, m, cand.origin, s.translated.data());
-        addQuadric(group, s.translated.data(), m);
-      }
+      for (uint32_t k = 0; k < size; ++k) group[k] += stored[k];
+    }
+    for (uint32_t g = 0; g < s.groupCount; ++g) {
+      double* group = &s.groupQuadrics[size_t(g) * size];
+      if (ctx.dense) translateDenseQuadric(group, m, cand.origin, s.translated.data());
+      else translateQuadric(group, m, cand.origin, s.translated.data());
+      std::copy(s.translated.begin(), s.translated.begin() + size, group);
     }
     return;
   }

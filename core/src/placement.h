@@ -23,15 +23,18 @@ struct VolumeConstraint {
   double offset = 0.0;           // d_VOL in local coordinates
 };
 
-// Â counts as ill-conditioned when its smallest eigenvalue is below this fraction of its largest. A
-// curved neighbourhood of edge length h on a surface of radius R has a ratio of about (h/R)²: 1e-8 keeps
-// optimal placement down to h/R = 1e-4 while floating-point noise on a plane (ratio ≈ 1e-14) falls back.
-constexpr double kIllConditioned = 1e-8;
+// Â counts as ill-conditioned when its condition number exceeds this. A curved neighbourhood of edge
+// length h on a surface of radius R has λmin/λmax ≈ (h/R)²: 1e8 keeps optimal placement down to
+// h/R ≈ 1e-4, while floating-point noise on a plane (ratio ≈ 1e-14) falls back. Measured as the
+// Frobenius condition number ‖Â‖·‖Â⁻¹‖, which bounds the spectral one within a factor of 3 for 3×3
+// and comes for free with the inverse the solve needs anyway.
+constexpr double kMaxConditionNumber = 1e8;
 
 // The chosen position (local coordinates) and which step of the chain produced it.
 Vec3 placePosition(const GeometricQuadric& reduced, const VolumeConstraint& volume, PlacementPath* path);
 
-// Smallest over largest eigenvalue of a symmetric 3×3 matrix (0 when it is not positive definite).
-double conditionRatio(const Mat3& a);
+// Inverts a symmetric 3×3 matrix when it is well-conditioned (Frobenius condition number at most
+// kMaxConditionNumber, determinant > 0); returns false otherwise.
+bool invertWellConditioned(const Mat3& a, Mat3* inverse);
 
 }  // namespace lodkit::detail
