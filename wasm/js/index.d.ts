@@ -62,7 +62,11 @@ export interface SimplifyOptions {
 }
 
 export interface SimplifyReport {
+  /** α per attribute group, as used. */
+  attributeWeights: number[];
   build: { inputVertices: number; vertices: number; wedges: number; faces: number; degenerateFaces: number };
+  /** Why simplification stopped. */
+  stopReason: 'targetReached' | 'errorBound' | 'noValidCollapse' | 'cancelled';
   initialFaces: number;
   finalFaces: number;
   collapses: number;

@@ -13,6 +13,7 @@
 // rejects what it had and is replaced on the next call. Works in browsers (module Worker) and in node
 // (worker_threads); in node an idle worker does not keep the process alive.
 
+import { typedArrayBuffers } from './buffers.mjs';
 import { LodkitError } from './instance.mjs';
 
 const inNode = typeof process === 'object' && typeof process.versions?.node === 'string' && typeof window === 'undefined';
@@ -42,16 +43,6 @@ async function startWorker(url, onMessage, onFailure) {
 
 function abortError() {
   return new LodkitError('Cancelled', 'lodkit: cancelled');
-}
-
-function inputBuffers(args) {
-  const buffers = new Set();
-  const visit = (item, depth) => {
-    if (ArrayBuffer.isView(item)) buffers.add(item.buffer);
-    else if (item && typeof item === 'object' && depth < 3) for (const key of Object.keys(item)) visit(item[key], depth + 1);
-  };
-  for (const arg of args) visit(arg, 0);
-  return [...buffers].filter((buffer) => !(typeof SharedArrayBuffer === 'function' && buffer instanceof SharedArrayBuffer));
 }
 
 export class LodkitWorker {
@@ -195,7 +186,7 @@ export class LodkitWorker {
       signal?.addEventListener('abort', onAbort);
       // Copied (structured clone) unless asked to transfer, so a call can be sent again to a fresh
       // worker after a restart; transferred inputs cannot, and such a call rejects then.
-      const transferList = transfer ? inputBuffers(args) : [];
+      const transferList = transfer ? typedArrayBuffers(args) : [];
       this.#calls.set(id, { message, resolve, reject, onProgress, detach, transferred: transferList.length > 0 });
       this.#ensureWorker().then((adapter) => {
         if (!this.#calls.has(id)) return;

@@ -9,6 +9,7 @@
 //               {type: 'result', id, value} (typed arrays transferred) | {type: 'error', id, error: {code, message}}
 // After a call that aborted the module (out of memory), the module is reloaded before the next call.
 
+import { typedArrayBuffers } from './buffers.mjs';
 import * as lodkit from './index.mjs';
 
 const METHODS = { simplify: lodkit.simplify, measure: lodkit.measure, generateLods: lodkit.generateLods };
@@ -18,17 +19,6 @@ const PROGRESS_STEP = 0.01;
 
 function errorToMessage(error) {
   return { code: error?.code ?? 'Aborted', message: error?.message ?? String(error) };
-}
-
-// Every ArrayBuffer reachable through the typed arrays of a result (one level of objects and arrays).
-function transferables(value) {
-  const buffers = new Set();
-  const visit = (item, depth) => {
-    if (ArrayBuffer.isView(item)) buffers.add(item.buffer);
-    else if (item && typeof item === 'object' && depth < 3) for (const key of Object.keys(item)) visit(item[key], depth + 1);
-  };
-  visit(value, 0);
-  return [...buffers];
 }
 
 function makeHandler(post) {
@@ -56,7 +46,7 @@ function makeHandler(post) {
         },
       };
       const value = fn(...callArgs);
-      post({ type: 'result', id, value }, transferables(value));
+      post({ type: 'result', id, value }, typedArrayBuffers([value]));
     } catch (error) {
       post({ type: 'error', id, error: errorToMessage(error) });
     }

@@ -33,11 +33,22 @@ json rejectionsToJson(const RejectionCounts& rejected) {
           {"nonManifold", rejected.nonManifold}, {"seam", rejected.seam}};
 }
 
+const char* stopReasonName(StopReason reason) {
+  switch (reason) {
+    case StopReason::TargetReached: return "targetReached";
+    case StopReason::ErrorBound: return "errorBound";
+    case StopReason::NoValidCollapse: return "noValidCollapse";
+    case StopReason::Cancelled: return "cancelled";
+  }
+  return "unknown";
+}
+
 json reportToJson(const BuildReport& build, const SimplifyResult& simplified, const std::vector<float>& weights) {
   return {{"attributeWeights", weights},
           {"build",
            {{"inputVertices", build.inputVertices}, {"vertices", build.vertices}, {"wedges", build.wedges},
             {"faces", build.faces}, {"degenerateFaces", build.degenerateFaces}}},
+          {"stopReason", stopReasonName(simplified.stopReason)},
           {"initialFaces", simplified.initialFaces},
           {"finalFaces", simplified.finalFaces},
           {"collapses", simplified.collapses},

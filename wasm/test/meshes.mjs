@@ -113,11 +113,17 @@ export function withNormalsAndColors(mesh) {
   };
 }
 
-/** A regular n × n grid of squares in the z = 0 plane, two triangles each (2n² faces). */
-export function grid(n) {
+/**
+ * A regular n × n grid of squares over the unit square, two triangles each (2n² faces): flat (z = 0),
+ * or with bumps of the given height (z = height · sin(6x) · cos(5y)).
+ */
+export function grid(n, height = 0) {
   const positions = new Float32Array((n + 1) * (n + 1) * 3);
   for (let y = 0; y <= n; ++y) {
-    for (let x = 0; x <= n; ++x) positions.set([x / n, y / n, 0], (y * (n + 1) + x) * 3);
+    for (let x = 0; x <= n; ++x) {
+      const z = height * Math.sin((6 * x) / n) * Math.cos((5 * y) / n);
+      positions.set([x / n, y / n, z], (y * (n + 1) + x) * 3);
+    }
   }
   const indices = new Uint32Array(n * n * 6);
   let at = 0;

@@ -3,28 +3,15 @@
 // same codes and messages.
 
 import assert from 'node:assert/strict';
-import { readFileSync } from 'node:fs';
-import path from 'node:path';
 import { test } from 'node:test';
 
 import { loadLodkit } from './load.mjs';
-import { REPO_ROOT, readObj, readOff, sharedFile, withNormalsAndColors } from './meshes.mjs';
-import { bytesOf, referenceHelper, runReference } from './reference.mjs';
+import { readObj, readOff, sharedFile, withNormalsAndColors } from './meshes.mjs';
+import { NATIVE_VECTORIZES_EIGEN, bytesOf, referenceHelper, runReference } from './reference.mjs';
 
 const { lodkit, skip: moduleMissing } = await loadLodkit();
 const helper = referenceHelper();
 const skip = moduleMissing ?? (helper === null ? 'build/native/wasm/lodkit_wasm_reference is absent: run the native build' : false);
-
-// Known difference: natively Eigen vectorizes the core's 4×4 and dynamic-size solves with SSE2 (the
-// x86-64 baseline) while em++ builds them scalar (Eigen 3.4 has no WebAssembly SIMD path), so their
-// sums are rounded in another order and some collapses come out a last bit apart, which then changes
-// later choices. The cure is EIGEN_DONT_VECTORIZE in core/CMakeLists.txt (measured: with it every case
-// below is byte-identical except where the core itself fails); until the core defines it these cases
-// are reported as TODO rather than failing the run, and once it does they count as plain tests.
-const coreBuild = readFileSync(path.join(REPO_ROOT, 'core/CMakeLists.txt'), 'utf8');
-const NATIVE_VECTORIZES_EIGEN = /EIGEN_DONT_VECTORIZE/.test(coreBuild)
-  ? false
-  : 'native Eigen is SSE2-vectorized, WASM scalar: needs EIGEN_DONT_VECTORIZE in core/CMakeLists.txt';
 
 // Status names in lodkit::StatusCode order (core/include/lodkit/status.h).
 const STATUS_NAMES = ['Ok', 'InvalidArgument', 'SizeMismatch', 'IndexOutOfRange', 'NonFinite', 'TooManyAttributes', 'Cancelled', 'EmptyMesh'];

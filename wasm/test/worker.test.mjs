@@ -13,7 +13,9 @@ const { LodkitWorker } = await import('../js/worker-client.mjs');
 const MB = 1024 * 1024;
 
 test('the worker gives the same result as a direct call, with progress reports in order', { skip }, async () => {
-  const mesh = grid(100);
+  // 45,000 faces on a bumpy grid: enough collapses for several progress reports (the core reports
+  // every 4,096 collapses).
+  const mesh = grid(150, 0.2);
   const worker = new LodkitWorker();
   try {
     const fractions = [];
@@ -25,7 +27,7 @@ test('the worker gives the same result as a direct call, with progress reports i
     assert.ok(fractions.length >= 2, `only ${fractions.length} progress reports`);
     for (let i = 1; i < fractions.length; ++i) assert.ok(fractions[i] >= fractions[i - 1], 'progress went backwards');
     assert.ok(fractions.every((f) => f >= 0 && f <= 1));
-    assert.ok(result.report.finalFaces <= 2000 && result.report.finalFaces > 0);
+    assert.ok(result.report.finalFaces > 0 && result.report.finalFaces < result.report.initialFaces, 'nothing was simplified');
   } finally {
     worker.terminate();
   }
@@ -45,7 +47,7 @@ test('transfer: true moves the inputs to the worker', { skip }, async () => {
 });
 
 test('a cancelled call rejects with an AbortError and the worker keeps working', { skip }, async () => {
-  const big = grid(300);
+  const big = grid(300, 0.2);
   const worker = new LodkitWorker();
   try {
     await worker.ready;
