@@ -124,24 +124,35 @@ std::vector<uint8_t> skinnedMorphedGrid() {
 }  // namespace
 
 TEST_CASE("seams, creases and material borders stay closed at every level (shared meshes)") {
+  // BoxTextured: normal creases and UV seams at every corner (3 wedges per vertex); pirate: UV seams,
+  // smooth/crease normals and 7 materials; the CAD engine: crease normals and several primitives per
+  // mesh (its first four meshes, to keep the test short); fandisk: a closed mesh without attributes.
   for (const char* file : {"gltf/BoxTextured.glb", "meshes/pirate.obj", "gltf/pirate-meshopt-compressed.glb",
-                           "meshes/fandisk.off"}) {
+                           "gltf/2CylinderEngine.glb", "meshes/fandisk.off"}) {
     std::string path = lodkit::test::sharedData(file);
     if (path.empty()) continue;
     CAPTURE(path);
     Asset asset;
     REQUIRE(lodkit::readAssetFile(path, &asset).ok());
-    size_t before = weldedBoundaryEdges(asset.meshes[0]);
+    if (asset.meshes.size() > 4) asset.meshes.resize(4);
     std::vector<MeshLods> lods;
     Status status = lodkit::buildLods(asset, LodOptions(), &lods);
     REQUIRE_MESSAGE(status.ok(), status.message);
-    for (size_t level = 0; level < lods[0].levels.size(); ++level) {
-      CAPTURE(level);
-      // Simplifying may shorten a real open border, never lengthen it or open a new one.
-      CHECK(weldedBoundaryEdges(lods[0].levels[level]) <= before);
-      CHECK(lods[0].reports[level].triangles <= lods[0].reports[std::max<size_t>(level, 1) - 1].triangles);
+    REQUIRE(lods.size() == asset.meshes.size());
+    size_t closedMeshes = 0;
+    for (const MeshLods& chain : lods) {
+      size_t before = weldedBoundaryEdges(asset.meshes[size_t(chain.mesh)]);
+      closedMeshes += before == 0;
+      for (size_t level = 0; level < chain.levels.size(); ++level) {
+        CAPTURE(chain.mesh);
+        CAPTURE(level);
+        // Simplifying may shorten a real open border, never lengthen it or open a new one.
+        CHECK(weldedBoundaryEdges(chain.levels[level]) <= before);
+        if (level > 0) CHECK(chain.reports[level].triangles <= chain.reports[level - 1].triangles);
+      }
     }
-    if (before == 0) MESSAGE(std::string(file) << ": closed at every level");
+    MESSAGE(std::string(file) << ": " << closedMeshes << " of " << lods.size()
+                              << " meshes closed; no level opened a new border");
   }
 }
 
