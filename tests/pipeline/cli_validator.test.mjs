@@ -2,10 +2,10 @@
 // gltf-validator), bad files have their documented outcomes (exit code, one-line error naming file and
 // JSON pointer, no output file), generated hostile inputs are refused, a skinned and morphed asset keeps
 // valid weights and targets, and outputs never overwrite inputs.
-import { test } from 'node:test';
+import { after, test } from 'node:test';
 import assert from 'node:assert/strict';
 import { spawnSync } from 'node:child_process';
-import { existsSync, mkdtempSync, readFileSync, readdirSync, writeFileSync, copyFileSync, statSync } from 'node:fs';
+import { existsSync, mkdtempSync, readFileSync, readdirSync, rmSync, writeFileSync, copyFileSync, statSync } from 'node:fs';
 import { tmpdir } from 'node:os';
 import { join, dirname } from 'node:path';
 import { fileURLToPath } from 'node:url';
@@ -19,6 +19,7 @@ const shared = join(root, '..', 'shared', 'data');
 const haveBinary = existsSync(lodkit);
 const haveShared = existsSync(shared);
 const work = mkdtempSync(join(tmpdir(), 'lodkit-cli-'));
+after(() => rmSync(work, { recursive: true, force: true }));
 
 function run(...args) {
   const result = spawnSync(lodkit, args, { encoding: 'utf8' });
