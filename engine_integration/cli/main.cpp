@@ -57,7 +57,10 @@ const char* const kLodsHelp =
     "usage: lodkit lods IN -o OUT [--levels 1,0.5,0.25] [--errors E1,E2,...] [--layout L] [options]\n"
     "  --levels R,...              face ratios per level, descending (default 1,0.5,0.25,0.125,0.0625)\n"
     "  --errors E,...              error bounds per level after the original, ascending\n"
-    "  --layout msft_lod|nodes|shared-vertices   how levels are written (default msft_lod)\n";
+    "  --layout msft_lod|nodes|shared-vertices   how levels are written (default msft_lod)\n"
+    "The table sums triangles, vertices and time over meshes; its errors are the worst mesh's, measured\n"
+    "against the original (max: Hausdorff distance in the mesh's own units; rel. rms: rms divided by that\n"
+    "mesh's bounding-box diagonal); ACMR (vertex cache of 16) is triangle-weighted. --json has per mesh.\n";
 
 const char* const kMeasureHelp =
     "usage: lodkit measure ORIGINAL SIMPLIFIED [--samples N] [--json]\n"
