@@ -18,6 +18,7 @@
 #include "lodkit/asset.h"
 #include "lodkit/measure.h"
 #include "lodkit/pipeline.h"
+#include "lodkit/report_json.h"
 #include "lodkit/wedge_mesh.h"
 #include "lodkit/writers.h"
 
@@ -215,21 +216,6 @@ int readInput(const std::string& path, Asset* asset) {
   return kOk;
 }
 
-Json levelJson(const LevelReport& report, size_t level) {
-  return {{"level", level},
-          {"triangles", report.triangles},
-          {"vertices", report.vertices},
-          {"targetRatio", report.targetRatio},
-          {"simplifierError", report.simplifierError},
-          {"rmsError", report.rmsError},
-          {"maxError", report.maxError},
-          {"relativeRmsError", report.relativeRmsError},
-          {"acmrBefore", report.acmrBefore},
-          {"acmrAfter", report.acmrAfter},
-          {"seconds", report.seconds},
-          {"screenCoverage", report.screenCoverage}};
-}
-
 // simplify and lods: read, build, write atomically, report.
 int runChain(const Arguments& arguments, bool lodsCommand) {
   if (arguments.positional.size() != 1 || !arguments.has("--output")) {
@@ -330,12 +316,12 @@ int runChain(const Arguments& arguments, bool lodsCommand) {
     total.relativeRmsError = relativeRms;
     total.acmrBefore = total.triangles ? before / double(total.triangles) : 0;
     total.acmrAfter = total.triangles ? after / double(total.triangles) : 0;
-    levels.push_back(levelJson(total, level));
+    levels.push_back(levelReportJson(total, level));
   }
   for (const MeshLods& chain : lods) {
     Json reports = Json::array();
     for (size_t level = 0; level < chain.reports.size(); ++level)
-      reports.push_back(levelJson(chain.reports[level], level));
+      reports.push_back(levelReportJson(chain.reports[level], level));
     meshes.push_back({{"mesh", chain.mesh},
                       {"name", asset.meshes[size_t(chain.mesh)].name},
                       {"boundingRadius", chain.boundingRadius},

@@ -118,14 +118,7 @@ Status buildMeshLods(const Mesh& original, int meshIndex, const LodOptions& opti
   size_t levelCount = byError ? options.errors.size() + 1 : options.ratios.size();
   // One wedge mesh for the whole chain: each level continues simplifying the previous one, and wedge
   // sources keep pointing at the original's vertices (no re-welding between levels).
-  IndexedMeshView view;
-  view.positions = originalPacked.positions.data();
-  view.attributes = originalPacked.attributes.empty() ? nullptr : originalPacked.attributes.data();
-  view.vertexCount = originalPacked.vertexCount();
-  view.indices = originalPacked.indices.data();
-  view.indexCount = originalPacked.indices.size();
-  view.faceMaterials = originalPacked.faceMaterials.data();
-  view.schema = originalPacked.schema;
+  IndexedMeshView view = packedView(originalPacked);
   WedgeMesh wedges;
   Status status = buildWedgeMesh(view, WeldOptions(), &wedges, nullptr);
   if (!status.ok()) return Status::failure(status.code, name + ": " + status.message);

@@ -153,14 +153,7 @@ Status countWedges(const Mesh& mesh, size_t* vertices, size_t* wedges) {
   packMesh(mesh, layout, &packed, &origins);
   *vertices = *wedges = 0;
   if (packed.indices.empty()) return Status::success();
-  IndexedMeshView view;
-  view.positions = packed.positions.data();
-  view.attributes = packed.attributes.empty() ? nullptr : packed.attributes.data();
-  view.vertexCount = packed.vertexCount();
-  view.indices = packed.indices.data();
-  view.indexCount = packed.indices.size();
-  view.faceMaterials = packed.faceMaterials.data();
-  view.schema = packed.schema;
+  IndexedMeshView view = packedView(packed);
   WedgeMesh wedgeMesh;
   BuildReport report;
   Status status = buildWedgeMesh(view, WeldOptions(), &wedgeMesh, &report);
