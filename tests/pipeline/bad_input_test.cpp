@@ -232,3 +232,40 @@ TEST_CASE("byte flips in a real GLB never crash the reader") {
   }
   MESSAGE("byte flips: " << loaded << " loaded, " << refused << " refused");
 }
+
+TEST_CASE("a side-file URI naming a directory is refused before any allocation") {
+  std::string folder = lodkit::test::sharedData("gltf");
+  if (folder.empty()) return;
+  auto resources = lodkit::makeFolderResources(folder + "/..");
+  std::vector<uint8_t> bytes;
+  Status status = resources->read("gltf", lodkit::kMaxResourceBytes, &bytes);
+  CHECK(status.message == "'" + folder + "/../gltf' is not a regular file");
+  CHECK(bytes.empty());
+}
+
+TEST_CASE("byte flips in OBJ and OFF text never crash the readers") {
+  const std::string obj =
+      "v 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nvt 0 0\nvt 1 1\nvn 0 0 1\nusemtl a\nf 1/1/1 2/2/1 3/2/1 4/1/1\n";
+  const std::string off = "OFF\n4 2 0\n0 0 0\n1 0 0\n1 1 0\n0 1 0\n3 0 1 2\n3 0 2 3\n";
+  uint64_t state = 0x2545F4914F6CDD1Dull;
+  auto next = [&state]() {
+    state ^= state << 13, state ^= state >> 7, state ^= state << 17;
+    return state;
+  };
+  for (const auto& [name, text] : {std::pair<const char*, std::string>{"f.obj", obj}, {"f.off", off}}) {
+    for (int trial = 0; trial < 1000; ++trial) {
+      std::string flipped = text;
+      for (int flip = 0; flip < 3; ++flip) flipped[next() % flipped.size()] = char(next() % 256);
+      Asset asset;
+      Status status = readAsset(name, lodkit::test::bytesOf(flipped), nullptr, &asset);
+      if (status.ok()) {
+        // Whatever loads is a valid triangle list.
+        for (const lodkit::Primitive& primitive : asset.meshes[0].primitives) {
+          for (uint32_t index : primitive.indices) CHECK(index < primitive.vertexCount());
+        }
+      } else {
+        CHECK(status.message.rfind(std::string(name) + ": line ", 0) == 0);
+      }
+    }
+  }
+}
