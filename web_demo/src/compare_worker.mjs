@@ -14,7 +14,7 @@
 //   generateLods { bytes, options }      → { glb, report } ; progress events
 
 import { connectLodkit } from './lodkit_engine.mjs';
-import { WorkerRpc } from './worker_rpc.mjs';
+import { WorkerRpc, forWorker } from './worker_rpc.mjs';
 
 const MEASURE_SAMPLES = 100_000;
 
@@ -25,14 +25,6 @@ let connection = null;
 let model = null;
 let abortController = new AbortController();
 
-// A shared array is posted as it is; any other is copied and the copy's buffer transferred.
-function forWorker(array, transfer) {
-  if (!array) return null;
-  if (array.buffer instanceof SharedArrayBuffer) return array;
-  const copy = array.slice();
-  transfer.push(copy.buffer);
-  return copy;
-}
 
 function simplifyWithMeshopt(target, weights, lockBorder) {
   const transfer = [];

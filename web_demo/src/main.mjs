@@ -15,7 +15,7 @@ import { loadModelFiles } from './model_loader.mjs';
 import { renderPlot } from './plot.mjs';
 import { renderStats } from './stats_panel.mjs';
 import { DualViewer, HEAT_RAMP_CSS, PANES, buildGeometry, heatColors, makeSurfaceMaterial } from './viewer.mjs';
-import { WorkerRpc } from './worker_rpc.mjs';
+import { WorkerRpc, forWorker } from './worker_rpc.mjs';
 
 const PLOT_RATIOS = [0.5, 0.25, 0.1, 0.05, 0.02, 0.01];
 const MIN_PLOT_TRIANGLES = 8;
@@ -137,14 +137,6 @@ function shareArray(array) {
   return shared;
 }
 
-// What to post for an array: a shared one as it is, else a copy whose buffer is transferred.
-function forWorker(array, transfer) {
-  if (!array) return null;
-  if (typeof SharedArrayBuffer !== 'undefined' && array.buffer instanceof SharedArrayBuffer) return array;
-  const copy = array.slice();
-  transfer.push(copy.buffer);
-  return copy;
-}
 
 // One side of the comparison, simplified and measured in the comparison worker. wantHeat: also the heat
 // map; wantMesh: send the mesh back (for the views), not just its statistics (for the plot).
@@ -314,7 +306,8 @@ async function setModel({ scene, name, sourceBytes, resources, warnings = [], is
   const { center, radius, diagonal } = boundsOf(flat.positions);
   compareRpc.call('cancel', {});
   runId++;
-  demo.model = { name, flat, scene, sourceBytes, resources, isDefault, diagonal };
+  // The scene is kept only for the default model, which has no file: generateLods gets it exported.
+  demo.model = { name, flat, scene: sourceBytes ? null : scene, sourceBytes, resources, isDefault, diagonal };
   for (const pane of PANES) {
     results[pane] = null;
     viewer.setPane(pane, buildGeometry(flat, flat.layout), makeSurfaceMaterial(flat.materials, flat.layout), null);

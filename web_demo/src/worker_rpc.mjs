@@ -1,6 +1,16 @@
 // worker_rpc.mjs — promise-per-request wrapper around the demo's own module workers (meshopt_worker.mjs,
 // distance_worker.mjs), which answer { id, type: 'progress' | 'done' | 'error', ... }.
 
+// What to post for a typed array (null stays null): a shared one as it is (the worker sees the same
+// memory), any other as a copy whose buffer is added to transfer, so the caller's array stays usable.
+export function forWorker(array, transfer) {
+  if (!array) return null;
+  if (typeof SharedArrayBuffer !== 'undefined' && array.buffer instanceof SharedArrayBuffer) return array;
+  const copy = array.slice();
+  transfer.push(copy.buffer);
+  return copy;
+}
+
 export class WorkerRpc {
   // url: the worker module's URL. Requests are answered in order by the worker (it is single-threaded),
   // so at most one runs at a time per worker.
