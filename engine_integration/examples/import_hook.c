@@ -41,9 +41,12 @@ static lodkit_result copyLevel(const lodkit_chain* chain, uint32_t level, const 
                                EngineLevel* out) {
   lodkit_level_info info;
   lodkit_result result;
-  lodkit_output_stream position = {LODKIT_SEMANTIC_POSITION, 0, LODKIT_COMPONENT_FLOAT32, 3, NULL, sizeof(EngineVertex)};
-  lodkit_output_stream normal = {LODKIT_SEMANTIC_NORMAL, 0, LODKIT_COMPONENT_FLOAT32, 3, NULL, sizeof(EngineVertex)};
-  lodkit_output_stream uv = {LODKIT_SEMANTIC_TEXCOORD, 0, LODKIT_COMPONENT_FLOAT32, 2, NULL, sizeof(EngineVertex)};
+  lodkit_output_stream position = {LODKIT_SEMANTIC_POSITION, 0, LODKIT_COMPONENT_FLOAT32, 3, NULL,
+                                   sizeof(EngineVertex)};
+  lodkit_output_stream normal = {LODKIT_SEMANTIC_NORMAL, 0, LODKIT_COMPONENT_FLOAT32, 3, NULL,
+                                 sizeof(EngineVertex)};
+  lodkit_output_stream uv = {LODKIT_SEMANTIC_TEXCOORD, 0, LODKIT_COMPONENT_FLOAT32, 2, NULL,
+                             sizeof(EngineVertex)};
   info.struct_size = sizeof(info);
   result = lodkit_chain_level_info(chain, level, &info);
   if (result != LODKIT_OK) return result;
@@ -57,11 +60,14 @@ static lodkit_result copyLevel(const lodkit_chain* chain, uint32_t level, const 
   normal.data = out->vertices[0].normal;
   uv.data = out->vertices[0].uv;
   result = lodkit_chain_copy_stream(chain, level, &position);
-  if (result == LODKIT_OK && hasStream(mesh, LODKIT_SEMANTIC_NORMAL)) result = lodkit_chain_copy_stream(chain, level, &normal);
-  if (result == LODKIT_OK && hasStream(mesh, LODKIT_SEMANTIC_TEXCOORD)) result = lodkit_chain_copy_stream(chain, level, &uv);
+  if (result == LODKIT_OK && hasStream(mesh, LODKIT_SEMANTIC_NORMAL))
+    result = lodkit_chain_copy_stream(chain, level, &normal);
+  if (result == LODKIT_OK && hasStream(mesh, LODKIT_SEMANTIC_TEXCOORD))
+    result = lodkit_chain_copy_stream(chain, level, &uv);
   if (result == LODKIT_OK) {
-    result = lodkit_chain_copy_indices(chain, level, out->wide_indices ? LODKIT_INDEX_UINT32 : LODKIT_INDEX_UINT16,
-                                       out->indices, out->index_count);
+    result =
+        lodkit_chain_copy_indices(chain, level, out->wide_indices ? LODKIT_INDEX_UINT32 : LODKIT_INDEX_UINT16,
+                                  out->indices, out->index_count);
   }
   return result;
 }
@@ -98,9 +104,11 @@ int main(int argc, char** argv) {
   if (argc > 2) options.pixel_error = atof(argv[2]);
   if (argc > 3) options.screen_height_pixels = atof(argv[3]);
 
-  printf("lodkit %s import: %s, %u meshes (LODs by ratio 1/2, 1/4, 1/8, 1/16; switch at %.3g px error on %.0f px)\n",
-         lodkit_version_string(), argv[1], lodkit_asset_mesh_count(asset), options.pixel_error,
-         options.screen_height_pixels);
+  printf(
+      "lodkit %s import: %s, %u meshes (LODs by ratio 1/2, 1/4, 1/8, 1/16; switch at %.3g px error on %.0f "
+      "px)\n",
+      lodkit_version_string(), argv[1], lodkit_asset_mesh_count(asset), options.pixel_error,
+      options.screen_height_pixels);
   for (warning = 0; warning < lodkit_asset_warning_count(asset); ++warning) {
     printf("  warning: %s\n", lodkit_asset_warning(asset, warning));
   }
@@ -114,8 +122,9 @@ int main(int argc, char** argv) {
       lodkit_chain* chain = NULL;
       primitiveInfo.struct_size = sizeof(primitiveInfo);
       lodkit_asset_primitive(asset, mesh, primitive, &desc, &primitiveInfo);
-      printf("mesh %u \"%s\" primitive %u (material \"%s\"): %zu vertices, %zu triangles\n", mesh, meshInfo.name,
-             primitive, primitiveInfo.material_name, primitiveInfo.vertex_count, primitiveInfo.triangle_count);
+      printf("mesh %u \"%s\" primitive %u (material \"%s\"): %zu vertices, %zu triangles\n", mesh,
+             meshInfo.name, primitive, primitiveInfo.material_name, primitiveInfo.vertex_count,
+             primitiveInfo.triangle_count);
       if (lodkit_generate_chain(context, &desc, &options, &chain) != LODKIT_OK) {
         printf("  skipped: %s\n", lodkit_last_error(context));
         ++failures;
@@ -132,18 +141,21 @@ int main(int argc, char** argv) {
           printf("  LOD%u: copy failed: %s\n", level, lodkit_last_error(context));
           ++failures;
         }
-        uploadedBytes += copy.vertex_count * sizeof(EngineVertex) + copy.index_count * (copy.wide_indices ? 4 : 2);
-        printf("  LOD%u %7zu triangles %7zu vertices  error %.4g (%.3f %% of extent)  screen size %.4f\n", level,
-               info.triangle_count, info.vertex_count, info.error_absolute, 100.0 * info.error_relative,
-               info.screen_size);
+        uploadedBytes +=
+            copy.vertex_count * sizeof(EngineVertex) + copy.index_count * (copy.wide_indices ? 4 : 2);
+        printf("  LOD%u %7zu triangles %7zu vertices  error %.4g (%.3f %% of extent)  screen size %.4f\n",
+               level, info.triangle_count, info.vertex_count, info.error_absolute,
+               100.0 * info.error_relative, info.screen_size);
         if (level + 1 == lodkit_chain_level_count(chain)) totalOut += info.triangle_count;
         releaseLevel(&copy);
       }
       lodkit_chain_destroy(chain);
     }
   }
-  printf("imported: %zu triangles in, %zu in the last LODs, %zu bytes of engine vertex and index data, %d failures\n",
-         totalIn, totalOut, uploadedBytes, failures);
+  printf(
+      "imported: %zu triangles in, %zu in the last LODs, %zu bytes of engine vertex and index data, %d "
+      "failures\n",
+      totalIn, totalOut, uploadedBytes, failures);
   lodkit_asset_destroy(asset);
   lodkit_context_destroy(context);
   return failures == 0 ? 0 : 1;

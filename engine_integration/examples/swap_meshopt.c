@@ -19,12 +19,13 @@ typedef size_t (*SimplifyFunc)(unsigned int* destination, const unsigned int* in
                                size_t target_index_count, float target_error, unsigned int options,
                                float* result_error);
 
-typedef size_t (*SimplifyWithAttribFunc)(unsigned int* destination, const unsigned int* indices, size_t index_count,
-                                         const float* vertex_data, size_t vertex_count, size_t vertex_stride,
-                                         const float* attributes, size_t attribute_stride,
-                                         const float* attribute_weights, size_t attribute_count,
-                                         const unsigned char* vertex_lock, size_t target_index_count,
-                                         float target_error, unsigned int options, float* result_error);
+typedef size_t (*SimplifyWithAttribFunc)(unsigned int* destination, const unsigned int* indices,
+                                         size_t index_count, const float* vertex_data, size_t vertex_count,
+                                         size_t vertex_stride, const float* attributes,
+                                         size_t attribute_stride, const float* attribute_weights,
+                                         size_t attribute_count, const unsigned char* vertex_lock,
+                                         size_t target_index_count, float target_error, unsigned int options,
+                                         float* result_error);
 
 /* The engine's table of mesh-optimization hooks. */
 typedef struct EngineHooks {
@@ -45,8 +46,8 @@ static void generateLods(const EngineHooks* hooks, const unsigned int* indices, 
   while (count >= 6) {
     float error = 0.0f;
     size_t target = (count / 2) / 3 * 3;
-    size_t reached = hooks->simplify(next, current, count, positions, vertex_count, 3 * sizeof(float), target, 1.0f,
-                                     0, &error);
+    size_t reached = hooks->simplify(next, current, count, positions, vertex_count, 3 * sizeof(float), target,
+                                     1.0f, 0, &error);
     if (reached == 0 || reached > count * 3 / 4) break;
     for (i = 0; i < reached; ++i) {
       if (next[i] >= vertex_count) {

@@ -57,16 +57,16 @@ LODKIT_API const char* lodkit_version_string(void);
 /* ---- Results ---------------------------------------------------------------------------------------- */
 typedef enum lodkit_result {
   LODKIT_OK = 0,
-  LODKIT_ERROR_INVALID_ARGUMENT = 1,    /* a null pointer where data is required, a value out of range */
-  LODKIT_ERROR_SIZE_MISMATCH = 2,       /* counts or strides that disagree (index count not a multiple of 3) */
-  LODKIT_ERROR_INDEX_OUT_OF_RANGE = 3,  /* an index names a vertex, level or stream that does not exist */
-  LODKIT_ERROR_NON_FINITE = 4,          /* NaN or infinity in positions or attributes */
+  LODKIT_ERROR_INVALID_ARGUMENT = 1,   /* a null pointer where data is required, a value out of range */
+  LODKIT_ERROR_SIZE_MISMATCH = 2,      /* counts or strides that disagree (index count not a multiple of 3) */
+  LODKIT_ERROR_INDEX_OUT_OF_RANGE = 3, /* an index names a vertex, level or stream that does not exist */
+  LODKIT_ERROR_NON_FINITE = 4,         /* NaN or infinity in positions or attributes */
   LODKIT_ERROR_TOO_MANY_ATTRIBUTES = 5, /* more attribute floats than the chosen metric supports */
   LODKIT_ERROR_CANCELLED = 6,           /* the progress callback asked to stop */
   LODKIT_ERROR_EMPTY_MESH = 7,          /* no face with area left to work on */
   LODKIT_ERROR_OUT_OF_MEMORY = 8,       /* the allocator returned NULL */
   LODKIT_ERROR_IO = 9,                  /* a file could not be read or parsed */
-  LODKIT_ERROR_UNSUPPORTED = 10         /* valid but not handled (a 16-bit copy of a mesh with > 65535 vertices) */
+  LODKIT_ERROR_UNSUPPORTED = 10         /* valid but not handled (16-bit indices for > 65535 vertices) */
 } lodkit_result;
 
 /* A short static name for a result ("invalid argument"); "unknown" for values not listed above. */
@@ -91,7 +91,8 @@ typedef struct lodkit_context lodkit_context;
 
 /* Creates a context. allocator may be NULL (malloc/free); when not NULL both function pointers must be
  * set, and the struct is copied. *out_context is set to NULL on failure. */
-LODKIT_API lodkit_result lodkit_context_create(const lodkit_allocator* allocator, lodkit_context** out_context);
+LODKIT_API lodkit_result lodkit_context_create(const lodkit_allocator* allocator,
+                                               lodkit_context** out_context);
 /* Destroys a context. Its chains must have been destroyed first. NULL is allowed (no-op). */
 LODKIT_API void lodkit_context_destroy(lodkit_context* context);
 /* The message of the last failed call made with this context (or a chain of it), "" when the last call
@@ -105,9 +106,11 @@ typedef enum lodkit_semantic {
   LODKIT_SEMANTIC_TANGENT = 2,  /* 3 or 4 (w = handedness sign, kept per wedge); xyz renormalized */
   LODKIT_SEMANTIC_TEXCOORD = 3, /* 1..4 components, usually 2 */
   LODKIT_SEMANTIC_COLOR = 4,    /* 3 or 4; clamped to [0, 1] after placement */
-  LODKIT_SEMANTIC_JOINTS = 5,   /* 1..8 joint indices; never blended: always carried (see LODKIT_STREAM_CARRY) */
-  LODKIT_SEMANTIC_WEIGHTS = 6,  /* 1..8 skin weights; in the metric, but output values are carried with the joints */
-  LODKIT_SEMANTIC_GENERIC = 7   /* 1..16 components of anything else */
+  /* 1..8 joint indices; never blended: always carried (see LODKIT_STREAM_CARRY) */
+  LODKIT_SEMANTIC_JOINTS = 5,
+  /* 1..8 skin weights; in the metric, but output values are carried with the joints */
+  LODKIT_SEMANTIC_WEIGHTS = 6,
+  LODKIT_SEMANTIC_GENERIC = 7 /* 1..16 components of anything else */
 } lodkit_semantic;
 
 typedef enum lodkit_component_type {
@@ -120,20 +123,20 @@ typedef enum lodkit_component_type {
   LODKIT_COMPONENT_UINT16 = 6
 } lodkit_component_type;
 
-/* Stream flags. */
-#define LODKIT_STREAM_CARRY 1u /* not in the metric; each output vertex copies the values of its source vertex */
+/* Stream flag LODKIT_STREAM_CARRY: not in the metric; each output vertex copies the values of its source vertex. */
+#define LODKIT_STREAM_CARRY 1u
 
 /* One vertex stream: vertex i's components start at (const char*)data + i × stride. Streams may
  * interleave (share a buffer with different offsets). */
 typedef struct lodkit_vertex_stream {
   lodkit_semantic semantic;
-  uint32_t set_index;                   /* TEXCOORD_n, COLOR_n, ...: n; (semantic, set_index) pairs are unique */
+  uint32_t set_index;                   /* TEXCOORD_n, COLOR_n: n; each (semantic, set_index) appears once */
   lodkit_component_type component_type; /* POSITION must be FLOAT32 */
   uint32_t component_count;
   const void* data;
-  size_t stride;   /* bytes; >= component_count × component size */
-  float weight;    /* the attribute weight α (Hoppe 1999, section 4); 0 = LODkit's default for the semantic */
-  uint32_t flags;  /* LODKIT_STREAM_* bits */
+  size_t stride;  /* bytes; >= component_count × component size */
+  float weight;   /* the attribute weight α (Hoppe 1999, section 4); 0 = LODkit's default for the semantic */
+  uint32_t flags; /* LODKIT_STREAM_* bits */
 } lodkit_vertex_stream;
 
 typedef enum lodkit_index_type { LODKIT_INDEX_UINT16 = 0, LODKIT_INDEX_UINT32 = 1 } lodkit_index_type;
@@ -150,8 +153,8 @@ typedef struct lodkit_mesh_desc {
   size_t vertex_count;
   const lodkit_vertex_stream* streams;
   size_t stream_count;
-  const void* indices;          /* triangle list; index_count entries of index_type */
-  size_t index_count;           /* multiple of 3 */
+  const void* indices; /* triangle list; index_count entries of index_type */
+  size_t index_count;  /* multiple of 3 */
   lodkit_index_type index_type;
   /* Optional (NULL / 0: one submesh covering every index, material 0). Ranges must not overlap and must
    * cover every triangle. A border between submeshes is kept as a seam. */
@@ -168,7 +171,7 @@ LODKIT_API void lodkit_mesh_desc_init(lodkit_mesh_desc* mesh);
 typedef enum lodkit_target_kind {
   LODKIT_TARGET_RATIO = 0,     /* targets[k]: fraction of the input's triangles */
   LODKIT_TARGET_TRIANGLES = 1, /* targets[k]: triangle count */
-  LODKIT_TARGET_ERROR = 2      /* targets[k]: largest collapse error, relative to the input's largest extent */
+  LODKIT_TARGET_ERROR = 2 /* targets[k]: largest collapse error, relative to the input's largest extent */
 } lodkit_target_kind;
 
 typedef enum lodkit_metric {
@@ -194,13 +197,13 @@ typedef struct lodkit_chain_options {
   lodkit_target_kind target_kind;
   const double* targets;
   uint32_t target_count;
-  double max_error;        /* bound on every level, relative to the input's largest extent; default +inf */
-  lodkit_metric metric;    /* default HOPPE99 */
+  double max_error;           /* bound on every level, relative to the input's largest extent; default +inf */
+  lodkit_metric metric;       /* default HOPPE99 */
   lodkit_placement placement; /* default OPTIMAL */
-  int memoryless;          /* Hoppe 1999 section 6.1; default 1 */
-  int preserve_volume;     /* section 6.2; default 1 */
-  int lock_borders;        /* open-boundary vertices never move; default 0 */
-  double weld_epsilon;     /* positions closer than this (input units, per axis) are one vertex; default 0 */
+  int memoryless;             /* Hoppe 1999 section 6.1; default 1 */
+  int preserve_volume;        /* section 6.2; default 1 */
+  int lock_borders;           /* open-boundary vertices never move; default 0 */
+  double weld_epsilon; /* positions closer than this (input units, per axis) are one vertex; default 0 */
   double max_normal_rotation_degrees; /* fold-over veto; default 60 */
   /* Error reported per level: 1 (default) measures the level against the input (two-sided sampled
    * Hausdorff distance, lodkit/measure.h, measure_samples points per side); 0 reports the simplifier's
@@ -251,13 +254,15 @@ typedef struct lodkit_level_info {
   double screen_size;
 } lodkit_level_info;
 
-LODKIT_API lodkit_result lodkit_chain_level_info(const lodkit_chain* chain, uint32_t level, lodkit_level_info* info);
+LODKIT_API lodkit_result lodkit_chain_level_info(const lodkit_chain* chain, uint32_t level,
+                                                 lodkit_level_info* info);
 
 /* Copies the level's index buffer (level_info.index_count entries, submeshes in input order) into
  * destination, which holds capacity entries of index_type. UINT16 fails with LODKIT_ERROR_UNSUPPORTED
  * when the level has more than 65535 vertices. */
-LODKIT_API lodkit_result lodkit_chain_copy_indices(const lodkit_chain* chain, uint32_t level, lodkit_index_type index_type,
-                                                   void* destination, size_t capacity);
+LODKIT_API lodkit_result lodkit_chain_copy_indices(const lodkit_chain* chain, uint32_t level,
+                                                   lodkit_index_type index_type, void* destination,
+                                                   size_t capacity);
 
 /* Copies the level's submesh ranges (submesh_count entries, in input order) into destination. */
 LODKIT_API lodkit_result lodkit_chain_copy_submeshes(const lodkit_chain* chain, uint32_t level,
@@ -293,7 +298,8 @@ typedef struct lodkit_asset lodkit_asset;
 
 /* Reads the file at path (UTF-8). Failures (missing file, malformed glTF, indices out of range, missing
  * .bin, ...) return LODKIT_ERROR_IO with the reader's message ("file: /meshes/0/primitives/1/...: what"). */
-LODKIT_API lodkit_result lodkit_asset_load(lodkit_context* context, const char* path, lodkit_asset** out_asset);
+LODKIT_API lodkit_result lodkit_asset_load(lodkit_context* context, const char* path,
+                                           lodkit_asset** out_asset);
 /* NULL is allowed (no-op). */
 LODKIT_API void lodkit_asset_destroy(lodkit_asset* asset);
 
@@ -306,7 +312,8 @@ typedef struct lodkit_asset_mesh_info {
   size_t triangle_count;
 } lodkit_asset_mesh_info;
 
-LODKIT_API lodkit_result lodkit_asset_mesh(const lodkit_asset* asset, uint32_t mesh, lodkit_asset_mesh_info* info);
+LODKIT_API lodkit_result lodkit_asset_mesh(const lodkit_asset* asset, uint32_t mesh,
+                                           lodkit_asset_mesh_info* info);
 
 typedef struct lodkit_asset_primitive_info {
   size_t struct_size;
@@ -319,7 +326,8 @@ typedef struct lodkit_asset_primitive_info {
 /* Fills *mesh_desc (vertex streams, 32-bit indices, no submeshes, no locks) with pointers into the asset,
  * valid until lodkit_asset_destroy. info may be NULL. */
 LODKIT_API lodkit_result lodkit_asset_primitive(const lodkit_asset* asset, uint32_t mesh, uint32_t primitive,
-                                                lodkit_mesh_desc* mesh_desc, lodkit_asset_primitive_info* info);
+                                                lodkit_mesh_desc* mesh_desc,
+                                                lodkit_asset_primitive_info* info);
 
 /* What a recoverable load dropped or repaired, one line each (owned by the asset). */
 LODKIT_API uint32_t lodkit_asset_warning_count(const lodkit_asset* asset);
@@ -332,15 +340,15 @@ LODKIT_API const char* lodkit_asset_warning(const lodkit_asset* asset, uint32_t 
  * Differences in behaviour are listed in engine_integration/README.md. On invalid input the functions
  * write nothing, return 0, set *result_error to 0 and leave a message in lodkit_simplify_last_error(). */
 enum {
-  lodkit_SimplifyLockBorder = 1 << 0,    /* open-boundary vertices never move */
-  lodkit_SimplifySparse = 1 << 1,        /* error relative to the extent of the vertices the indices use */
-  lodkit_SimplifyErrorAbsolute = 1 << 2, /* target_error and result_error in input units */
-  lodkit_SimplifyPrune = 1 << 3,         /* disconnected parts may disappear */
-  lodkit_SimplifyRegularize = 1 << 4,    /* accepted, no effect */
-  lodkit_SimplifyPermissive = 1 << 5,    /* accepted, no effect: seams are always kept */
+  lodkit_SimplifyLockBorder = 1 << 0,      /* open-boundary vertices never move */
+  lodkit_SimplifySparse = 1 << 1,          /* error relative to the extent of the vertices the indices use */
+  lodkit_SimplifyErrorAbsolute = 1 << 2,   /* target_error and result_error in input units */
+  lodkit_SimplifyPrune = 1 << 3,           /* disconnected parts may disappear */
+  lodkit_SimplifyRegularize = 1 << 4,      /* accepted, no effect */
+  lodkit_SimplifyPermissive = 1 << 5,      /* accepted, no effect: seams are always kept */
   lodkit_SimplifyRegularizeLight = 1 << 6, /* accepted, no effect */
-  lodkit_SimplifyPreserveFolds = 1 << 7, /* accepted, no effect */
-  lodkit_SimplifyErrorClamped = 1 << 8   /* accepted, no effect */
+  lodkit_SimplifyPreserveFolds = 1 << 7,   /* accepted, no effect */
+  lodkit_SimplifyErrorClamped = 1 << 8     /* accepted, no effect */
 };
 
 /* vertex_lock values (meshoptimizer's meshopt_SimplifyVertex_*): bit 0 locks the vertex; other bits
@@ -348,19 +356,18 @@ enum {
 #define lodkit_SimplifyVertex_Lock 1u
 
 LODKIT_API size_t lodkit_simplify(unsigned int* destination, const unsigned int* indices, size_t index_count,
-                                  const float* vertex_positions, size_t vertex_count, size_t vertex_positions_stride,
-                                  size_t target_index_count, float target_error, unsigned int options,
-                                  float* result_error);
+                                  const float* vertex_positions, size_t vertex_count,
+                                  size_t vertex_positions_stride, size_t target_index_count,
+                                  float target_error, unsigned int options, float* result_error);
 
 /* attribute_count <= 32; attribute_weights has attribute_count entries >= 0; vertex_attributes has
  * attribute_count floats per vertex at vertex_attributes_stride bytes apart; vertex_lock may be NULL. */
-LODKIT_API size_t lodkit_simplifyWithAttributes(unsigned int* destination, const unsigned int* indices, size_t index_count,
-                                                const float* vertex_positions, size_t vertex_count,
-                                                size_t vertex_positions_stride, const float* vertex_attributes,
-                                                size_t vertex_attributes_stride, const float* attribute_weights,
-                                                size_t attribute_count, const unsigned char* vertex_lock,
-                                                size_t target_index_count, float target_error, unsigned int options,
-                                                float* result_error);
+LODKIT_API size_t lodkit_simplifyWithAttributes(
+    unsigned int* destination, const unsigned int* indices, size_t index_count, const float* vertex_positions,
+    size_t vertex_count, size_t vertex_positions_stride, const float* vertex_attributes,
+    size_t vertex_attributes_stride, const float* attribute_weights, size_t attribute_count,
+    const unsigned char* vertex_lock, size_t target_index_count, float target_error, unsigned int options,
+    float* result_error);
 
 /* The message of the calling thread's last failed drop-in call, "" after a successful one. */
 LODKIT_API const char* lodkit_simplify_last_error(void);

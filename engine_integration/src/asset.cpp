@@ -3,12 +3,13 @@
 // The reader fills C++ containers; they are copied once into a few flat arrays from the caller's
 // allocator (floats, joints, indices, stream descriptions, names) and freed, so what the caller holds
 // afterwards is allocator memory only. Stream descriptions point into the flat arrays, which never move.
+#include "lodkit/asset.h"
+
 #include <cstdlib>
 #include <string>
 #include <vector>
 
 #include "capi_internal.h"
-#include "lodkit/asset.h"
 
 namespace lodkit::capi {
 
@@ -22,7 +23,7 @@ struct PrimitiveRecord {
   size_t vertexCount = 0;
   size_t firstIndex = 0;  // into indices
   size_t indexCount = 0;
-  size_t firstStream = 0; // into streams
+  size_t firstStream = 0;  // into streams
   size_t streamCount = 0;
 };
 
@@ -80,9 +81,9 @@ struct lodkit_asset {
   lodkit::capi::AllocatedArray<lodkit_vertex_stream> streams;
   lodkit::capi::AllocatedArray<lodkit::capi::PrimitiveRecord> primitives;
   lodkit::capi::AllocatedArray<lodkit::capi::MeshRecord> meshes;
-  lodkit::capi::AllocatedArray<char> text;            // NUL-terminated names and warnings
-  lodkit::capi::AllocatedArray<size_t> materialNames; // per material: offset into text
-  lodkit::capi::AllocatedArray<size_t> warnings;      // per warning: offset into text
+  lodkit::capi::AllocatedArray<char> text;             // NUL-terminated names and warnings
+  lodkit::capi::AllocatedArray<size_t> materialNames;  // per material: offset into text
+  lodkit::capi::AllocatedArray<size_t> warnings;       // per warning: offset into text
 };
 
 namespace lodkit::capi {
@@ -139,8 +140,9 @@ lodkit_result flatten(lodkit_context* context, const Asset& loaded, lodkit_asset
         lodkit_semantic semantic;
         uint32_t set;
         semanticOf(stream.semantic, &nextGeneric, &semantic, &set);
-        entry.description = {semantic, set, LODKIT_COMPONENT_FLOAT32, stream.width, nullptr,
-                             stream.width * sizeof(float), 0.0f, 0};
+        entry.description = {semantic,     set,     LODKIT_COMPONENT_FLOAT32,
+                             stream.width, nullptr, stream.width * sizeof(float),
+                             0.0f,         0};
         entry.offset = floats.size();
         floats.insert(floats.end(), stream.values.begin(), stream.values.end());
         pending.push_back(entry);
@@ -150,7 +152,8 @@ lodkit_result flatten(lodkit_context* context, const Asset& loaded, lodkit_asset
         lodkit_semantic semantic;
         uint32_t set;
         semanticOf(stream.semantic, &nextGeneric, &semantic, &set);
-        entry.description = {semantic, set, LODKIT_COMPONENT_UINT16, 4, nullptr, 4 * sizeof(uint16_t), 0.0f, 0};
+        entry.description = {semantic, set, LODKIT_COMPONENT_UINT16, 4, nullptr, 4 * sizeof(uint16_t),
+                             0.0f,     0};
         entry.isJoint = true;
         entry.offset = joints.size();
         joints.insert(joints.end(), stream.values.begin(), stream.values.end());
@@ -190,8 +193,8 @@ lodkit_result flatten(lodkit_context* context, const Asset& loaded, lodkit_asset
 
 const PrimitiveRecord* primitiveOf(const lodkit_asset* asset, uint32_t mesh, uint32_t primitive) {
   if (mesh >= asset->meshes.size()) {
-    fail(asset->context, LODKIT_ERROR_INDEX_OUT_OF_RANGE, "lodkit_asset_primitive: mesh %u but the asset has %zu", mesh,
-         asset->meshes.size());
+    fail(asset->context, LODKIT_ERROR_INDEX_OUT_OF_RANGE,
+         "lodkit_asset_primitive: mesh %u but the asset has %zu", mesh, asset->meshes.size());
     return nullptr;
   }
   const MeshRecord& record = asset->meshes[mesh];
@@ -215,7 +218,8 @@ extern "C" {
 
 lodkit_result lodkit_asset_load(lodkit_context* context, const char* path, lodkit_asset** out_asset) {
   if (context == nullptr) return LODKIT_ERROR_INVALID_ARGUMENT;
-  if (out_asset == nullptr) return fail(context, LODKIT_ERROR_INVALID_ARGUMENT, "lodkit_asset_load: out_asset is NULL");
+  if (out_asset == nullptr)
+    return fail(context, LODKIT_ERROR_INVALID_ARGUMENT, "lodkit_asset_load: out_asset is NULL");
   *out_asset = nullptr;
   if (path == nullptr) return fail(context, LODKIT_ERROR_INVALID_ARGUMENT, "lodkit_asset_load: path is NULL");
   lodkit::Asset loaded;
@@ -250,8 +254,8 @@ lodkit_result lodkit_asset_mesh(const lodkit_asset* asset, uint32_t mesh, lodkit
                 lodkit::capi::kMeshInfoFirstSize);
   }
   if (mesh >= asset->meshes.size()) {
-    return fail(asset->context, LODKIT_ERROR_INDEX_OUT_OF_RANGE, "lodkit_asset_mesh: mesh %u but the asset has %zu",
-                mesh, asset->meshes.size());
+    return fail(asset->context, LODKIT_ERROR_INDEX_OUT_OF_RANGE,
+                "lodkit_asset_mesh: mesh %u but the asset has %zu", mesh, asset->meshes.size());
   }
   const lodkit::capi::MeshRecord& record = asset->meshes[mesh];
   info->name = asset->text.data() + record.nameOffset;
@@ -263,7 +267,8 @@ lodkit_result lodkit_asset_mesh(const lodkit_asset* asset, uint32_t mesh, lodkit
 lodkit_result lodkit_asset_primitive(const lodkit_asset* asset, uint32_t mesh, uint32_t primitive,
                                      lodkit_mesh_desc* mesh_desc, lodkit_asset_primitive_info* info) {
   if (asset == nullptr) return LODKIT_ERROR_INVALID_ARGUMENT;
-  if (mesh_desc == nullptr) return fail(asset->context, LODKIT_ERROR_INVALID_ARGUMENT, "lodkit_asset_primitive: mesh_desc is NULL");
+  if (mesh_desc == nullptr)
+    return fail(asset->context, LODKIT_ERROR_INVALID_ARGUMENT, "lodkit_asset_primitive: mesh_desc is NULL");
   if (info != nullptr && info->struct_size < lodkit::capi::kPrimitiveInfoFirstSize) {
     return fail(asset->context, LODKIT_ERROR_INVALID_ARGUMENT,
                 "lodkit_asset_primitive: info->struct_size = %zu, expected at least %zu", info->struct_size,

@@ -87,8 +87,8 @@ double suggestedScreenSize(double errorAbsolute, double radius, const lodkit_cha
 
 // Stores one level, ordering triangles by submesh (a stable counting sort, so the simplifier's order
 // is kept inside each submesh) and recording each submesh's range.
-bool storeLevel(const Allocator& allocator, const IndexedMesh& mesh, const std::vector<uint32_t>& submeshMaterial,
-                ChainLevel* level) {
+bool storeLevel(const Allocator& allocator, const IndexedMesh& mesh,
+                const std::vector<uint32_t>& submeshMaterial, ChainLevel* level) {
   size_t submeshCount = submeshMaterial.size();
   size_t faceCount = mesh.indices.size() / 3;
   std::vector<size_t> firstFace(submeshCount + 1, 0);
@@ -114,7 +114,8 @@ bool storeLevel(const Allocator& allocator, const IndexedMesh& mesh, const std::
          level->submeshes.assign(allocator, ranges.data(), ranges.size());
 }
 
-lodkit_result readOptions(lodkit_context* context, const lodkit_chain_options* given, lodkit_chain_options* options) {
+lodkit_result readOptions(lodkit_context* context, const lodkit_chain_options* given,
+                          lodkit_chain_options* options) {
   lodkit_chain_options_init(options);
   if (given == nullptr) return LODKIT_OK;
   if (given->struct_size < kChainOptionsFirstSize) {
@@ -125,12 +126,12 @@ lodkit_result readOptions(lodkit_context* context, const lodkit_chain_options* g
   readVersionedStruct(*given, options);
   if (options->target_kind != LODKIT_TARGET_RATIO && options->target_kind != LODKIT_TARGET_TRIANGLES &&
       options->target_kind != LODKIT_TARGET_ERROR) {
-    return fail(context, LODKIT_ERROR_INVALID_ARGUMENT, "options->target_kind = %d is not a lodkit_target_kind",
-                int(options->target_kind));
+    return fail(context, LODKIT_ERROR_INVALID_ARGUMENT,
+                "options->target_kind = %d is not a lodkit_target_kind", int(options->target_kind));
   }
   if (options->target_count > kMaxTargets) {
-    return fail(context, LODKIT_ERROR_INVALID_ARGUMENT, "options->target_count = %u, at most %u", options->target_count,
-                kMaxTargets);
+    return fail(context, LODKIT_ERROR_INVALID_ARGUMENT, "options->target_count = %u, at most %u",
+                options->target_count, kMaxTargets);
   }
   if (options->target_count > 0 && options->targets == nullptr) {
     return fail(context, LODKIT_ERROR_INVALID_ARGUMENT, "options->targets is NULL but target_count is %u",
@@ -141,12 +142,14 @@ lodkit_result readOptions(lodkit_context* context, const lodkit_chain_options* g
     bool valid = std::isfinite(target) && target >= 0.0 &&
                  (options->target_kind != LODKIT_TARGET_RATIO || target <= 1.0);
     if (!valid) {
-      return fail(context, LODKIT_ERROR_INVALID_ARGUMENT, "options->targets[%u] = %g is out of range%s", k, target,
+      return fail(context, LODKIT_ERROR_INVALID_ARGUMENT, "options->targets[%u] = %g is out of range%s", k,
+                  target,
                   options->target_kind == LODKIT_TARGET_RATIO ? " [0, 1]" : " (must be finite and >= 0)");
     }
   }
   if (!(options->max_error >= 0.0)) {
-    return fail(context, LODKIT_ERROR_INVALID_ARGUMENT, "options->max_error = %g, expected >= 0", options->max_error);
+    return fail(context, LODKIT_ERROR_INVALID_ARGUMENT, "options->max_error = %g, expected >= 0",
+                options->max_error);
   }
   if (options->metric != LODKIT_METRIC_HOPPE99 && options->metric != LODKIT_METRIC_GH97 &&
       options->metric != LODKIT_METRIC_GH98) {
@@ -158,21 +161,23 @@ lodkit_result readOptions(lodkit_context* context, const lodkit_chain_options* g
                 int(options->placement));
   }
   if (!(options->weld_epsilon >= 0.0) || !std::isfinite(options->weld_epsilon)) {
-    return fail(context, LODKIT_ERROR_INVALID_ARGUMENT, "options->weld_epsilon = %g, expected finite and >= 0",
-                options->weld_epsilon);
+    return fail(context, LODKIT_ERROR_INVALID_ARGUMENT,
+                "options->weld_epsilon = %g, expected finite and >= 0", options->weld_epsilon);
   }
   if (!(options->max_normal_rotation_degrees > 0.0 && options->max_normal_rotation_degrees <= 180.0)) {
-    return fail(context, LODKIT_ERROR_INVALID_ARGUMENT, "options->max_normal_rotation_degrees = %g, expected (0, 180]",
+    return fail(context, LODKIT_ERROR_INVALID_ARGUMENT,
+                "options->max_normal_rotation_degrees = %g, expected (0, 180]",
                 options->max_normal_rotation_degrees);
   }
   if (options->measure_error && options->measure_samples == 0) {
-    return fail(context, LODKIT_ERROR_INVALID_ARGUMENT, "options->measure_samples is 0 but measure_error is set");
+    return fail(context, LODKIT_ERROR_INVALID_ARGUMENT,
+                "options->measure_samples is 0 but measure_error is set");
   }
   if (!(options->pixel_error > 0.0) || !std::isfinite(options->pixel_error) ||
       !(options->screen_height_pixels > 0.0) || !std::isfinite(options->screen_height_pixels)) {
     return fail(context, LODKIT_ERROR_INVALID_ARGUMENT,
-                "options->pixel_error = %g and screen_height_pixels = %g must be finite and > 0", options->pixel_error,
-                options->screen_height_pixels);
+                "options->pixel_error = %g and screen_height_pixels = %g must be finite and > 0",
+                options->pixel_error, options->screen_height_pixels);
   }
   return LODKIT_OK;
 }
@@ -184,7 +189,8 @@ SimplifyOptions coreOptions(const lodkit_chain_options& options, const MeshInput
                                                        : Metric::Hoppe99;
   core.memoryless = options.memoryless != 0;
   core.preserveVolume = options.preserve_volume != 0;
-  core.placement = options.placement == LODKIT_PLACEMENT_ENDPOINTS ? Placement::Endpoints : Placement::Optimal;
+  core.placement =
+      options.placement == LODKIT_PLACEMENT_ENDPOINTS ? Placement::Endpoints : Placement::Optimal;
   core.attributeWeights = input.attributeWeights;
   core.lockBorders = options.lock_borders != 0;
   core.maxNormalRotationDeg = options.max_normal_rotation_degrees;
@@ -192,17 +198,23 @@ SimplifyOptions coreOptions(const lodkit_chain_options& options, const MeshInput
 }
 
 // Sets the targets of level k (counted from 1) on the core's options.
-void applyTarget(const lodkit_chain_options& options, double target, size_t inputFaces, SimplifyOptions* core) {
+void applyTarget(const lodkit_chain_options& options, double target, size_t inputFaces,
+                 SimplifyOptions* core) {
   core->targetFaces = 0;
   core->targetRatio = 0.0;
   core->maxError = options.max_error;
   switch (options.target_kind) {
     case LODKIT_TARGET_RATIO:
       // A positive ratio keeps at least one triangle; 0 means "as far as the error bound allows".
-      core->targetFaces = target > 0.0 ? std::max<size_t>(1, size_t(std::llround(target * double(inputFaces)))) : 0;
+      core->targetFaces =
+          target > 0.0 ? std::max<size_t>(1, size_t(std::llround(target * double(inputFaces)))) : 0;
       break;
-    case LODKIT_TARGET_TRIANGLES: core->targetFaces = size_t(target); break;
-    case LODKIT_TARGET_ERROR: core->maxError = std::min(options.max_error, target); break;
+    case LODKIT_TARGET_TRIANGLES:
+      core->targetFaces = size_t(target);
+      break;
+    case LODKIT_TARGET_ERROR:
+      core->maxError = std::min(options.max_error, target);
+      break;
   }
 }
 
@@ -212,8 +224,8 @@ void destroyChain(lodkit_chain* chain) {
   allocator.release(chain);
 }
 
-lodkit_result generate(lodkit_context* context, const lodkit_mesh_desc* mesh, const lodkit_chain_options* givenOptions,
-                       lodkit_chain* chain) {
+lodkit_result generate(lodkit_context* context, const lodkit_mesh_desc* mesh,
+                       const lodkit_chain_options* givenOptions, lodkit_chain* chain) {
   lodkit_chain_options options;
   lodkit_result result = readOptions(context, givenOptions, &options);
   if (result != LODKIT_OK) return result;
@@ -226,7 +238,8 @@ lodkit_result generate(lodkit_context* context, const lodkit_mesh_desc* mesh, co
   WedgeMesh wedges;
   BuildReport report;
   Status status = buildWedgeMesh(input.view(), weld, &wedges, &report);
-  if (!status.ok()) return fail(context, toResult(status.code), "reading the mesh: %s", status.message.c_str());
+  if (!status.ok())
+    return fail(context, toResult(status.code), "reading the mesh: %s", status.message.c_str());
   if (wedges.faceCount() == 0) {
     return fail(context, LODKIT_ERROR_EMPTY_MESH, "all %zu triangles have zero area", report.degenerateFaces);
   }
@@ -258,12 +271,14 @@ lodkit_result generate(lodkit_context* context, const lodkit_mesh_desc* mesh, co
     applyTarget(options, targets[k], inputFaces, &core);
     if (options.progress != nullptr) {
       core.progress = [&options, k, targetCount](double fraction) {
-        return options.progress(options.progress_user_data, (double(k) + fraction) / double(targetCount)) != 0;
+        return options.progress(options.progress_user_data, (double(k) + fraction) / double(targetCount)) !=
+               0;
       };
     }
     SimplifyResult simplification = simplify(&wedges, core);
     if (simplification.status.code == StatusCode::Cancelled) {
-      return fail(context, LODKIT_ERROR_CANCELLED, "cancelled by the progress callback during level %u", k + 1);
+      return fail(context, LODKIT_ERROR_CANCELLED, "cancelled by the progress callback during level %u",
+                  k + 1);
     }
     if (!simplification.status.ok()) {
       return fail(context, toResult(simplification.status.code), "simplifying level %u: %s", k + 1,
@@ -288,8 +303,8 @@ lodkit_result generate(lodkit_context* context, const lodkit_mesh_desc* mesh, co
       level.errorAbsolute = summedBound;
     }
     level.errorRelative = bounds.largestExtent > 0.0 ? level.errorAbsolute / bounds.largestExtent : 0.0;
-    level.screenSize =
-        std::min(chain->levels[k].screenSize, suggestedScreenSize(level.errorAbsolute, bounds.radius, options));
+    level.screenSize = std::min(chain->levels[k].screenSize,
+                                suggestedScreenSize(level.errorAbsolute, bounds.radius, options));
     if (!storeLevel(allocator, simplified, input.submeshMaterial, &level)) {
       return fail(context, LODKIT_ERROR_OUT_OF_MEMORY, "allocating level %u failed", k + 1);
     }
@@ -304,8 +319,8 @@ lodkit_result generate(lodkit_context* context, const lodkit_mesh_desc* mesh, co
 // The level a getter names, or NULL after recording why not.
 const ChainLevel* levelOf(const lodkit_chain* chain, uint32_t level, const char* function) {
   if (level >= chain->levelCount) {
-    fail(chain->context, LODKIT_ERROR_INDEX_OUT_OF_RANGE, "%s: level %u but the chain has %u levels", function, level,
-         chain->levelCount);
+    fail(chain->context, LODKIT_ERROR_INDEX_OUT_OF_RANGE, "%s: level %u but the chain has %u levels",
+         function, level, chain->levelCount);
     return nullptr;
   }
   return &chain->levels[level];
@@ -344,11 +359,14 @@ void lodkit_chain_destroy(lodkit_chain* chain) {
   if (chain != nullptr) lodkit::capi::destroyChain(chain);
 }
 
-uint32_t lodkit_chain_level_count(const lodkit_chain* chain) { return chain == nullptr ? 0 : chain->levelCount; }
+uint32_t lodkit_chain_level_count(const lodkit_chain* chain) {
+  return chain == nullptr ? 0 : chain->levelCount;
+}
 
 lodkit_result lodkit_chain_level_info(const lodkit_chain* chain, uint32_t level, lodkit_level_info* info) {
   if (chain == nullptr) return LODKIT_ERROR_INVALID_ARGUMENT;
-  if (info == nullptr) return fail(chain->context, LODKIT_ERROR_INVALID_ARGUMENT, "lodkit_chain_level_info: info is NULL");
+  if (info == nullptr)
+    return fail(chain->context, LODKIT_ERROR_INVALID_ARGUMENT, "lodkit_chain_level_info: info is NULL");
   if (info->struct_size < lodkit::capi::kLevelInfoFirstSize) {
     return fail(chain->context, LODKIT_ERROR_INVALID_ARGUMENT,
                 "lodkit_chain_level_info: info->struct_size = %zu, expected at least %zu", info->struct_size,
@@ -369,14 +387,15 @@ lodkit_result lodkit_chain_level_info(const lodkit_chain* chain, uint32_t level,
   return succeed(chain->context);
 }
 
-lodkit_result lodkit_chain_copy_indices(const lodkit_chain* chain, uint32_t level, lodkit_index_type index_type,
-                                        void* destination, size_t capacity) {
+lodkit_result lodkit_chain_copy_indices(const lodkit_chain* chain, uint32_t level,
+                                        lodkit_index_type index_type, void* destination, size_t capacity) {
   if (chain == nullptr) return LODKIT_ERROR_INVALID_ARGUMENT;
   const ChainLevel* stored = levelOf(chain, level, "lodkit_chain_copy_indices");
   if (stored == nullptr) return LODKIT_ERROR_INDEX_OUT_OF_RANGE;
   size_t count = stored->indices.size();
   if (destination == nullptr && count > 0) {
-    return fail(chain->context, LODKIT_ERROR_INVALID_ARGUMENT, "lodkit_chain_copy_indices: destination is NULL");
+    return fail(chain->context, LODKIT_ERROR_INVALID_ARGUMENT,
+                "lodkit_chain_copy_indices: destination is NULL");
   }
   if (capacity < count) {
     return fail(chain->context, LODKIT_ERROR_SIZE_MISMATCH,
@@ -399,14 +418,15 @@ lodkit_result lodkit_chain_copy_indices(const lodkit_chain* chain, uint32_t leve
   return succeed(chain->context);
 }
 
-lodkit_result lodkit_chain_copy_submeshes(const lodkit_chain* chain, uint32_t level, lodkit_submesh* destination,
-                                          size_t capacity) {
+lodkit_result lodkit_chain_copy_submeshes(const lodkit_chain* chain, uint32_t level,
+                                          lodkit_submesh* destination, size_t capacity) {
   if (chain == nullptr) return LODKIT_ERROR_INVALID_ARGUMENT;
   const ChainLevel* stored = levelOf(chain, level, "lodkit_chain_copy_submeshes");
   if (stored == nullptr) return LODKIT_ERROR_INDEX_OUT_OF_RANGE;
   size_t count = stored->submeshes.size();
   if (destination == nullptr || capacity < count) {
-    return fail(chain->context, destination == nullptr ? LODKIT_ERROR_INVALID_ARGUMENT : LODKIT_ERROR_SIZE_MISMATCH,
+    return fail(chain->context,
+                destination == nullptr ? LODKIT_ERROR_INVALID_ARGUMENT : LODKIT_ERROR_SIZE_MISMATCH,
                 "lodkit_chain_copy_submeshes: destination %s, capacity %zu, level %u has %zu submeshes",
                 destination == nullptr ? "is NULL" : "is set", capacity, level, count);
   }
@@ -414,13 +434,14 @@ lodkit_result lodkit_chain_copy_submeshes(const lodkit_chain* chain, uint32_t le
   return succeed(chain->context);
 }
 
-lodkit_result lodkit_chain_copy_source_vertices(const lodkit_chain* chain, uint32_t level, uint32_t* destination,
-                                                size_t capacity) {
+lodkit_result lodkit_chain_copy_source_vertices(const lodkit_chain* chain, uint32_t level,
+                                                uint32_t* destination, size_t capacity) {
   if (chain == nullptr) return LODKIT_ERROR_INVALID_ARGUMENT;
   const ChainLevel* stored = levelOf(chain, level, "lodkit_chain_copy_source_vertices");
   if (stored == nullptr) return LODKIT_ERROR_INDEX_OUT_OF_RANGE;
   if (destination == nullptr || capacity < stored->vertexCount) {
-    return fail(chain->context, destination == nullptr ? LODKIT_ERROR_INVALID_ARGUMENT : LODKIT_ERROR_SIZE_MISMATCH,
+    return fail(chain->context,
+                destination == nullptr ? LODKIT_ERROR_INVALID_ARGUMENT : LODKIT_ERROR_SIZE_MISMATCH,
                 "lodkit_chain_copy_source_vertices: destination %s, capacity %zu, level %u has %zu vertices",
                 destination == nullptr ? "is NULL" : "is set", capacity, level, stored->vertexCount);
   }
@@ -428,17 +449,20 @@ lodkit_result lodkit_chain_copy_source_vertices(const lodkit_chain* chain, uint3
   return succeed(chain->context);
 }
 
-lodkit_result lodkit_chain_copy_stream(const lodkit_chain* chain, uint32_t level, const lodkit_output_stream* destination) {
+lodkit_result lodkit_chain_copy_stream(const lodkit_chain* chain, uint32_t level,
+                                       const lodkit_output_stream* destination) {
   using lodkit::capi::StreamLayout;
   if (chain == nullptr) return LODKIT_ERROR_INVALID_ARGUMENT;
   lodkit_context* context = chain->context;
-  if (destination == nullptr) return fail(context, LODKIT_ERROR_INVALID_ARGUMENT, "lodkit_chain_copy_stream: destination is NULL");
+  if (destination == nullptr)
+    return fail(context, LODKIT_ERROR_INVALID_ARGUMENT, "lodkit_chain_copy_stream: destination is NULL");
   const ChainLevel* stored = levelOf(chain, level, "lodkit_chain_copy_stream");
   if (stored == nullptr) return LODKIT_ERROR_INDEX_OUT_OF_RANGE;
   const char* name = lodkit::capi::semanticName(destination->semantic);
   size_t size = lodkit::capi::componentSize(destination->component_type);
   if (size == 0) {
-    return fail(context, LODKIT_ERROR_INVALID_ARGUMENT, "lodkit_chain_copy_stream: component_type = %d is not a lodkit_component_type",
+    return fail(context, LODKIT_ERROR_INVALID_ARGUMENT,
+                "lodkit_chain_copy_stream: component_type = %d is not a lodkit_component_type",
                 int(destination->component_type));
   }
   uint32_t available = 0;
@@ -447,14 +471,15 @@ lodkit_result lodkit_chain_copy_stream(const lodkit_chain* chain, uint32_t level
     available = 3;
   } else {
     for (size_t s = 0; s < chain->streams.size(); ++s) {
-      if (chain->streams[s].semantic == destination->semantic && chain->streams[s].setIndex == destination->set_index) {
+      if (chain->streams[s].semantic == destination->semantic &&
+          chain->streams[s].setIndex == destination->set_index) {
         layout = &chain->streams[s];
         available = layout->componentCount;
       }
     }
     if (layout == nullptr) {
-      return fail(context, LODKIT_ERROR_INDEX_OUT_OF_RANGE, "lodkit_chain_copy_stream: the input has no %s_%u stream",
-                  name, destination->set_index);
+      return fail(context, LODKIT_ERROR_INDEX_OUT_OF_RANGE,
+                  "lodkit_chain_copy_stream: the input has no %s_%u stream", name, destination->set_index);
     }
   }
   uint32_t count = destination->component_count;
@@ -477,7 +502,8 @@ lodkit_result lodkit_chain_copy_stream(const lodkit_chain* chain, uint32_t level
     if (layout == nullptr) {
       values = &stored->positions[3 * v];
     } else if (layout->carriedOffset >= 0) {
-      values = &chain->carried[size_t(stored->sourceVertex[v]) * chain->carriedWidth + size_t(layout->carriedOffset)];
+      values = &chain->carried[size_t(stored->sourceVertex[v]) * chain->carriedWidth +
+                               size_t(layout->carriedOffset)];
     } else {
       values = &stored->attributes[v * chain->attributeWidth + size_t(layout->attributeOffset)];
     }

@@ -43,14 +43,22 @@ lodkit_result fail(lodkit_context* context, lodkit_result code, const char* form
 
 lodkit_result toResult(StatusCode code) {
   switch (code) {
-    case StatusCode::Ok: return LODKIT_OK;
-    case StatusCode::InvalidArgument: return LODKIT_ERROR_INVALID_ARGUMENT;
-    case StatusCode::SizeMismatch: return LODKIT_ERROR_SIZE_MISMATCH;
-    case StatusCode::IndexOutOfRange: return LODKIT_ERROR_INDEX_OUT_OF_RANGE;
-    case StatusCode::NonFinite: return LODKIT_ERROR_NON_FINITE;
-    case StatusCode::TooManyAttributes: return LODKIT_ERROR_TOO_MANY_ATTRIBUTES;
-    case StatusCode::Cancelled: return LODKIT_ERROR_CANCELLED;
-    case StatusCode::EmptyMesh: return LODKIT_ERROR_EMPTY_MESH;
+    case StatusCode::Ok:
+      return LODKIT_OK;
+    case StatusCode::InvalidArgument:
+      return LODKIT_ERROR_INVALID_ARGUMENT;
+    case StatusCode::SizeMismatch:
+      return LODKIT_ERROR_SIZE_MISMATCH;
+    case StatusCode::IndexOutOfRange:
+      return LODKIT_ERROR_INDEX_OUT_OF_RANGE;
+    case StatusCode::NonFinite:
+      return LODKIT_ERROR_NON_FINITE;
+    case StatusCode::TooManyAttributes:
+      return LODKIT_ERROR_TOO_MANY_ATTRIBUTES;
+    case StatusCode::Cancelled:
+      return LODKIT_ERROR_CANCELLED;
+    case StatusCode::EmptyMesh:
+      return LODKIT_ERROR_EMPTY_MESH;
   }
   return LODKIT_ERROR_INVALID_ARGUMENT;
 }
@@ -61,30 +69,43 @@ using lodkit::capi::fail;
 
 extern "C" {
 
-uint32_t lodkit_version(void) { return LODKIT_VERSION; }
+uint32_t lodkit_version(void) {
+  return LODKIT_VERSION;
+}
 
 const char* lodkit_version_string(void) {
 #define LODKIT_STRINGIFY_VALUE(x) #x
 #define LODKIT_STRINGIFY(x) LODKIT_STRINGIFY_VALUE(x)
-  return LODKIT_STRINGIFY(LODKIT_VERSION_MAJOR) "." LODKIT_STRINGIFY(LODKIT_VERSION_MINOR) "." LODKIT_STRINGIFY(
-      LODKIT_VERSION_PATCH);
+  return LODKIT_STRINGIFY(LODKIT_VERSION_MAJOR) "." LODKIT_STRINGIFY(
+      LODKIT_VERSION_MINOR) "." LODKIT_STRINGIFY(LODKIT_VERSION_PATCH);
 #undef LODKIT_STRINGIFY
 #undef LODKIT_STRINGIFY_VALUE
 }
 
 const char* lodkit_result_name(lodkit_result result) {
   switch (result) {
-    case LODKIT_OK: return "ok";
-    case LODKIT_ERROR_INVALID_ARGUMENT: return "invalid argument";
-    case LODKIT_ERROR_SIZE_MISMATCH: return "size mismatch";
-    case LODKIT_ERROR_INDEX_OUT_OF_RANGE: return "index out of range";
-    case LODKIT_ERROR_NON_FINITE: return "non-finite value";
-    case LODKIT_ERROR_TOO_MANY_ATTRIBUTES: return "too many attributes";
-    case LODKIT_ERROR_CANCELLED: return "cancelled";
-    case LODKIT_ERROR_EMPTY_MESH: return "empty mesh";
-    case LODKIT_ERROR_OUT_OF_MEMORY: return "out of memory";
-    case LODKIT_ERROR_IO: return "i/o error";
-    case LODKIT_ERROR_UNSUPPORTED: return "unsupported";
+    case LODKIT_OK:
+      return "ok";
+    case LODKIT_ERROR_INVALID_ARGUMENT:
+      return "invalid argument";
+    case LODKIT_ERROR_SIZE_MISMATCH:
+      return "size mismatch";
+    case LODKIT_ERROR_INDEX_OUT_OF_RANGE:
+      return "index out of range";
+    case LODKIT_ERROR_NON_FINITE:
+      return "non-finite value";
+    case LODKIT_ERROR_TOO_MANY_ATTRIBUTES:
+      return "too many attributes";
+    case LODKIT_ERROR_CANCELLED:
+      return "cancelled";
+    case LODKIT_ERROR_EMPTY_MESH:
+      return "empty mesh";
+    case LODKIT_ERROR_OUT_OF_MEMORY:
+      return "out of memory";
+    case LODKIT_ERROR_IO:
+      return "i/o error";
+    case LODKIT_ERROR_UNSUPPORTED:
+      return "unsupported";
   }
   return "unknown";
 }
@@ -94,7 +115,8 @@ lodkit_result lodkit_context_create(const lodkit_allocator* allocator, lodkit_co
   *out_context = nullptr;
   lodkit::capi::Allocator chosen;
   if (allocator != nullptr) {
-    if (allocator->allocate == nullptr || allocator->deallocate == nullptr) return LODKIT_ERROR_INVALID_ARGUMENT;
+    if (allocator->allocate == nullptr || allocator->deallocate == nullptr)
+      return LODKIT_ERROR_INVALID_ARGUMENT;
     chosen.callbacks = *allocator;
   }
   void* storage = chosen.allocate(sizeof(lodkit_context));

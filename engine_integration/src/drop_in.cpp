@@ -105,20 +105,25 @@ bool checkCall(const DropInCall& call) {
     return failDropIn(call.resultError, "vertex_count = %zu exceeds 2^32 - 1", call.vertexCount), false;
   }
   if (call.positionStride < 12 || call.positionStride % sizeof(float) != 0) {
-    return failDropIn(call.resultError, "vertex_positions_stride = %zu, expected a multiple of 4 that is >= 12",
+    return failDropIn(call.resultError,
+                      "vertex_positions_stride = %zu, expected a multiple of 4 that is >= 12",
                       call.positionStride),
            false;
   }
   if (call.attributeCount > kMaxAttributes) {
-    return failDropIn(call.resultError, "attribute_count = %zu, at most %zu", call.attributeCount, kMaxAttributes),
+    return failDropIn(call.resultError, "attribute_count = %zu, at most %zu", call.attributeCount,
+                      kMaxAttributes),
            false;
   }
   if (call.attributeCount > 0) {
     if (call.attributes == nullptr) return failDropIn(call.resultError, "vertex_attributes is NULL"), false;
-    if (call.attributeWeights == nullptr) return failDropIn(call.resultError, "attribute_weights is NULL"), false;
-    if (call.attributeStride < call.attributeCount * sizeof(float) || call.attributeStride % sizeof(float) != 0) {
+    if (call.attributeWeights == nullptr)
+      return failDropIn(call.resultError, "attribute_weights is NULL"), false;
+    if (call.attributeStride < call.attributeCount * sizeof(float) ||
+        call.attributeStride % sizeof(float) != 0) {
       return failDropIn(call.resultError,
-                        "vertex_attributes_stride = %zu, expected a multiple of 4 that is >= attribute_count × 4 = %zu",
+                        "vertex_attributes_stride = %zu, expected a multiple of 4 that is >= attribute_count "
+                        "× 4 = %zu",
                         call.attributeStride, call.attributeCount * sizeof(float)),
              false;
     }
@@ -184,7 +189,8 @@ size_t simplifyDropIn(const DropInCall& call) {
   if (call.vertexLock != nullptr) locked.resize(usedCount);
   for (size_t local = 0; local < usedCount; ++local) {
     uint32_t vertex = used[local];
-    std::memcpy(&positions[3 * local], positionOf(call.positions, call.positionStride, vertex), 3 * sizeof(float));
+    std::memcpy(&positions[3 * local], positionOf(call.positions, call.positionStride, vertex),
+                3 * sizeof(float));
     for (int axis = 0; axis < 3; ++axis) {
       if (!std::isfinite(positions[3 * local + axis])) {
         return failDropIn(call.resultError, "vertex %u: position = (%g, %g, %g) is not finite", vertex,
@@ -194,16 +200,19 @@ size_t simplifyDropIn(const DropInCall& call) {
     }
     float* row = &attributes[local * width];
     if (call.attributeCount > 0) {
-      std::memcpy(row, positionOf(call.attributes, call.attributeStride, vertex), call.attributeCount * sizeof(float));
+      std::memcpy(row, positionOf(call.attributes, call.attributeStride, vertex),
+                  call.attributeCount * sizeof(float));
       for (size_t a = 0; a < call.attributeCount; ++a) {
         if (!std::isfinite(row[a])) {
-          return failDropIn(call.resultError, "vertex %u: attribute %zu = %g is not finite", vertex, a, double(row[a]));
+          return failDropIn(call.resultError, "vertex %u: attribute %zu = %g is not finite", vertex, a,
+                            double(row[a]));
         }
       }
     }
     row[call.attributeCount] = float(vertex >> 16);
     row[call.attributeCount + 1] = float(vertex & 0xFFFFu);
-    if (call.vertexLock != nullptr) locked[local] = (call.vertexLock[vertex] & lodkit_SimplifyVertex_Lock) ? 1 : 0;
+    if (call.vertexLock != nullptr)
+      locked[local] = (call.vertexLock[vertex] & lodkit_SimplifyVertex_Lock) ? 1 : 0;
   }
   std::vector<uint32_t> indices(call.indexCount);
   for (size_t i = 0; i < call.indexCount; ++i) indices[i] = localIndex(used, call.indices[i]);
@@ -230,10 +239,12 @@ size_t simplifyDropIn(const DropInCall& call) {
     return 0;  // every triangle had zero area: meshoptimizer removes those too
   }
 
-  double callerExtent = (call.options & kSparse) ? largestExtent(call.positions, call.positionStride, used.data(), usedCount)
-                                                 : largestExtent(call.positions, call.positionStride, nullptr, call.vertexCount);
+  double callerExtent = (call.options & kSparse)
+                            ? largestExtent(call.positions, call.positionStride, used.data(), usedCount)
+                            : largestExtent(call.positions, call.positionStride, nullptr, call.vertexCount);
   double coreExtent = largestExtent(call.positions, call.positionStride, used.data(), usedCount);
-  double targetAbsolute = (call.options & kErrorAbsolute) ? double(call.targetError) : double(call.targetError) * callerExtent;
+  double targetAbsolute =
+      (call.options & kErrorAbsolute) ? double(call.targetError) : double(call.targetError) * callerExtent;
 
   options.placement = Placement::Endpoints;
   options.targetFaces = call.targetIndexCount / 3;
@@ -250,7 +261,8 @@ size_t simplifyDropIn(const DropInCall& call) {
   }
   if (call.resultError != nullptr) {
     double absolute = result.maxError * result.scale;
-    double reported = (call.options & kErrorAbsolute) ? absolute : (callerExtent > 0.0 ? absolute / callerExtent : 0.0);
+    double reported =
+        (call.options & kErrorAbsolute) ? absolute : (callerExtent > 0.0 ? absolute / callerExtent : 0.0);
     *call.resultError = float(reported);
   }
   return simplified.indices.size();
@@ -264,26 +276,39 @@ extern "C" {
 
 size_t lodkit_simplify(unsigned int* destination, const unsigned int* indices, size_t index_count,
                        const float* vertex_positions, size_t vertex_count, size_t vertex_positions_stride,
-                       size_t target_index_count, float target_error, unsigned int options, float* result_error) {
-  lodkit::capi::DropInCall call = {destination,    indices, index_count, vertex_positions, vertex_count,
-                                   vertex_positions_stride, nullptr, 0, nullptr, 0, nullptr, target_index_count,
-                                   target_error,   options, result_error};
+                       size_t target_index_count, float target_error, unsigned int options,
+                       float* result_error) {
+  lodkit::capi::DropInCall call = {destination,  indices,
+                                   index_count,  vertex_positions,
+                                   vertex_count, vertex_positions_stride,
+                                   nullptr,      0,
+                                   nullptr,      0,
+                                   nullptr,      target_index_count,
+                                   target_error, options,
+                                   result_error};
   return lodkit::capi::simplifyDropIn(call);
 }
 
-size_t lodkit_simplifyWithAttributes(unsigned int* destination, const unsigned int* indices, size_t index_count,
-                                     const float* vertex_positions, size_t vertex_count, size_t vertex_positions_stride,
-                                     const float* vertex_attributes, size_t vertex_attributes_stride,
-                                     const float* attribute_weights, size_t attribute_count,
-                                     const unsigned char* vertex_lock, size_t target_index_count, float target_error,
-                                     unsigned int options, float* result_error) {
-  lodkit::capi::DropInCall call = {destination,       indices,           index_count,       vertex_positions,
-                                   vertex_count,      vertex_positions_stride, vertex_attributes,
-                                   vertex_attributes_stride, attribute_weights, attribute_count, vertex_lock,
-                                   target_index_count, target_error, options, result_error};
+size_t lodkit_simplifyWithAttributes(unsigned int* destination, const unsigned int* indices,
+                                     size_t index_count, const float* vertex_positions, size_t vertex_count,
+                                     size_t vertex_positions_stride, const float* vertex_attributes,
+                                     size_t vertex_attributes_stride, const float* attribute_weights,
+                                     size_t attribute_count, const unsigned char* vertex_lock,
+                                     size_t target_index_count, float target_error, unsigned int options,
+                                     float* result_error) {
+  lodkit::capi::DropInCall call = {destination,       indices,
+                                   index_count,       vertex_positions,
+                                   vertex_count,      vertex_positions_stride,
+                                   vertex_attributes, vertex_attributes_stride,
+                                   attribute_weights, attribute_count,
+                                   vertex_lock,       target_index_count,
+                                   target_error,      options,
+                                   result_error};
   return lodkit::capi::simplifyDropIn(call);
 }
 
-const char* lodkit_simplify_last_error(void) { return lodkit::capi::dropInError; }
+const char* lodkit_simplify_last_error(void) {
+  return lodkit::capi::dropInError;
+}
 
 }  // extern "C"

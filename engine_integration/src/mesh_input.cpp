@@ -20,26 +20,40 @@ struct ComponentRange {
 // How many components each semantic may have (lodkit.h, lodkit_semantic).
 ComponentRange allowedComponents(lodkit_semantic semantic) {
   switch (semantic) {
-    case LODKIT_SEMANTIC_POSITION: return {3, 3};
-    case LODKIT_SEMANTIC_NORMAL: return {3, 3};
-    case LODKIT_SEMANTIC_TANGENT: return {3, 4};
-    case LODKIT_SEMANTIC_TEXCOORD: return {1, 4};
-    case LODKIT_SEMANTIC_COLOR: return {3, 4};
-    case LODKIT_SEMANTIC_JOINTS: return {1, 8};
-    case LODKIT_SEMANTIC_WEIGHTS: return {1, 8};
-    case LODKIT_SEMANTIC_GENERIC: return {1, 16};
+    case LODKIT_SEMANTIC_POSITION:
+      return {3, 3};
+    case LODKIT_SEMANTIC_NORMAL:
+      return {3, 3};
+    case LODKIT_SEMANTIC_TANGENT:
+      return {3, 4};
+    case LODKIT_SEMANTIC_TEXCOORD:
+      return {1, 4};
+    case LODKIT_SEMANTIC_COLOR:
+      return {3, 4};
+    case LODKIT_SEMANTIC_JOINTS:
+      return {1, 8};
+    case LODKIT_SEMANTIC_WEIGHTS:
+      return {1, 8};
+    case LODKIT_SEMANTIC_GENERIC:
+      return {1, 16};
   }
   return {0, 0};
 }
 
 AttributeKind kindOf(lodkit_semantic semantic) {
   switch (semantic) {
-    case LODKIT_SEMANTIC_NORMAL: return AttributeKind::Normal;
-    case LODKIT_SEMANTIC_TANGENT: return AttributeKind::Tangent;
-    case LODKIT_SEMANTIC_TEXCOORD: return AttributeKind::Texcoord;
-    case LODKIT_SEMANTIC_COLOR: return AttributeKind::Color;
-    case LODKIT_SEMANTIC_WEIGHTS: return AttributeKind::Weight;
-    default: return AttributeKind::Generic;
+    case LODKIT_SEMANTIC_NORMAL:
+      return AttributeKind::Normal;
+    case LODKIT_SEMANTIC_TANGENT:
+      return AttributeKind::Tangent;
+    case LODKIT_SEMANTIC_TEXCOORD:
+      return AttributeKind::Texcoord;
+    case LODKIT_SEMANTIC_COLOR:
+      return AttributeKind::Color;
+    case LODKIT_SEMANTIC_WEIGHTS:
+      return AttributeKind::Weight;
+    default:
+      return AttributeKind::Generic;
   }
 }
 
@@ -66,8 +80,8 @@ lodkit_result checkStream(lodkit_context* context, const lodkit_mesh_desc& mesh,
   const char* name = semanticName(stream.semantic);
   ComponentRange range = allowedComponents(stream.semantic);
   if (range.highest == 0) {
-    return fail(context, LODKIT_ERROR_INVALID_ARGUMENT, "mesh->streams[%zu].semantic = %d is not a lodkit_semantic",
-                s, int(stream.semantic));
+    return fail(context, LODKIT_ERROR_INVALID_ARGUMENT,
+                "mesh->streams[%zu].semantic = %d is not a lodkit_semantic", s, int(stream.semantic));
   }
   size_t size = componentSize(stream.component_type);
   if (size == 0) {
@@ -80,8 +94,8 @@ lodkit_result checkStream(lodkit_context* context, const lodkit_mesh_desc& mesh,
   }
   if (stream.component_count < range.lowest || stream.component_count > range.highest) {
     return fail(context, LODKIT_ERROR_INVALID_ARGUMENT,
-                "mesh->streams[%zu] (%s_%u): component_count = %u, expected %u to %u", s, name, stream.set_index,
-                stream.component_count, range.lowest, range.highest);
+                "mesh->streams[%zu] (%s_%u): component_count = %u, expected %u to %u", s, name,
+                stream.set_index, stream.component_count, range.lowest, range.highest);
   }
   if (stream.data == nullptr) {
     return fail(context, LODKIT_ERROR_INVALID_ARGUMENT, "mesh->streams[%zu] (%s_%u): data is NULL", s, name,
@@ -89,17 +103,19 @@ lodkit_result checkStream(lodkit_context* context, const lodkit_mesh_desc& mesh,
   }
   if (stream.stride < size * stream.component_count) {
     return fail(context, LODKIT_ERROR_SIZE_MISMATCH,
-                "mesh->streams[%zu] (%s_%u): stride = %zu bytes is smaller than one vertex's %u × %zu bytes", s, name,
-                stream.set_index, stream.stride, stream.component_count, size);
+                "mesh->streams[%zu] (%s_%u): stride = %zu bytes is smaller than one vertex's %u × %zu bytes",
+                s, name, stream.set_index, stream.stride, stream.component_count, size);
   }
   if (!(stream.weight >= 0.0f) || !std::isfinite(stream.weight)) {
-    return fail(context, LODKIT_ERROR_INVALID_ARGUMENT, "mesh->streams[%zu] (%s_%u): weight = %g, expected >= 0", s,
-                name, stream.set_index, double(stream.weight));
+    return fail(context, LODKIT_ERROR_INVALID_ARGUMENT,
+                "mesh->streams[%zu] (%s_%u): weight = %g, expected >= 0", s, name, stream.set_index,
+                double(stream.weight));
   }
   for (size_t other = 0; other < s; ++other) {
-    if (mesh.streams[other].semantic == stream.semantic && mesh.streams[other].set_index == stream.set_index) {
-      return fail(context, LODKIT_ERROR_INVALID_ARGUMENT, "mesh->streams[%zu] and [%zu] are both %s_%u", other, s,
-                  name, stream.set_index);
+    if (mesh.streams[other].semantic == stream.semantic &&
+        mesh.streams[other].set_index == stream.set_index) {
+      return fail(context, LODKIT_ERROR_INVALID_ARGUMENT, "mesh->streams[%zu] and [%zu] are both %s_%u",
+                  other, s, name, stream.set_index);
     }
   }
   return LODKIT_OK;
@@ -121,8 +137,8 @@ lodkit_result readIndices(lodkit_context* context, const lodkit_mesh_desc& mesh,
     uint32_t index = mesh.index_type == LODKIT_INDEX_UINT16 ? static_cast<const uint16_t*>(mesh.indices)[i]
                                                             : static_cast<const uint32_t*>(mesh.indices)[i];
     if (index >= mesh.vertex_count) {
-      return fail(context, LODKIT_ERROR_INDEX_OUT_OF_RANGE, "mesh->indices[%zu] = %u but vertex_count is %zu", i,
-                  index, mesh.vertex_count);
+      return fail(context, LODKIT_ERROR_INDEX_OUT_OF_RANGE, "mesh->indices[%zu] = %u but vertex_count is %zu",
+                  i, index, mesh.vertex_count);
     }
     input->indices[i] = index;
   }
@@ -142,7 +158,8 @@ lodkit_result readSubmeshes(lodkit_context* context, const lodkit_mesh_desc& mes
                 mesh.submesh_count);
   }
   if (mesh.submesh_count > UINT32_MAX) {
-    return fail(context, LODKIT_ERROR_INVALID_ARGUMENT, "mesh->submesh_count = %zu is too large", mesh.submesh_count);
+    return fail(context, LODKIT_ERROR_INVALID_ARGUMENT, "mesh->submesh_count = %zu is too large",
+                mesh.submesh_count);
   }
   const uint32_t unassigned = UINT32_MAX;
   input->faceSubmesh.assign(faceCount, unassigned);
@@ -156,22 +173,23 @@ lodkit_result readSubmeshes(lodkit_context* context, const lodkit_mesh_desc& mes
     }
     if (range.index_offset > mesh.index_count || range.index_count > mesh.index_count - range.index_offset) {
       return fail(context, LODKIT_ERROR_INDEX_OUT_OF_RANGE,
-                  "mesh->submeshes[%zu]: indices [%zu, %zu + %zu) run past index_count = %zu", s, range.index_offset,
-                  range.index_offset, range.index_count, mesh.index_count);
+                  "mesh->submeshes[%zu]: indices [%zu, %zu + %zu) run past index_count = %zu", s,
+                  range.index_offset, range.index_offset, range.index_count, mesh.index_count);
     }
     input->submeshMaterial[s] = range.material_id;
     for (size_t face = range.index_offset / 3; face < (range.index_offset + range.index_count) / 3; ++face) {
       if (input->faceSubmesh[face] != unassigned) {
-        return fail(context, LODKIT_ERROR_INVALID_ARGUMENT, "mesh->submeshes[%zu] overlaps submeshes[%u] at triangle %zu",
-                    s, input->faceSubmesh[face], face);
+        return fail(context, LODKIT_ERROR_INVALID_ARGUMENT,
+                    "mesh->submeshes[%zu] overlaps submeshes[%u] at triangle %zu", s,
+                    input->faceSubmesh[face], face);
       }
       input->faceSubmesh[face] = uint32_t(s);
     }
   }
   for (size_t face = 0; face < faceCount; ++face) {
     if (input->faceSubmesh[face] == unassigned) {
-      return fail(context, LODKIT_ERROR_INVALID_ARGUMENT, "triangle %zu (mesh->indices[%zu..%zu]) is in no submesh",
-                  face, 3 * face, 3 * face + 2);
+      return fail(context, LODKIT_ERROR_INVALID_ARGUMENT,
+                  "triangle %zu (mesh->indices[%zu..%zu]) is in no submesh", face, 3 * face, 3 * face + 2);
     }
   }
   return LODKIT_OK;
@@ -186,7 +204,8 @@ lodkit_result readStreams(lodkit_context* context, const lodkit_mesh_desc& mesh,
     const lodkit_vertex_stream& stream = mesh.streams[s];
     if (stream.semantic == LODKIT_SEMANTIC_POSITION) {
       if (position != nullptr) {
-        return fail(context, LODKIT_ERROR_INVALID_ARGUMENT, "mesh->streams[%zu]: a second POSITION stream", s);
+        return fail(context, LODKIT_ERROR_INVALID_ARGUMENT, "mesh->streams[%zu]: a second POSITION stream",
+                    s);
       }
       position = &stream;
       continue;
@@ -208,7 +227,8 @@ lodkit_result readStreams(lodkit_context* context, const lodkit_mesh_desc& mesh,
     }
     input->streams.push_back(layout);
   }
-  if (position == nullptr) return fail(context, LODKIT_ERROR_INVALID_ARGUMENT, "mesh->streams has no POSITION stream");
+  if (position == nullptr)
+    return fail(context, LODKIT_ERROR_INVALID_ARGUMENT, "mesh->streams has no POSITION stream");
 
   size_t vertexCount = mesh.vertex_count;
   input->positions.resize(vertexCount * 3);
@@ -232,8 +252,8 @@ lodkit_result readStreams(lodkit_context* context, const lodkit_mesh_desc& mesh,
       readComponents(vertexBytes(stream, v), stream.component_type, stream.component_count, values);
       for (uint32_t c = 0; c < stream.component_count; ++c) {
         if (!std::isfinite(values[c])) {
-          return fail(context, LODKIT_ERROR_NON_FINITE, "vertex %zu: %s_%u component %u = %g is not finite", v,
-                      semanticName(stream.semantic), stream.set_index, c, double(values[c]));
+          return fail(context, LODKIT_ERROR_NON_FINITE, "vertex %zu: %s_%u component %u = %g is not finite",
+                      v, semanticName(stream.semantic), stream.set_index, c, double(values[c]));
         }
       }
       if (layout.attributeOffset >= 0) {
@@ -268,8 +288,8 @@ lodkit_result readMeshDesc(lodkit_context* context, const lodkit_mesh_desc* mesh
   if (mesh == nullptr) return fail(context, LODKIT_ERROR_INVALID_ARGUMENT, "mesh is NULL");
   if (mesh->struct_size < kMeshDescFirstSize) {
     return fail(context, LODKIT_ERROR_INVALID_ARGUMENT,
-                "mesh->struct_size = %zu, expected at least %zu (call lodkit_mesh_desc_init)", mesh->struct_size,
-                kMeshDescFirstSize);
+                "mesh->struct_size = %zu, expected at least %zu (call lodkit_mesh_desc_init)",
+                mesh->struct_size, kMeshDescFirstSize);
   }
   if (mesh->vertex_count == 0) return fail(context, LODKIT_ERROR_EMPTY_MESH, "mesh->vertex_count is 0");
   if (mesh->vertex_count > UINT32_MAX) {
@@ -277,7 +297,8 @@ lodkit_result readMeshDesc(lodkit_context* context, const lodkit_mesh_desc* mesh
                 mesh->vertex_count);
   }
   if (mesh->stream_count == 0 || mesh->streams == nullptr) {
-    return fail(context, LODKIT_ERROR_INVALID_ARGUMENT, "mesh->streams is %s and stream_count is %zu: no POSITION",
+    return fail(context, LODKIT_ERROR_INVALID_ARGUMENT,
+                "mesh->streams is %s and stream_count is %zu: no POSITION",
                 mesh->streams == nullptr ? "NULL" : "set", mesh->stream_count);
   }
   for (size_t s = 0; s < mesh->stream_count; ++s) {
@@ -289,7 +310,8 @@ lodkit_result readMeshDesc(lodkit_context* context, const lodkit_mesh_desc* mesh
   if (result == LODKIT_OK) result = readSubmeshes(context, *mesh, input);
   if (result == LODKIT_OK) result = readStreams(context, *mesh, input);
   if (result != LODKIT_OK) return result;
-  if (mesh->vertex_lock != nullptr) input->vertexLocked.assign(mesh->vertex_lock, mesh->vertex_lock + mesh->vertex_count);
+  if (mesh->vertex_lock != nullptr)
+    input->vertexLocked.assign(mesh->vertex_lock, mesh->vertex_lock + mesh->vertex_count);
   return LODKIT_OK;
 }
 

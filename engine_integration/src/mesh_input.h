@@ -22,15 +22,15 @@ struct StreamLayout {
 // The caller's mesh as packed arrays the core reads. Working memory (std::vector): freed after the call.
 struct MeshInput {
   size_t vertexCount = 0;
-  std::vector<float> positions;        // vertexCount × 3
-  std::vector<float> attributes;       // vertexCount × schema.totalWidth()
-  std::vector<uint32_t> indices;       // widened to 32 bits
-  std::vector<uint32_t> faceSubmesh;   // per triangle: the ordinal of its submesh (the core's material)
-  std::vector<uint8_t> vertexLocked;   // empty when the caller gave no locks
+  std::vector<float> positions;       // vertexCount × 3
+  std::vector<float> attributes;      // vertexCount × schema.totalWidth()
+  std::vector<uint32_t> indices;      // widened to 32 bits
+  std::vector<uint32_t> faceSubmesh;  // per triangle: the ordinal of its submesh (the core's material)
+  std::vector<uint8_t> vertexLocked;  // empty when the caller gave no locks
   AttributeSchema schema;
-  std::vector<float> attributeWeights; // α per schema group
-  std::vector<StreamLayout> streams;   // one per input stream except POSITION, in input order
-  std::vector<float> carried;          // vertexCount × carriedWidth: values output vertices copy
+  std::vector<float> attributeWeights;  // α per schema group
+  std::vector<StreamLayout> streams;    // one per input stream except POSITION, in input order
+  std::vector<float> carried;           // vertexCount × carriedWidth: values output vertices copy
   uint32_t carriedWidth = 0;
   std::vector<uint32_t> submeshMaterial;  // per submesh ordinal: the caller's material id
 

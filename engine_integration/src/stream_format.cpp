@@ -30,27 +30,38 @@ long roundClamped(float value, float low, float high) {
 
 size_t componentSize(lodkit_component_type type) {
   switch (type) {
-    case LODKIT_COMPONENT_FLOAT32: return 4;
+    case LODKIT_COMPONENT_FLOAT32:
+      return 4;
     case LODKIT_COMPONENT_UNORM8:
     case LODKIT_COMPONENT_SNORM8:
-    case LODKIT_COMPONENT_UINT8: return 1;
+    case LODKIT_COMPONENT_UINT8:
+      return 1;
     case LODKIT_COMPONENT_UNORM16:
     case LODKIT_COMPONENT_SNORM16:
-    case LODKIT_COMPONENT_UINT16: return 2;
+    case LODKIT_COMPONENT_UINT16:
+      return 2;
   }
   return 0;
 }
 
 const char* semanticName(lodkit_semantic semantic) {
   switch (semantic) {
-    case LODKIT_SEMANTIC_POSITION: return "POSITION";
-    case LODKIT_SEMANTIC_NORMAL: return "NORMAL";
-    case LODKIT_SEMANTIC_TANGENT: return "TANGENT";
-    case LODKIT_SEMANTIC_TEXCOORD: return "TEXCOORD";
-    case LODKIT_SEMANTIC_COLOR: return "COLOR";
-    case LODKIT_SEMANTIC_JOINTS: return "JOINTS";
-    case LODKIT_SEMANTIC_WEIGHTS: return "WEIGHTS";
-    case LODKIT_SEMANTIC_GENERIC: return "GENERIC";
+    case LODKIT_SEMANTIC_POSITION:
+      return "POSITION";
+    case LODKIT_SEMANTIC_NORMAL:
+      return "NORMAL";
+    case LODKIT_SEMANTIC_TANGENT:
+      return "TANGENT";
+    case LODKIT_SEMANTIC_TEXCOORD:
+      return "TEXCOORD";
+    case LODKIT_SEMANTIC_COLOR:
+      return "COLOR";
+    case LODKIT_SEMANTIC_JOINTS:
+      return "JOINTS";
+    case LODKIT_SEMANTIC_WEIGHTS:
+      return "WEIGHTS";
+    case LODKIT_SEMANTIC_GENERIC:
+      return "GENERIC";
   }
   return "unknown";
 }
@@ -59,9 +70,15 @@ void readComponents(const void* source, lodkit_component_type type, uint32_t cou
   const unsigned char* bytes = static_cast<const unsigned char*>(source);
   for (uint32_t c = 0; c < count; ++c) {
     switch (type) {
-      case LODKIT_COMPONENT_FLOAT32: values[c] = loadUnaligned<float>(bytes + 4 * c); break;
-      case LODKIT_COMPONENT_UNORM8: values[c] = float(bytes[c]) / 255.0f; break;
-      case LODKIT_COMPONENT_UNORM16: values[c] = float(loadUnaligned<uint16_t>(bytes + 2 * c)) / 65535.0f; break;
+      case LODKIT_COMPONENT_FLOAT32:
+        values[c] = loadUnaligned<float>(bytes + 4 * c);
+        break;
+      case LODKIT_COMPONENT_UNORM8:
+        values[c] = float(bytes[c]) / 255.0f;
+        break;
+      case LODKIT_COMPONENT_UNORM16:
+        values[c] = float(loadUnaligned<uint16_t>(bytes + 2 * c)) / 65535.0f;
+        break;
       case LODKIT_COMPONENT_SNORM8: {
         float v = float(loadUnaligned<int8_t>(bytes + c)) / 127.0f;
         values[c] = v < -1.0f ? -1.0f : v;
@@ -72,8 +89,12 @@ void readComponents(const void* source, lodkit_component_type type, uint32_t cou
         values[c] = v < -1.0f ? -1.0f : v;
         break;
       }
-      case LODKIT_COMPONENT_UINT8: values[c] = float(bytes[c]); break;
-      case LODKIT_COMPONENT_UINT16: values[c] = float(loadUnaligned<uint16_t>(bytes + 2 * c)); break;
+      case LODKIT_COMPONENT_UINT8:
+        values[c] = float(bytes[c]);
+        break;
+      case LODKIT_COMPONENT_UINT16:
+        values[c] = float(loadUnaligned<uint16_t>(bytes + 2 * c));
+        break;
     }
   }
 }
@@ -83,8 +104,12 @@ void writeComponents(const float* values, uint32_t count, lodkit_component_type 
   for (uint32_t c = 0; c < count; ++c) {
     float v = values[c];
     switch (type) {
-      case LODKIT_COMPONENT_FLOAT32: storeUnaligned<float>(v, bytes + 4 * c); break;
-      case LODKIT_COMPONENT_UNORM8: bytes[c] = uint8_t(roundClamped(v * 255.0f, 0.0f, 255.0f)); break;
+      case LODKIT_COMPONENT_FLOAT32:
+        storeUnaligned<float>(v, bytes + 4 * c);
+        break;
+      case LODKIT_COMPONENT_UNORM8:
+        bytes[c] = uint8_t(roundClamped(v * 255.0f, 0.0f, 255.0f));
+        break;
       case LODKIT_COMPONENT_UNORM16:
         storeUnaligned<uint16_t>(uint16_t(roundClamped(v * 65535.0f, 0.0f, 65535.0f)), bytes + 2 * c);
         break;
@@ -94,7 +119,9 @@ void writeComponents(const float* values, uint32_t count, lodkit_component_type 
       case LODKIT_COMPONENT_SNORM16:
         storeUnaligned<int16_t>(int16_t(roundClamped(v * 32767.0f, -32767.0f, 32767.0f)), bytes + 2 * c);
         break;
-      case LODKIT_COMPONENT_UINT8: bytes[c] = uint8_t(roundClamped(v, 0.0f, 255.0f)); break;
+      case LODKIT_COMPONENT_UINT8:
+        bytes[c] = uint8_t(roundClamped(v, 0.0f, 255.0f));
+        break;
       case LODKIT_COMPONENT_UINT16:
         storeUnaligned<uint16_t>(uint16_t(roundClamped(v, 0.0f, 65535.0f)), bytes + 2 * c);
         break;

@@ -23,12 +23,12 @@
 
 static int failures = 0;
 
-#define CHECK(condition)                                                    \
-  do {                                                                      \
-    if (!(condition)) {                                                     \
+#define CHECK(condition)                                                            \
+  do {                                                                              \
+    if (!(condition)) {                                                             \
       fprintf(stderr, "%s:%d: CHECK failed: %s\n", __FILE__, __LINE__, #condition); \
-      ++failures;                                                           \
-    }                                                                       \
+      ++failures;                                                                   \
+    }                                                                               \
   } while (0)
 
 /* One interleaved engine vertex: float position, float normal, float uv, unorm8 colour, uint8 joints. */
@@ -91,12 +91,16 @@ static void buildGrid(Grid* grid) {
     grid->submeshes[s].material_id = s == 0 ? 7u : 9u;
   }
   {
-    lodkit_vertex_stream streams[5] = {
-        {LODKIT_SEMANTIC_POSITION, 0, LODKIT_COMPONENT_FLOAT32, 3, grid->vertices[0].position, sizeof(Vertex), 0.0f, 0},
-        {LODKIT_SEMANTIC_NORMAL, 0, LODKIT_COMPONENT_FLOAT32, 3, grid->vertices[0].normal, sizeof(Vertex), 0.0f, 0},
-        {LODKIT_SEMANTIC_TEXCOORD, 0, LODKIT_COMPONENT_FLOAT32, 2, grid->vertices[0].uv, sizeof(Vertex), 0.0f, 0},
-        {LODKIT_SEMANTIC_COLOR, 0, LODKIT_COMPONENT_UNORM8, 4, grid->vertices[0].color, sizeof(Vertex), 0.0f, 0},
-        {LODKIT_SEMANTIC_JOINTS, 0, LODKIT_COMPONENT_UINT8, 4, grid->vertices[0].joints, sizeof(Vertex), 0.0f, 0}};
+    lodkit_vertex_stream streams[5] = {{LODKIT_SEMANTIC_POSITION, 0, LODKIT_COMPONENT_FLOAT32, 3,
+                                        grid->vertices[0].position, sizeof(Vertex), 0.0f, 0},
+                                       {LODKIT_SEMANTIC_NORMAL, 0, LODKIT_COMPONENT_FLOAT32, 3,
+                                        grid->vertices[0].normal, sizeof(Vertex), 0.0f, 0},
+                                       {LODKIT_SEMANTIC_TEXCOORD, 0, LODKIT_COMPONENT_FLOAT32, 2,
+                                        grid->vertices[0].uv, sizeof(Vertex), 0.0f, 0},
+                                       {LODKIT_SEMANTIC_COLOR, 0, LODKIT_COMPONENT_UNORM8, 4,
+                                        grid->vertices[0].color, sizeof(Vertex), 0.0f, 0},
+                                       {LODKIT_SEMANTIC_JOINTS, 0, LODKIT_COMPONENT_UINT8, 4,
+                                        grid->vertices[0].joints, sizeof(Vertex), 0.0f, 0}};
     memcpy(grid->streams, streams, sizeof(streams));
   }
 }
@@ -148,7 +152,8 @@ static int countProgress(void* user, double fraction) {
 static void testVersion(void) {
   char expected[32];
   CHECK(lodkit_version() == LODKIT_VERSION);
-  snprintf(expected, sizeof(expected), "%d.%d.%d", LODKIT_VERSION_MAJOR, LODKIT_VERSION_MINOR, LODKIT_VERSION_PATCH);
+  snprintf(expected, sizeof(expected), "%d.%d.%d", LODKIT_VERSION_MAJOR, LODKIT_VERSION_MINOR,
+           LODKIT_VERSION_PATCH);
   CHECK(strcmp(lodkit_version_string(), expected) == 0);
   CHECK(strcmp(lodkit_result_name(LODKIT_ERROR_CANCELLED), "cancelled") == 0);
   CHECK(strcmp(lodkit_result_name((lodkit_result)999), "unknown") == 0);
@@ -379,8 +384,8 @@ static void testDropIn(void) {
       count += 6;
     }
   }
-  count = lodkit_simplify(destination, indices, 3 * TRIANGLES, &positions[0][0], VERTICES, sizeof(positions[0]), 6,
-                          0.001f, 0, &error);
+  count = lodkit_simplify(destination, indices, 3 * TRIANGLES, &positions[0][0], VERTICES,
+                          sizeof(positions[0]), 6, 0.001f, 0, &error);
   CHECK(count == 6);
   CHECK(error >= 0.0f && error < 1e-5f);
   CHECK(strcmp(lodkit_simplify_last_error(), "") == 0);
@@ -390,8 +395,8 @@ static void testDropIn(void) {
     CHECK(v == 0 || v == GRID - 1 || v == VERTICES - GRID || v == VERTICES - 1);
   }
   for (i = 0; i < 3 * TRIANGLES; ++i) indices[i] = grid.indices[i];
-  count = lodkit_simplify(destination, indices, 3 * TRIANGLES, &positions[0][0], VERTICES, sizeof(positions[0]), 6,
-                          0.001f, 0, &error);
+  count = lodkit_simplify(destination, indices, 3 * TRIANGLES, &positions[0][0], VERTICES,
+                          sizeof(positions[0]), 6, 0.001f, 0, &error);
   CHECK(count == 12);
   CHECK(error >= 0.0f && error < 1e-5f);
   for (i = 0; i < count; ++i) {

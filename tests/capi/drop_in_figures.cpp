@@ -29,8 +29,8 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "usage: %s <mesh file>... [--samples N] [--normal-weight W]\n", argv[0]);
     return 2;
   }
-  std::printf("%-22s %5s  %-40s %8s %10s %10s %10s %8s\n", "mesh", "ratio", "simplifier", "tris", "result_err",
-              "rms/diag", "max/diag", "ms");
+  std::printf("%-22s %5s  %-40s %8s %10s %10s %10s %8s\n", "mesh", "ratio", "simplifier", "tris",
+              "result_err", "rms/diag", "max/diag", "ms");
   for (const std::string& file : files) {
     lodkit::test::CallerMesh mesh;
     std::string error;

@@ -31,13 +31,15 @@ void checkMesh(const std::string& relative) {
   REQUIRE_MESSAGE(lodkit::test::loadCallerMesh(path, &mesh, &error), error);
   for (double ratio : {0.5, 0.1, 0.02}) {
     size_t target = size_t(double(mesh.indices.size() / 3) * ratio) * 3;
-    ParityRun reference = runParity(mesh, Simplifier::MeshoptSimplify, target, kUnboundedError, 0.0f, kSamples);
+    ParityRun reference =
+        runParity(mesh, Simplifier::MeshoptSimplify, target, kUnboundedError, 0.0f, kSamples);
     REQUIRE(reference.valid);
     for (Simplifier ours : {Simplifier::LodkitSimplify, Simplifier::LodkitSimplifyWithAttributes}) {
       ParityRun run = runParity(mesh, ours, target, kUnboundedError, 0.0f, kSamples);
-      INFO(mesh.name << " ratio " << ratio << " " << std::string(simplifierName(ours)) << ": " << run.triangles() << " triangles (meshopt "
-                     << reference.triangles() << "), rms " << run.rmsDistance << " (meshopt " << reference.rmsDistance
-                     << "), max " << run.maxDistance << " (meshopt " << reference.maxDistance << ")");
+      INFO(mesh.name << " ratio " << ratio << " " << std::string(simplifierName(ours)) << ": "
+                     << run.triangles() << " triangles (meshopt " << reference.triangles() << "), rms "
+                     << run.rmsDistance << " (meshopt " << reference.rmsDistance << "), max "
+                     << run.maxDistance << " (meshopt " << reference.maxDistance << ")");
       CHECK(run.valid);
       // Reaching the target itself is never worse than meshoptimizer, which may overshoot it.
       CHECK(double(run.triangles()) <= std::max(double(target / 3), 1.05 * double(reference.triangles())));
@@ -49,8 +51,18 @@ void checkMesh(const std::string& relative) {
 
 }  // namespace
 
-TEST_CASE("drop-in parity: bunny") { checkMesh("meshes/bunny00.off"); }
-TEST_CASE("drop-in parity: armadillo") { checkMesh("meshes/armadillo.off"); }
-TEST_CASE("drop-in parity: fandisk (sharp creases)") { checkMesh("meshes/fandisk.off"); }
-TEST_CASE("drop-in parity: cow") { checkMesh("meshes/cow.off"); }
-TEST_CASE("drop-in parity: mesh with an open border") { checkMesh("meshes/mesh_with_border.off"); }
+TEST_CASE("drop-in parity: bunny") {
+  checkMesh("meshes/bunny00.off");
+}
+TEST_CASE("drop-in parity: armadillo") {
+  checkMesh("meshes/armadillo.off");
+}
+TEST_CASE("drop-in parity: fandisk (sharp creases)") {
+  checkMesh("meshes/fandisk.off");
+}
+TEST_CASE("drop-in parity: cow") {
+  checkMesh("meshes/cow.off");
+}
+TEST_CASE("drop-in parity: mesh with an open border") {
+  checkMesh("meshes/mesh_with_border.off");
+}

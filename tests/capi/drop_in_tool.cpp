@@ -53,7 +53,8 @@ int main(int argc, char** argv) {
 
   if (command == "export" && argc == 4) {
     std::string dir = argv[3];
-    bool ok = writeArray(dir + "/positions.f32", mesh.positions) && writeArray(dir + "/normals.f32", mesh.normals) &&
+    bool ok = writeArray(dir + "/positions.f32", mesh.positions) &&
+              writeArray(dir + "/normals.f32", mesh.normals) &&
               writeArray(dir + "/indices.u32", mesh.indices);
     return ok ? 0 : fail("cannot write into " + dir);
   }
@@ -64,10 +65,12 @@ int main(int argc, char** argv) {
     const float weights[3] = {weight, weight, weight};
     std::vector<unsigned int> destination(mesh.indices.size());
     float resultError = 0.0f;
-    size_t count = lodkit_simplifyWithAttributes(destination.data(), mesh.indices.data(), mesh.indices.size(),
-                                                 mesh.positions.data(), mesh.vertexCount(), 12, mesh.normals.data(),
-                                                 12, weights, 3, nullptr, target, targetError, 0, &resultError);
-    if (count == 0 && std::strlen(lodkit_simplify_last_error()) > 0) return fail(lodkit_simplify_last_error());
+    size_t count =
+        lodkit_simplifyWithAttributes(destination.data(), mesh.indices.data(), mesh.indices.size(),
+                                      mesh.positions.data(), mesh.vertexCount(), 12, mesh.normals.data(), 12,
+                                      weights, 3, nullptr, target, targetError, 0, &resultError);
+    if (count == 0 && std::strlen(lodkit_simplify_last_error()) > 0)
+      return fail(lodkit_simplify_last_error());
     destination.resize(count);
     if (!writeArray(argv[6], destination)) return fail(std::string("cannot write ") + argv[6]);
     std::printf("{\"indices\": %zu, \"resultError\": %.9g}\n", count, double(resultError));
@@ -95,9 +98,11 @@ int main(int argc, char** argv) {
     if (!measured.status.ok()) return fail(measured.status.message);
     const lodkit::AttributeDeviation& normal = measured.attributes[0];
     std::printf(
-        "{\"valid\": true, \"indices\": %zu, \"rmsDistance\": %.9g, \"maxDistance\": %.9g, \"normalRms\": %.9g, "
+        "{\"valid\": true, \"indices\": %zu, \"rmsDistance\": %.9g, \"maxDistance\": %.9g, \"normalRms\": "
+        "%.9g, "
         "\"normalMeanAngleDegrees\": %.9g}\n",
-        indices.size(), measured.relativeRmsDistance, measured.relativeMaxDistance, normal.rms, normal.meanAngleDegrees);
+        indices.size(), measured.relativeRmsDistance, measured.relativeMaxDistance, normal.rms,
+        normal.meanAngleDegrees);
     return 0;
   }
   return fail("unknown command or wrong argument count: " + command);

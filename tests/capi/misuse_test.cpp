@@ -58,7 +58,8 @@ class Context {
 };
 
 // Generates a chain that must fail with `expected`; returns the message, which must name something.
-std::string generateFails(const lodkit_mesh_desc* mesh, const lodkit_chain_options* options, lodkit_result expected) {
+std::string generateFails(const lodkit_mesh_desc* mesh, const lodkit_chain_options* options,
+                          lodkit_result expected) {
   Context context;
   lodkit_chain* chain = reinterpret_cast<lodkit_chain*>(&context);  // must come back NULL
   lodkit_result result = lodkit_generate_chain(context.get(), mesh, options, &chain);
@@ -93,23 +94,29 @@ TEST_CASE("context: null arguments are errors, not crashes") {
 }
 
 TEST_CASE("chain: null and empty mesh descriptions") {
-  CHECK(generateFails(nullptr, nullptr, LODKIT_ERROR_INVALID_ARGUMENT).find("mesh is NULL") != std::string::npos);
+  CHECK(generateFails(nullptr, nullptr, LODKIT_ERROR_INVALID_ARGUMENT).find("mesh is NULL") !=
+        std::string::npos);
   Square square;
   lodkit_mesh_desc unsized = square.mesh;
   unsized.struct_size = 0;
-  CHECK(generateFails(&unsized, nullptr, LODKIT_ERROR_INVALID_ARGUMENT).find("struct_size") != std::string::npos);
+  CHECK(generateFails(&unsized, nullptr, LODKIT_ERROR_INVALID_ARGUMENT).find("struct_size") !=
+        std::string::npos);
   lodkit_mesh_desc noStreams = square.mesh;
   noStreams.streams = nullptr;
-  CHECK(generateFails(&noStreams, nullptr, LODKIT_ERROR_INVALID_ARGUMENT).find("POSITION") != std::string::npos);
+  CHECK(generateFails(&noStreams, nullptr, LODKIT_ERROR_INVALID_ARGUMENT).find("POSITION") !=
+        std::string::npos);
   lodkit_mesh_desc noIndices = square.mesh;
   noIndices.indices = nullptr;
-  CHECK(generateFails(&noIndices, nullptr, LODKIT_ERROR_INVALID_ARGUMENT).find("indices is NULL") != std::string::npos);
+  CHECK(generateFails(&noIndices, nullptr, LODKIT_ERROR_INVALID_ARGUMENT).find("indices is NULL") !=
+        std::string::npos);
   lodkit_mesh_desc noVertices = square.mesh;
   noVertices.vertex_count = 0;
-  CHECK(generateFails(&noVertices, nullptr, LODKIT_ERROR_EMPTY_MESH).find("vertex_count") != std::string::npos);
+  CHECK(generateFails(&noVertices, nullptr, LODKIT_ERROR_EMPTY_MESH).find("vertex_count") !=
+        std::string::npos);
   lodkit_mesh_desc noTriangles = square.mesh;
   noTriangles.index_count = 0;
-  CHECK(generateFails(&noTriangles, nullptr, LODKIT_ERROR_EMPTY_MESH).find("index_count") != std::string::npos);
+  CHECK(generateFails(&noTriangles, nullptr, LODKIT_ERROR_EMPTY_MESH).find("index_count") !=
+        std::string::npos);
   Square nullData;
   nullData.streams[1].data = nullptr;
   CHECK(generateFails(&nullData.mesh, nullptr, LODKIT_ERROR_INVALID_ARGUMENT) ==
@@ -119,29 +126,33 @@ TEST_CASE("chain: null and empty mesh descriptions") {
 TEST_CASE("chain: zero and tiny strides, bad component counts and types, duplicate streams") {
   Square zero;
   zero.streams[0].stride = 0;
-  CHECK(generateFails(&zero.mesh, nullptr, LODKIT_ERROR_SIZE_MISMATCH).find("streams[0] (POSITION_0): stride = 0") !=
-        std::string::npos);
+  CHECK(generateFails(&zero.mesh, nullptr, LODKIT_ERROR_SIZE_MISMATCH)
+            .find("streams[0] (POSITION_0): stride = 0") != std::string::npos);
   Square tiny;
   tiny.streams[1].stride = 8;
-  CHECK(generateFails(&tiny.mesh, nullptr, LODKIT_ERROR_SIZE_MISMATCH).find("stride = 8") != std::string::npos);
+  CHECK(generateFails(&tiny.mesh, nullptr, LODKIT_ERROR_SIZE_MISMATCH).find("stride = 8") !=
+        std::string::npos);
   Square twoComponents;
   twoComponents.streams[0].component_count = 2;
-  CHECK(generateFails(&twoComponents.mesh, nullptr, LODKIT_ERROR_INVALID_ARGUMENT).find("component_count = 2") !=
-        std::string::npos);
+  CHECK(generateFails(&twoComponents.mesh, nullptr, LODKIT_ERROR_INVALID_ARGUMENT)
+            .find("component_count = 2") != std::string::npos);
   Square halfPositions;
   halfPositions.streams[0].component_type = LODKIT_COMPONENT_UNORM16;
-  CHECK(generateFails(&halfPositions.mesh, nullptr, LODKIT_ERROR_INVALID_ARGUMENT).find("FLOAT32") != std::string::npos);
+  CHECK(generateFails(&halfPositions.mesh, nullptr, LODKIT_ERROR_INVALID_ARGUMENT).find("FLOAT32") !=
+        std::string::npos);
   Square unknownType;
   unknownType.streams[1].component_type = static_cast<lodkit_component_type>(77);
-  CHECK(generateFails(&unknownType.mesh, nullptr, LODKIT_ERROR_INVALID_ARGUMENT).find("component_type = 77") !=
-        std::string::npos);
+  CHECK(
+      generateFails(&unknownType.mesh, nullptr, LODKIT_ERROR_INVALID_ARGUMENT).find("component_type = 77") !=
+      std::string::npos);
   Square unknownSemantic;
   unknownSemantic.streams[1].semantic = static_cast<lodkit_semantic>(-3);
   CHECK(generateFails(&unknownSemantic.mesh, nullptr, LODKIT_ERROR_INVALID_ARGUMENT).find("semantic = -3") !=
         std::string::npos);
   Square twice;
   twice.streams[1] = twice.streams[0];
-  CHECK(generateFails(&twice.mesh, nullptr, LODKIT_ERROR_INVALID_ARGUMENT).find("are both POSITION_0") != std::string::npos);
+  CHECK(generateFails(&twice.mesh, nullptr, LODKIT_ERROR_INVALID_ARGUMENT).find("are both POSITION_0") !=
+        std::string::npos);
   Square negativeWeight;
   negativeWeight.streams[1].weight = -1.0f;
   CHECK(generateFails(&negativeWeight.mesh, nullptr, LODKIT_ERROR_INVALID_ARGUMENT).find("weight = -1") !=
@@ -165,7 +176,8 @@ TEST_CASE("chain: indices out of range, a count not divisible by 3, a bad index 
         "mesh->index_count = 5 is not a multiple of 3");
   Square badType;
   badType.mesh.index_type = static_cast<lodkit_index_type>(5);
-  CHECK(generateFails(&badType.mesh, nullptr, LODKIT_ERROR_INVALID_ARGUMENT).find("index_type = 5") != std::string::npos);
+  CHECK(generateFails(&badType.mesh, nullptr, LODKIT_ERROR_INVALID_ARGUMENT).find("index_type = 5") !=
+        std::string::npos);
 }
 
 TEST_CASE("chain: NaN and infinity name the vertex and stream") {
@@ -196,13 +208,15 @@ TEST_CASE("chain: submeshes that overlap, leave triangles out or run past the en
   lodkit_submesh beyond[1] = {{3, 6, 1}};
   past.mesh.submeshes = beyond;
   past.mesh.submesh_count = 1;
-  CHECK(generateFails(&past.mesh, nullptr, LODKIT_ERROR_INDEX_OUT_OF_RANGE).find("run past index_count = 6") !=
-        std::string::npos);
+  CHECK(
+      generateFails(&past.mesh, nullptr, LODKIT_ERROR_INDEX_OUT_OF_RANGE).find("run past index_count = 6") !=
+      std::string::npos);
   Square unaligned;
   lodkit_submesh odd[1] = {{1, 3, 1}};
   unaligned.mesh.submeshes = odd;
   unaligned.mesh.submesh_count = 1;
-  CHECK(generateFails(&unaligned.mesh, nullptr, LODKIT_ERROR_SIZE_MISMATCH).find("multiples of 3") != std::string::npos);
+  CHECK(generateFails(&unaligned.mesh, nullptr, LODKIT_ERROR_SIZE_MISMATCH).find("multiples of 3") !=
+        std::string::npos);
   Square nullRanges;
   nullRanges.mesh.submesh_count = 2;
   CHECK(generateFails(&nullRanges.mesh, nullptr, LODKIT_ERROR_INVALID_ARGUMENT).find("submeshes is NULL") !=
@@ -221,13 +235,15 @@ TEST_CASE("chain: options out of range") {
   lodkit_chain_options options;
   lodkit_chain_options_init(&options);
   options.struct_size = 8;
-  CHECK(generateFails(&square.mesh, &options, LODKIT_ERROR_INVALID_ARGUMENT).find("options->struct_size = 8") !=
-        std::string::npos);
+  CHECK(
+      generateFails(&square.mesh, &options, LODKIT_ERROR_INVALID_ARGUMENT).find("options->struct_size = 8") !=
+      std::string::npos);
   lodkit_chain_options_init(&options);
   options.target_count = 33;
   std::vector<double> many(33, 0.5);
   options.targets = many.data();
-  CHECK(generateFails(&square.mesh, &options, LODKIT_ERROR_INVALID_ARGUMENT) == "options->target_count = 33, at most 32");
+  CHECK(generateFails(&square.mesh, &options, LODKIT_ERROR_INVALID_ARGUMENT) ==
+        "options->target_count = 33, at most 32");
   lodkit_chain_options_init(&options);
   options.target_count = 2;
   CHECK(generateFails(&square.mesh, &options, LODKIT_ERROR_INVALID_ARGUMENT).find("targets is NULL") !=
@@ -243,10 +259,12 @@ TEST_CASE("chain: options out of range") {
         std::string::npos);
   lodkit_chain_options_init(&options);
   options.metric = static_cast<lodkit_metric>(9);
-  CHECK(generateFails(&square.mesh, &options, LODKIT_ERROR_INVALID_ARGUMENT).find("metric = 9") != std::string::npos);
+  CHECK(generateFails(&square.mesh, &options, LODKIT_ERROR_INVALID_ARGUMENT).find("metric = 9") !=
+        std::string::npos);
   lodkit_chain_options_init(&options);
   options.pixel_error = 0.0;
-  CHECK(generateFails(&square.mesh, &options, LODKIT_ERROR_INVALID_ARGUMENT).find("pixel_error") != std::string::npos);
+  CHECK(generateFails(&square.mesh, &options, LODKIT_ERROR_INVALID_ARGUMENT).find("pixel_error") !=
+        std::string::npos);
   lodkit_chain_options_init(&options);
   options.measure_samples = 0;
   CHECK(generateFails(&square.mesh, &options, LODKIT_ERROR_INVALID_ARGUMENT).find("measure_samples") !=
@@ -264,11 +282,13 @@ TEST_CASE("chain getters: wrong level, short buffers, unknown streams, 16-bit ov
   CHECK(context.message().find("struct_size = 4") != std::string::npos);
   CHECK(lodkit_chain_level_info(chain, 0, nullptr) == LODKIT_ERROR_INVALID_ARGUMENT);
   uint32_t indices[6] = {77, 77, 77, 77, 77, 77};
-  CHECK(lodkit_chain_copy_indices(chain, 99, LODKIT_INDEX_UINT32, indices, 6) == LODKIT_ERROR_INDEX_OUT_OF_RANGE);
+  CHECK(lodkit_chain_copy_indices(chain, 99, LODKIT_INDEX_UINT32, indices, 6) ==
+        LODKIT_ERROR_INDEX_OUT_OF_RANGE);
   CHECK(context.message() == "lodkit_chain_copy_indices: level 99 but the chain has 5 levels");
   CHECK(lodkit_chain_copy_indices(chain, 0, LODKIT_INDEX_UINT32, indices, 2) == LODKIT_ERROR_SIZE_MISMATCH);
   CHECK(indices[0] == 77);
-  CHECK(lodkit_chain_copy_indices(chain, 0, LODKIT_INDEX_UINT32, nullptr, 6) == LODKIT_ERROR_INVALID_ARGUMENT);
+  CHECK(lodkit_chain_copy_indices(chain, 0, LODKIT_INDEX_UINT32, nullptr, 6) ==
+        LODKIT_ERROR_INVALID_ARGUMENT);
   CHECK(lodkit_chain_copy_indices(chain, 0, static_cast<lodkit_index_type>(3), indices, 6) ==
         LODKIT_ERROR_INVALID_ARGUMENT);
   float values[4 * 3];
@@ -301,7 +321,8 @@ TEST_CASE("chain getters: wrong level, short buffers, unknown streams, 16-bit ov
       strip.insert(strip.end(), {a, b, d, a, d, c});
     }
   }
-  lodkit_vertex_stream position = {LODKIT_SEMANTIC_POSITION, 0, LODKIT_COMPONENT_FLOAT32, 3, positions.data(), 12, 0, 0};
+  lodkit_vertex_stream position = {
+      LODKIT_SEMANTIC_POSITION, 0, LODKIT_COMPONENT_FLOAT32, 3, positions.data(), 12, 0, 0};
   lodkit_mesh_desc large;
   lodkit_mesh_desc_init(&large);
   large.vertex_count = positions.size() / 3;
@@ -341,15 +362,15 @@ namespace {
 
 // Calls the drop-in, expecting it to refuse: returns 0, writes nothing, zeroes result_error and names the
 // problem in lodkit_simplify_last_error().
-std::string dropInFails(const unsigned int* indices, size_t indexCount, const float* positions, size_t vertexCount,
-                        size_t stride, const float* attributes = nullptr, size_t attributeStride = 0,
-                        const float* weights = nullptr, size_t attributeCount = 0, float targetError = 0.01f,
-                        bool nullDestination = false) {
+std::string dropInFails(const unsigned int* indices, size_t indexCount, const float* positions,
+                        size_t vertexCount, size_t stride, const float* attributes = nullptr,
+                        size_t attributeStride = 0, const float* weights = nullptr, size_t attributeCount = 0,
+                        float targetError = 0.01f, bool nullDestination = false) {
   std::vector<unsigned int> destination(indexCount + 3, 0xDEADBEEFu);
   float error = 123.0f;
-  size_t count = lodkit_simplifyWithAttributes(nullDestination ? nullptr : destination.data(), indices, indexCount,
-                                               positions, vertexCount, stride, attributes, attributeStride, weights,
-                                               attributeCount, nullptr, 0, targetError, 0, &error);
+  size_t count = lodkit_simplifyWithAttributes(
+      nullDestination ? nullptr : destination.data(), indices, indexCount, positions, vertexCount, stride,
+      attributes, attributeStride, weights, attributeCount, nullptr, 0, targetError, 0, &error);
   CHECK(count == 0);
   CHECK(error == 0.0f);
   for (unsigned int value : destination) CHECK(value == 0xDEADBEEFu);
@@ -366,7 +387,8 @@ TEST_CASE("drop-in: misuse returns 0 with a message") {
   const unsigned int* indices = square.indices.data();
   CHECK(dropInFails(nullptr, 6, positions, 4, 12) == "indices is NULL");
   CHECK(dropInFails(indices, 6, nullptr, 4, 12) == "vertex_positions is NULL");
-  CHECK(dropInFails(indices, 6, positions, 4, 12, nullptr, 0, nullptr, 0, 0.01f, true) == "destination is NULL");
+  CHECK(dropInFails(indices, 6, positions, 4, 12, nullptr, 0, nullptr, 0, 0.01f, true) ==
+        "destination is NULL");
   CHECK(dropInFails(indices, 6, positions, 4, 0).find("vertex_positions_stride = 0") != std::string::npos);
   CHECK(dropInFails(indices, 6, positions, 4, 8).find("vertex_positions_stride = 8") != std::string::npos);
   CHECK(dropInFails(indices, 6, positions, 4, 13).find("vertex_positions_stride = 13") != std::string::npos);
@@ -382,14 +404,15 @@ TEST_CASE("drop-in: misuse returns 0 with a message") {
   const float* normals = square.normals.data();
   CHECK(dropInFails(indices, 6, positions, 4, 12, nullptr, 12, weights, 3) == "vertex_attributes is NULL");
   CHECK(dropInFails(indices, 6, positions, 4, 12, normals, 12, nullptr, 3) == "attribute_weights is NULL");
-  CHECK(dropInFails(indices, 6, positions, 4, 12, normals, 8, weights, 3).find("vertex_attributes_stride = 8") !=
-        std::string::npos);
+  CHECK(dropInFails(indices, 6, positions, 4, 12, normals, 8, weights, 3)
+            .find("vertex_attributes_stride = 8") != std::string::npos);
   std::vector<float> many(33, 1.0f);
   CHECK(dropInFails(indices, 6, positions, 4, 12, many.data(), 33 * 4, many.data(), 33) ==
         "attribute_count = 33, at most 32");
   const float negative[3] = {1, -2, 1};
-  CHECK(dropInFails(indices, 6, positions, 4, 12, normals, 12, negative, 3).find("attribute_weights[1] = -2") !=
-        std::string::npos);
+  CHECK(
+      dropInFails(indices, 6, positions, 4, 12, normals, 12, negative, 3).find("attribute_weights[1] = -2") !=
+      std::string::npos);
   std::vector<float> nanNormals = square.normals;
   nanNormals[11] = kNaN;
   CHECK(dropInFails(indices, 6, positions, 4, 12, nanNormals.data(), 12, weights, 3) ==
@@ -401,8 +424,8 @@ TEST_CASE("drop-in: NaN in a vertex no index uses is ignored, as meshoptimizer i
   square.positions.insert(square.positions.end(), {kNaN, kNaN, kNaN});
   unsigned int destination[6];
   float error = -1.0f;
-  size_t count = lodkit_simplify(destination, square.indices.data(), 6, square.positions.data(), 5, 12, 6, 0.01f, 0,
-                                 &error);
+  size_t count = lodkit_simplify(destination, square.indices.data(), 6, square.positions.data(), 5, 12, 6,
+                                 0.01f, 0, &error);
   CHECK(count == 6);
   CHECK(error == 0.0f);
   CHECK(std::string(lodkit_simplify_last_error()).empty());
@@ -412,7 +435,8 @@ TEST_CASE("drop-in: zero indices is a valid empty call") {
   Square square;
   unsigned int destination[1] = {7};
   float error = -1.0f;
-  CHECK(lodkit_simplify(destination, square.indices.data(), 0, square.positions.data(), 4, 12, 0, 0.01f, 0, &error) == 0);
+  CHECK(lodkit_simplify(destination, square.indices.data(), 0, square.positions.data(), 4, 12, 0, 0.01f, 0,
+                        &error) == 0);
   CHECK(error == 0.0f);
   CHECK(destination[0] == 7);
 }

@@ -52,10 +52,14 @@ bool loadCallerMesh(const std::string& path, CallerMesh* mesh, std::string* erro
 const char* simplifierName(Simplifier simplifier) {
   auto start = std::chrono::steady_clock::now();
   switch (simplifier) {
-    case Simplifier::MeshoptSimplify: return "meshopt_simplify 0.18";
-    case Simplifier::LodkitSimplify: return "lodkit_simplify";
-    case Simplifier::LodkitSimplifyWithAttributes: return "lodkit_simplifyWithAttributes(none)";
-    case Simplifier::LodkitSimplifyWithNormals: return "lodkit_simplifyWithAttributes(normals)";
+    case Simplifier::MeshoptSimplify:
+      return "meshopt_simplify 0.18";
+    case Simplifier::LodkitSimplify:
+      return "lodkit_simplify";
+    case Simplifier::LodkitSimplifyWithAttributes:
+      return "lodkit_simplifyWithAttributes(none)";
+    case Simplifier::LodkitSimplifyWithNormals:
+      return "lodkit_simplifyWithAttributes(normals)";
   }
   return "?";
 }
@@ -69,22 +73,26 @@ ParityRun runParity(const CallerMesh& mesh, Simplifier simplifier, size_t target
   auto start = std::chrono::steady_clock::now();
   switch (simplifier) {
     case Simplifier::MeshoptSimplify:
-      count = meshopt_simplify(run.indices.data(), mesh.indices.data(), mesh.indices.size(), mesh.positions.data(),
-                               mesh.vertexCount(), 12, targetIndexCount, targetError, 0, &run.resultError);
+      count = meshopt_simplify(run.indices.data(), mesh.indices.data(), mesh.indices.size(),
+                               mesh.positions.data(), mesh.vertexCount(), 12, targetIndexCount, targetError,
+                               0, &run.resultError);
       break;
     case Simplifier::LodkitSimplify:
-      count = lodkit_simplify(run.indices.data(), mesh.indices.data(), mesh.indices.size(), mesh.positions.data(),
-                              mesh.vertexCount(), 12, targetIndexCount, targetError, 0, &run.resultError);
+      count =
+          lodkit_simplify(run.indices.data(), mesh.indices.data(), mesh.indices.size(), mesh.positions.data(),
+                          mesh.vertexCount(), 12, targetIndexCount, targetError, 0, &run.resultError);
       break;
     case Simplifier::LodkitSimplifyWithAttributes:
-      count = lodkit_simplifyWithAttributes(run.indices.data(), mesh.indices.data(), mesh.indices.size(),
-                                            mesh.positions.data(), mesh.vertexCount(), 12, nullptr, 0, nullptr, 0,
-                                            nullptr, targetIndexCount, targetError, 0, &run.resultError);
+      count =
+          lodkit_simplifyWithAttributes(run.indices.data(), mesh.indices.data(), mesh.indices.size(),
+                                        mesh.positions.data(), mesh.vertexCount(), 12, nullptr, 0, nullptr, 0,
+                                        nullptr, targetIndexCount, targetError, 0, &run.resultError);
       break;
     case Simplifier::LodkitSimplifyWithNormals:
       count = lodkit_simplifyWithAttributes(run.indices.data(), mesh.indices.data(), mesh.indices.size(),
-                                            mesh.positions.data(), mesh.vertexCount(), 12, mesh.normals.data(), 12,
-                                            weights, 3, nullptr, targetIndexCount, targetError, 0, &run.resultError);
+                                            mesh.positions.data(), mesh.vertexCount(), 12,
+                                            mesh.normals.data(), 12, weights, 3, nullptr, targetIndexCount,
+                                            targetError, 0, &run.resultError);
       break;
   }
   run.simplifyMilliseconds =
@@ -93,8 +101,8 @@ ParityRun runParity(const CallerMesh& mesh, Simplifier simplifier, size_t target
   run.valid = count % 3 == 0;
   for (size_t f = 0; run.valid && f < count; f += 3) {
     const unsigned int* t = &run.indices[f];
-    run.valid = t[0] < mesh.vertexCount() && t[1] < mesh.vertexCount() && t[2] < mesh.vertexCount() && t[0] != t[1] &&
-                t[1] != t[2] && t[0] != t[2];
+    run.valid = t[0] < mesh.vertexCount() && t[1] < mesh.vertexCount() && t[2] < mesh.vertexCount() &&
+                t[0] != t[1] && t[1] != t[2] && t[0] != t[2];
   }
   if (!run.valid || count == 0) return run;
 

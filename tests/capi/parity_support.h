@@ -26,7 +26,12 @@ bool loadCallerMesh(const std::string& path, CallerMesh* mesh, std::string* erro
 // LodkitSimplifyWithAttributes passes no attributes (the geometry comparison with meshopt_simplify);
 // LodkitSimplifyWithNormals passes the normals (for the comparison with meshoptimizer 1.x's
 // simplifyWithAttributes, which Debian's 0.18 lacks).
-enum class Simplifier { MeshoptSimplify, LodkitSimplify, LodkitSimplifyWithAttributes, LodkitSimplifyWithNormals };
+enum class Simplifier {
+  MeshoptSimplify,
+  LodkitSimplify,
+  LodkitSimplifyWithAttributes,
+  LodkitSimplifyWithNormals
+};
 const char* simplifierName(Simplifier simplifier);
 
 struct ParityRun {

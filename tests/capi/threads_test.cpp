@@ -33,8 +33,8 @@ struct HeightField {
 
 // The chain's per-level index buffers, or the error message.
 std::vector<std::vector<uint32_t>> chainOf(const HeightField& field) {
-  lodkit_vertex_stream position = {LODKIT_SEMANTIC_POSITION, 0, LODKIT_COMPONENT_FLOAT32, 3, field.positions.data(), 12,
-                                   0.0f, 0};
+  lodkit_vertex_stream position = {
+      LODKIT_SEMANTIC_POSITION, 0, LODKIT_COMPONENT_FLOAT32, 3, field.positions.data(), 12, 0.0f, 0};
   lodkit_mesh_desc mesh;
   lodkit_mesh_desc_init(&mesh);
   mesh.vertex_count = field.positions.size() / 3;
@@ -84,14 +84,15 @@ TEST_CASE("the drop-in's error message is per thread") {
   std::string failedMessage, succeededMessage;
   std::thread failing([&] {
     unsigned int destination[3];
-    lodkit_simplify(destination, field.indices.data(), 5, field.positions.data(), 1600, 12, 0, 0.01f, 0, nullptr);
+    lodkit_simplify(destination, field.indices.data(), 5, field.positions.data(), 1600, 12, 0, 0.01f, 0,
+                    nullptr);
     failedMessage = lodkit_simplify_last_error();
   });
   failing.join();
   std::thread succeeding([&] {
     std::vector<unsigned int> destination(field.indices.size());
-    lodkit_simplify(destination.data(), field.indices.data(), field.indices.size(), field.positions.data(), 1600, 12,
-                    field.indices.size() / 2, 0.01f, 0, nullptr);
+    lodkit_simplify(destination.data(), field.indices.data(), field.indices.size(), field.positions.data(),
+                    1600, 12, field.indices.size() / 2, 0.01f, 0, nullptr);
     succeededMessage = lodkit_simplify_last_error();
   });
   succeeding.join();

@@ -1,9 +1,8 @@
 /* A consumer of the installed package: a bumpy 6 × 6 height field, simplified through
  * the LOD chain and through the meshoptimizer-compatible drop-in. Exits 0 when both work. */
+#include <lodkit.h>
 #include <stdio.h>
 #include <string.h>
-
-#include <lodkit.h>
 
 #define SIDE 6
 
@@ -15,7 +14,8 @@ int main(void) {
   int x, y;
   lodkit_context* context = NULL;
   lodkit_chain* chain = NULL;
-  lodkit_vertex_stream position = {LODKIT_SEMANTIC_POSITION, 0, LODKIT_COMPONENT_FLOAT32, 3, positions, 12, 0.0f, 0};
+  lodkit_vertex_stream position = {
+      LODKIT_SEMANTIC_POSITION, 0, LODKIT_COMPONENT_FLOAT32, 3, positions, 12, 0.0f, 0};
   lodkit_mesh_desc mesh;
   lodkit_level_info info;
   float error = 0.0f;
@@ -58,7 +58,8 @@ int main(void) {
   lodkit_chain_destroy(chain);
   lodkit_context_destroy(context);
 
-  result = lodkit_simplify(simplified, indices, count, &positions[0][0], SIDE * SIDE, 12, count / 2, 1.0f, 0, &error);
+  result = lodkit_simplify(simplified, indices, count, &positions[0][0], SIDE * SIDE, 12, count / 2, 1.0f, 0,
+                           &error);
   printf("lodkit_simplify: %zu -> %zu indices, error %.4g\n", count, result, error);
   return result > 0 && result < count ? 0 : 1;
 }
