@@ -15,6 +15,8 @@
 // usage: paper_tables [IMAGE.png] [--out DIR] [--samples N] [--data DIR] [--skip-curves] [--skip-sweeps]
 //        paper_tables [IMAGE.png] --write-grid FILE.obj   (the Table 2 grid as an OBJ with vertex colours,
 //                                                         for bench/meshopt_comparison.mjs)
+//        paper_tables --sweep-obj FILE.obj [--only-obj-sweeps]  (part 5: per-group α and fold-over
+//                                                         threshold on an OBJ with normals / UVs)
 #define STB_IMAGE_IMPLEMENTATION
 #include <stb/stb_image.h>
 
@@ -367,11 +369,22 @@ void writeCurves(const std::string& name, const IndexedMesh& mesh, float alpha, 
 // Part 5: the colour weight α and the fold-over threshold, each varied with the rest at defaults.
 void printSweeps(const IndexedMesh& grid, const IndexedMesh& bunny, size_t samples) {
   std::printf("\nSweep: colour weight alpha (new scheme; grid at 1,000 faces, bunny at 1,500)\n");
-  std::printf("| alpha | grid rms colour | bunny rms geometry | bunny rms colour |\n|---|---|---|---|\n");
+  std::printf("| alpha | grid rms geometry / diagonal | grid rms colour | bunny rms geometry | bunny rms colour |\n");
+  std::printf("|---|---|---|---|---|\n");
   for (float alpha : {0.01f, 0.03f, 0.1f, 0.3f, 1.0f, 3.0f}) {
     Outcome g = runLodkit(grid, optionsFor(Metric::Hoppe99, true, true, 1000, alpha), samples);
     Outcome b = runLodkit(bunny, optionsFor(Metric::Hoppe99, true, true, 1500, alpha), samples);
-    std::printf("| %.2f | %.4f | %.6f | %.4f |\n", alpha, g.colourRms, b.relativeRms, b.colourRms);
+    std::printf("| %.2f | %.6f | %.4f | %.6f | %.4f |\n", alpha, g.relativeRms, g.colourRms, b.relativeRms, b.colourRms);
+  }
+  // The boundary edge quadric (section 5) against the colour term: on the planar grid it is the only
+  // thing keeping the square's outline in place.
+  std::printf("\nSweep: boundaryWeight (new scheme; grid alpha 1 at 1,000 faces)\n");
+  std::printf("| boundaryWeight | grid rms geometry / diagonal | grid rms colour |\n|---|---|---|\n");
+  for (double weight : {1.0, 10.0, 100.0, 1000.0}) {
+    SimplifyOptions options = optionsFor(Metric::Hoppe99, true, true, 1000, 1.0f);
+    options.boundaryWeight = weight;
+    Outcome g = runLodkit(grid, options, samples);
+    std::printf("| %.0f | %.6f | %.4f |\n", weight, g.relativeRms, g.colourRms);
   }
   std::printf("\nSweep: maxNormalRotationDeg (new scheme; grid alpha 1 at 1,000 faces, bunny alpha 0.1 at 1,500)\n");
   std::printf("| max rotation | grid faces | grid rms colour | bunny faces | bunny rms geometry | bunny rms colour |\n");
@@ -387,13 +400,91 @@ void printSweeps(const IndexedMesh& grid, const IndexedMesh& bunny, size_t sampl
   }
 }
 
+struct Deviations {
+  bool ok = false;
+  size_t faces = 0;
+  double relativeRms = 0;
+  std::vector<double> attributeRms;  // per schema group
+};
+
+Deviations simplifyAndMeasure(const IndexedMesh& original, const SimplifyOptions& options, size_t samples) {
+  Deviations d;
+  WedgeMesh mesh;
+  if (!buildWedgeMesh(test::viewOf(original), WeldOptions{}, &mesh, nullptr).ok()) return d;
+  if (!simplify(&mesh, options).status.ok()) return d;
+  IndexedMesh simplified;
+  toIndexedMesh(mesh, &simplified);
+  MeasureOptions measureOptions;
+  measureOptions.samples = samples;
+  MeasureResult result = measureDeviation(original, simplified, measureOptions);
+  if (!result.status.ok()) return d;
+  d.ok = true;
+  d.faces = simplified.indices.size() / 3;
+  d.relativeRms = result.relativeRmsDistance;
+  for (const AttributeDeviation& a : result.attributes) d.attributeRms.push_back(a.rms);
+  return d;
+}
+
+void printDeviationsRow(const std::string& label, const Deviations& d) {
+  if (!d.ok) {
+    std::printf("| %s | failed | | |\n", label.c_str());
+    return;
+  }
+  std::printf("| %s | %zu | %.3e |", label.c_str(), d.faces, d.relativeRms);
+  for (double rms : d.attributeRms) std::printf(" %.4f |", rms);
+  std::printf("\n");
+}
+
+// Part 5 on meshes with normals (and UVs): each group's α and the fold-over threshold, one at a time,
+// the others at defaultAttributeWeight.
+void printObjSweeps(const std::string& path, size_t samples) {
+  IndexedMesh mesh;
+  if (!test::readObjFile(path, &mesh)) {
+    std::printf("\nsweep skipped: cannot read %s\n", path.c_str());
+    return;
+  }
+  std::vector<float> defaults;
+  std::string header = "| setting | faces | rms geometry / diagonal |";
+  for (const AttributeGroup& group : mesh.schema.groups) {
+    defaults.push_back(defaultAttributeWeight(group.kind));
+    header += std::string(" rms ") + attributeKindName(group.kind) + " |";
+  }
+  const size_t faces = mesh.indices.size() / 3;
+  for (double ratio : {0.05, 0.25}) {
+    std::printf("\nSweep on %s (%zu faces) at %.0f %% of the faces\n%s\n|---|---|---|", path.c_str(), faces,
+                ratio * 100, header.c_str());
+    for (size_t g = 0; g < defaults.size(); ++g) std::printf("---|");
+    std::printf("\n");
+    SimplifyOptions base;
+    base.targetFaces = size_t(double(faces) * ratio);
+    base.attributeWeights = defaults;
+    for (size_t g = 0; g < defaults.size(); ++g)
+      for (float alpha : {0.005f, 0.01f, 0.02f, 0.05f, 0.1f, 0.3f, 1.0f}) {
+        SimplifyOptions options = base;
+        options.attributeWeights[g] = alpha;
+        char label[96];
+        std::snprintf(label, sizeof label, "%s alpha %.3g", attributeKindName(mesh.schema.groups[g].kind), alpha);
+        printDeviationsRow(label, simplifyAndMeasure(mesh, options, samples));
+      }
+    for (double degrees : {30.0, 45.0, 60.0, 90.0, 120.0, 180.0}) {
+      SimplifyOptions options = base;
+      options.maxNormalRotationDeg = degrees;
+      char label[96];
+      std::snprintf(label, sizeof label, "maxNormalRotationDeg %.0f", degrees);
+      printDeviationsRow(label, simplifyAndMeasure(mesh, options, samples));
+    }
+  }
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
+  std::setvbuf(stdout, nullptr, _IOLBF, 0);  // progress is visible when redirected
   std::string data = "../shared/data", imagePath, folder = "build/paper";
   size_t samples = 1000000;
-  bool curves = true, sweeps = true;
+  bool curves = true, sweeps = true, tables = true;
   std::string gridObj;
+  std::vector<std::string> sweepObjs;
   for (int i = 1; i < argc; ++i) {
     const std::string arg = argv[i];
     if (arg == "--out" && i + 1 < argc) folder = argv[++i];
@@ -402,11 +493,14 @@ int main(int argc, char** argv) {
     else if (arg == "--skip-curves") curves = false;
     else if (arg == "--skip-sweeps") sweeps = false;
     else if (arg == "--write-grid" && i + 1 < argc) gridObj = argv[++i];
+    else if (arg == "--sweep-obj" && i + 1 < argc) sweepObjs.push_back(argv[++i]);
+    else if (arg == "--only-obj-sweeps") curves = sweeps = tables = false;
+    else if (arg == "--only-sweeps") curves = tables = false;
     else if (!arg.empty() && arg[0] != '-') imagePath = arg;
     else {
       std::fprintf(stderr,
                    "usage: paper_tables [IMAGE.png] [--out DIR] [--samples N] [--data DIR] [--skip-curves] "
-                   "[--skip-sweeps] [--write-grid FILE.obj]\n");
+                   "[--skip-sweeps] [--write-grid FILE.obj] [--sweep-obj FILE.obj]... [--only-obj-sweeps] [--only-sweeps]\n");
       return 1;
     }
   }
@@ -416,6 +510,8 @@ int main(int argc, char** argv) {
   std::printf("image: %s\nmeasure: %zu samples per direction, seed 1\n", image.description.c_str(), samples);
 
   const IndexedMesh grid = colouredGrid(image, 200);
+  for (const std::string& path : sweepObjs) printObjSweeps(path, samples);
+  if (!tables && !sweeps) return 0;
   if (!gridObj.empty()) {
     std::ofstream obj(gridObj);
     for (size_t v = 0; v < grid.vertexCount(); ++v) {
@@ -430,7 +526,7 @@ int main(int argc, char** argv) {
     std::printf("wrote %s\n", gridObj.c_str());
     return obj ? 0 : 1;
   }
-  printTable2(grid, samples);
+  if (tables) printTable2(grid, samples);
 
   IndexedMesh bunny;
   const std::string bunnyPath = data + "/meshes/bunny00.off";
@@ -438,9 +534,9 @@ int main(int argc, char** argv) {
   if (haveBunny) {
     IndexedMesh smooth = bunny;
     smoothColours(&smooth);
-    printTable3(smooth, "a smooth function", samples);
+    if (tables) printTable3(smooth, "a smooth function", samples);
     projectImage(image, &bunny);
-    printTable3(bunny, "the image projected along z", samples);
+    if (tables) printTable3(bunny, "the image projected along z", samples);
   } else {
     std::printf("\nTable 3 skipped: %s is absent\n", bunnyPath.c_str());
   }
