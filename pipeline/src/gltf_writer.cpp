@@ -379,6 +379,11 @@ Status writeGltfAsset(const Asset& asset, const std::vector<MeshLods>& lods, Lod
     std::vector<PrimitiveAccessors> shared;
     for (size_t level = 0; level < chain.levels.size(); ++level) {
       const Mesh& mesh = chain.levels[level];
+      // A level that removed nothing (an error bound no collapse fits under) repeats the one before.
+      if (level > 0 && !levelMeshIndex[m].empty() &&
+          chain.reports[level].triangles == chain.reports[levelMeshIndex[m].back().second].triangles) {
+        continue;
+      }
       const std::vector<PrimitiveAccessors>* sharedAccessors = nullptr;
       if (layout == LodLayout::SharedVertices) {
         if (level == 0) {

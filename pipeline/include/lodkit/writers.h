@@ -28,7 +28,8 @@ bool outputFormatFromPath(const std::string& path, OutputFormat* format);
 
 // Writes the asset with each chained mesh replaced by its levels. One level per chain: the mesh is
 // simply replaced. Several: level 0 replaces the mesh and the others are linked per `layout`
-// (lodkit/pipeline.h). OBJ output writes every level of every mesh as its own object "<mesh>_LOD<i>"
+// (lodkit/pipeline.h); a level with as many triangles as the level before it (nothing removed) or with
+// none left is not written. OBJ output writes every level of every mesh as its own object "<mesh>_LOD<i>"
 // (level 0 keeps the mesh's name) with usemtl per primitive; texture coordinates are flipped back to
 // OBJ's convention. Output bytes go to *out; nothing is written to disk here.
 Status writeAsset(const Asset& asset, const std::vector<MeshLods>& lods, LodLayout layout,
