@@ -13,6 +13,7 @@
 // deterministic for a given image and sample count.
 //
 // usage: paper_tables [IMAGE.png] [--out DIR] [--samples N] [--data DIR] [--skip-curves] [--skip-sweeps]
+//                     [--only-sweeps] [--boundary-weight W]
 //        paper_tables [IMAGE.png] --write-grid FILE.obj   (the Table 2 grid as an OBJ with vertex colours,
 //                                                         for bench/meshopt_comparison.mjs)
 //        paper_tables --sweep-obj FILE.obj [--only-obj-sweeps]  (part 5: per-group α and fold-over
@@ -203,8 +204,12 @@ Outcome runMeshopt(const IndexedMesh& original, size_t targetFaces, size_t sampl
   return measure(original, simplified, samples);
 }
 
+// SimplifyOptions::boundaryWeight for every run (--boundary-weight; default the library's).
+double gBoundaryWeight = SimplifyOptions{}.boundaryWeight;
+
 SimplifyOptions optionsFor(Metric metric, bool memoryless, bool volume, size_t faces, float alpha) {
   SimplifyOptions options;
+  options.boundaryWeight = gBoundaryWeight;
   options.metric = metric;
   options.memoryless = memoryless;
   options.preserveVolume = volume;
@@ -496,18 +501,20 @@ int main(int argc, char** argv) {
     else if (arg == "--sweep-obj" && i + 1 < argc) sweepObjs.push_back(argv[++i]);
     else if (arg == "--only-obj-sweeps") curves = sweeps = tables = false;
     else if (arg == "--only-sweeps") curves = tables = false;
+    else if (arg == "--boundary-weight" && i + 1 < argc) gBoundaryWeight = std::atof(argv[++i]);
     else if (!arg.empty() && arg[0] != '-') imagePath = arg;
     else {
       std::fprintf(stderr,
                    "usage: paper_tables [IMAGE.png] [--out DIR] [--samples N] [--data DIR] [--skip-curves] "
-                   "[--skip-sweeps] [--write-grid FILE.obj] [--sweep-obj FILE.obj]... [--only-obj-sweeps] [--only-sweeps]\n");
+                   "[--skip-sweeps] [--write-grid FILE.obj] [--sweep-obj FILE.obj]... [--only-obj-sweeps] [--only-sweeps] [--boundary-weight W]\n");
       return 1;
     }
   }
   if (samples == 0) samples = 1;
   if (imagePath.empty()) imagePath = data + "/images/astronaut.png";
   const Image image = loadImage(imagePath);
-  std::printf("image: %s\nmeasure: %zu samples per direction, seed 1\n", image.description.c_str(), samples);
+  std::printf("image: %s\nmeasure: %zu samples per direction, seed 1; boundaryWeight %g\n", image.description.c_str(),
+              samples, gBoundaryWeight);
 
   const IndexedMesh grid = colouredGrid(image, 200);
   for (const std::string& path : sweepObjs) printObjSweeps(path, samples);
