@@ -440,8 +440,8 @@ void printDeviationsRow(const std::string& label, const Deviations& d) {
   std::printf("\n");
 }
 
-// Part 5 on meshes with normals (and UVs): each group's α and the fold-over threshold, one at a time,
-// the others at defaultAttributeWeight.
+// Part 5 on meshes with normals (and UVs): each group's α, the boundary weight and the fold-over
+// threshold, one at a time, the others at their defaults.
 void printObjSweeps(const std::string& path, size_t samples) {
   IndexedMesh mesh;
   if (!test::readObjFile(path, &mesh)) {
@@ -471,6 +471,13 @@ void printObjSweeps(const std::string& path, size_t samples) {
         std::snprintf(label, sizeof label, "%s alpha %.3g", attributeKindName(mesh.schema.groups[g].kind), alpha);
         printDeviationsRow(label, simplifyAndMeasure(mesh, options, samples));
       }
+    for (double weight : {10.0, 100.0, 1000.0}) {
+      SimplifyOptions options = base;
+      options.boundaryWeight = weight;
+      char label[96];
+      std::snprintf(label, sizeof label, "boundaryWeight %.0f", weight);
+      printDeviationsRow(label, simplifyAndMeasure(mesh, options, samples));
+    }
     for (double degrees : {30.0, 45.0, 60.0, 90.0, 120.0, 180.0}) {
       SimplifyOptions options = base;
       options.maxNormalRotationDeg = degrees;
