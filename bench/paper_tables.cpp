@@ -19,9 +19,8 @@
 //        paper_tables --sweep-obj FILE.obj [--only-obj-sweeps]  (part 5: per-group α and fold-over
 //                                                         threshold on an OBJ with normals / UVs)
 #define STB_IMAGE_IMPLEMENTATION
-#include <stb/stb_image.h>
-
 #include <meshoptimizer.h>
+#include <stb/stb_image.h>
 
 #include <algorithm>
 #include <cfloat>
@@ -86,8 +85,8 @@ Image loadImage(const std::string& path) {
       p[1] = float(0.5 + 0.25 * std::sin(9 * x + 4 * y) + 0.2 * std::sin(31 * x * y));
       p[2] = float(std::clamp(0.5 + 0.45 * std::cos(17 * y - 6 * x * x), 0.0, 1.0));
     }
-  image.description = "PROCEDURAL colour image (could not read " + path +
-                      "); figures are not comparable with the paper's";
+  image.description =
+      "PROCEDURAL colour image (could not read " + path + "); figures are not comparable with the paper's";
   return image;
 }
 
@@ -218,7 +217,9 @@ SimplifyOptions optionsFor(Metric metric, bool memoryless, bool volume, size_t f
   return options;
 }
 
-const char* mark(bool on) { return on ? "  x " : "    "; }
+const char* mark(bool on) {
+  return on ? "  x " : "    ";
+}
 
 void printTable2(const IndexedMesh& grid, size_t samples) {
   // The paper's Table 2 rows in the same order (new Q, memoryless, volume): rms, max.
@@ -229,8 +230,8 @@ void printTable2(const IndexedMesh& grid, size_t samples) {
   std::printf("|---|---|---|---|---|---|---|---|\n");
   for (int row = 0; row < 8; ++row) {
     const bool newQ = row & 4, memoryless = row & 2, volume = row & 1;
-    Outcome o = runLodkit(grid, optionsFor(newQ ? Metric::Hoppe99 : Metric::GH98, memoryless, volume, 1000, 1.0f),
-                          samples);
+    Outcome o = runLodkit(
+        grid, optionsFor(newQ ? Metric::Hoppe99 : Metric::GH98, memoryless, volume, 1000, 1.0f), samples);
     if (!o.ok) {
       std::printf("|%s|%s|%s| failed: %s |\n", mark(newQ), mark(memoryless), mark(volume), o.error.c_str());
       continue;
@@ -240,8 +241,8 @@ void printTable2(const IndexedMesh& grid, size_t samples) {
   }
   Outcome m = runMeshopt(grid, 1000, samples);
   if (m.ok)
-    std::printf("| meshopt_simplify 0.18 (geometry only) | | | %zu | %.4f | %.3f | | |\n", m.faces, m.colourRms,
-                m.colourMax);
+    std::printf("| meshopt_simplify 0.18 (geometry only) | | | %zu | %.4f | %.3f | | |\n", m.faces,
+                m.colourRms, m.colourMax);
 }
 
 void printTable3(const IndexedMesh& bunny, const char* colouring, size_t samples) {
@@ -250,13 +251,16 @@ void printTable3(const IndexedMesh& bunny, const char* colouring, size_t samples
                               {0.00167, 0.035}, {0.00127, 0.035}, {0.00109, 0.027}, {0.00099, 0.027}};
   std::printf("\nTable 3: bunny00 coloured by %s, %zu faces -> 1,500 faces, colour weight 0.1\n", colouring,
               bunny.indices.size() / 3);
-  std::printf("(geometric rms relative to the bounding-box diagonal; the paper's figures are for its head model)\n");
-  std::printf("| new Q | volume | memoryless | faces | rms geometry | rms colour | paper geometry | paper colour |\n");
+  std::printf(
+      "(geometric rms relative to the bounding-box diagonal; the paper's figures are for its head model)\n");
+  std::printf(
+      "| new Q | volume | memoryless | faces | rms geometry | rms colour | paper geometry | paper colour "
+      "|\n");
   std::printf("|---|---|---|---|---|---|---|---|\n");
   for (int row = 0; row < 8; ++row) {
     const bool newQ = row & 4, volume = row & 2, memoryless = row & 1;
-    Outcome o = runLodkit(bunny, optionsFor(newQ ? Metric::Hoppe99 : Metric::GH98, memoryless, volume, 1500, 0.1f),
-                          samples);
+    Outcome o = runLodkit(
+        bunny, optionsFor(newQ ? Metric::Hoppe99 : Metric::GH98, memoryless, volume, 1500, 0.1f), samples);
     if (!o.ok) {
       std::printf("|%s|%s|%s| failed: %s |\n", mark(newQ), mark(volume), mark(memoryless), o.error.c_str());
       continue;
@@ -266,8 +270,8 @@ void printTable3(const IndexedMesh& bunny, const char* colouring, size_t samples
   }
   Outcome m = runMeshopt(bunny, 1500, samples);
   if (m.ok)
-    std::printf("| meshopt_simplify 0.18 (geometry only) | | | %zu | %.6f | %.4f | | |\n", m.faces, m.relativeRms,
-                m.colourRms);
+    std::printf("| meshopt_simplify 0.18 (geometry only) | | | %zu | %.6f | %.4f | | |\n", m.faces,
+                m.relativeRms, m.colourRms);
 }
 
 struct Series {
@@ -293,13 +297,15 @@ void writeSvg(const std::string& path, const std::string& title, const std::stri
   auto py = [&](double y) { return H - bottom - (std::log10(y) - ly0) / (ly1 - ly0) * (H - top - bottom); };
   std::ofstream svg(path);
   svg << "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" << W << "\" height=\"" << H
-      << "\" font-family=\"sans-serif\" font-size=\"12\">\n<rect width=\"100%\" height=\"100%\" fill=\"white\"/>\n";
-  svg << "<text x=\"" << W / 2 << "\" y=\"22\" text-anchor=\"middle\" font-size=\"14\">" << title << "</text>\n";
+      << "\" font-family=\"sans-serif\" font-size=\"12\">\n<rect width=\"100%\" height=\"100%\" "
+         "fill=\"white\"/>\n";
+  svg << "<text x=\"" << W / 2 << "\" y=\"22\" text-anchor=\"middle\" font-size=\"14\">" << title
+      << "</text>\n";
   for (double d = lx0; d <= lx1; ++d) {
     const double x = px(std::pow(10.0, d));
     svg << "<line x1=\"" << x << "\" y1=\"" << top << "\" x2=\"" << x << "\" y2=\"" << H - bottom
-        << "\" stroke=\"#ddd\"/><text x=\"" << x << "\" y=\"" << H - bottom + 16 << "\" text-anchor=\"middle\">1e"
-        << int(d) << "</text>\n";
+        << "\" stroke=\"#ddd\"/><text x=\"" << x << "\" y=\"" << H - bottom + 16
+        << "\" text-anchor=\"middle\">1e" << int(d) << "</text>\n";
   }
   for (double d = ly0; d <= ly1; ++d) {
     const double y = py(std::pow(10.0, d));
@@ -311,8 +317,8 @@ void writeSvg(const std::string& path, const std::string& title, const std::stri
       << H - top - bottom << "\" fill=\"none\" stroke=\"black\"/>\n";
   svg << "<text x=\"" << (left + W - right) / 2 << "\" y=\"" << H - 20
       << "\" text-anchor=\"middle\">number of faces</text>\n";
-  svg << "<text transform=\"translate(20," << (top + H - bottom) / 2 << ") rotate(-90)\" text-anchor=\"middle\">"
-      << yLabel << "</text>\n";
+  svg << "<text transform=\"translate(20," << (top + H - bottom) / 2
+      << ") rotate(-90)\" text-anchor=\"middle\">" << yLabel << "</text>\n";
   for (size_t k = 0; k < series.size(); ++k) {
     const Series& s = series[k];
     svg << "<polyline fill=\"none\" stroke-width=\"2\" stroke=\"" << s.colour << "\" points=\"";
@@ -324,9 +330,9 @@ void writeSvg(const std::string& path, const std::string& title, const std::stri
         svg << "<circle r=\"3\" fill=\"" << s.colour << "\" cx=\"" << px(s.x[i]) << "\" cy=\"" << py(s.y[i])
             << "\"/>\n";
     const double ly = top + 20 + 20 * double(k);
-    svg << "<line x1=\"" << W - right + 12 << "\" y1=\"" << ly << "\" x2=\"" << W - right + 36 << "\" y2=\"" << ly
-        << "\" stroke-width=\"2\" stroke=\"" << s.colour << "\"/><text x=\"" << W - right + 42 << "\" y=\""
-        << ly + 4 << "\">" << s.name << "</text>\n";
+    svg << "<line x1=\"" << W - right + 12 << "\" y1=\"" << ly << "\" x2=\"" << W - right + 36 << "\" y2=\""
+        << ly << "\" stroke-width=\"2\" stroke=\"" << s.colour << "\"/><text x=\"" << W - right + 42
+        << "\" y=\"" << ly + 4 << "\">" << s.name << "</text>\n";
   }
   svg << "</svg>\n";
 }
@@ -355,16 +361,18 @@ void writeCurves(const std::string& name, const IndexedMesh& mesh, float alpha, 
         continue;
       }
       char line[256];
-      std::snprintf(line, sizeof line, "%s,%zu,%zu,%.8g,%.8g,%.8g\n", methods[m], target, o.faces, o.relativeRms,
-                    o.colourRms, o.colourMax);
+      std::snprintf(line, sizeof line, "%s,%zu,%zu,%.8g,%.8g,%.8g\n", methods[m], target, o.faces,
+                    o.relativeRms, o.colourRms, o.colourMax);
       csv << line;
       colourRms[m].x.push_back(double(o.faces)), colourRms[m].y.push_back(o.colourRms);
       colourMax[m].x.push_back(double(o.faces)), colourMax[m].y.push_back(o.colourMax);
       geometry[m].x.push_back(double(o.faces)), geometry[m].y.push_back(o.relativeRms);
     }
   }
-  writeSvg(folder + "/" + name + "_rms_colour.svg", name + ": rms colour error", "rms colour error", colourRms);
-  writeSvg(folder + "/" + name + "_max_colour.svg", name + ": max colour error", "max colour error", colourMax);
+  writeSvg(folder + "/" + name + "_rms_colour.svg", name + ": rms colour error", "rms colour error",
+           colourRms);
+  writeSvg(folder + "/" + name + "_max_colour.svg", name + ": max colour error", "max colour error",
+           colourMax);
   if (plotGeometry)
     writeSvg(folder + "/" + name + "_rms_geometry.svg", name + ": rms geometric error / diagonal",
              "rms distance / diagonal", geometry);
@@ -374,12 +382,14 @@ void writeCurves(const std::string& name, const IndexedMesh& mesh, float alpha, 
 // Part 5: the colour weight α and the fold-over threshold, each varied with the rest at defaults.
 void printSweeps(const IndexedMesh& grid, const IndexedMesh& bunny, size_t samples) {
   std::printf("\nSweep: colour weight alpha (new scheme; grid at 1,000 faces, bunny at 1,500)\n");
-  std::printf("| alpha | grid rms geometry / diagonal | grid rms colour | bunny rms geometry | bunny rms colour |\n");
+  std::printf(
+      "| alpha | grid rms geometry / diagonal | grid rms colour | bunny rms geometry | bunny rms colour |\n");
   std::printf("|---|---|---|---|---|\n");
   for (float alpha : {0.01f, 0.03f, 0.1f, 0.3f, 1.0f, 3.0f}) {
     Outcome g = runLodkit(grid, optionsFor(Metric::Hoppe99, true, true, 1000, alpha), samples);
     Outcome b = runLodkit(bunny, optionsFor(Metric::Hoppe99, true, true, 1500, alpha), samples);
-    std::printf("| %.2f | %.6f | %.4f | %.6f | %.4f |\n", alpha, g.relativeRms, g.colourRms, b.relativeRms, b.colourRms);
+    std::printf("| %.2f | %.6f | %.4f | %.6f | %.4f |\n", alpha, g.relativeRms, g.colourRms, b.relativeRms,
+                b.colourRms);
   }
   // The boundary edge quadric (section 5) against the colour term: on the planar grid it is the only
   // thing keeping the square's outline in place.
@@ -391,8 +401,11 @@ void printSweeps(const IndexedMesh& grid, const IndexedMesh& bunny, size_t sampl
     Outcome g = runLodkit(grid, options, samples);
     std::printf("| %.0f | %.6f | %.4f |\n", weight, g.relativeRms, g.colourRms);
   }
-  std::printf("\nSweep: maxNormalRotationDeg (new scheme; grid alpha 1 at 1,000 faces, bunny alpha 0.1 at 1,500)\n");
-  std::printf("| max rotation | grid faces | grid rms colour | bunny faces | bunny rms geometry | bunny rms colour |\n");
+  std::printf(
+      "\nSweep: maxNormalRotationDeg (new scheme; grid alpha 1 at 1,000 faces, bunny alpha 0.1 at 1,500)\n");
+  std::printf(
+      "| max rotation | grid faces | grid rms colour | bunny faces | bunny rms geometry | bunny rms colour "
+      "|\n");
   std::printf("|---|---|---|---|---|---|\n");
   for (double degrees : {15.0, 30.0, 45.0, 60.0, 90.0, 120.0, 180.0}) {
     SimplifyOptions gridOptions = optionsFor(Metric::Hoppe99, true, true, 1000, 1.0f);
@@ -400,8 +413,8 @@ void printSweeps(const IndexedMesh& grid, const IndexedMesh& bunny, size_t sampl
     gridOptions.maxNormalRotationDeg = bunnyOptions.maxNormalRotationDeg = degrees;
     Outcome g = runLodkit(grid, gridOptions, samples);
     Outcome b = runLodkit(bunny, bunnyOptions, samples);
-    std::printf("| %.0f | %zu | %.4f | %zu | %.6f | %.4f |\n", degrees, g.faces, g.colourRms, b.faces, b.relativeRms,
-                b.colourRms);
+    std::printf("| %.0f | %zu | %.4f | %zu | %.6f | %.4f |\n", degrees, g.faces, g.colourRms, b.faces,
+                b.relativeRms, b.colourRms);
   }
 }
 
@@ -468,7 +481,8 @@ void printObjSweeps(const std::string& path, size_t samples) {
         SimplifyOptions options = base;
         options.attributeWeights[g] = alpha;
         char label[96];
-        std::snprintf(label, sizeof label, "%s alpha %.3g", attributeKindName(mesh.schema.groups[g].kind), alpha);
+        std::snprintf(label, sizeof label, "%s alpha %.3g", attributeKindName(mesh.schema.groups[g].kind),
+                      alpha);
         printDeviationsRow(label, simplifyAndMeasure(mesh, options, samples));
       }
     for (double weight : {10.0, 100.0, 1000.0}) {
@@ -499,29 +513,41 @@ int main(int argc, char** argv) {
   std::vector<std::string> sweepObjs;
   for (int i = 1; i < argc; ++i) {
     const std::string arg = argv[i];
-    if (arg == "--out" && i + 1 < argc) folder = argv[++i];
-    else if (arg == "--samples" && i + 1 < argc) samples = size_t(std::atof(argv[++i]));
-    else if (arg == "--data" && i + 1 < argc) data = argv[++i];
-    else if (arg == "--skip-curves") curves = false;
-    else if (arg == "--skip-sweeps") sweeps = false;
-    else if (arg == "--write-grid" && i + 1 < argc) gridObj = argv[++i];
-    else if (arg == "--sweep-obj" && i + 1 < argc) sweepObjs.push_back(argv[++i]);
-    else if (arg == "--only-obj-sweeps") curves = sweeps = tables = false;
-    else if (arg == "--only-sweeps") curves = tables = false;
-    else if (arg == "--boundary-weight" && i + 1 < argc) gBoundaryWeight = std::atof(argv[++i]);
-    else if (!arg.empty() && arg[0] != '-') imagePath = arg;
+    if (arg == "--out" && i + 1 < argc)
+      folder = argv[++i];
+    else if (arg == "--samples" && i + 1 < argc)
+      samples = size_t(std::atof(argv[++i]));
+    else if (arg == "--data" && i + 1 < argc)
+      data = argv[++i];
+    else if (arg == "--skip-curves")
+      curves = false;
+    else if (arg == "--skip-sweeps")
+      sweeps = false;
+    else if (arg == "--write-grid" && i + 1 < argc)
+      gridObj = argv[++i];
+    else if (arg == "--sweep-obj" && i + 1 < argc)
+      sweepObjs.push_back(argv[++i]);
+    else if (arg == "--only-obj-sweeps")
+      curves = sweeps = tables = false;
+    else if (arg == "--only-sweeps")
+      curves = tables = false;
+    else if (arg == "--boundary-weight" && i + 1 < argc)
+      gBoundaryWeight = std::atof(argv[++i]);
+    else if (!arg.empty() && arg[0] != '-')
+      imagePath = arg;
     else {
       std::fprintf(stderr,
                    "usage: paper_tables [IMAGE.png] [--out DIR] [--samples N] [--data DIR] [--skip-curves] "
-                   "[--skip-sweeps] [--write-grid FILE.obj] [--sweep-obj FILE.obj]... [--only-obj-sweeps] [--only-sweeps] [--boundary-weight W]\n");
+                   "[--skip-sweeps] [--write-grid FILE.obj] [--sweep-obj FILE.obj]... [--only-obj-sweeps] "
+                   "[--only-sweeps] [--boundary-weight W]\n");
       return 1;
     }
   }
   if (samples == 0) samples = 1;
   if (imagePath.empty()) imagePath = data + "/images/astronaut.png";
   const Image image = loadImage(imagePath);
-  std::printf("image: %s\nmeasure: %zu samples per direction, seed 1; boundaryWeight %g\n", image.description.c_str(),
-              samples, gBoundaryWeight);
+  std::printf("image: %s\nmeasure: %zu samples per direction, seed 1; boundaryWeight %g\n",
+              image.description.c_str(), samples, gBoundaryWeight);
 
   const IndexedMesh grid = colouredGrid(image, 200);
   for (const std::string& path : sweepObjs) printObjSweeps(path, samples);
@@ -536,7 +562,8 @@ int main(int argc, char** argv) {
       obj << line;
     }
     for (size_t f = 0; f < grid.indices.size(); f += 3)
-      obj << "f " << grid.indices[f] + 1 << ' ' << grid.indices[f + 1] + 1 << ' ' << grid.indices[f + 2] + 1 << '\n';
+      obj << "f " << grid.indices[f] + 1 << ' ' << grid.indices[f + 1] + 1 << ' ' << grid.indices[f + 2] + 1
+          << '\n';
     std::printf("wrote %s\n", gridObj.c_str());
     return obj ? 0 : 1;
   }
