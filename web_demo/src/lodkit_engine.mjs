@@ -7,6 +7,10 @@
 // says why and the page shows that instead of LODkit results — it never substitutes other numbers.
 
 const WORKER_CLIENT_URL = '/wasm/js/worker-client.mjs';
+// The compiled module the package's JS loads (wasm/js/instance.mjs imports ../dist/lodkit_wasm.mjs); a
+// build output, absent until the wasm package is built.
+const MODULE_URL = '/wasm/dist/lodkit_wasm.mjs';
+const HOW_TO_BUILD = 'Build the wasm package (see wasm/README.md); meshoptimizer runs alone until then.';
 
 // Shared arrays (the loaded model, see main.mjs) are shared with the worker as they are; others are
 // copied so that transferring them leaves the caller's arrays intact.
@@ -55,14 +59,15 @@ class LodkitEngine {
 
 // Resolves to { engine } or { engine: null, reason } (the text the page shows).
 export async function connectLodkit() {
+  const built = await fetch(MODULE_URL, { method: 'HEAD' }).then((response) => response.ok, () => false);
+  if (!built) return { engine: null, reason: `not built: ${MODULE_URL} is missing. ${HOW_TO_BUILD}` };
   let module;
   try {
     module = await import(WORKER_CLIENT_URL);
   } catch (error) {
     return {
       engine: null,
-      reason: `not built: ${WORKER_CLIENT_URL} could not be loaded (${error.message}). ` +
-        'Build the wasm package (see wasm/README.md); meshoptimizer runs alone until then.',
+      reason: `not built: ${WORKER_CLIENT_URL} could not be loaded (${error.message}). ${HOW_TO_BUILD}`,
     };
   }
   try {

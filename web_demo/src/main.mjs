@@ -50,12 +50,14 @@ function mark(what) {
 }
 
 function beginBusy(label) {
+  performance.mark(`lodkit-demo:${label}:start`); // visible in DevTools' performance panel
   const busy = { label, start: performance.now(), end: null };
   demo.busyWindows.push(busy);
   return busy;
 }
 
 function endBusy(busy) {
+  performance.mark(`lodkit-demo:${busy.label}:end`);
   busy.end = performance.now();
 }
 

@@ -113,7 +113,7 @@ function makeScene() {
 export class DualViewer {
   constructor(canvas) {
     this.canvas = canvas;
-    this.renderer = new THREE.WebGLRenderer({ canvas, antialias: true, preserveDrawingBuffer: true });
+    this.renderer = new THREE.WebGLRenderer({ canvas, antialias: true });
     this.renderer.setPixelRatio(Math.min(window.devicePixelRatio || 1, 1.5));
     this.renderer.setScissorTest(true);
     this.camera = new THREE.PerspectiveCamera(40, 1, 0.01, 1000);

@@ -21,7 +21,7 @@ const REPO_ROOT = path.resolve(path.dirname(fileURLToPath(import.meta.url)), '..
 const SHARED_DATA = path.resolve(REPO_ROOT, '../shared/data');
 const ENGINE_GLB = path.join(SHARED_DATA, 'gltf/2CylinderEngine.glb');
 const CHROMIUM = '/usr/bin/chromium';
-const WASM_CLIENT = path.join(REPO_ROOT, 'wasm/js/worker-client.mjs');
+const WASM_MODULE = path.join(REPO_ROOT, 'wasm/dist/lodkit_wasm.mjs');
 const LONG_TASK_LIMIT_MS = 100;
 // "Near target": meshoptimizer and LODkit both stop at or just under the target unless vetoes stall
 // them; 10 % (at least 16 triangles) leaves room for that on CAD models with many small parts.
@@ -33,7 +33,9 @@ const LAUNCH_ARGS = [
 ];
 
 // No time limits anywhere (playwright's default 30 s is turned off): the page finishes or reports an error.
-const NO_TIMEOUT = { timeout: 0 };
+// Polling every 250 ms rather than every animation frame (playwright's default), which would make the
+// page produce frames — main-thread work of the test's own — for the whole run.
+const NO_TIMEOUT = { timeout: 0, polling: 250 };
 
 async function waitForRun(page, previousRuns) {
   await page.waitForFunction(
@@ -114,14 +116,14 @@ test('browser demo end to end', { skip: !existsSync(CHROMIUM) && `no ${CHROMIUM}
   const initial = await waitForRun(page, 0);
   assert.equal(initial.phase, 'done', `the default model did not simplify: ${initial.messages.join('; ')}`);
 
-  const wasmBuilt = existsSync(WASM_CLIENT);
+  const wasmBuilt = existsSync(WASM_MODULE);
   const lodkitAvailable = await page.evaluate(() => window.lodkitDemo.lodkitAvailable);
   const engineStatus = await page.textContent('#engine-status');
   if (wasmBuilt) {
-    assert.ok(lodkitAvailable, `wasm/js exists but the page could not use it: ${engineStatus}`);
+    assert.ok(lodkitAvailable, `the wasm package is built but the page could not use it: ${engineStatus}`);
   } else {
     assert.match(engineStatus, /not built/, 'without the wasm package the page must say so visibly');
-    t.diagnostic(`LODkit wasm package not built (${WASM_CLIENT} missing): LODkit-side checks skipped`);
+    t.diagnostic(`LODkit wasm package not built (${WASM_MODULE} missing): LODkit-side checks skipped`);
   }
 
   let result = initial;
@@ -233,5 +235,20 @@ test('browser demo end to end', { skip: !existsSync(CHROMIUM) && `no ${CHROMIUM}
     assert.equal(again.phase, 'done');
     assert.ok(again.stats.meshopt.triangles > 0);
     assert.deepEqual(pageErrors, []);
+  });
+
+  await t.test('without the wasm module the page says so and meshoptimizer still runs', async () => {
+    const context = await browser.newContext({ viewport: { width: 1280, height: 900 } });
+    // As on a checkout where the wasm package was never built: its compiled module is not found.
+    await context.route('**/wasm/dist/**', (route) => route.fulfill({ status: 404, body: 'not built' }));
+    const bare = await context.newPage();
+    await bare.goto(url);
+    const run = await waitForRun(bare, 0);
+    assert.equal(run.phase, 'done');
+    assert.equal(await bare.evaluate(() => window.lodkitDemo.lodkitAvailable), false);
+    assert.match(await bare.textContent('#engine-status'), /not built: \/wasm\/dist\/lodkit_wasm\.mjs is missing/);
+    assert.match(run.stats.lodkit.unavailable, /not available/);
+    assertNearTarget('meshoptimizer alone', run.stats.meshopt.triangles, run.stats.targetTriangles);
+    await context.close();
   });
 });
