@@ -26,11 +26,13 @@ AttributeGroup makeAttributeGroup(AttributeKind kind, uint32_t width) {
 }
 
 float defaultAttributeWeight(AttributeKind kind) {
-  // Starting points from Hoppe 1999, section 7 (colour 0.1–1, normals 0.02); see the README for the
-  // measurements behind the values finally chosen.
+  // Hoppe 1999, section 7, starts from colour 0.1–1 and normals 0.02. Measured against meshoptimizer with
+  // our section-7 measure (bench/README.md, "defaults"): normals 0.01 improve fandisk and pirate in every
+  // figure and the bunny's geometry by 22 % (its normals lose 26 %); colour 0.03 cuts the coloured bunny's
+  // geometric error by 46 % for 2 % more colour error; UV error is flat from 0.005 to 1, so 0.1 stays.
   switch (kind) {
-    case AttributeKind::Normal: return 0.02f;
-    case AttributeKind::Color: return 0.1f;
+    case AttributeKind::Normal: return 0.01f;
+    case AttributeKind::Color: return 0.03f;
     case AttributeKind::Texcoord: return 0.1f;
     case AttributeKind::Tangent: return 0.01f;
     case AttributeKind::Weight: return 0.05f;
