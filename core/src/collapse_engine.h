@@ -85,6 +85,11 @@ struct SimplifyContext {
     std::vector<uint32_t> neighbours;
     std::vector<uint32_t> groupRepresentative;
     std::vector<uint32_t> edgesToRank;
+    struct FanFace {
+      uint32_t a, b;  // the face's vertices other than the collapsing one
+      Vec3 normal;    // unit normal after the collapse
+    };
+    std::vector<FanFace> fan;                       // fold-over check
   } scratch;
 
   size_t collapses = 0;

@@ -47,18 +47,23 @@ bool hasFaceWith(SimplifyContext& ctx, uint32_t vertex, uint32_t a, uint32_t b) 
 
 // Fold-over: every face that survives around v1 or v2 keeps its orientation within the threshold, and
 // keeps an area. A face counts as degenerate when twice its area falls below 1e-12 of its longest edge
-// squared — far below any sliver a renderer would still draw, but above roundoff.
+// squared — far below any sliver a renderer would still draw, but above roundoff. Two surviving faces that
+// will share an edge (v, x) must not end up folded onto each other either (normals more than ~154° apart),
+// which per-face rotation limits alone do not exclude.
 Veto checkSurvivingFaces(SimplifyContext& ctx, const Candidate& cand) {
   const Vec3 target = cand.origin + cand.offset;
   const double cosLimit = std::cos(ctx.options.maxNormalRotationDeg * 3.14159265358979323846 / 180.0);
+  constexpr double kFoldedCos = -0.9;
+  auto& fan = ctx.scratch.fan;
+  fan.clear();
   Veto veto = Veto::None;
   for (uint32_t vertex : {cand.v1, cand.v2}) {
     forEachCorner(ctx.conn, vertex, [&](uint32_t c) {
       if (veto != Veto::None) return;
       const uint32_t f = faceOf(c);
       if (f == cand.f1 || f == cand.f2) return;
-      const Vec3 a = positionOf(ctx, ctx.mesh->cornerVertex(nextCorner(c)));
-      const Vec3 b = positionOf(ctx, ctx.mesh->cornerVertex(prevCorner(c)));
+      const uint32_t ia = ctx.mesh->cornerVertex(nextCorner(c)), ib = ctx.mesh->cornerVertex(prevCorner(c));
+      const Vec3 a = positionOf(ctx, ia), b = positionOf(ctx, ib);
       const Vec3 old = positionOf(ctx, vertex);
       const Vec3 before = (a - old).cross(b - old);
       const Vec3 after = (a - target).cross(b - target);
@@ -69,9 +74,21 @@ Veto checkSurvivingFaces(SimplifyContext& ctx, const Candidate& cand) {
         return;
       }
       if (before.dot(after) < cosLimit * before.norm() * afterNorm) veto = Veto::FoldOver;
+      fan.push_back({ia, ib, after / afterNorm});
     });
   }
-  return veto;
+  if (veto != Veto::None) return veto;
+  // Pairs across the new edges (v, x): faces sharing an outer vertex x. Quadratic in the fan size, so
+  // skipped for very large fans (where a single collapse rarely folds two neighbours).
+  if (fan.size() > 64) return Veto::None;
+  for (size_t i = 0; i < fan.size(); ++i)
+    for (size_t j = i + 1; j < fan.size(); ++j) {
+      const auto& p = fan[i];
+      const auto& q = fan[j];
+      const bool adjacent = p.a == q.a || p.a == q.b || p.b == q.a || p.b == q.b;
+      if (adjacent && p.normal.dot(q.normal) < kFoldedCos) return Veto::FoldOver;
+    }
+  return Veto::None;
 }
 
 }  // namespace
