@@ -6,7 +6,8 @@
 //
 // Without --file it writes a torus knot of about --triangles triangles (normals, UVs) to a temporary
 // .glb with @gltf-transform/core. Software WebGL (SwiftShader) makes rendering slow here; the figures
-// that matter are the worker times and the long tasks inside the windows.
+// that matter are the worker times and the long tasks inside the windows. Polls every 500 ms (not every
+// animation frame) so that the driver does not make the page draw.
 
 import { existsSync, writeFileSync } from 'node:fs';
 import { tmpdir } from 'node:os';
@@ -56,11 +57,11 @@ try {
   const settled = (runs) => page.waitForFunction((r) => {
     const demo = window.lodkitDemo;
     return demo && (demo.phase === 'error' || (demo.runs > r && demo.phase === 'done' && demo.plot.status !== 'pending' && demo.plot.status !== 'running'));
-  }, runs, { timeout: 0 });
+  }, runs, { timeout: 0, polling: 500 });
   await settled(0);
   const loadStart = Date.now();
   await page.setInputFiles('#file-input', file);
-  await page.waitForFunction(() => window.lodkitDemo.phase === 'simplifying' || window.lodkitDemo.messages.length > 0, null, { timeout: 0 });
+  await page.waitForFunction(() => window.lodkitDemo.phase === 'simplifying' || window.lodkitDemo.messages.length > 0, null, { timeout: 0, polling: 500 });
   const loadSeconds = (Date.now() - loadStart) / 1000;
   await settled(1);
   const figures = await page.evaluate(() => {

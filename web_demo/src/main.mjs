@@ -167,7 +167,7 @@ async function runSide(side, target, wantHeat, wantMesh) {
   }
 }
 
-// Builds both panes' geometry, one pane per task so that neither blocks the page for long.
+// Builds both panes' geometry and swaps it in, each step its own task so that none blocks the page for long.
 async function showResults(model) {
   const scale = Math.max(...PANES.map((pane) => (results[pane] ? results[pane].stats.heat.max : 0)));
   $('heat-max').textContent = scale > 0 ? `${((100 * scale) / model.diagonal).toPrecision(3)} % of diagonal` : '—';
@@ -176,6 +176,7 @@ async function showResults(model) {
     if (!result) continue;
     await new Promise((resolve) => setTimeout(resolve, 0));
     const geometry = buildGeometry(result.mesh, model.flat.layout);
+    await new Promise((resolve) => setTimeout(resolve, 0));
     viewer.setPane(pane, geometry, makeSurfaceMaterial(model.flat.materials, model.flat.layout),
       heatColors(result.stats.heat.heat, scale));
     $(`overlay-${pane}`).textContent = `${result.stats.triangles.toLocaleString('en-US')} triangles`;
