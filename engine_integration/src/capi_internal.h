@@ -99,6 +99,17 @@ inline lodkit_result succeed(lodkit_context* context) {
   return LODKIT_OK;
 }
 
+// The integer a caller stored in an enum field. C lets a caller store any int there, and loading a value
+// outside the enumerators as the C++ enum type is undefined behaviour, so every enum field coming from a
+// caller is read through this (and checked) before it is used as an enum.
+template <typename Enum>
+int rawValue(const Enum& field) {
+  static_assert(sizeof(Enum) == sizeof(int), "lodkit.h enums are int-sized");
+  int value;
+  std::memcpy(&value, &field, sizeof(value));
+  return value;
+}
+
 // Reads the struct_size a caller wrote, for structs that start with it: 0 for a NULL pointer.
 template <typename T>
 size_t declaredSize(const T* value) {

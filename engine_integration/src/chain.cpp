@@ -124,10 +124,11 @@ lodkit_result readOptions(lodkit_context* context, const lodkit_chain_options* g
                 given->struct_size, kChainOptionsFirstSize);
   }
   readVersionedStruct(*given, options);
-  if (options->target_kind != LODKIT_TARGET_RATIO && options->target_kind != LODKIT_TARGET_TRIANGLES &&
-      options->target_kind != LODKIT_TARGET_ERROR) {
+  int targetKind = rawValue(options->target_kind);
+  if (targetKind != LODKIT_TARGET_RATIO && targetKind != LODKIT_TARGET_TRIANGLES &&
+      targetKind != LODKIT_TARGET_ERROR) {
     return fail(context, LODKIT_ERROR_INVALID_ARGUMENT,
-                "options->target_kind = %d is not a lodkit_target_kind", int(options->target_kind));
+                "options->target_kind = %d is not a lodkit_target_kind", targetKind);
   }
   if (options->target_count > kMaxTargets) {
     return fail(context, LODKIT_ERROR_INVALID_ARGUMENT, "options->target_count = %u, at most %u",
@@ -151,14 +152,15 @@ lodkit_result readOptions(lodkit_context* context, const lodkit_chain_options* g
     return fail(context, LODKIT_ERROR_INVALID_ARGUMENT, "options->max_error = %g, expected >= 0",
                 options->max_error);
   }
-  if (options->metric != LODKIT_METRIC_HOPPE99 && options->metric != LODKIT_METRIC_GH97 &&
-      options->metric != LODKIT_METRIC_GH98) {
+  int metric = rawValue(options->metric);
+  if (metric != LODKIT_METRIC_HOPPE99 && metric != LODKIT_METRIC_GH97 && metric != LODKIT_METRIC_GH98) {
     return fail(context, LODKIT_ERROR_INVALID_ARGUMENT, "options->metric = %d is not a lodkit_metric",
-                int(options->metric));
+                metric);
   }
-  if (options->placement != LODKIT_PLACEMENT_OPTIMAL && options->placement != LODKIT_PLACEMENT_ENDPOINTS) {
+  int placement = rawValue(options->placement);
+  if (placement != LODKIT_PLACEMENT_OPTIMAL && placement != LODKIT_PLACEMENT_ENDPOINTS) {
     return fail(context, LODKIT_ERROR_INVALID_ARGUMENT, "options->placement = %d is not a lodkit_placement",
-                int(options->placement));
+                placement);
   }
   if (!(options->weld_epsilon >= 0.0) || !std::isfinite(options->weld_epsilon)) {
     return fail(context, LODKIT_ERROR_INVALID_ARGUMENT,
@@ -401,9 +403,10 @@ lodkit_result lodkit_chain_copy_indices(const lodkit_chain* chain, uint32_t leve
     return fail(chain->context, LODKIT_ERROR_SIZE_MISMATCH,
                 "lodkit_chain_copy_indices: capacity %zu < level %u's %zu indices", capacity, level, count);
   }
-  if (index_type == LODKIT_INDEX_UINT32) {
+  int indexType = lodkit::capi::rawValue(index_type);
+  if (indexType == LODKIT_INDEX_UINT32) {
     if (count > 0) std::memcpy(destination, stored->indices.data(), count * sizeof(uint32_t));
-  } else if (index_type == LODKIT_INDEX_UINT16) {
+  } else if (indexType == LODKIT_INDEX_UINT16) {
     if (stored->vertexCount > 65535) {
       return fail(chain->context, LODKIT_ERROR_UNSUPPORTED,
                   "lodkit_chain_copy_indices: level %u has %zu vertices, too many for 16-bit indices", level,
@@ -413,7 +416,7 @@ lodkit_result lodkit_chain_copy_indices(const lodkit_chain* chain, uint32_t leve
     for (size_t i = 0; i < count; ++i) narrow[i] = uint16_t(stored->indices[i]);
   } else {
     return fail(chain->context, LODKIT_ERROR_INVALID_ARGUMENT,
-                "lodkit_chain_copy_indices: index_type = %d is not a lodkit_index_type", int(index_type));
+                "lodkit_chain_copy_indices: index_type = %d is not a lodkit_index_type", indexType);
   }
   return succeed(chain->context);
 }
@@ -458,12 +461,17 @@ lodkit_result lodkit_chain_copy_stream(const lodkit_chain* chain, uint32_t level
     return fail(context, LODKIT_ERROR_INVALID_ARGUMENT, "lodkit_chain_copy_stream: destination is NULL");
   const ChainLevel* stored = levelOf(chain, level, "lodkit_chain_copy_stream");
   if (stored == nullptr) return LODKIT_ERROR_INDEX_OUT_OF_RANGE;
-  const char* name = lodkit::capi::semanticName(destination->semantic);
-  size_t size = lodkit::capi::componentSize(destination->component_type);
+  const char* name = lodkit::capi::semanticName(lodkit::capi::rawValue(destination->semantic));
+  size_t size = lodkit::capi::componentSize(lodkit::capi::rawValue(destination->component_type));
   if (size == 0) {
     return fail(context, LODKIT_ERROR_INVALID_ARGUMENT,
                 "lodkit_chain_copy_stream: component_type = %d is not a lodkit_component_type",
-                int(destination->component_type));
+                lodkit::capi::rawValue(destination->component_type));
+  }
+  if (std::strcmp(name, "unknown") == 0) {
+    return fail(context, LODKIT_ERROR_INVALID_ARGUMENT,
+                "lodkit_chain_copy_stream: semantic = %d is not a lodkit_semantic",
+                lodkit::capi::rawValue(destination->semantic));
   }
   uint32_t available = 0;
   const StreamLayout* layout = nullptr;

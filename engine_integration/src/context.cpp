@@ -83,7 +83,7 @@ const char* lodkit_version_string(void) {
 }
 
 const char* lodkit_result_name(lodkit_result result) {
-  switch (result) {
+  switch (lodkit::capi::rawValue(result)) {
     case LODKIT_OK:
       return "ok";
     case LODKIT_ERROR_INVALID_ARGUMENT:

@@ -77,17 +77,17 @@ const unsigned char* vertexBytes(const lodkit_vertex_stream& stream, size_t vert
 
 lodkit_result checkStream(lodkit_context* context, const lodkit_mesh_desc& mesh, size_t s) {
   const lodkit_vertex_stream& stream = mesh.streams[s];
-  const char* name = semanticName(stream.semantic);
-  ComponentRange range = allowedComponents(stream.semantic);
-  if (range.highest == 0) {
+  const char* name = semanticName(rawValue(stream.semantic));
+  if (std::strcmp(name, "unknown") == 0) {
     return fail(context, LODKIT_ERROR_INVALID_ARGUMENT,
-                "mesh->streams[%zu].semantic = %d is not a lodkit_semantic", s, int(stream.semantic));
+                "mesh->streams[%zu].semantic = %d is not a lodkit_semantic", s, rawValue(stream.semantic));
   }
-  size_t size = componentSize(stream.component_type);
+  ComponentRange range = allowedComponents(stream.semantic);
+  size_t size = componentSize(rawValue(stream.component_type));
   if (size == 0) {
     return fail(context, LODKIT_ERROR_INVALID_ARGUMENT,
                 "mesh->streams[%zu] (%s_%u): component_type = %d is not a lodkit_component_type", s, name,
-                stream.set_index, int(stream.component_type));
+                stream.set_index, rawValue(stream.component_type));
   }
   if (stream.semantic == LODKIT_SEMANTIC_POSITION && stream.component_type != LODKIT_COMPONENT_FLOAT32) {
     return fail(context, LODKIT_ERROR_INVALID_ARGUMENT, "mesh->streams[%zu] (POSITION) must be FLOAT32", s);
@@ -128,9 +128,10 @@ lodkit_result readIndices(lodkit_context* context, const lodkit_mesh_desc& mesh,
     return fail(context, LODKIT_ERROR_SIZE_MISMATCH, "mesh->index_count = %zu is not a multiple of 3",
                 mesh.index_count);
   }
-  if (mesh.index_type != LODKIT_INDEX_UINT16 && mesh.index_type != LODKIT_INDEX_UINT32) {
+  int indexType = rawValue(mesh.index_type);
+  if (indexType != LODKIT_INDEX_UINT16 && indexType != LODKIT_INDEX_UINT32) {
     return fail(context, LODKIT_ERROR_INVALID_ARGUMENT, "mesh->index_type = %d is not a lodkit_index_type",
-                int(mesh.index_type));
+                indexType);
   }
   input->indices.resize(mesh.index_count);
   for (size_t i = 0; i < mesh.index_count; ++i) {

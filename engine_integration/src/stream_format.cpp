@@ -28,7 +28,7 @@ long roundClamped(float value, float low, float high) {
 
 }  // namespace
 
-size_t componentSize(lodkit_component_type type) {
+size_t componentSize(int type) {
   switch (type) {
     case LODKIT_COMPONENT_FLOAT32:
       return 4;
@@ -44,7 +44,7 @@ size_t componentSize(lodkit_component_type type) {
   return 0;
 }
 
-const char* semanticName(lodkit_semantic semantic) {
+const char* semanticName(int semantic) {
   switch (semantic) {
     case LODKIT_SEMANTIC_POSITION:
       return "POSITION";

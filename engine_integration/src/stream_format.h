@@ -8,11 +8,11 @@
 
 namespace lodkit::capi {
 
-// Bytes per component; 0 for a value outside lodkit_component_type.
-size_t componentSize(lodkit_component_type type);
+// Bytes per component of a lodkit_component_type value (rawValue of the field); 0 outside the enum.
+size_t componentSize(int type);
 
-// The name a message uses for a semantic ("TEXCOORD"); "unknown" outside lodkit_semantic.
-const char* semanticName(lodkit_semantic semantic);
+// The name a message uses for a lodkit_semantic value ("TEXCOORD"); "unknown" outside the enum.
+const char* semanticName(int semantic);
 
 // Reads count components of the given type starting at source (any alignment) into floats, applying the
 // normalization of lodkit.h (UNORM8 = value / 255, SNORM8 = max(value / 127, -1), ...).

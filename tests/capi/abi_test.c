@@ -251,6 +251,13 @@ static void testChain(void) {
     CHECK(lodkit_chain_level_info(chain, 3, &info) == LODKIT_ERROR_INDEX_OUT_OF_RANGE);
     CHECK(strstr(lodkit_last_error(context), "level 3") != NULL);
   }
+  {
+    /* C may pass any int as an enum argument */
+    unsigned short indices[3 * TRIANGLES];
+    CHECK(lodkit_chain_copy_indices(chain, 0, (lodkit_index_type)3, indices, 3 * TRIANGLES) ==
+          LODKIT_ERROR_INVALID_ARGUMENT);
+    CHECK(strstr(lodkit_last_error(context), "index_type = 3") != NULL);
+  }
   lodkit_chain_destroy(chain);
   CHECK(counter.outstanding == 1);
   lodkit_context_destroy(context);

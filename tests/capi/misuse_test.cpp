@@ -13,6 +13,14 @@
 
 namespace {
 
+// Stores an int into an enum field the way a C caller can: C++ may not even form an enum value outside
+// its enumerators' range (static_cast would be undefined), so the bytes are written directly.
+template <typename Enum>
+void storeRaw(Enum* field, int value) {
+  static_assert(sizeof(Enum) == sizeof(int), "lodkit.h enums are int-sized");
+  std::memcpy(field, &value, sizeof(value));
+}
+
 const float kNaN = std::numeric_limits<float>::quiet_NaN();
 const float kInfinity = std::numeric_limits<float>::infinity();
 
@@ -141,12 +149,12 @@ TEST_CASE("chain: zero and tiny strides, bad component counts and types, duplica
   CHECK(generateFails(&halfPositions.mesh, nullptr, LODKIT_ERROR_INVALID_ARGUMENT).find("FLOAT32") !=
         std::string::npos);
   Square unknownType;
-  unknownType.streams[1].component_type = static_cast<lodkit_component_type>(77);
+  storeRaw(&unknownType.streams[1].component_type, 77);
   CHECK(
       generateFails(&unknownType.mesh, nullptr, LODKIT_ERROR_INVALID_ARGUMENT).find("component_type = 77") !=
       std::string::npos);
   Square unknownSemantic;
-  unknownSemantic.streams[1].semantic = static_cast<lodkit_semantic>(-3);
+  storeRaw(&unknownSemantic.streams[1].semantic, -3);
   CHECK(generateFails(&unknownSemantic.mesh, nullptr, LODKIT_ERROR_INVALID_ARGUMENT).find("semantic = -3") !=
         std::string::npos);
   Square twice;
@@ -175,7 +183,7 @@ TEST_CASE("chain: indices out of range, a count not divisible by 3, a bad index 
   CHECK(generateFails(&notTriangles.mesh, nullptr, LODKIT_ERROR_SIZE_MISMATCH) ==
         "mesh->index_count = 5 is not a multiple of 3");
   Square badType;
-  badType.mesh.index_type = static_cast<lodkit_index_type>(5);
+  storeRaw(&badType.mesh.index_type, 5);
   CHECK(generateFails(&badType.mesh, nullptr, LODKIT_ERROR_INVALID_ARGUMENT).find("index_type = 5") !=
         std::string::npos);
 }
@@ -258,7 +266,7 @@ TEST_CASE("chain: options out of range") {
   CHECK(generateFails(&square.mesh, &options, LODKIT_ERROR_INVALID_ARGUMENT).find("max_error = nan") !=
         std::string::npos);
   lodkit_chain_options_init(&options);
-  options.metric = static_cast<lodkit_metric>(9);
+  storeRaw(&options.metric, 9);
   CHECK(generateFails(&square.mesh, &options, LODKIT_ERROR_INVALID_ARGUMENT).find("metric = 9") !=
         std::string::npos);
   lodkit_chain_options_init(&options);
@@ -289,12 +297,16 @@ TEST_CASE("chain getters: wrong level, short buffers, unknown streams, 16-bit ov
   CHECK(indices[0] == 77);
   CHECK(lodkit_chain_copy_indices(chain, 0, LODKIT_INDEX_UINT32, nullptr, 6) ==
         LODKIT_ERROR_INVALID_ARGUMENT);
-  CHECK(lodkit_chain_copy_indices(chain, 0, static_cast<lodkit_index_type>(3), indices, 6) ==
-        LODKIT_ERROR_INVALID_ARGUMENT);
+  // An unknown index_type argument is tested from C (abi_test.c): C++ cannot pass one without undefined
+  // behaviour.
   float values[4 * 3];
   lodkit_output_stream texcoord = {LODKIT_SEMANTIC_TEXCOORD, 0, LODKIT_COMPONENT_FLOAT32, 2, values, 8};
   CHECK(lodkit_chain_copy_stream(chain, 0, &texcoord) == LODKIT_ERROR_INDEX_OUT_OF_RANGE);
   CHECK(context.message() == "lodkit_chain_copy_stream: the input has no TEXCOORD_0 stream");
+  lodkit_output_stream unknownSemantic = {LODKIT_SEMANTIC_NORMAL, 0, LODKIT_COMPONENT_FLOAT32, 3, values, 12};
+  storeRaw(&unknownSemantic.semantic, 40);
+  CHECK(lodkit_chain_copy_stream(chain, 0, &unknownSemantic) == LODKIT_ERROR_INVALID_ARGUMENT);
+  CHECK(context.message() == "lodkit_chain_copy_stream: semantic = 40 is not a lodkit_semantic");
   lodkit_output_stream wide = {LODKIT_SEMANTIC_NORMAL, 0, LODKIT_COMPONENT_FLOAT32, 4, values, 16};
   CHECK(lodkit_chain_copy_stream(chain, 0, &wide) == LODKIT_ERROR_INVALID_ARGUMENT);
   lodkit_output_stream narrowStride = {LODKIT_SEMANTIC_POSITION, 0, LODKIT_COMPONENT_FLOAT32, 3, values, 4};
