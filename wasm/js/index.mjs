@@ -12,10 +12,12 @@ export { LodkitWorker } from './worker-client.mjs';
 
 let instance = null;
 let loadOptions = {};
+let latestLoad = 0; // loads may finish out of order: only the latest one started becomes `instance`
 
 function startLoading() {
+  const load = ++latestLoad;
   const loading = loadInstance(loadOptions).then((loaded) => {
-    instance = loaded;
+    if (load === latestLoad) instance = loaded;
   });
   // Callers who never await `ready` must not see an unhandled rejection; those who do still get it.
   loading.catch(() => {});
