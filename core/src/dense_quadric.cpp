@@ -114,7 +114,7 @@ void reduceDenseQuadric(const double* q, uint32_t m, GeometricQuadric* reduced) 
   VecD bs(m);
   for (uint32_t j = 0; j < m; ++j) bs[j] = b[3 + j];
   const Eigen::LDLT<MatS> s = factorS(a, m);
-  const auto sInvRt = s.solve(MatS(r.transpose()));
+  const MatS sInvRt = s.solve(MatS(r.transpose()));
   const VecD sInvBs = s.solve(bs);
   reduced->A += a.topLeftCorner(3, 3) - r * sInvRt;
   reduced->b += Vec3(b[0], b[1], b[2]) - r * sInvBs;

@@ -247,10 +247,15 @@ SimplifyResult simplify(WedgeMesh* mesh, const SimplifyOptions& options) {
     return result;
   }
   result.initialFaces = result.finalFaces = mesh->faceCount();
+  const size_t target = targetFaceCount(options, mesh->faceCount());
+  if (target >= mesh->faceCount()) {  // nothing to collapse: skip building quadrics and ranking
+    result.status = checkOptions(*mesh, options);
+    return result;
+  }
   SimplifyContext ctx;
   result.status = prepareSimplification(mesh, options, &ctx);
   if (!result.status.ok() || mesh->faceCount() == 0) return result;
-  result.stopReason = collapseUntilTarget(ctx, targetFaceCount(options, mesh->faceCount()));
+  result.stopReason = collapseUntilTarget(ctx, target);
   finishSimplification(&ctx);
 
   result.finalFaces = mesh->faceCount();
