@@ -113,8 +113,8 @@ void applyCollapse(SimplifyContext& ctx, const Candidate& cand) {
   if (cand.keptEndpoint == kNone) {
     for (uint32_t g = 0; g < s.groupCount; ++g) {
       if (!s.groupSurvives[g]) continue;
-      float* raw = &mesh.wedgeAttributes[size_t(representative[g]) * m];
-      const double* scaled = &s.groupAttributes[size_t(g) * m];
+      float* raw = mesh.wedgeAttributes.data() + size_t(representative[g]) * m;
+      const double* scaled = s.groupAttributes.data() + size_t(g) * m;
       for (uint32_t j = 0; j < m; ++j) raw[j] = float(scaled[j] / ctx.rules.scale[j]);
     }
   }

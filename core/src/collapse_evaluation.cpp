@@ -201,7 +201,7 @@ double placeAttributesAndCost(SimplifyContext& ctx, const Candidate& cand, const
       if ((kept == cand.v1) != bool(s.localFromV1[i])) continue;
       const uint32_t g = s.localGroup[i];
       if (s.groupHasKept[g]) return -1.0;  // two wedges of the kept vertex would merge
-      scaledAttributes(ctx, s.localWedges[i], &s.groupAttributes[size_t(g) * m]);
+      scaledAttributes(ctx, s.localWedges[i], s.groupAttributes.data() + size_t(g) * m);
       s.groupHasKept[g] = 1;
     }
     for (uint32_t g = 0; g < s.groupCount; ++g)
@@ -211,7 +211,7 @@ double placeAttributesAndCost(SimplifyContext& ctx, const Candidate& cand, const
   for (uint32_t g = 0; g < s.groupCount; ++g) {
     if (!s.groupSurvives[g]) continue;
     const double* q = &s.groupQuadrics[size_t(g) * size];
-    double* attributes = &s.groupAttributes[size_t(g) * m];
+    double* attributes = s.groupAttributes.data() + size_t(g) * m;
     if (kept == kNone) {
       const bool solved = ctx.dense ? solveDenseAttributes(q, m, x, attributes) : solveAttributes(q, m, x, attributes);
       if (!solved) {  // no area behind this wedge: keep the attributes of its first member

@@ -32,7 +32,7 @@ GeometricQuadric edgeQuadric(const SimplifyContext& ctx, uint32_t c, const Vec3&
 
 void scaledAttributes(const SimplifyContext& ctx, uint32_t wedge, double* out) {
   const uint32_t m = ctx.rules.m;
-  const float* raw = &ctx.mesh->wedgeAttributes[size_t(wedge) * m];
+  const float* raw = ctx.mesh->wedgeAttributes.data() + size_t(wedge) * m;
   for (uint32_t j = 0; j < m; ++j) out[j] = double(raw[j]) * ctx.rules.scale[j];
 }
 

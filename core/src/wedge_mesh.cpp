@@ -215,10 +215,14 @@ Status buildWedgeMesh(const IndexedMeshView& in, const WeldOptions& weld, WedgeM
     return a.corner < b.corner;
   });
   std::vector<uint32_t> cornerGroup(keys.size());
-  std::vector<uint32_t> groupClass;
+  std::vector<uint32_t> groupClass, groupSource;  // source: the lowest input vertex used by the group's corners
   for (size_t i = 0; i < keys.size(); ++i) {
-    if (i == 0 || keys[i].attributeClass != keys[i - 1].attributeClass || keys[i].material != keys[i - 1].material)
+    const uint32_t inputVertex = in.indices[3 * size_t(keptFaces[keys[i].corner / 3]) + keys[i].corner % 3];
+    if (i == 0 || keys[i].attributeClass != keys[i - 1].attributeClass || keys[i].material != keys[i - 1].material) {
       groupClass.push_back(keys[i].attributeClass);
+      groupSource.push_back(inputVertex);
+    }
+    groupSource.back() = std::min(groupSource.back(), inputVertex);
     cornerGroup[keys[i].corner] = uint32_t(groupClass.size() - 1);
   }
 
@@ -230,7 +234,7 @@ Status buildWedgeMesh(const IndexedMeshView& in, const WeldOptions& weld, WedgeM
   for (size_t corner = 0; corner < keys.size(); ++corner) {
     const uint32_t group = cornerGroup[corner];
     if (groupWedge[group] == kUnused) {
-      const uint32_t source = groupClass[group];
+      const uint32_t source = groupSource[group];
       const uint32_t weldedVertex = welded[source];
       if (vertexId[weldedVertex] == kUnused) {
         vertexId[weldedVertex] = uint32_t(mesh->vertexLocked.size());
