@@ -9,7 +9,7 @@
 #include <limits>
 #include <vector>
 
-#include "off_reader.h"
+#include "mesh_files.h"
 #include "sampling.h"
 #include "shared_data.h"
 
@@ -181,7 +181,7 @@ TEST_CASE("BVH queries agree exactly with brute force on the bunny") {
   const std::string path = lodkit::test::sharedData("meshes/bunny00.off");
   if (path.empty()) return;
   IndexedMesh bunny;
-  REQUIRE(lodkit::test::readOff(path, &bunny));
+  REQUIRE(lodkit::test::readOffFile(path, &bunny));
   const size_t faceCount = bunny.indices.size() / 3;
   TriangleBvh bvh;
   buildTriangleBvh(bunny.positions.data(), bunny.indices.data(), faceCount, &bvh);

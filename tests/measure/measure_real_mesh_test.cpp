@@ -5,7 +5,7 @@
 #include <vector>
 
 #include "lodkit/measure.h"
-#include "off_reader.h"
+#include "mesh_files.h"
 #include "shared_data.h"
 #include "test_meshes.h"
 
@@ -16,7 +16,7 @@ TEST_CASE("bunny displaced along its normals by delta measures about delta, neve
   const std::string path = lodkit::test::sharedData("meshes/bunny00.off");
   if (path.empty()) return;
   IndexedMesh bunny;
-  REQUIRE(lodkit::test::readOff(path, &bunny));
+  REQUIRE(lodkit::test::readOffFile(path, &bunny));
   REQUIRE(bunny.indices.size() / 3 == 75408);
 
   MeasureOptions options;
@@ -63,7 +63,7 @@ TEST_CASE("reordering faces and vertices of the bunny changes nothing but the la
   const std::string path = lodkit::test::sharedData("meshes/bunny00.off");
   if (path.empty()) return;
   IndexedMesh bunny;
-  REQUIRE(lodkit::test::readOff(path, &bunny));
+  REQUIRE(lodkit::test::readOffFile(path, &bunny));
 
   // Reverse the vertex order and rotate every face's corners (keeping orientation).
   IndexedMesh reordered = bunny;
@@ -86,7 +86,7 @@ TEST_CASE("swapping the meshes gives the same figures within sampling noise") {
   const std::string path = lodkit::test::sharedData("meshes/bunny00.off");
   if (path.empty()) return;
   IndexedMesh bunny;
-  REQUIRE(lodkit::test::readOff(path, &bunny));
+  REQUIRE(lodkit::test::readOffFile(path, &bunny));
 
   // Each vertex moved along its normal by its own amount in [0, 2δ) (a fixed pseudo-random sequence),
   // so the two one-sided distributions differ and neither is trivial.

@@ -22,7 +22,7 @@
 #include <vector>
 
 #include "lodkit/measure.h"
-#include "off_reader.h"
+#include "mesh_files.h"
 #include "test_meshes.h"
 
 namespace {
@@ -96,7 +96,7 @@ int main(int argc, char** argv) {
   const size_t samples = argc > 3 ? std::strtoull(argv[3], nullptr, 10) : 1000000;
   const int runs = argc > 4 ? std::atoi(argv[4]) : 3;
   lodkit::IndexedMesh coarse;
-  if (!lodkit::test::readOff(path, &coarse)) {
+  if (!lodkit::test::readOffFile(path, &coarse)) {
     std::fprintf(stderr, "cannot read %s\n", path.c_str());
     return 1;
   }
