@@ -11,6 +11,7 @@
 #include "host.h"
 #include "lodkit/asset.h"
 #include "lodkit/pipeline.h"
+#include "lodkit/report_json.h"
 #include "lodkit/resources.h"
 #include "lodkit/writers.h"
 #include "options_json.h"
@@ -114,27 +115,11 @@ Status readLodOptions(const json& object, LodOptions* options, std::string* name
   return Status::success();
 }
 
-json levelToJson(const LevelReport& report, size_t level) {
-  return {{"level", level},
-          {"triangles", report.triangles},
-          {"vertices", report.vertices},
-          {"targetRatio", report.targetRatio},
-          {"errorBound", report.errorBound},
-          {"simplifierError", report.simplifierError},
-          {"rmsError", report.rmsError},
-          {"maxError", report.maxError},
-          {"relativeRmsError", report.relativeRmsError},
-          {"acmrBefore", report.acmrBefore},
-          {"acmrAfter", report.acmrAfter},
-          {"seconds", report.seconds},
-          {"screenCoverage", report.screenCoverage}};
-}
-
 json lodsToJson(const Asset& asset, const std::vector<MeshLods>& lods) {
   json meshes = json::array();
   for (const MeshLods& chain : lods) {
     json levels = json::array();
-    for (size_t level = 0; level < chain.reports.size(); ++level) levels.push_back(levelToJson(chain.reports[level], level));
+    for (size_t level = 0; level < chain.reports.size(); ++level) levels.push_back(levelReportJson(chain.reports[level], level));
     const std::string name = chain.mesh >= 0 && size_t(chain.mesh) < asset.meshes.size() ? asset.meshes[chain.mesh].name : "";
     meshes.push_back({{"mesh", chain.mesh},
                       {"name", name},
