@@ -2,6 +2,7 @@
 find_library(MESHOPTIMIZER_LIBRARY meshoptimizer REQUIRED)
 
 add_executable(simplify_bench simplify_bench.cpp)
+target_include_directories(simplify_bench PRIVATE ${CMAKE_SOURCE_DIR}/tests/support)
 target_link_libraries(simplify_bench PRIVATE lodkit_core ${MESHOPTIMIZER_LIBRARY})
 
 # Hoppe 1999 Tables 2 and 3, Figures 9/10 and the weight / fold-over sweeps (bench/README.md).

@@ -1,10 +1,11 @@
 // simplify_bench — throughput and peak memory of LODkit's simplifier next to Debian's meshoptimizer 0.18
 // meshopt_simplify (geometry only) on the same input in the same run (issue 2). A program, not a test.
 //
-//   build/native/bench/simplify_bench [--runs N] [--ratio R]
+//   build/native/bench/simplify_bench [--runs N] [--ratio R] [--size S] [--mesh FILE.off|.obj]...
 //
-// Inputs (generated, so it runs on a fresh clone): a 2-million-triangle planar grid with a smooth colour
-// field, and a closed bumpy sphere of 1.2 million triangles with normals. Each measurement runs in a
+// Inputs: generated ones, so it runs on a fresh clone — a 2-million-triangle planar grid with a smooth
+// colour field and a closed bumpy sphere of 1.2 million triangles with normals (--size S scales both
+// linearly, S = 0 leaves them out) — and any real meshes given with --mesh (their OBJ attributes kept). Each measurement runs in a
 // forked child so its peak resident memory is its own: bytes per input triangle = (peak RSS − RSS before
 // the call) / input triangles, covering the wedge mesh, the simplifier's working set and the output (the
 // caller's input arrays are excluded). Times are medians of --runs runs (default 3); ratios compare
@@ -25,6 +26,7 @@
 #include <vector>
 
 #include "lodkit/simplify.h"
+#include "mesh_files.h"
 
 using namespace lodkit;
 
@@ -85,6 +87,19 @@ Mesh bumpySphere(int stacks, int slices) {
   return mesh;
 }
 
+// A real mesh through the test readers (OFF, or OBJ with its colours / UVs / normals).
+bool readMeshFile(const std::string& path, Mesh* mesh) {
+  IndexedMesh read;
+  const bool obj = path.size() > 4 && path.compare(path.size() - 4, 4, ".obj") == 0;
+  if (!(obj ? test::readObjFile(path, &read) : test::readOffFile(path, &read))) return false;
+  mesh->name = path.substr(path.find_last_of('/') + 1);
+  mesh->positions = std::move(read.positions);
+  mesh->attributes = std::move(read.attributes);
+  mesh->indices = std::move(read.indices);
+  mesh->schema = read.schema;
+  return true;
+}
+
 long residentBytes() {
   long pages = 0, resident = 0;
   std::ifstream("/proc/self/statm") >> pages >> resident;
@@ -95,6 +110,7 @@ struct Sample {
   double seconds = 0;
   double bytesPerTriangle = 0;
   size_t faces = 0;
+  double evaluationsPerCollapse = 0;  // LODkit only
 };
 
 enum class Contender { Meshopt, LodkitMemory, LodkitMemoryless };
@@ -132,6 +148,7 @@ Sample runIsolated(const Mesh& mesh, Contender who, double ratio) {
       IndexedMesh out;
       toIndexedMesh(wedges, &out);
       sample.faces = result.finalFaces;
+      sample.evaluationsPerCollapse = double(result.evaluations) / double(std::max<size_t>(1, result.collapses));
     }
     sample.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     rusage usage;
@@ -159,22 +176,41 @@ Sample median(const Mesh& mesh, Contender who, double ratio, int runs) {
 
 int main(int argc, char** argv) {
   int runs = 3;
-  double ratio = 0.1;
+  double ratio = 0.1, size = 1.0;
+  std::vector<Mesh> meshes;
   for (int i = 1; i + 1 < argc; i += 2) {
     if (!std::strcmp(argv[i], "--runs")) runs = std::max(1, std::atoi(argv[i + 1]));
     else if (!std::strcmp(argv[i], "--ratio")) ratio = std::atof(argv[i + 1]);
+    else if (!std::strcmp(argv[i], "--size")) size = std::max(0.0, std::atof(argv[i + 1]));
+    else if (!std::strcmp(argv[i], "--mesh")) {
+      Mesh mesh;
+      if (!readMeshFile(argv[i + 1], &mesh)) {
+        std::fprintf(stderr, "simplify_bench: cannot read %s\n", argv[i + 1]);
+        return 1;
+      }
+      meshes.push_back(std::move(mesh));
+    } else {
+      std::fprintf(stderr, "simplify_bench: unknown option %s\n", argv[i]);
+      return 1;
+    }
+  }
+  if (size > 0.0) {
+    meshes.insert(meshes.begin(), bumpySphere(std::max(4, int(700 * size)), std::max(4, int(858 * size))));
+    meshes.insert(meshes.begin(), colourGrid(std::max(3, int(1001 * size))));
   }
   std::printf("simplify_bench: median of %d runs, target %.0f %% of the faces, one core\n\n", runs, 100 * ratio);
-  std::printf("| mesh | simplifier | faces in → out | M input tri/s | ratio to meshopt_simplify | peak B/input tri |\n");
-  std::printf("|---|---|---|---|---|---|\n");
-  for (const Mesh& mesh : {colourGrid(1001), bumpySphere(700, 858)}) {
+  std::printf("| mesh | simplifier | faces in → out | M input tri/s | ratio to meshopt_simplify | peak B/input tri | "
+              "evaluations / collapse |\n");
+  std::printf("|---|---|---|---|---|---|---|\n");
+  for (const Mesh& mesh : meshes) {
     const Sample meshopt = median(mesh, Contender::Meshopt, ratio, runs);
     const Sample memory = median(mesh, Contender::LodkitMemory, ratio, runs);
     const Sample memoryless = median(mesh, Contender::LodkitMemoryless, ratio, runs);
     const double input = double(mesh.faces());
     auto row = [&](const char* who, const Sample& s) {
-      std::printf("| %s | %s | %zu → %zu | %.3f | %.3f | %.0f |\n", mesh.name.c_str(), who, mesh.faces(), s.faces,
-                  input / s.seconds / 1e6, meshopt.seconds / s.seconds, s.bytesPerTriangle);
+      std::printf("| %s | %s | %zu → %zu | %.3f | %.3f | %.0f | %s |\n", mesh.name.c_str(), who, mesh.faces(), s.faces,
+                  input / s.seconds / 1e6, meshopt.seconds / s.seconds, s.bytesPerTriangle,
+                  s.evaluationsPerCollapse > 0 ? std::to_string(s.evaluationsPerCollapse).substr(0, 4).c_str() : "—");
     };
     row("meshopt_simplify 0.18 (geometry only)", meshopt);
     row("LODkit hoppe99 + volume (memory-based)", memory);

@@ -1,4 +1,6 @@
 // Applying a collapse (v1, v2) → v to the mesh, and keeping the heap in step with it.
+#include <algorithm>
+
 #include "collapse_engine.h"
 
 namespace lodkit::detail {
@@ -32,7 +34,9 @@ DyingFace describeDyingFace(const SimplifyContext& ctx, uint32_t f, uint32_t v1,
   return dying;
 }
 
-// The two faces' outer neighbours across (v1, apex) and (v2, apex) become twins of each other.
+// The two faces' outer neighbours across (v1, apex) and (v2, apex) become twins of each other. The merged
+// edge keeps the larger of the two old keys under its new canonical half-edge (both are lower bounds of
+// its cost with memory-based quadrics, see collapse_engine.h); with neither in the heap it is ranked anew.
 void stitchTwins(SimplifyContext& ctx, const DyingFace& dying) {
   Connectivity& conn = ctx.conn;
   auto liveTwin = [&](uint32_t h) {
@@ -42,6 +46,13 @@ void stitchTwins(SimplifyContext& ctx, const DyingFace& dying) {
   const uint32_t t1 = liveTwin(dying.side1), t2 = liveTwin(dying.side2);
   if (t1 != kBoundary) conn.opposite[t1] = t2;
   if (t2 != kBoundary) conn.opposite[t2] = t1;
+  if (t1 == kBoundary || t2 == kBoundary) return;
+  const uint32_t canonical = std::min(t1, t2), other = std::max(t1, t2);
+  if (!ctx.heap.contains(other)) return;
+  const double key = ctx.heap.contains(canonical) ? std::max(ctx.heap.costOf(canonical), ctx.heap.costOf(other))
+                                                  : ctx.heap.costOf(other);
+  ctx.heap.remove(other);
+  ctx.heap.set(canonical, key);
 }
 
 bool touchesBoundary(const Connectivity& conn, uint32_t c) {
@@ -80,11 +91,20 @@ void chooseRepresentatives(SimplifyContext& ctx, const Candidate& cand, std::vec
 
 void rankCandidate(SimplifyContext& ctx, uint32_t halfEdge) {
   Candidate candidate;
-  if (evaluateCandidate(ctx, halfEdge, &candidate) != Veto::None) {
-    ctx.heap.remove(halfEdge);
+  const Veto veto = evaluateCandidate(ctx, halfEdge, &candidate);
+  if (veto != Veto::None) {
+    dropVetoed(ctx, candidate, veto);
     return;
   }
   ctx.heap.set(halfEdge, candidate.cost);
+}
+
+void dropVetoed(SimplifyContext& ctx, const Candidate& candidate, Veto veto) {
+  countVeto(ctx, veto);
+  ctx.heap.remove(candidate.halfEdge);
+  if (veto == Veto::NonManifold || veto == Veto::Locked) return;  // permanent: no collapse lifts them
+  for (uint32_t v : {candidate.v1, candidate.v2})
+    if (v != kNone) ctx.conn.vertexFlags[v] |= kVertexVetoed;
 }
 
 void applyCollapse(SimplifyContext& ctx, const Candidate& cand) {
@@ -168,37 +188,29 @@ void applyCollapse(SimplifyContext& ctx, const Candidate& cand) {
   ctx.lastError = cand.error;
   if (cand.error > ctx.worstError) ctx.worstError = cand.error;
 
-  // 6. Heap: every edge at v is re-ranked; edges around v's neighbours that had been vetoed get another
-  //    chance, since moving v may have lifted their veto. (Their costs are refreshed lazily when popped.)
+  // 6. Heap (collapse_engine.h): memory-based, edges at v keep their keys, lower bounds re-evaluated
+  //    when they reach the top; memoryless, they are re-evaluated now. Edges at v that are not in the heap
+  //    (new or vetoed) are ranked now, and so are the vetoed edges around v's neighbours, since moving v
+  //    may have lifted their veto.
   const uint32_t round = ++s.round;
-  const uint32_t mark = ++s.vertexMark;
-  std::vector<uint32_t>& neighbours = s.neighbours;
-  neighbours.clear();
-  s.vertexStamp[v1] = mark;
-  forEachCorner(conn, v1, [&](uint32_t c) {
-    for (uint32_t u : {mesh.cornerVertex(nextCorner(c)), mesh.cornerVertex(prevCorner(c))})
-      if (s.vertexStamp[u] != mark) {
-        s.vertexStamp[u] = mark;
-        neighbours.push_back(u);
-      }
-  });
-  std::vector<uint32_t>& edges = s.edgesToRank;
-  edges.clear();
-  auto collectEdges = [&](uint32_t vertex, bool always) {
+  auto collectEdges = [&](uint32_t vertex, bool all) {
+    conn.vertexFlags[vertex] &= uint8_t(~kVertexVetoed);
     forEachCorner(conn, vertex, [&](uint32_t c) {
       for (uint32_t h : {c, prevCorner(c)}) {
         const uint32_t canonical = canonicalHalfEdge(conn, h);
-        if (canonical == kNone) continue;
-        if (isTwin(conn.opposite[h])) ctx.heap.remove(canonical == h ? conn.opposite[h] : h);
-        if (s.cornerStamp[canonical] == round) continue;
+        if (canonical == kNone || s.cornerStamp[canonical] == round) continue;
         s.cornerStamp[canonical] = round;
-        if (always || !ctx.heap.contains(canonical)) edges.push_back(canonical);
+        if (all || !ctx.heap.contains(canonical)) s.edgesToRank.push_back(canonical);
       }
     });
   };
-  collectEdges(v1, true);
-  for (uint32_t neighbour : neighbours) collectEdges(neighbour, false);
-  for (uint32_t edge : edges) rankCandidate(ctx, edge);
+  s.edgesToRank.clear();
+  collectEdges(v1, ctx.options.memoryless);
+  forEachCorner(conn, v1, [&](uint32_t c) {
+    for (uint32_t u : {mesh.cornerVertex(nextCorner(c)), mesh.cornerVertex(prevCorner(c))})
+      if (conn.vertexFlags[u] & kVertexVetoed) collectEdges(u, false);
+  });
+  for (uint32_t edge : s.edgesToRank) rankCandidate(ctx, edge);
 }
 
 void countVeto(SimplifyContext& ctx, Veto veto) {

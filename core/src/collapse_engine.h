@@ -2,8 +2,14 @@
 //
 // A candidate collapse is a canonical half-edge (the lower-numbered corner of a twin pair, or a boundary
 // half-edge). Its cost is the minimum of the vertex quadric of equation 4 over the unified wedges;
-// candidates wait in an indexed heap ordered by that cost and are re-evaluated when popped (memoryless
-// quadrics go stale as neighbours collapse), then passed through the veto predicates, then applied.
+// candidates wait in an indexed heap ordered by that cost, then pass the veto predicates, then apply.
+//
+// Memory-based, keys are lazy: a collapse does not re-evaluate the edges around the new vertex, it leaves
+// their old keys in the heap and every candidate is re-evaluated when it reaches the top, filed again if
+// it got dearer. An old key is a lower bound there (the vertex quadric only gains terms:
+// min (Q₁+Q₂+Q_u) ≥ min (Q₂+Q_u)), so the order is that of eager re-evaluation at a fraction of the
+// evaluations. Memoryless costs move both ways and a stale key misorders collapses (cow at 2 %: +60 %
+// rms), so there the edges around the new vertex are re-evaluated at once.
 #pragma once
 
 #include <cstdint>
@@ -93,6 +99,7 @@ struct SimplifyContext {
   } scratch;
 
   size_t collapses = 0;
+  size_t evaluations = 0;
   double lastError = 0.0, worstError = 0.0;
   RejectionCounts rejected;
 };
@@ -132,6 +139,10 @@ void applyCollapse(SimplifyContext& ctx, const Candidate& candidate);
 
 // (Re-)evaluates a canonical half-edge and files it in the heap (or removes it when vetoed).
 void rankCandidate(SimplifyContext& ctx, uint32_t halfEdge);
+
+// Takes a vetoed candidate out of the heap; a veto that a nearby collapse may lift marks its endpoints
+// so the next collapse next to them ranks it again.
+void dropVetoed(SimplifyContext& ctx, const Candidate& candidate, Veto veto);
 
 // The canonical half-edge of corner c's edge, or kNone for a non-manifold edge.
 inline uint32_t canonicalHalfEdge(const Connectivity& conn, uint32_t c) {

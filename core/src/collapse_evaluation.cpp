@@ -246,6 +246,7 @@ Veto evaluateCandidate(SimplifyContext& ctx, uint32_t halfEdge, Candidate* cand)
   const Connectivity& conn = ctx.conn;
   *cand = Candidate{};
   cand->halfEdge = halfEdge;
+  ++ctx.evaluations;
   const uint32_t twin = conn.opposite[halfEdge];
   if (twin == kNonManifold) return Veto::NonManifold;
   cand->v1 = ctx.mesh->cornerVertex(halfEdge);

@@ -28,6 +28,7 @@ enum VertexFlag : uint8_t {
   kVertexComplex = 2,   // non-manifold (several fans, or on a non-manifold edge): never collapsed
   kVertexLocked = 4,    // never moves
   kVertexDead = 8,      // removed by a collapse
+  kVertexVetoed = 16,   // an edge here left the heap on a veto that a nearby collapse may lift
 };
 
 struct Connectivity {

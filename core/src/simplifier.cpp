@@ -131,7 +131,7 @@ void rankAllCollapses(SimplifyContext& ctx) {
     if (canonicalHalfEdge(ctx.conn, c) != c) continue;
     const Veto veto = evaluateCandidate(ctx, c, &candidate);
     if (veto == Veto::None) ctx.heap.set(c, candidate.cost);
-    else countVeto(ctx, veto);
+    else dropVetoed(ctx, candidate, veto);
   }
 }
 
@@ -154,23 +154,22 @@ StopReason collapseUntilTarget(SimplifyContext& ctx, size_t target) {
     const double key = ctx.heap.topCost();
     const Veto staticVeto = evaluateCandidate(ctx, h, &cand);
     if (staticVeto != Veto::None) {
-      countVeto(ctx, staticVeto);
-      ctx.heap.remove(h);
+      dropVetoed(ctx, cand, staticVeto);
       continue;
     }
     if (cand.cost > key) {  // stale and now dearer: file it again, and carry on if it is still the cheapest
       ctx.heap.set(h, cand.cost);
       if (ctx.heap.topId() != h) continue;
     }
-    if (cand.error > ctx.options.maxError) {
+    if (cand.error > ctx.options.maxError) {  // out for now; a nearby collapse ranks it again
       ctx.heap.remove(h);
+      for (uint32_t v : {cand.v1, cand.v2}) ctx.conn.vertexFlags[v] |= kVertexVetoed;
       overErrorBound = true;
       continue;
     }
     const Veto veto = checkVetoes(ctx, cand);
     if (veto != Veto::None) {
-      countVeto(ctx, veto);
-      ctx.heap.remove(h);
+      dropVetoed(ctx, cand, veto);
       continue;
     }
     applyCollapse(ctx, cand);
@@ -260,6 +259,7 @@ SimplifyResult simplify(WedgeMesh* mesh, const SimplifyOptions& options) {
 
   result.finalFaces = mesh->faceCount();
   result.collapses = ctx.collapses;
+  result.evaluations = ctx.evaluations;
   result.finalError = ctx.lastError;
   result.maxError = ctx.worstError;
   result.scale = ctx.scale;

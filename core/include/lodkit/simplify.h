@@ -90,6 +90,7 @@ struct SimplifyResult {
   size_t initialFaces = 0;
   size_t finalFaces = 0;
   size_t collapses = 0;
+  size_t evaluations = 0;   // candidate collapses evaluated (the main cost: about evaluations / collapses per collapse)
   double finalError = 0.0;  // error of the last collapse performed (relative, see maxError)
   double maxError = 0.0;    // largest error of any collapse performed (relative)
   double scale = 1.0;       // the mesh's largest bounding-box extent: relative × scale = absolute
