@@ -2,6 +2,7 @@
 #include <algorithm>
 
 #include "collapse_engine.h"
+#include "dense_quadric.h"
 
 namespace lodkit::detail {
 namespace {
@@ -87,6 +88,23 @@ void chooseRepresentatives(SimplifyContext& ctx, const Candidate& cand, std::vec
   }
 }
 
+// Memory-based: the quadric of every unified wedge that loses all its faces, reduced over its attributes,
+// joins the geometric part of the first surviving wedge (collapse_engine.h, evaluateCandidate), so the
+// new vertex remembers the faces and border edges that wedge accumulated.
+void inheritVanishingQuadrics(SimplifyContext& ctx, const std::vector<uint32_t>& representative) {
+  const auto& s = ctx.scratch;
+  uint32_t heir = kNone;
+  for (uint32_t g = 0; g < s.groupCount && heir == kNone; ++g)
+    if (s.groupSurvives[g]) heir = representative[g];
+  if (heir == kNone) return;
+  GeometricQuadric vanished;
+  for (uint32_t g = 0; g < s.groupCount; ++g)
+    if (!s.groupSurvives[g]) reduceGroupQuadric(ctx, &ctx.wedgeQuadrics[size_t(representative[g]) * ctx.quadricSize], &vanished);
+  double* into = &ctx.wedgeQuadrics[size_t(heir) * ctx.quadricSize];
+  if (ctx.dense) addDenseGeometric(into, ctx.rules.m, vanished);
+  else addGeometricToQuadric(into, vanished);
+}
+
 }  // namespace
 
 void rankCandidate(SimplifyContext& ctx, uint32_t halfEdge) {
@@ -130,6 +148,7 @@ void applyCollapse(SimplifyContext& ctx, const Candidate& cand) {
       for (uint32_t k = 0; k < size; ++k) into[k] += from[k];
     }
   }
+  if (!ctx.options.memoryless) inheritVanishingQuadrics(ctx, representative);
   if (cand.keptEndpoint == kNone) {
     for (uint32_t g = 0; g < s.groupCount; ++g) {
       if (!s.groupSurvives[g]) continue;

@@ -116,6 +116,11 @@ bool isSharp(const SimplifyContext& ctx, uint32_t c);
 // The edge quadric of section 5 for the half-edge of corner c in its face, in the frame of `origin`.
 GeometricQuadric edgeQuadric(const SimplifyContext& ctx, uint32_t c, const Vec3& origin);
 
+// Adds to `reduced` a wedge or group quadric minimized over its attributes (the position error left when
+// the attributes are free): A − BBᵀ/α, b − Be/α, c − eᵀe/α for the sparse metric, the Schur complement
+// for the dense one.
+void reduceGroupQuadric(const SimplifyContext& ctx, const double* q, GeometricQuadric* reduced);
+
 // Scaled attributes of a wedge.
 void scaledAttributes(const SimplifyContext& ctx, uint32_t wedge, double* out);
 
@@ -129,6 +134,14 @@ void fillWedgeQuadrics(SimplifyContext& ctx);
 // Evaluates the collapse of a canonical half-edge: unifies wedges (Figure 5), assembles the variable-size
 // vertex quadric (equation 4), places the vertex (placement.h) and its wedges' attributes. Returns a
 // veto when the collapse is impossible whatever the placement (non-manifold, locked).
+//
+// A wedge whose faces all die (v2's only wedge when v2 has just f1 and f2, e.g. a border vertex of
+// valence 3) leaves no attributes to place. Memory-based, its quadric still holds the original faces and
+// border edges it accumulated, so it stays in the position's cost with its attributes free, and its
+// reduced quadric passes to a surviving wedge (applyCollapse) — dropping it let border vertices wander
+// inwards at no cost (mesh_with_border lost 30 % of its area at 100 faces). Memoryless, the dying faces
+// count through the surviving endpoint's corners and the border edges are summed per half-edge, so
+// nothing is lost.
 Veto evaluateCandidate(SimplifyContext& ctx, uint32_t halfEdge, Candidate* candidate);
 
 // The veto predicates, applied to the candidate evaluated last. Pure: they change nothing but ring purges.

@@ -242,6 +242,11 @@ double groupArea(const SimplifyContext& ctx) {
 
 }  // namespace
 
+void reduceGroupQuadric(const SimplifyContext& ctx, const double* q, GeometricQuadric* reduced) {
+  if (ctx.dense) reduceDenseQuadric(q, ctx.rules.m, reduced);
+  else reduceQuadric(q, ctx.rules.m, ctx.rules.inCost.data(), reduced);
+}
+
 Veto evaluateCandidate(SimplifyContext& ctx, uint32_t halfEdge, Candidate* cand) {
   const Connectivity& conn = ctx.conn;
   *cand = Candidate{};
@@ -262,15 +267,14 @@ Veto evaluateCandidate(SimplifyContext& ctx, uint32_t halfEdge, Candidate* cand)
   cand->origin = 0.5 * (p1 + p2);
   gatherWedges(ctx, *cand);
   unifyWedges(ctx, *cand);
-  GeometricQuadric reduced;
-  assembleGroupQuadrics(ctx, *cand, &reduced);
-  const GeometricQuadric edges = reduced;  // edge quadrics only, so far
-  for (uint32_t g = 0; g < ctx.scratch.groupCount; ++g) {
-    if (!ctx.scratch.groupSurvives[g]) continue;
-    const double* q = &ctx.scratch.groupQuadrics[size_t(g) * ctx.quadricSize];
-    if (ctx.dense) reduceDenseQuadric(q, ctx.rules.m, &reduced);
-    else reduceQuadric(q, ctx.rules.m, ctx.rules.inCost.data(), &reduced);
-  }
+  GeometricQuadric edges;  // memoryless: the edge quadrics; memory-based: the vanishing wedges
+  assembleGroupQuadrics(ctx, *cand, &edges);
+  if (!ctx.options.memoryless)
+    for (uint32_t g = 0; g < ctx.scratch.groupCount; ++g)
+      if (!ctx.scratch.groupSurvives[g]) reduceGroupQuadric(ctx, &ctx.scratch.groupQuadrics[size_t(g) * ctx.quadricSize], &edges);
+  GeometricQuadric reduced = edges;
+  for (uint32_t g = 0; g < ctx.scratch.groupCount; ++g)
+    if (ctx.scratch.groupSurvives[g]) reduceGroupQuadric(ctx, &ctx.scratch.groupQuadrics[size_t(g) * ctx.quadricSize], &reduced);
 
   const Vec3 x1 = p1 - cand->origin, x2 = p2 - cand->origin;
   const bool endpoints = ctx.options.placement == Placement::Endpoints;

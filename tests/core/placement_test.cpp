@@ -84,29 +84,38 @@ TEST_CASE("without volume preservation the same collapses shrink the sphere") {
   CHECK(std::fabs(enclosedVolume(kept) - volume) < std::fabs(enclosedVolume(free) - volume));
 }
 
-TEST_CASE("a boundary keeps its shape") {
-  test::OwnedMesh grid = test::makeGrid(16, 0, [](float, float, float*) {});
-  WedgeMesh mesh = build(grid);
-  SimplifyOptions options;
-  options.targetFaces = 24;
-  const SimplifyResult result = simplify(&mesh, options);
-  REQUIRE(result.status.ok());
-  CHECK(result.finalFaces <= 24);
-  double area = 0.0;
-  for (size_t f = 0; f < mesh.faceCount(); ++f) {
-    const double* a = &mesh.positions[3 * size_t(mesh.cornerVertex(3 * f))];
-    const double* b = &mesh.positions[3 * size_t(mesh.cornerVertex(3 * f + 1))];
-    const double* c = &mesh.positions[3 * size_t(mesh.cornerVertex(3 * f + 2))];
-    area += 0.5 * ((b[0] - a[0]) * (c[1] - a[1]) - (b[1] - a[1]) * (c[0] - a[0]));
-  }
-  CHECK(area == doctest::Approx(1.0).epsilon(1e-9));  // the unit square, still exactly covered
-  for (size_t v = 0; v < mesh.vertexCount(); ++v) {
-    const double x = mesh.positions[3 * v], y = mesh.positions[3 * v + 1];
-    CHECK(x >= -1e-12);
-    CHECK(x <= 1 + 1e-12);
-    CHECK(y >= -1e-12);
-    CHECK(y <= 1 + 1e-12);
-  }
+// Memory-based too: a border vertex with only the two dying faces keeps its accumulated quadric in the
+// cost (collapse_engine.h); before that fix the memory-based grid lost its corners.
+TEST_CASE("a boundary keeps its shape, memoryless and memory-based, with every metric") {
+  const test::OwnedMesh grid = test::makeGrid(16, 0, [](float, float, float*) {});
+  for (bool memoryless : {true, false})
+    for (Metric metric : {Metric::Hoppe99, Metric::GH98, Metric::GH97}) {
+      CAPTURE(memoryless);
+      CAPTURE(int(metric));
+      WedgeMesh mesh = build(grid);
+      SimplifyOptions options;
+      options.targetFaces = 24;
+      options.memoryless = memoryless;
+      options.metric = metric;
+      const SimplifyResult result = simplify(&mesh, options);
+      REQUIRE(result.status.ok());
+      CHECK(result.finalFaces <= 24);
+      double area = 0.0;
+      for (size_t f = 0; f < mesh.faceCount(); ++f) {
+        const double* a = &mesh.positions[3 * size_t(mesh.cornerVertex(3 * f))];
+        const double* b = &mesh.positions[3 * size_t(mesh.cornerVertex(3 * f + 1))];
+        const double* c = &mesh.positions[3 * size_t(mesh.cornerVertex(3 * f + 2))];
+        area += 0.5 * ((b[0] - a[0]) * (c[1] - a[1]) - (b[1] - a[1]) * (c[0] - a[0]));
+      }
+      CHECK(area == doctest::Approx(1.0).epsilon(1e-9));  // the unit square, still exactly covered
+      for (size_t v = 0; v < mesh.vertexCount(); ++v) {
+        const double x = mesh.positions[3 * v], y = mesh.positions[3 * v + 1];
+        CHECK(x >= -1e-12);
+        CHECK(x <= 1 + 1e-12);
+        CHECK(y >= -1e-12);
+        CHECK(y <= 1 + 1e-12);
+      }
+    }
 }
 
 TEST_CASE("two runs are bit-identical") {
