@@ -12,6 +12,8 @@
 #include <cmath>
 #include <cstring>
 
+#include "meshopt_filters.h"
+
 namespace lodkit {
 namespace {
 
@@ -170,6 +172,8 @@ Status decodeMeshoptView(const std::string& file, const std::string& pointer, co
   } else if (mode == "TRIANGLES" || mode == "INDICES") {
     if (stride != 2 && stride != 4) return gltfError(file, ext + "/byteStride", "must be 2 or 4 for indices");
     if (mode == "TRIANGLES" && count % 3 != 0) return gltfError(file, ext + "/count", "not a multiple of 3");
+    if (filter != "NONE")
+      return gltfError(file, ext + "/filter", "must be NONE for " + mode + " (filters apply to ATTRIBUTES)");
     result = mode == "TRIANGLES" ? meshopt_decodeIndexBuffer(out->data(), size_t(count), size_t(stride),
                                                              compressed, size_t(length))
                                  : meshopt_decodeIndexSequence(out->data(), size_t(count), size_t(stride),
@@ -179,15 +183,17 @@ Status decodeMeshoptView(const std::string& file, const std::string& pointer, co
   }
   if (result != 0)
     return gltfError(file, ext, "meshopt decoding failed (code " + std::to_string(result) + ")");
+  // The filters are ours (meshopt_filters.h), not meshopt_decodeFilter*: its native SSE path rounds
+  // differently from its WASM path, and native must decode the same bits as WASM.
   if (filter == "OCTAHEDRAL") {
-    if (stride != 4 && stride != 8) return gltfError(file, ext + "/byteStride", "OCTAHEDRAL needs 4 or 8");
-    meshopt_decodeFilterOct(out->data(), size_t(count), size_t(stride));
+    if (!decodeOctahedralFilter(out->data(), size_t(count), size_t(stride)))
+      return gltfError(file, ext + "/byteStride", "OCTAHEDRAL needs 4 or 8");
   } else if (filter == "QUATERNION") {
-    if (stride != 8) return gltfError(file, ext + "/byteStride", "QUATERNION needs 8");
-    meshopt_decodeFilterQuat(out->data(), size_t(count), size_t(stride));
+    if (!decodeQuaternionFilter(out->data(), size_t(count), size_t(stride)))
+      return gltfError(file, ext + "/byteStride", "QUATERNION needs 8");
   } else if (filter == "EXPONENTIAL") {
-    if (stride % 4 != 0) return gltfError(file, ext + "/byteStride", "EXPONENTIAL needs a multiple of 4");
-    meshopt_decodeFilterExp(out->data(), size_t(count), size_t(stride));
+    if (!decodeExponentialFilter(out->data(), size_t(count), size_t(stride)))
+      return gltfError(file, ext + "/byteStride", "EXPONENTIAL needs a multiple of 4");
   } else if (filter != "NONE") {
     return gltfError(file, ext + "/filter", "unknown filter '" + filter + "'");
   }
