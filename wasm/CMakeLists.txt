@@ -13,6 +13,15 @@ set(LODKIT_WASM_EXPORTS
   _lodkitWasmResultSourceVertex _lodkitWasmResultSourceVertexCount _lodkitWasmResultBytes
   _lodkitWasmResultByteCount _lodkitWasmResultFree)
 
+# -msimd128 (WebAssembly SIMD): measured against the scalar build in wasm/README.md ("SIMD"). It only
+# reaches clang's auto-vectorizer and meshoptimizer's SIMD bitstream decoders (integer, same bytes):
+# the core builds Eigen with EIGEN_DONT_VECTORIZE, and vectorized IEEE + - * / give the same bits as
+# scalar ones under -ffp-contract=off, so the outputs stay equal to native.
+option(LODKIT_WASM_SIMD "Build the WebAssembly module with -msimd128" OFF)
+# Where the ES module goes. A second build (e.g. build/wasm-simd for the comparison) names its own
+# folder so it does not replace the package's module.
+set(LODKIT_WASM_DIST_DIR ${CMAKE_CURRENT_SOURCE_DIR}/dist CACHE PATH "Folder of the built lodkit_wasm.mjs")
+
 # The error measure and the glTF pipeline are bound when their modules exist.
 set(LODKIT_WASM_LIBS lodkit_core)
 if(EXISTS ${CMAKE_SOURCE_DIR}/core/include/lodkit/measure.h)
@@ -60,9 +69,21 @@ function(lodkit_wasm_common target)
   target_compile_definitions(${target} PRIVATE JSON_NOEXCEPTION)
 endfunction()
 
+if(EMSCRIPTEN AND LODKIT_WASM_SIMD)
+  foreach(target lodkit_core lodkit_pipeline)
+    if(TARGET ${target})
+      target_compile_options(${target} PRIVATE -msimd128)
+    endif()
+  endforeach()
+endif()
+
 if(EMSCRIPTEN)
   add_executable(lodkit_wasm ${LODKIT_WASM_COMMON_SOURCES} ${CMAKE_CURRENT_SOURCE_DIR}/src/host_emscripten.cpp)
   lodkit_wasm_common(lodkit_wasm)
+  if(LODKIT_WASM_SIMD)
+    target_compile_options(lodkit_wasm PRIVATE -msimd128)
+    target_link_options(lodkit_wasm PRIVATE -msimd128)
+  endif()
   list(JOIN LODKIT_WASM_EXPORTS "," exports)
   # Memory: grows on demand up to 2 GB. 2 GB rather than 4 GB keeps every pointer below 2^31, so the JS
   # side can use them as plain (signed) numbers. The memory is imported, so a caller may pass a smaller
@@ -80,8 +101,8 @@ if(EMSCRIPTEN)
   # The package and the web demo load wasm/dist/lodkit_wasm.mjs: the glue wrapped as an ES module.
   add_custom_command(TARGET lodkit_wasm POST_BUILD
     COMMAND ${CMAKE_COMMAND} -DINPUT=$<TARGET_FILE:lodkit_wasm>
-            -DOUTPUT=${CMAKE_CURRENT_SOURCE_DIR}/dist/lodkit_wasm.mjs -P ${CMAKE_CURRENT_SOURCE_DIR}/cmake/make_esm.cmake
-    COMMENT "wasm: writing wasm/dist/lodkit_wasm.mjs")
+            -DOUTPUT=${LODKIT_WASM_DIST_DIR}/lodkit_wasm.mjs -P ${CMAKE_CURRENT_SOURCE_DIR}/cmake/make_esm.cmake
+    COMMENT "wasm: writing ${LODKIT_WASM_DIST_DIR}/lodkit_wasm.mjs")
 elseif(LODKIT_BUILD_TESTS)
   add_executable(lodkit_wasm_reference ${LODKIT_WASM_COMMON_SOURCES}
     ${CMAKE_CURRENT_SOURCE_DIR}/test/native/host_native.cpp

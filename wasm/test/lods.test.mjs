@@ -43,15 +43,12 @@ async function validate(glb, name) {
   assert.equal(report.issues.numErrors, 0, `${name}: gltf-validator errors:\n${errors.join('\n')}`);
 }
 
-// The pirate's normals are EXT_meshopt_compression octahedral-filtered. Natively Debian's
-// libmeshoptimizer decodes them on its SSE path, which scales by _mm_rsqrt_ps (an approximation whose
-// last bits depend on the CPU) and rounds with cvtps; its scalar and WebAssembly paths use an exact
-// square root. Some decoded normals differ by one unit, which shifts later collapses slightly.
-const MESHOPT_FILTER_TODO = 'native meshoptimizer decodes octahedral normals with the approximate _mm_rsqrt_ps, WASM with an exact sqrt';
-
+// The pirate's normals are EXT_meshopt_compression octahedral-filtered. The pipeline decodes the filters
+// with its own exact scalar code (pipeline/src/meshopt_filters.h), not libmeshoptimizer's, whose native
+// SSE path rounds differently from its WASM path: so this is a plain byte-equality test as well.
 const ASSETS = [
   { file: 'gltf/BoxTextured.glb', options: { levels: [1, 0.5] }, todo: NATIVE_VECTORIZES_EIGEN },
-  { file: 'gltf/pirate-meshopt-compressed.glb', options: { levels: [1, 0.5, 0.25] }, todo: MESHOPT_FILTER_TODO },
+  { file: 'gltf/pirate-meshopt-compressed.glb', options: { levels: [1, 0.5, 0.25] } },
   { file: 'gltf/2CylinderEngine.glb', options: { levels: [1, 0.25], measureSamples: 20000 }, todo: NATIVE_VECTORIZES_EIGEN },
   { file: 'gltf/2CylinderEngine.glb', options: { errors: [0.002], layout: 'shared-vertices', measureSamples: 20000 }, todo: NATIVE_VECTORIZES_EIGEN },
 ];
