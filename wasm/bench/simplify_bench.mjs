@@ -20,12 +20,10 @@
 // does the same, so both get the same numbers: the core's defaults per kind, as our call reports them
 // (report.attributeWeights, one α per group, repeated for each float of the group).
 
-import { performance } from 'node:perf_hooks';
-
 import * as lodkit from '../js/index.mjs';
 import { MeshoptSimplifier } from 'meshoptimizer';
-import { readObj, readOff, sharedFile, withNormalsAndColors } from '../test/meshes.mjs';
 import { referenceHelper, runReference } from '../test/reference.mjs';
+import { DEFAULT_MESHES, loadMesh, median, timed } from './bench_support.mjs';
 
 function parseArguments(argv) {
   const options = { ratio: 0.1, runs: 3, samples: 200000, meshes: [] };
@@ -35,30 +33,8 @@ function parseArguments(argv) {
     else if (argv[i] === '--samples') options.samples = Number(argv[++i]);
     else options.meshes.push(argv[i]);
   }
-  if (options.meshes.length === 0) options.meshes = ['bunny00.off', 'armadillo.off', 'fandisk.off', 'cow.off', 'pirate.obj'];
+  if (options.meshes.length === 0) options.meshes = DEFAULT_MESHES;
   return options;
-}
-
-function loadMesh(name) {
-  const file = sharedFile(`meshes/${name}`);
-  if (file === null) return null;
-  return name.endsWith('.obj') ? readObj(file) : withNormalsAndColors(readOff(file));
-}
-
-function median(values) {
-  const sorted = [...values].sort((a, b) => a - b);
-  return sorted[Math.floor(sorted.length / 2)];
-}
-
-function timed(runs, fn) {
-  let result = null;
-  const seconds = [];
-  for (let run = 0; run < runs; ++run) {
-    const started = performance.now();
-    result = fn();
-    seconds.push((performance.now() - started) / 1000);
-  }
-  return { result, seconds: median(seconds) };
 }
 
 function perFloatWeights(layout, groupWeights) {
