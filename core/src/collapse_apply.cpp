@@ -56,21 +56,6 @@ void stitchTwins(SimplifyContext& ctx, const DyingFace& dying) {
   ctx.heap.set(canonical, key);
 }
 
-bool touchesBoundary(const Connectivity& conn, uint32_t c) {
-  return conn.opposite[c] == kBoundary || conn.opposite[prevCorner(c)] == kBoundary;
-}
-
-void refreshVertexFlags(SimplifyContext& ctx, uint32_t v) {
-  uint8_t& flags = ctx.conn.vertexFlags[v];
-  bool boundary = false, any = false;
-  forEachCorner(ctx.conn, v, [&](uint32_t c) {
-    any = true;
-    boundary |= touchesBoundary(ctx.conn, c);
-  });
-  flags = uint8_t((flags & ~kVertexBoundary) | (boundary ? kVertexBoundary : 0));
-  if (!any) flags |= kVertexDead;
-}
-
 // Each unified wedge is represented by one of its members: the kept endpoint's wedge when a position is
 // kept (so its attributes and source vertex stay exactly), else the lowest-numbered member.
 void chooseRepresentatives(SimplifyContext& ctx, const Candidate& cand, std::vector<uint32_t>* representative) {
@@ -196,9 +181,9 @@ void applyCollapse(SimplifyContext& ctx, const Candidate& cand) {
   conn.vertexFlags[v1] |= conn.vertexFlags[v2] & kVertexLocked;
   mesh.vertexLocked[v1] |= mesh.vertexLocked[v2];
   conn.vertexFlags[v2] = kVertexDead;
-  refreshVertexFlags(ctx, v1);
+  refreshVertexFlags(mesh, conn, v1);
   for (const DyingFace* dying : {&dying1, &dying2})
-    if (dying->apex != kNone) refreshVertexFlags(ctx, dying->apex);
+    if (dying->apex != kNone) refreshVertexFlags(mesh, conn, dying->apex);
 
   // 5. Cached face frames of the faces that changed (memoryless sparse quadrics).
   if (ctx.options.memoryless && !ctx.dense) forEachCorner(conn, v1, [&](uint32_t c) { updateFaceFrame(ctx, faceOf(c)); });

@@ -77,6 +77,13 @@ struct SimplifyContext {
     std::vector<uint32_t> cornerStamp;              // per corner: edge re-evaluated in this round
     uint32_t round = 0;
     uint32_t stamp = 0;
+    struct RingCorner {
+      uint32_t corner;
+      uint32_t next, prev;  // vertices of the face's next and previous corners (winding order)
+      uint32_t local;       // index into localWedges
+      bool atV2;            // a corner of v2 (else of v1)
+    };
+    std::vector<RingCorner> ring;                   // corners around v1 then v2, gathered once per evaluation
     std::vector<uint32_t> localWedges;              // distinct wedges around v1 and v2
     std::vector<uint8_t> localFromV1, localSurvives;
     std::vector<uint32_t> parent;                   // union-find over local wedges
@@ -112,6 +119,8 @@ inline Vec3 positionOf(const SimplifyContext& ctx, uint32_t v) {
 // Whether the half-edge of corner c is a discontinuity: an open boundary, a non-manifold edge, or an
 // edge across which the wedges differ at either end (creases, seams, material borders).
 bool isSharp(const SimplifyContext& ctx, uint32_t c);
+// The same for a half-edge whose vertices the caller knows (from = vertex of c, to = vertex of next(c)).
+bool isSharpBetween(const SimplifyContext& ctx, uint32_t c, uint32_t from, uint32_t to);
 
 // The edge quadric of section 5 for the half-edge of corner c in its face, in the frame of `origin`.
 GeometricQuadric edgeQuadric(const SimplifyContext& ctx, uint32_t c, const Vec3& origin);

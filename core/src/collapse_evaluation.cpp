@@ -1,5 +1,6 @@
 // Evaluating a candidate collapse (v1, v2) → v: wedge unification, the vertex quadric, placement.
 #include <algorithm>
+#include <array>
 #include <cmath>
 
 #include "collapse_engine.h"
@@ -34,16 +35,29 @@ uint32_t cornerAcross(const SimplifyContext& ctx, uint32_t cornerOfVertex, uint3
   return isTwin(twin) ? twin : kNone;
 }
 
-// Stage 1: the distinct wedges around v1 and v2, whether each keeps a face after the collapse.
+// The vertices of the face of a ring corner in the face's own corner order (3f, 3f+1, 3f+2), so that
+// arithmetic over them matches arithmetic over the face's corners.
+std::array<uint32_t, 3> faceVertices(const SimplifyContext::Scratch::RingCorner& rc, uint32_t vertex) {
+  switch (rc.corner % 3) {
+    case 0: return {vertex, rc.next, rc.prev};
+    case 1: return {rc.prev, vertex, rc.next};
+    default: return {rc.next, rc.prev, vertex};
+  }
+}
+
+// Stage 1: the corners around v1 and v2 (one walk round each ring, reused by the later stages), the
+// distinct wedges there, and whether each keeps a face after the collapse.
 void gatherWedges(SimplifyContext& ctx, const Candidate& cand) {
   auto& s = ctx.scratch;
   ++s.stamp;
+  s.ring.clear();
   s.localWedges.clear();
   s.localFromV1.clear();
   s.localSurvives.clear();
+  const WedgeMesh& mesh = *ctx.mesh;
   for (uint32_t vertex : {cand.v1, cand.v2}) {
     forEachCorner(ctx.conn, vertex, [&](uint32_t c) {
-      const uint32_t w = ctx.mesh->cornerWedge[c];
+      const uint32_t w = mesh.cornerWedge[c];
       if (s.wedgeStamp[w] != s.stamp) {
         s.wedgeStamp[w] = s.stamp;
         s.wedgeLocal[w] = uint32_t(s.localWedges.size());
@@ -51,8 +65,10 @@ void gatherWedges(SimplifyContext& ctx, const Candidate& cand) {
         s.localFromV1.push_back(vertex == cand.v1);
         s.localSurvives.push_back(0);
       }
+      const uint32_t local = s.wedgeLocal[w];
       const uint32_t f = faceOf(c);
-      if (f != cand.f1 && f != cand.f2) s.localSurvives[s.wedgeLocal[w]] = 1;
+      if (f != cand.f1 && f != cand.f2) s.localSurvives[local] = 1;
+      s.ring.push_back({c, mesh.cornerVertex(nextCorner(c)), mesh.cornerVertex(prevCorner(c)), local, vertex == cand.v2});
     });
   }
 }
@@ -115,30 +131,28 @@ void assembleGroupQuadrics(SimplifyContext& ctx, const Candidate& cand, Geometri
     return;
   }
   double* attr = s.cornerAttributes.data();
-  for (uint32_t vertex : {cand.v1, cand.v2}) {
-    forEachCorner(ctx.conn, vertex, [&](uint32_t c) {
-      const uint32_t f = faceOf(c);
-      double* group = &s.groupQuadrics[size_t(s.localGroup[s.wedgeLocal[ctx.mesh->cornerWedge[c]]]) * size];
-      if (ctx.dense) {
-        Vec3 p[3];
-        for (uint32_t k = 0; k < 3; ++k) {
-          p[k] = positionOf(ctx, ctx.mesh->cornerVertex(3 * f + k));
-          scaledAttributes(ctx, ctx.mesh->cornerWedge[3 * f + k], attr + k * m);
-        }
-        addDenseFaceQuadric(group, m, p[0], p[1], p[2], attr, attr + m, attr + 2 * m, cand.origin);
-      } else {
-        FaceFrameView frame{&ctx.faceFrames[size_t(f) * faceFrameSize(m)], m};
-        scaledAttributes(ctx, ctx.mesh->cornerWedge[3 * f], attr);
-        addFaceQuadric(group, m, frame, positionOf(ctx, ctx.mesh->cornerVertex(3 * f)), attr, cand.origin,
-                       ctx.rules.inCost.data());
+  for (const auto& rc : s.ring) {
+    const uint32_t c = rc.corner, f = faceOf(c), vertex = rc.atV2 ? cand.v2 : cand.v1;
+    double* group = &s.groupQuadrics[size_t(s.localGroup[rc.local]) * size];
+    const std::array<uint32_t, 3> v = faceVertices(rc, vertex);
+    if (ctx.dense) {
+      Vec3 p[3];
+      for (uint32_t k = 0; k < 3; ++k) {
+        p[k] = positionOf(ctx, v[k]);
+        scaledAttributes(ctx, ctx.mesh->cornerWedge[3 * f + k], attr + k * m);
       }
-      // Edge quadrics of the discontinuities at this vertex; an edge between v1 and v2 counts once.
-      for (uint32_t h : {c, prevCorner(c)}) {
-        const uint32_t other = ctx.mesh->cornerVertex(h == c ? nextCorner(c) : prevCorner(c));
-        if (vertex == cand.v2 && other == cand.v1) continue;
-        if (isSharp(ctx, h)) edges->add(edgeQuadric(ctx, h, cand.origin));
-      }
-    });
+      addDenseFaceQuadric(group, m, p[0], p[1], p[2], attr, attr + m, attr + 2 * m, cand.origin);
+    } else {
+      FaceFrameView frame{&ctx.faceFrames[size_t(f) * faceFrameSize(m)], m};
+      scaledAttributes(ctx, ctx.mesh->cornerWedge[3 * f], attr);
+      addFaceQuadric(group, m, frame, positionOf(ctx, v[0]), attr, cand.origin, ctx.rules.inCost.data());
+    }
+    // Edge quadrics of the discontinuities at this vertex; an edge between v1 and v2 counts once.
+    if (!(rc.atV2 && rc.next == cand.v1) && isSharpBetween(ctx, c, vertex, rc.next))
+      edges->add(edgeQuadric(ctx, c, cand.origin));
+    const uint32_t h = prevCorner(c);
+    if (!(rc.atV2 && rc.prev == cand.v1) && isSharpBetween(ctx, h, rc.prev, vertex))
+      edges->add(edgeQuadric(ctx, h, cand.origin));
   }
 }
 
@@ -147,17 +161,14 @@ void assembleGroupQuadrics(SimplifyContext& ctx, const Candidate& cand, Geometri
 VolumeConstraint volumeConstraint(SimplifyContext& ctx, const Candidate& cand) {
   VolumeConstraint volume;
   volume.active = true;
-  for (uint32_t vertex : {cand.v1, cand.v2}) {
-    forEachCorner(ctx.conn, vertex, [&](uint32_t c) {
-      const uint32_t f = faceOf(c);
-      if (vertex == cand.v2 && (f == cand.f1 || f == cand.f2)) return;
-      const Vec3 a = positionOf(ctx, ctx.mesh->cornerVertex(3 * f));
-      const Vec3 b = positionOf(ctx, ctx.mesh->cornerVertex(3 * f + 1));
-      const Vec3 d = positionOf(ctx, ctx.mesh->cornerVertex(3 * f + 2));
-      const Vec3 weightedNormal = (b - a).cross(d - a) / 6.0;  // (area/3)·n
-      volume.gradient += weightedNormal;
-      volume.offset += weightedNormal.dot(cand.origin - a);
-    });
+  for (const auto& rc : ctx.scratch.ring) {
+    const uint32_t f = faceOf(rc.corner);
+    if (rc.atV2 && (f == cand.f1 || f == cand.f2)) continue;
+    const std::array<uint32_t, 3> v = faceVertices(rc, rc.atV2 ? cand.v2 : cand.v1);
+    const Vec3 a = positionOf(ctx, v[0]), b = positionOf(ctx, v[1]), d = positionOf(ctx, v[2]);
+    const Vec3 weightedNormal = (b - a).cross(d - a) / 6.0;  // (area/3)·n
+    volume.gradient += weightedNormal;
+    volume.offset += weightedNormal.dot(cand.origin - a);
   }
   return volume;
 }

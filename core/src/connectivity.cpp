@@ -101,7 +101,28 @@ void buildConnectivity(const WedgeMesh& mesh, bool lockBorders, Connectivity* co
     else if (!(flags & kVertexComplex) && !isSingleFan(*conn, conn->firstCorner[v], ringSize[v]))
       flags |= kVertexComplex;
     if (mesh.vertexLocked[v] || (lockBorders && (flags & kVertexBoundary))) flags |= kVertexLocked;
+    if (!(flags & (kVertexDead | kVertexComplex))) refreshVertexFlags(mesh, *conn, uint32_t(v));
   }
+}
+
+void refreshVertexFlags(const WedgeMesh& mesh, Connectivity& conn, uint32_t vertex) {
+  uint8_t& flags = conn.vertexFlags[vertex];
+  const uint32_t first = conn.firstCorner[vertex];
+  if (first == kNone) {
+    flags = uint8_t((flags & ~(kVertexBoundary | kVertexSmooth)) | kVertexDead);
+    return;
+  }
+  bool boundary = false, oneWedge = true;
+  const uint32_t wedge = mesh.cornerWedge[first];
+  uint32_t c = first;
+  do {
+    boundary |= conn.opposite[c] == kBoundary || conn.opposite[prevCorner(c)] == kBoundary;
+    oneWedge &= mesh.cornerWedge[c] == wedge;
+    c = conn.nextAroundVertex[c];
+  } while (c != first);
+  flags = uint8_t(flags & ~(kVertexBoundary | kVertexSmooth));
+  if (boundary) flags |= kVertexBoundary;
+  else if (oneWedge && !(flags & kVertexComplex)) flags |= kVertexSmooth;
 }
 
 void purgeRing(Connectivity& conn, uint32_t vertex) {

@@ -29,7 +29,9 @@ enum VertexFlag : uint8_t {
   kVertexLocked = 4,    // never moves
   kVertexDead = 8,      // removed by a collapse
   kVertexVetoed = 16,   // an edge here left the heap on a veto that a nearby collapse may lift
+  kVertexSmooth = 32,   // interior, manifold, one wedge: no edge is sharp at this end
 };
+
 
 struct Connectivity {
   std::vector<uint32_t> opposite;          // per corner
@@ -42,6 +44,10 @@ struct Connectivity {
 // Builds rings, twins and vertex flags (boundary, complex, locked from mesh.vertexLocked; with
 // lockBorders, boundary vertices are locked too). O(F log F).
 void buildConnectivity(const WedgeMesh& mesh, bool lockBorders, Connectivity* out);
+
+// Recomputes kVertexBoundary and kVertexSmooth of `vertex` from its ring, and kVertexDead when it has no
+// faces left. O(ring length).
+void refreshVertexFlags(const WedgeMesh& mesh, Connectivity& conn, uint32_t vertex);
 
 // Unlinks the corners of dead faces from the ring of `vertex`; O(ring length).
 void purgeRing(Connectivity& conn, uint32_t vertex);

@@ -7,6 +7,11 @@
 namespace lodkit::detail {
 
 bool isSharp(const SimplifyContext& ctx, uint32_t c) {
+  return isSharpBetween(ctx, c, ctx.mesh->cornerVertex(c), ctx.mesh->cornerVertex(nextCorner(c)));
+}
+
+bool isSharpBetween(const SimplifyContext& ctx, uint32_t c, uint32_t from, uint32_t to) {
+  if (ctx.conn.vertexFlags[from] & ctx.conn.vertexFlags[to] & kVertexSmooth) return false;  // both ends smooth
   const uint32_t twin = ctx.conn.opposite[c];
   if (!isTwin(twin)) return true;
   const std::vector<uint32_t>& wedge = ctx.mesh->cornerWedge;

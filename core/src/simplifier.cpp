@@ -108,6 +108,7 @@ void allocateScratch(SimplifyContext& ctx) {
   s.cornerStamp.assign(mesh.cornerWedge.size(), 0);
   s.translated.assign(ctx.quadricSize, 0.0);
   s.cornerAttributes.assign(3 * size_t(ctx.rules.m) + 3, 0.0);
+  s.ring.reserve(128);
   for (auto* v : {&s.localWedges, &s.parent, &s.localGroup, &s.neighbours, &s.groupRepresentative, &s.edgesToRank})
     v->reserve(64);
   s.groupQuadrics.reserve(32 * size_t(ctx.quadricSize));
