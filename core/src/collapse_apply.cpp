@@ -185,8 +185,25 @@ void applyCollapse(SimplifyContext& ctx, const Candidate& cand) {
   for (const DyingFace* dying : {&dying1, &dying2})
     if (dying->apex != kNone) refreshVertexFlags(mesh, conn, dying->apex);
 
-  // 5. Cached face frames of the faces that changed (memoryless sparse quadrics).
-  if (ctx.options.memoryless && !ctx.dense) forEachCorner(conn, v1, [&](uint32_t c) { updateFaceFrame(ctx, faceOf(c)); });
+  // 5. The caches of every vertex whose faces changed — v and its neighbours: volume sums, and, memoryless,
+  //    the face frames and wedge quadrics.
+  if (ctx.options.memoryless || ctx.options.preserveVolume) {
+    const uint32_t mark = ++s.vertexMark;
+    s.neighbours.assign(1, v1);
+    s.vertexStamp[v1] = mark;
+    forEachCorner(conn, v1, [&](uint32_t c) {
+      for (uint32_t u : {mesh.cornerVertex(nextCorner(c)), mesh.cornerVertex(prevCorner(c))})
+        if (s.vertexStamp[u] != mark) {
+          s.vertexStamp[u] = mark;
+          s.neighbours.push_back(u);
+        }
+    });
+    if (ctx.options.memoryless && !ctx.dense) forEachCorner(conn, v1, [&](uint32_t c) { updateFaceFrame(ctx, faceOf(c)); });
+    for (uint32_t u : s.neighbours) {
+      if (ctx.options.memoryless) refreshWedgeQuadrics(ctx, u);
+      if (ctx.options.preserveVolume) refreshVertexVolume(ctx, u);
+    }
+  }
 
   ++ctx.collapses;
   ctx.lastError = cand.error;

@@ -64,8 +64,14 @@ struct SimplifyContext {
   double scale = 1.0;
 
   Connectivity conn;
-  std::vector<float> faceFrames;        // memoryless Hoppe99/GH97: faceFrameSize(m) per face
-  std::vector<double> wedgeQuadrics;    // memory mode: quadricSize per wedge, normalized coordinates
+  // quadricSize per wedge, normalized coordinates. Memory-based: summed over the original faces and
+  // accumulated by collapses. Memoryless: rebuilt from the current faces around every vertex whose faces
+  // a collapse changed (v and its neighbours), so an evaluation only sums the wedges of its two rings.
+  std::vector<double> wedgeQuadrics;
+  std::vector<float> faceFrames;  // memoryless sparse metrics: faceFrameSize(m) per face, kept current
+  // With volume preservation, per vertex over its faces: Σ (area/3)·n (3 doubles) and Σ (area/3)·nᵀa_f,
+  // a_f the face's first corner (section 6.2); kept current for v and its neighbours after each collapse.
+  std::vector<double> vertexVolumes;
   IndexedHeap heap;
   size_t liveFaces = 0;
 
@@ -77,13 +83,6 @@ struct SimplifyContext {
     std::vector<uint32_t> cornerStamp;              // per corner: edge re-evaluated in this round
     uint32_t round = 0;
     uint32_t stamp = 0;
-    struct RingCorner {
-      uint32_t corner;
-      uint32_t next, prev;  // vertices of the face's next and previous corners (winding order)
-      uint32_t local;       // index into localWedges
-      bool atV2;            // a corner of v2 (else of v1)
-    };
-    std::vector<RingCorner> ring;                   // corners around v1 then v2, gathered once per evaluation
     std::vector<uint32_t> localWedges;              // distinct wedges around v1 and v2
     std::vector<uint8_t> localFromV1, localSurvives;
     std::vector<uint32_t> parent;                   // union-find over local wedges
@@ -94,6 +93,7 @@ struct SimplifyContext {
     std::vector<uint8_t> groupSurvives;
     std::vector<uint8_t> groupHasKept;              // Endpoints placement: group has a kept wedge
     std::vector<double> translated;                 // one quadric
+    std::vector<float> faceFrame;                   // one face frame (sparse metrics)
     std::vector<double> cornerAttributes;           // 3 × m, scaled
     std::vector<uint32_t> neighbours;
     std::vector<uint32_t> groupRepresentative;
@@ -133,24 +133,32 @@ void reduceGroupQuadric(const SimplifyContext& ctx, const double* q, GeometricQu
 // Scaled attributes of a wedge.
 void scaledAttributes(const SimplifyContext& ctx, uint32_t wedge, double* out);
 
-// Recomputes the cached face frame of face f from the current mesh (memoryless sparse metrics).
-void updateFaceFrame(SimplifyContext& ctx, uint32_t f);
-
-// Stage "fill quadrics" of the memory-based scheme: wedge quadrics summed over the original faces, with
-// the edge quadrics on sharp and boundary edges.
+// Stage "fill quadrics": every wedge's quadric from the faces around its vertex — per corner, area·Q_f
+// of its face plus the edge quadrics of the face's sharp or boundary half-edges at that corner.
 void fillWedgeQuadrics(SimplifyContext& ctx);
+
+// The same for the wedges of one vertex, from the mesh as it is now (memoryless: after a collapse, for v
+// and each of its neighbours).
+void refreshWedgeQuadrics(SimplifyContext& ctx, uint32_t vertex);
+
+// (area/3)·n of face f: its term of the volume gradient (section 6.2).
+Vec3 faceVolumeNormal(const SimplifyContext& ctx, uint32_t f);
+
+// Recomputes the volume sums of `vertex` (vertexVolumes) from its faces.
+void refreshVertexVolume(SimplifyContext& ctx, uint32_t vertex);
+
+// Recomputes the cached frame of face f from the current mesh (memoryless sparse metrics).
+void updateFaceFrame(SimplifyContext& ctx, uint32_t f);
 
 // Evaluates the collapse of a canonical half-edge: unifies wedges (Figure 5), assembles the variable-size
 // vertex quadric (equation 4), places the vertex (placement.h) and its wedges' attributes. Returns a
 // veto when the collapse is impossible whatever the placement (non-manifold, locked).
 //
 // A wedge whose faces all die (v2's only wedge when v2 has just f1 and f2, e.g. a border vertex of
-// valence 3) leaves no attributes to place. Memory-based, its quadric still holds the original faces and
-// border edges it accumulated, so it stays in the position's cost with its attributes free, and its
-// reduced quadric passes to a surviving wedge (applyCollapse) — dropping it let border vertices wander
-// inwards at no cost (mesh_with_border lost 30 % of its area at 100 faces). Memoryless, the dying faces
-// count through the surviving endpoint's corners and the border edges are summed per half-edge, so
-// nothing is lost.
+// valence 3) leaves no attributes to place, but its quadric still holds faces and border edges (all it
+// accumulated, memory-based), so it stays in the position's cost with its attributes free; memory-based,
+// its reduced quadric also passes to a surviving wedge (applyCollapse). Dropping it let border vertices
+// wander inwards at no cost (mesh_with_border lost 30 % of its area at 100 faces).
 Veto evaluateCandidate(SimplifyContext& ctx, uint32_t halfEdge, Candidate* candidate);
 
 // The veto predicates, applied to the candidate evaluated last. Pure: they change nothing but ring purges.

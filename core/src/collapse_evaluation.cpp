@@ -1,6 +1,5 @@
 // Evaluating a candidate collapse (v1, v2) → v: wedge unification, the vertex quadric, placement.
 #include <algorithm>
-#include <array>
 #include <cmath>
 
 #include "collapse_engine.h"
@@ -35,29 +34,16 @@ uint32_t cornerAcross(const SimplifyContext& ctx, uint32_t cornerOfVertex, uint3
   return isTwin(twin) ? twin : kNone;
 }
 
-// The vertices of the face of a ring corner in the face's own corner order (3f, 3f+1, 3f+2), so that
-// arithmetic over them matches arithmetic over the face's corners.
-std::array<uint32_t, 3> faceVertices(const SimplifyContext::Scratch::RingCorner& rc, uint32_t vertex) {
-  switch (rc.corner % 3) {
-    case 0: return {vertex, rc.next, rc.prev};
-    case 1: return {rc.prev, vertex, rc.next};
-    default: return {rc.next, rc.prev, vertex};
-  }
-}
-
-// Stage 1: the corners around v1 and v2 (one walk round each ring, reused by the later stages), the
-// distinct wedges there, and whether each keeps a face after the collapse.
+// Stage 1: the distinct wedges around v1 and v2, whether each keeps a face after the collapse.
 void gatherWedges(SimplifyContext& ctx, const Candidate& cand) {
   auto& s = ctx.scratch;
   ++s.stamp;
-  s.ring.clear();
   s.localWedges.clear();
   s.localFromV1.clear();
   s.localSurvives.clear();
-  const WedgeMesh& mesh = *ctx.mesh;
   for (uint32_t vertex : {cand.v1, cand.v2}) {
     forEachCorner(ctx.conn, vertex, [&](uint32_t c) {
-      const uint32_t w = mesh.cornerWedge[c];
+      const uint32_t w = ctx.mesh->cornerWedge[c];
       if (s.wedgeStamp[w] != s.stamp) {
         s.wedgeStamp[w] = s.stamp;
         s.wedgeLocal[w] = uint32_t(s.localWedges.size());
@@ -65,10 +51,8 @@ void gatherWedges(SimplifyContext& ctx, const Candidate& cand) {
         s.localFromV1.push_back(vertex == cand.v1);
         s.localSurvives.push_back(0);
       }
-      const uint32_t local = s.wedgeLocal[w];
       const uint32_t f = faceOf(c);
-      if (f != cand.f1 && f != cand.f2) s.localSurvives[local] = 1;
-      s.ring.push_back({c, mesh.cornerVertex(nextCorner(c)), mesh.cornerVertex(prevCorner(c)), local, vertex == cand.v2});
+      if (f != cand.f1 && f != cand.f2) s.localSurvives[s.wedgeLocal[w]] = 1;
     });
   }
 }
@@ -108,68 +92,45 @@ void unifyWedges(SimplifyContext& ctx, const Candidate& cand) {
   for (uint32_t i = 0; i < count; ++i) s.groupSurvives[s.localGroup[i]] |= s.localSurvives[i];
 }
 
-// Stage 3: the quadric of every unified wedge, in the frame of the edge midpoint. Memory-based: the sum
-// of the stored wedge quadrics. Memoryless (section 6.1): rebuilt from the faces around v1 and v2 in
-// the mesh simplified so far; a face adds its quadric once per corner it has at v1 or v2 (equations 3, 4).
-void assembleGroupQuadrics(SimplifyContext& ctx, const Candidate& cand, GeometricQuadric* edges) {
+// Stage 3: the quadric of every unified wedge, in the frame of the edge midpoint: the sum of its members'
+// stored quadrics (memory-based: of the original faces; memoryless, section 6.1: of the mesh simplified
+// so far — a face counts once per corner it has at v1 or v2, equations 3 and 4), moved to the local frame.
+void assembleGroupQuadrics(SimplifyContext& ctx, const Candidate& cand) {
   auto& s = ctx.scratch;
   const uint32_t size = ctx.quadricSize, m = ctx.rules.m;
   s.groupQuadrics.assign(size_t(s.groupCount) * size, 0.0);
-  if (!ctx.options.memoryless) {
-    // Sum the members in the stored (normalized) frame, then move each group's sum to the local frame.
-    for (size_t i = 0; i < s.localWedges.size(); ++i) {
-      const double* stored = &ctx.wedgeQuadrics[size_t(s.localWedges[i]) * size];
-      double* group = &s.groupQuadrics[size_t(s.localGroup[i]) * size];
-      for (uint32_t k = 0; k < size; ++k) group[k] += stored[k];
-    }
-    for (uint32_t g = 0; g < s.groupCount; ++g) {
-      double* group = &s.groupQuadrics[size_t(g) * size];
-      if (ctx.dense) translateDenseQuadric(group, m, cand.origin, s.translated.data());
-      else translateQuadric(group, m, cand.origin, s.translated.data());
-      std::copy(s.translated.begin(), s.translated.begin() + size, group);
-    }
-    return;
+  for (size_t i = 0; i < s.localWedges.size(); ++i) {
+    const double* stored = &ctx.wedgeQuadrics[size_t(s.localWedges[i]) * size];
+    double* group = &s.groupQuadrics[size_t(s.localGroup[i]) * size];
+    for (uint32_t k = 0; k < size; ++k) group[k] += stored[k];
   }
-  double* attr = s.cornerAttributes.data();
-  for (const auto& rc : s.ring) {
-    const uint32_t c = rc.corner, f = faceOf(c), vertex = rc.atV2 ? cand.v2 : cand.v1;
-    double* group = &s.groupQuadrics[size_t(s.localGroup[rc.local]) * size];
-    const std::array<uint32_t, 3> v = faceVertices(rc, vertex);
-    if (ctx.dense) {
-      Vec3 p[3];
-      for (uint32_t k = 0; k < 3; ++k) {
-        p[k] = positionOf(ctx, v[k]);
-        scaledAttributes(ctx, ctx.mesh->cornerWedge[3 * f + k], attr + k * m);
-      }
-      addDenseFaceQuadric(group, m, p[0], p[1], p[2], attr, attr + m, attr + 2 * m, cand.origin);
-    } else {
-      FaceFrameView frame{&ctx.faceFrames[size_t(f) * faceFrameSize(m)], m};
-      scaledAttributes(ctx, ctx.mesh->cornerWedge[3 * f], attr);
-      addFaceQuadric(group, m, frame, positionOf(ctx, v[0]), attr, cand.origin, ctx.rules.inCost.data());
-    }
-    // Edge quadrics of the discontinuities at this vertex; an edge between v1 and v2 counts once.
-    if (!(rc.atV2 && rc.next == cand.v1) && isSharpBetween(ctx, c, vertex, rc.next))
-      edges->add(edgeQuadric(ctx, c, cand.origin));
-    const uint32_t h = prevCorner(c);
-    if (!(rc.atV2 && rc.prev == cand.v1) && isSharpBetween(ctx, h, rc.prev, vertex))
-      edges->add(edgeQuadric(ctx, h, cand.origin));
+  for (uint32_t g = 0; g < s.groupCount; ++g) {
+    double* group = &s.groupQuadrics[size_t(g) * size];
+    if (ctx.dense) translateDenseQuadric(group, m, cand.origin, s.translated.data());
+    else translateQuadric(group, m, cand.origin, s.translated.data());
+    std::copy(s.translated.begin(), s.translated.begin() + size, group);
   }
 }
 
 // g_VOL and d_VOL of section 6.2 over the faces around the edge (each once): the volume between the old
-// surface and the new cone from x is Σ_f (area_f/3)·n_fᵀ(x − a_f), linear in x.
+// surface and the new cone from x is Σ_f (area_f/3)·n_fᵀ(x − a_f), linear in x. From the per-vertex sums
+// (mesh_quadrics.cpp): the faces of v1 plus those of v2, less f1 and f2, which both count.
 VolumeConstraint volumeConstraint(SimplifyContext& ctx, const Candidate& cand) {
   VolumeConstraint volume;
   volume.active = true;
-  for (const auto& rc : ctx.scratch.ring) {
-    const uint32_t f = faceOf(rc.corner);
-    if (rc.atV2 && (f == cand.f1 || f == cand.f2)) continue;
-    const std::array<uint32_t, 3> v = faceVertices(rc, rc.atV2 ? cand.v2 : cand.v1);
-    const Vec3 a = positionOf(ctx, v[0]), b = positionOf(ctx, v[1]), d = positionOf(ctx, v[2]);
-    const Vec3 weightedNormal = (b - a).cross(d - a) / 6.0;  // (area/3)·n
-    volume.gradient += weightedNormal;
-    volume.offset += weightedNormal.dot(cand.origin - a);
+  const double* sum1 = &ctx.vertexVolumes[4 * size_t(cand.v1)];
+  const double* sum2 = &ctx.vertexVolumes[4 * size_t(cand.v2)];
+  Vec3 gradient(sum1[0] + sum2[0], sum1[1] + sum2[1], sum1[2] + sum2[2]);
+  double anchored = sum1[3] + sum2[3];  // Σ n_fᵀa_f (area_f/3)
+  for (uint32_t f : {cand.f1, cand.f2}) {
+    if (f == kNone) continue;
+    const Vec3 a = positionOf(ctx, ctx.mesh->cornerVertex(3 * f));
+    const Vec3 weightedNormal = faceVolumeNormal(ctx, f);
+    gradient -= weightedNormal;
+    anchored -= weightedNormal.dot(a);
   }
+  volume.gradient = gradient;
+  volume.offset = gradient.dot(cand.origin) - anchored;
   return volume;
 }
 
@@ -202,7 +163,7 @@ void constrainAttributes(const SimplifyContext& ctx, double* scaled) {
 // endpoint, a group takes the attributes of its member wedge at that endpoint; a group without one (a
 // wedge that would need a position no input vertex has) makes the choice infeasible (returns < 0).
 double placeAttributesAndCost(SimplifyContext& ctx, const Candidate& cand, const Vec3& x, uint32_t kept,
-                              const GeometricQuadric& edges) {
+                              const GeometricQuadric& vanished) {
   auto& s = ctx.scratch;
   const uint32_t m = ctx.rules.m, size = ctx.quadricSize;
   s.groupAttributes.assign(size_t(s.groupCount) * m, 0.0);
@@ -218,7 +179,7 @@ double placeAttributesAndCost(SimplifyContext& ctx, const Candidate& cand, const
     for (uint32_t g = 0; g < s.groupCount; ++g)
       if (s.groupSurvives[g] && !s.groupHasKept[g]) return -1.0;
   }
-  double cost = edges.evaluate(x);
+  double cost = vanished.evaluate(x);
   for (uint32_t g = 0; g < s.groupCount; ++g) {
     if (!s.groupSurvives[g]) continue;
     const double* q = &s.groupQuadrics[size_t(g) * size];
@@ -278,12 +239,11 @@ Veto evaluateCandidate(SimplifyContext& ctx, uint32_t halfEdge, Candidate* cand)
   cand->origin = 0.5 * (p1 + p2);
   gatherWedges(ctx, *cand);
   unifyWedges(ctx, *cand);
-  GeometricQuadric edges;  // memoryless: the edge quadrics; memory-based: the vanishing wedges
-  assembleGroupQuadrics(ctx, *cand, &edges);
-  if (!ctx.options.memoryless)
-    for (uint32_t g = 0; g < ctx.scratch.groupCount; ++g)
-      if (!ctx.scratch.groupSurvives[g]) reduceGroupQuadric(ctx, &ctx.scratch.groupQuadrics[size_t(g) * ctx.quadricSize], &edges);
-  GeometricQuadric reduced = edges;
+  assembleGroupQuadrics(ctx, *cand);
+  GeometricQuadric vanished;  // the wedges whose faces all die, with their attributes free
+  for (uint32_t g = 0; g < ctx.scratch.groupCount; ++g)
+    if (!ctx.scratch.groupSurvives[g]) reduceGroupQuadric(ctx, &ctx.scratch.groupQuadrics[size_t(g) * ctx.quadricSize], &vanished);
+  GeometricQuadric reduced = vanished;
   for (uint32_t g = 0; g < ctx.scratch.groupCount; ++g)
     if (ctx.scratch.groupSurvives[g]) reduceGroupQuadric(ctx, &ctx.scratch.groupQuadrics[size_t(g) * ctx.quadricSize], &reduced);
 
@@ -295,7 +255,7 @@ Veto evaluateCandidate(SimplifyContext& ctx, uint32_t halfEdge, Candidate* cand)
     for (uint32_t keep : {cand->v1, cand->v2}) {
       if ((locked1 && keep != cand->v1) || (locked2 && keep != cand->v2)) continue;
       const Vec3 x = keep == cand->v1 ? x1 : x2;
-      const double cost = placeAttributesAndCost(ctx, *cand, x, keep, edges);
+      const double cost = placeAttributesAndCost(ctx, *cand, x, keep, vanished);
       if (cost >= 0.0 && (best < 0.0 || cost < best)) {
         best = cost;
         cand->keptEndpoint = keep;
@@ -304,12 +264,12 @@ Veto evaluateCandidate(SimplifyContext& ctx, uint32_t halfEdge, Candidate* cand)
     if (best < 0.0) return locked1 || locked2 ? Veto::Locked : Veto::Seam;
     cand->offset = cand->keptEndpoint == cand->v1 ? x1 : x2;
     // Re-run for the chosen endpoint so the scratch holds its attributes.
-    cand->cost = placeAttributesAndCost(ctx, *cand, cand->offset, cand->keptEndpoint, edges);
+    cand->cost = placeAttributesAndCost(ctx, *cand, cand->offset, cand->keptEndpoint, vanished);
   } else {
     VolumeConstraint volume;
     if (ctx.options.preserveVolume) volume = volumeConstraint(ctx, *cand);
     cand->offset = placePosition(reduced, volume, &cand->path);
-    cand->cost = placeAttributesAndCost(ctx, *cand, cand->offset, kNone, edges);
+    cand->cost = placeAttributesAndCost(ctx, *cand, cand->offset, kNone, vanished);
   }
   const double area = groupArea(ctx);
   cand->error = area > 0.0 ? std::sqrt(cand->cost / area) : 0.0;

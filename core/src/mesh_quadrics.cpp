@@ -1,4 +1,5 @@
 // Quadrics of the current mesh: face frames, edge quadrics, and the memory-based wedge quadrics.
+#include <algorithm>
 #include <cmath>
 
 #include "collapse_engine.h"
@@ -41,6 +42,32 @@ void scaledAttributes(const SimplifyContext& ctx, uint32_t wedge, double* out) {
   for (uint32_t j = 0; j < m; ++j) out[j] = double(raw[j]) * ctx.rules.scale[j];
 }
 
+// area·Q_f of face f (equations 1 and 3; the dense GH98 form with the dense metric), in normalized
+// coordinates, added to q.
+void addNormalizedFaceQuadric(SimplifyContext& ctx, uint32_t f, double* q) {
+  const uint32_t m = ctx.rules.m;
+  double* attr = ctx.scratch.cornerAttributes.data();
+  const Vec3 origin = Vec3::Zero();
+  if (!ctx.faceFrames.empty()) {  // the cached frame needs only the reference corner
+    scaledAttributes(ctx, ctx.mesh->cornerWedge[3 * f], attr);
+    const FaceFrameView frame{&ctx.faceFrames[size_t(f) * faceFrameSize(m)], m};
+    addFaceQuadric(q, m, frame, positionOf(ctx, ctx.mesh->cornerVertex(3 * f)), attr, origin, ctx.rules.inCost.data());
+    return;
+  }
+  Vec3 p[3];
+  for (uint32_t k = 0; k < 3; ++k) {
+    p[k] = positionOf(ctx, ctx.mesh->cornerVertex(3 * f + k));
+    scaledAttributes(ctx, ctx.mesh->cornerWedge[3 * f + k], attr + k * m);
+  }
+  if (ctx.dense) {
+    addDenseFaceQuadric(q, m, p[0], p[1], p[2], attr, attr + m, attr + 2 * m, origin);
+    return;
+  }
+  const FaceFrameView frame{ctx.scratch.faceFrame.data(), m};
+  computeFaceFrame(p[0], p[1], p[2], attr, attr + m, attr + 2 * m, frame);
+  addFaceQuadric(q, m, frame, p[0], attr, origin, ctx.rules.inCost.data());
+}
+
 void updateFaceFrame(SimplifyContext& ctx, uint32_t f) {
   const uint32_t m = ctx.rules.m;
   double* attr = ctx.scratch.cornerAttributes.data();
@@ -53,42 +80,56 @@ void updateFaceFrame(SimplifyContext& ctx, uint32_t f) {
                    FaceFrameView{&ctx.faceFrames[size_t(f) * faceFrameSize(m)], m});
 }
 
-void fillWedgeQuadrics(SimplifyContext& ctx) {
-  const uint32_t m = ctx.rules.m, size = ctx.quadricSize;
-  const size_t faces = ctx.mesh->faceCount();
-  ctx.wedgeQuadrics.assign(ctx.mesh->wedgeCount() * size, 0.0);
-  std::vector<double> face(size);
-  std::vector<float> frameData(faceFrameSize(m));
-  double* attr = ctx.scratch.cornerAttributes.data();
+void refreshWedgeQuadrics(SimplifyContext& ctx, uint32_t vertex) {
+  const uint32_t size = ctx.quadricSize, m = ctx.rules.m;
+  const std::vector<uint32_t>& cornerWedge = ctx.mesh->cornerWedge;
+  forEachCorner(ctx.conn, vertex, [&](uint32_t c) {
+    std::fill_n(&ctx.wedgeQuadrics[size_t(cornerWedge[c]) * size], size, 0.0);
+  });
   const Vec3 origin = Vec3::Zero();
-  for (uint32_t f = 0; f < faces; ++f) {
-    Vec3 p[3];
-    for (uint32_t k = 0; k < 3; ++k) {
-      p[k] = positionOf(ctx, ctx.mesh->cornerVertex(3 * f + k));
-      scaledAttributes(ctx, ctx.mesh->cornerWedge[3 * f + k], attr + k * m);
+  forEachCorner(ctx.conn, vertex, [&](uint32_t c) {
+    double* q = &ctx.wedgeQuadrics[size_t(cornerWedge[c]) * size];
+    addNormalizedFaceQuadric(ctx, faceOf(c), q);
+    // Section 5: a sharp or boundary half-edge's edge quadric goes to the corners at both its ends —
+    // here, the half-edges of this face that start (c) and end (prev(c)) at this corner.
+    for (uint32_t h : {c, prevCorner(c)}) {
+      if (!isSharp(ctx, h)) continue;
+      const GeometricQuadric edge = edgeQuadric(ctx, h, origin);
+      if (ctx.dense) addDenseGeometric(q, m, edge);
+      else addGeometricToQuadric(q, edge);
     }
-    std::fill(face.begin(), face.end(), 0.0);
-    if (ctx.dense) {
-      addDenseFaceQuadric(face.data(), m, p[0], p[1], p[2], attr, attr + m, attr + 2 * m, origin);
-    } else {
-      FaceFrameView frame{frameData.data(), m};
-      computeFaceFrame(p[0], p[1], p[2], attr, attr + m, attr + 2 * m, frame);
-      addFaceQuadric(face.data(), m, frame, p[0], attr, origin, ctx.rules.inCost.data());
-    }
-    for (uint32_t k = 0; k < 3; ++k) {
-      double* wedge = &ctx.wedgeQuadrics[size_t(ctx.mesh->cornerWedge[3 * f + k]) * size];
-      for (uint32_t i = 0; i < size; ++i) wedge[i] += face[i];
-    }
+  });
+}
+
+Vec3 faceVolumeNormal(const SimplifyContext& ctx, uint32_t f) {
+  const Vec3 a = positionOf(ctx, ctx.mesh->cornerVertex(3 * f));
+  const Vec3 b = positionOf(ctx, ctx.mesh->cornerVertex(3 * f + 1));
+  const Vec3 d = positionOf(ctx, ctx.mesh->cornerVertex(3 * f + 2));
+  return (b - a).cross(d - a) / 6.0;
+}
+
+void refreshVertexVolume(SimplifyContext& ctx, uint32_t vertex) {
+  double* sums = &ctx.vertexVolumes[4 * size_t(vertex)];
+  std::fill_n(sums, 4, 0.0);
+  forEachCorner(ctx.conn, vertex, [&](uint32_t c) {
+    const uint32_t f = faceOf(c);
+    const Vec3 weightedNormal = faceVolumeNormal(ctx, f);
+    for (int k = 0; k < 3; ++k) sums[k] += weightedNormal[k];
+    sums[3] += weightedNormal.dot(positionOf(ctx, ctx.mesh->cornerVertex(3 * f)));
+  });
+}
+
+void fillWedgeQuadrics(SimplifyContext& ctx) {
+  ctx.wedgeQuadrics.assign(ctx.mesh->wedgeCount() * size_t(ctx.quadricSize), 0.0);
+  ctx.scratch.faceFrame.assign(faceFrameSize(ctx.rules.m), 0.0f);
+  if (ctx.options.memoryless && !ctx.dense) {
+    ctx.faceFrames.assign(ctx.mesh->faceCount() * size_t(faceFrameSize(ctx.rules.m)), 0.0f);
+    for (uint32_t f = 0; f < ctx.mesh->faceCount(); ++f) updateFaceFrame(ctx, f);
   }
-  // Section 5: the edge quadric of a sharp or boundary edge goes to the face's corners at its two ends.
-  for (uint32_t c = 0; c < 3 * faces; ++c) {
-    if (!isSharp(ctx, c)) continue;
-    const GeometricQuadric edge = edgeQuadric(ctx, c, origin);
-    for (uint32_t corner : {c, nextCorner(c)}) {
-      double* wedge = &ctx.wedgeQuadrics[size_t(ctx.mesh->cornerWedge[corner]) * size];
-      if (ctx.dense) addDenseGeometric(wedge, m, edge);
-      else addGeometricToQuadric(wedge, edge);
-    }
+  for (uint32_t v = 0; v < ctx.mesh->vertexCount(); ++v) refreshWedgeQuadrics(ctx, v);
+  if (ctx.options.preserveVolume) {
+    ctx.vertexVolumes.assign(4 * ctx.mesh->vertexCount(), 0.0);
+    for (uint32_t v = 0; v < ctx.mesh->vertexCount(); ++v) refreshVertexVolume(ctx, v);
   }
 }
 

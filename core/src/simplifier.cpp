@@ -1,6 +1,6 @@
 // simplify(): the pipeline of named stages sharing one SimplifyContext.
 //
-//   checkOptions → normalizeToUnitCube → buildConnectivity → deriveAttributeRules → fillQuadrics
+//   checkOptions → normalizeToUnitCube → buildConnectivity → deriveAttributeRules → fillWedgeQuadrics
 //   → rankAllCollapses → collapseUntilTarget → compact (restoring scale)
 #include <algorithm>
 #include <cmath>
@@ -108,20 +108,10 @@ void allocateScratch(SimplifyContext& ctx) {
   s.cornerStamp.assign(mesh.cornerWedge.size(), 0);
   s.translated.assign(ctx.quadricSize, 0.0);
   s.cornerAttributes.assign(3 * size_t(ctx.rules.m) + 3, 0.0);
-  s.ring.reserve(128);
   for (auto* v : {&s.localWedges, &s.parent, &s.localGroup, &s.neighbours, &s.groupRepresentative, &s.edgesToRank})
     v->reserve(64);
   s.groupQuadrics.reserve(32 * size_t(ctx.quadricSize));
   s.groupAttributes.reserve(32 * size_t(ctx.rules.m));
-}
-
-void fillQuadrics(SimplifyContext& ctx) {
-  if (!ctx.options.memoryless) {
-    fillWedgeQuadrics(ctx);
-  } else if (!ctx.dense) {
-    ctx.faceFrames.assign(ctx.mesh->faceCount() * size_t(faceFrameSize(ctx.rules.m)), 0.0f);
-    for (uint32_t f = 0; f < ctx.mesh->faceCount(); ++f) updateFaceFrame(ctx, f);
-  }
 }
 
 void rankAllCollapses(SimplifyContext& ctx) {
@@ -230,7 +220,7 @@ Status prepareSimplification(WedgeMesh* mesh, const SimplifyOptions& options, Si
   buildConnectivity(*mesh, options.lockBorders, &ctx->conn);
   deriveAttributeRules(*ctx);
   allocateScratch(*ctx);
-  fillQuadrics(*ctx);
+  fillWedgeQuadrics(*ctx);
   ctx->liveFaces = mesh->faceCount();
   rankAllCollapses(*ctx);
   return Status::success();
