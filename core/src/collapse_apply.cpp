@@ -185,9 +185,8 @@ void applyCollapse(SimplifyContext& ctx, const Candidate& cand) {
   for (const DyingFace* dying : {&dying1, &dying2})
     if (dying->apex != kNone) refreshVertexFlags(mesh, conn, dying->apex);
 
-  // 5. The caches of every vertex whose faces changed — v and its neighbours: volume sums, and, memoryless,
-  //    the face frames and wedge quadrics.
-  if (ctx.options.memoryless || ctx.options.preserveVolume) {
+  // 5. Memoryless: the wedge quadrics of every vertex whose faces changed — v and its neighbours.
+  if (ctx.options.memoryless) {
     const uint32_t mark = ++s.vertexMark;
     s.neighbours.assign(1, v1);
     s.vertexStamp[v1] = mark;
@@ -198,11 +197,7 @@ void applyCollapse(SimplifyContext& ctx, const Candidate& cand) {
           s.neighbours.push_back(u);
         }
     });
-    if (ctx.options.memoryless && !ctx.dense) forEachCorner(conn, v1, [&](uint32_t c) { updateFaceFrame(ctx, faceOf(c)); });
-    for (uint32_t u : s.neighbours) {
-      if (ctx.options.memoryless) refreshWedgeQuadrics(ctx, u);
-      if (ctx.options.preserveVolume) refreshVertexVolume(ctx, u);
-    }
+    for (uint32_t u : s.neighbours) refreshWedgeQuadrics(ctx, u);
   }
 
   ++ctx.collapses;
@@ -213,15 +208,12 @@ void applyCollapse(SimplifyContext& ctx, const Candidate& cand) {
   //    when they reach the top; memoryless, they are re-evaluated now. Edges at v that are not in the heap
   //    (new or vetoed) are ranked now, and so are the vetoed edges around v's neighbours, since moving v
   //    may have lifted their veto.
-  const uint32_t round = ++s.round;
   auto collectEdges = [&](uint32_t vertex, bool all) {
     conn.vertexFlags[vertex] &= uint8_t(~kVertexVetoed);
     forEachCorner(conn, vertex, [&](uint32_t c) {
       for (uint32_t h : {c, prevCorner(c)}) {
         const uint32_t canonical = canonicalHalfEdge(conn, h);
-        if (canonical == kNone || s.cornerStamp[canonical] == round) continue;
-        s.cornerStamp[canonical] = round;
-        if (all || !ctx.heap.contains(canonical)) s.edgesToRank.push_back(canonical);
+        if (canonical != kNone && (all || !ctx.heap.contains(canonical))) s.edgesToRank.push_back(canonical);
       }
     });
   };
@@ -231,6 +223,10 @@ void applyCollapse(SimplifyContext& ctx, const Candidate& cand) {
     for (uint32_t u : {mesh.cornerVertex(nextCorner(c)), mesh.cornerVertex(prevCorner(c))})
       if (conn.vertexFlags[u] & kVertexVetoed) collectEdges(u, false);
   });
+  // Each edge once (it is met from both its faces); the order does not matter, ranking changes no state
+  // but the heap, whose order is (cost, id).
+  std::sort(s.edgesToRank.begin(), s.edgesToRank.end());
+  s.edgesToRank.erase(std::unique(s.edgesToRank.begin(), s.edgesToRank.end()), s.edgesToRank.end());
   for (uint32_t edge : s.edgesToRank) rankCandidate(ctx, edge);
 }
 

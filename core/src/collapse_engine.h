@@ -68,10 +68,6 @@ struct SimplifyContext {
   // accumulated by collapses. Memoryless: rebuilt from the current faces around every vertex whose faces
   // a collapse changed (v and its neighbours), so an evaluation only sums the wedges of its two rings.
   std::vector<double> wedgeQuadrics;
-  std::vector<float> faceFrames;  // memoryless sparse metrics: faceFrameSize(m) per face, kept current
-  // With volume preservation, per vertex over its faces: Σ (area/3)·n (3 doubles) and Σ (area/3)·nᵀa_f,
-  // a_f the face's first corner (section 6.2); kept current for v and its neighbours after each collapse.
-  std::vector<double> vertexVolumes;
   IndexedHeap heap;
   size_t liveFaces = 0;
 
@@ -80,8 +76,6 @@ struct SimplifyContext {
     std::vector<uint32_t> wedgeStamp, wedgeLocal;   // per wedge: local index valid when stamp matches
     std::vector<uint32_t> vertexStamp;              // per vertex: link-condition marks
     uint32_t vertexMark = 0;
-    std::vector<uint32_t> cornerStamp;              // per corner: edge re-evaluated in this round
-    uint32_t round = 0;
     uint32_t stamp = 0;
     std::vector<uint32_t> localWedges;              // distinct wedges around v1 and v2
     std::vector<uint8_t> localFromV1, localSurvives;
@@ -140,15 +134,6 @@ void fillWedgeQuadrics(SimplifyContext& ctx);
 // The same for the wedges of one vertex, from the mesh as it is now (memoryless: after a collapse, for v
 // and each of its neighbours).
 void refreshWedgeQuadrics(SimplifyContext& ctx, uint32_t vertex);
-
-// (area/3)·n of face f: its term of the volume gradient (section 6.2).
-Vec3 faceVolumeNormal(const SimplifyContext& ctx, uint32_t f);
-
-// Recomputes the volume sums of `vertex` (vertexVolumes) from its faces.
-void refreshVertexVolume(SimplifyContext& ctx, uint32_t vertex);
-
-// Recomputes the cached frame of face f from the current mesh (memoryless sparse metrics).
-void updateFaceFrame(SimplifyContext& ctx, uint32_t f);
 
 // Evaluates the collapse of a canonical half-edge: unifies wedges (Figure 5), assembles the variable-size
 // vertex quadric (equation 4), places the vertex (placement.h) and its wedges' attributes. Returns a

@@ -113,24 +113,22 @@ void assembleGroupQuadrics(SimplifyContext& ctx, const Candidate& cand) {
 }
 
 // g_VOL and d_VOL of section 6.2 over the faces around the edge (each once): the volume between the old
-// surface and the new cone from x is Σ_f (area_f/3)·n_fᵀ(x − a_f), linear in x. From the per-vertex sums
-// (mesh_quadrics.cpp): the faces of v1 plus those of v2, less f1 and f2, which both count.
+// surface and the new cone from x is Σ_f (area_f/3)·n_fᵀ(x − a_f), linear in x.
 VolumeConstraint volumeConstraint(SimplifyContext& ctx, const Candidate& cand) {
   VolumeConstraint volume;
   volume.active = true;
-  const double* sum1 = &ctx.vertexVolumes[4 * size_t(cand.v1)];
-  const double* sum2 = &ctx.vertexVolumes[4 * size_t(cand.v2)];
-  Vec3 gradient(sum1[0] + sum2[0], sum1[1] + sum2[1], sum1[2] + sum2[2]);
-  double anchored = sum1[3] + sum2[3];  // Σ n_fᵀa_f (area_f/3)
-  for (uint32_t f : {cand.f1, cand.f2}) {
-    if (f == kNone) continue;
-    const Vec3 a = positionOf(ctx, ctx.mesh->cornerVertex(3 * f));
-    const Vec3 weightedNormal = faceVolumeNormal(ctx, f);
-    gradient -= weightedNormal;
-    anchored -= weightedNormal.dot(a);
+  for (uint32_t vertex : {cand.v1, cand.v2}) {
+    forEachCorner(ctx.conn, vertex, [&](uint32_t c) {
+      const uint32_t f = faceOf(c);
+      if (vertex == cand.v2 && (f == cand.f1 || f == cand.f2)) return;
+      const Vec3 a = positionOf(ctx, ctx.mesh->cornerVertex(3 * f));
+      const Vec3 b = positionOf(ctx, ctx.mesh->cornerVertex(3 * f + 1));
+      const Vec3 d = positionOf(ctx, ctx.mesh->cornerVertex(3 * f + 2));
+      const Vec3 weightedNormal = (b - a).cross(d - a) / 6.0;  // (area/3)·n
+      volume.gradient += weightedNormal;
+      volume.offset += weightedNormal.dot(cand.origin - a);
+    });
   }
-  volume.gradient = gradient;
-  volume.offset = gradient.dot(cand.origin) - anchored;
   return volume;
 }
 

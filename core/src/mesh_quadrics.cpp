@@ -48,12 +48,6 @@ void addNormalizedFaceQuadric(SimplifyContext& ctx, uint32_t f, double* q) {
   const uint32_t m = ctx.rules.m;
   double* attr = ctx.scratch.cornerAttributes.data();
   const Vec3 origin = Vec3::Zero();
-  if (!ctx.faceFrames.empty()) {  // the cached frame needs only the reference corner
-    scaledAttributes(ctx, ctx.mesh->cornerWedge[3 * f], attr);
-    const FaceFrameView frame{&ctx.faceFrames[size_t(f) * faceFrameSize(m)], m};
-    addFaceQuadric(q, m, frame, positionOf(ctx, ctx.mesh->cornerVertex(3 * f)), attr, origin, ctx.rules.inCost.data());
-    return;
-  }
   Vec3 p[3];
   for (uint32_t k = 0; k < 3; ++k) {
     p[k] = positionOf(ctx, ctx.mesh->cornerVertex(3 * f + k));
@@ -68,18 +62,6 @@ void addNormalizedFaceQuadric(SimplifyContext& ctx, uint32_t f, double* q) {
   addFaceQuadric(q, m, frame, p[0], attr, origin, ctx.rules.inCost.data());
 }
 
-void updateFaceFrame(SimplifyContext& ctx, uint32_t f) {
-  const uint32_t m = ctx.rules.m;
-  double* attr = ctx.scratch.cornerAttributes.data();
-  Vec3 p[3];
-  for (uint32_t k = 0; k < 3; ++k) {
-    p[k] = positionOf(ctx, ctx.mesh->cornerVertex(3 * f + k));
-    scaledAttributes(ctx, ctx.mesh->cornerWedge[3 * f + k], attr + k * m);
-  }
-  computeFaceFrame(p[0], p[1], p[2], attr, attr + m, attr + 2 * m,
-                   FaceFrameView{&ctx.faceFrames[size_t(f) * faceFrameSize(m)], m});
-}
-
 void refreshWedgeQuadrics(SimplifyContext& ctx, uint32_t vertex) {
   const uint32_t size = ctx.quadricSize, m = ctx.rules.m;
   const std::vector<uint32_t>& cornerWedge = ctx.mesh->cornerWedge;
@@ -92,8 +74,9 @@ void refreshWedgeQuadrics(SimplifyContext& ctx, uint32_t vertex) {
     addNormalizedFaceQuadric(ctx, faceOf(c), q);
     // Section 5: a sharp or boundary half-edge's edge quadric goes to the corners at both its ends —
     // here, the half-edges of this face that start (c) and end (prev(c)) at this corner.
+    const uint32_t next = ctx.mesh->cornerVertex(nextCorner(c)), prev = ctx.mesh->cornerVertex(prevCorner(c));
     for (uint32_t h : {c, prevCorner(c)}) {
-      if (!isSharp(ctx, h)) continue;
+      if (!(h == c ? isSharpBetween(ctx, h, vertex, next) : isSharpBetween(ctx, h, prev, vertex))) continue;
       const GeometricQuadric edge = edgeQuadric(ctx, h, origin);
       if (ctx.dense) addDenseGeometric(q, m, edge);
       else addGeometricToQuadric(q, edge);
@@ -101,36 +84,10 @@ void refreshWedgeQuadrics(SimplifyContext& ctx, uint32_t vertex) {
   });
 }
 
-Vec3 faceVolumeNormal(const SimplifyContext& ctx, uint32_t f) {
-  const Vec3 a = positionOf(ctx, ctx.mesh->cornerVertex(3 * f));
-  const Vec3 b = positionOf(ctx, ctx.mesh->cornerVertex(3 * f + 1));
-  const Vec3 d = positionOf(ctx, ctx.mesh->cornerVertex(3 * f + 2));
-  return (b - a).cross(d - a) / 6.0;
-}
-
-void refreshVertexVolume(SimplifyContext& ctx, uint32_t vertex) {
-  double* sums = &ctx.vertexVolumes[4 * size_t(vertex)];
-  std::fill_n(sums, 4, 0.0);
-  forEachCorner(ctx.conn, vertex, [&](uint32_t c) {
-    const uint32_t f = faceOf(c);
-    const Vec3 weightedNormal = faceVolumeNormal(ctx, f);
-    for (int k = 0; k < 3; ++k) sums[k] += weightedNormal[k];
-    sums[3] += weightedNormal.dot(positionOf(ctx, ctx.mesh->cornerVertex(3 * f)));
-  });
-}
-
 void fillWedgeQuadrics(SimplifyContext& ctx) {
   ctx.wedgeQuadrics.assign(ctx.mesh->wedgeCount() * size_t(ctx.quadricSize), 0.0);
   ctx.scratch.faceFrame.assign(faceFrameSize(ctx.rules.m), 0.0f);
-  if (ctx.options.memoryless && !ctx.dense) {
-    ctx.faceFrames.assign(ctx.mesh->faceCount() * size_t(faceFrameSize(ctx.rules.m)), 0.0f);
-    for (uint32_t f = 0; f < ctx.mesh->faceCount(); ++f) updateFaceFrame(ctx, f);
-  }
   for (uint32_t v = 0; v < ctx.mesh->vertexCount(); ++v) refreshWedgeQuadrics(ctx, v);
-  if (ctx.options.preserveVolume) {
-    ctx.vertexVolumes.assign(4 * ctx.mesh->vertexCount(), 0.0);
-    for (uint32_t v = 0; v < ctx.mesh->vertexCount(); ++v) refreshVertexVolume(ctx, v);
-  }
 }
 
 }  // namespace lodkit::detail

@@ -105,7 +105,6 @@ void allocateScratch(SimplifyContext& ctx) {
   s.wedgeStamp.assign(mesh.wedgeCount(), 0);
   s.wedgeLocal.assign(mesh.wedgeCount(), 0);
   s.vertexStamp.assign(mesh.vertexCount(), 0);
-  s.cornerStamp.assign(mesh.cornerWedge.size(), 0);
   s.translated.assign(ctx.quadricSize, 0.0);
   s.cornerAttributes.assign(3 * size_t(ctx.rules.m) + 3, 0.0);
   for (auto* v : {&s.localWedges, &s.parent, &s.localGroup, &s.neighbours, &s.groupRepresentative, &s.edgesToRank})
