@@ -8,13 +8,33 @@ import { readObj, readOff, sharedFile, withNormalsAndColors } from '../test/mesh
 export const DEFAULT_MESHES = ['bunny00.off', 'armadillo.off', 'fandisk.off', 'cow.off', 'pirate.obj'];
 
 /**
- * A shared mesh as {indices, positions, attributes, attributeLayout}: OFF meshes get smooth normals and
- * a colour field, pirate.obj keeps its normals and UVs. null when the file is absent.
+ * The named shared meshes as [{name, mesh: {indices, positions, attributes, attributeLayout}}]: OFF
+ * meshes get smooth normals and a colour field, pirate.obj keeps its normals and UVs. An absent file
+ * is left out with a message.
  */
-export function loadMesh(name) {
-  const file = sharedFile(`meshes/${name}`);
-  if (file === null) return null;
-  return name.endsWith('.obj') ? readObj(file) : withNormalsAndColors(readOff(file));
+export function loadMeshes(names) {
+  const meshes = [];
+  for (const name of names) {
+    const file = sharedFile(`meshes/${name}`);
+    if (file === null) console.log(`${name}: skipped (../shared/data/meshes/${name} is absent)`);
+    else meshes.push({ name, mesh: name.endsWith('.obj') ? readObj(file) : withNormalsAndColors(readOff(file)) });
+  }
+  return meshes;
+}
+
+/**
+ * Command-line options: `--name value` for each key of `defaults` (numbers parsed when the default is
+ * a number), every other word a mesh name; {...defaults, meshes} with DEFAULT_MESHES when none is named.
+ */
+export function parseArguments(argv, defaults) {
+  const options = { ...defaults, meshes: [] };
+  for (let i = 0; i < argv.length; ++i) {
+    const key = argv[i].startsWith('--') ? argv[i].slice(2) : null;
+    if (key !== null && key in defaults) options[key] = typeof defaults[key] === 'number' ? Number(argv[++i]) : argv[++i];
+    else options.meshes.push(argv[i]);
+  }
+  if (options.meshes.length === 0) options.meshes = DEFAULT_MESHES;
+  return options;
 }
 
 export function median(values) {

@@ -17,22 +17,10 @@ import { readFileSync } from 'node:fs';
 import * as scalar from '../js/index.mjs';
 import { REPO_ROOT, sharedFile } from '../test/meshes.mjs';
 import { bytesOf } from '../test/reference.mjs';
-import { DEFAULT_MESHES, loadMesh, median, timeOnce } from './bench_support.mjs';
+import { loadMeshes, median, parseArguments, timeOnce } from './bench_support.mjs';
 import { loadVariant } from './variant.mjs';
 
 const ASSETS = ['gltf/pirate-meshopt-compressed.glb', 'gltf/2CylinderEngine.glb', 'gltf/BoxTextured.glb'];
-
-function parseArguments(argv) {
-  const options = { module: path.join(REPO_ROOT, 'build/wasm-simd/dist/lodkit_wasm.mjs'), runs: 7, ratio: 0.1, meshes: [] };
-  for (let i = 0; i < argv.length; ++i) {
-    if (argv[i] === '--module') options.module = argv[++i];
-    else if (argv[i] === '--runs') options.runs = Number(argv[++i]);
-    else if (argv[i] === '--ratio') options.ratio = Number(argv[++i]);
-    else options.meshes.push(argv[i]);
-  }
-  if (options.meshes.length === 0) options.meshes = DEFAULT_MESHES;
-  return options;
-}
 
 function sameBytes(a, b) {
   const x = bytesOf(a);
@@ -56,17 +44,14 @@ function compare(runs, call, same) {
   return { identical: same(first.scalar, first.simd), scalar: seconds.scalar, simd: seconds.simd };
 }
 
-const options = parseArguments(process.argv.slice(2));
+const options = parseArguments(process.argv.slice(2), {
+  module: path.join(REPO_ROOT, 'build/wasm-simd/dist/lodkit_wasm.mjs'), runs: 7, ratio: 0.1,
+});
 const simd = await loadVariant(options.module);
 await scalar.ready;
 
 const rows = [];
-for (const name of options.meshes) {
-  const mesh = loadMesh(name);
-  if (mesh === null) {
-    console.log(`${name}: skipped (../shared/data/meshes/${name} is absent)`);
-    continue;
-  }
+for (const { name, mesh } of loadMeshes(options.meshes)) {
   const callOptions = { targetFaces: Math.floor((mesh.indices.length / 3) * options.ratio), attributeLayout: mesh.attributeLayout };
   const row = compare(options.runs, (lodkit) => lodkit.simplify(mesh.indices, mesh.positions, mesh.attributes, callOptions), sameSimplifyResult);
   rows.push({ name: `simplify ${name}`, ...row });

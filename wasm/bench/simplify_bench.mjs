@@ -23,19 +23,8 @@
 import * as lodkit from '../js/index.mjs';
 import { MeshoptSimplifier } from 'meshoptimizer';
 import { referenceHelper, runReference } from '../test/reference.mjs';
-import { DEFAULT_MESHES, loadMesh, median, timed } from './bench_support.mjs';
+import { loadMeshes, median, parseArguments, timed } from './bench_support.mjs';
 
-function parseArguments(argv) {
-  const options = { ratio: 0.1, runs: 3, samples: 200000, meshes: [] };
-  for (let i = 0; i < argv.length; ++i) {
-    if (argv[i] === '--ratio') options.ratio = Number(argv[++i]);
-    else if (argv[i] === '--runs') options.runs = Number(argv[++i]);
-    else if (argv[i] === '--samples') options.samples = Number(argv[++i]);
-    else options.meshes.push(argv[i]);
-  }
-  if (options.meshes.length === 0) options.meshes = DEFAULT_MESHES;
-  return options;
-}
 
 function perFloatWeights(layout, groupWeights) {
   const weights = [];
@@ -53,17 +42,12 @@ function accuracy(original, simplified, samples) {
 const format = (value, digits = 3) => (Number.isFinite(value) ? value.toPrecision(digits) : '—');
 
 async function main() {
-  const options = parseArguments(process.argv.slice(2));
+  const options = parseArguments(process.argv.slice(2), { ratio: 0.1, runs: 3, samples: 200000 });
   await lodkit.ready;
   await MeshoptSimplifier.ready;
   const helper = referenceHelper();
   const rows = [];
-  for (const name of options.meshes) {
-    const mesh = loadMesh(name);
-    if (mesh === null) {
-      console.log(`${name}: skipped (../shared/data/meshes/${name} is absent)`);
-      continue;
-    }
+  for (const { name, mesh } of loadMeshes(options.meshes)) {
     const faces = mesh.indices.length / 3;
     const targetFaces = Math.floor(faces * options.ratio);
     const m = mesh.attributes.length / (mesh.positions.length / 3);
