@@ -370,6 +370,33 @@ TEST_CASE("exponential filter: random words equal meshopt_decodeFilterExp bit fo
   CHECK(ours == theirs);
 }
 
+TEST_CASE("filters: arbitrary bytes (inputs the specification leaves unspecified) decode to defined values") {
+  // A third component of 0 or a negative one, values beyond ±one, exponents beyond ±100: the results
+  // are unspecified, but a file may hold them, so they must not reach an undefined float-to-int
+  // conversion (NaN or out of range); every rounded component is clamped into ±32767 / ±127.
+  Random random{31337};
+  std::vector<uint8_t> bytes(8 * 4096);
+  for (uint8_t& byte : bytes) byte = uint8_t(random.next());
+  bytes[0] = bytes[1] = bytes[2] = 0;  // element 0 of the 4-byte view: x = y = one = 0, so 0 / 0
+  std::vector<uint8_t> oct4 = bytes, oct8 = bytes, quat = bytes, exp = bytes;
+  REQUIRE(decodeOctahedralFilter(oct4.data(), bytes.size() / 4, 4));
+  REQUIRE(decodeOctahedralFilter(oct8.data(), bytes.size() / 8, 8));
+  REQUIRE(decodeQuaternionFilter(quat.data(), bytes.size() / 8, 8));
+  REQUIRE(decodeExponentialFilter(exp.data(), bytes.size() / 4, 4));
+  std::vector<int> oct4Values = int8Values(oct4), oct8Values = int16Values(oct8),
+                   quatValues = int16Values(quat);
+  CHECK(oct4Values[0] == 0);  // NaN → 0
+  for (size_t i = 0; i < oct4Values.size(); ++i)
+    if (i % 4 != 3) CHECK(std::abs(oct4Values[i]) <= 127);
+  for (size_t i = 0; i < oct8Values.size(); ++i)
+    if (i % 4 != 3) CHECK(std::abs(oct8Values[i]) <= 32767);
+  for (int value : quatValues) CHECK(std::abs(value) <= 32767);
+  // Deterministic: the same bytes decode the same way again.
+  std::vector<uint8_t> again = bytes;
+  REQUIRE(decodeQuaternionFilter(again.data(), bytes.size() / 8, 8));
+  CHECK(again == quat);
+}
+
 TEST_CASE(
     "EXT_meshopt_compression: a filter on a stride or mode it does not allow is refused, naming the view") {
   const std::string where = "filtered.glb: /bufferViews/1/extensions/EXT_meshopt_compression";
