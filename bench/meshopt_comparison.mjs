@@ -34,7 +34,7 @@ const jsonOut = option('--json', '');
 const creaseDegrees = 30;
 
 // LODkit's CLI defaults (core/src/attributes.cpp, defaultAttributeWeight), overridable by --weight.
-const ourWeights = { normal: 0.02, color: 0.1, texcoord: 0.1 };
+const ourWeights = { normal: 0.01, color: 0.03, texcoord: 0.1 };
 for (const pair of weightOverride.split(',').filter(Boolean)) {
   const [k, v] = pair.split('=');
   ourWeights[k === 'uv' ? 'texcoord' : k] = Number(v);

@@ -5,13 +5,14 @@
 //
 // Inputs: generated ones, so it runs on a fresh clone — a 2-million-triangle planar grid with a smooth
 // colour field and a closed bumpy sphere of 1.2 million triangles with normals (--size S scales both
-// linearly, S = 0 leaves them out) — and any real meshes given with --mesh (their OBJ attributes kept). Each measurement runs in a
-// forked child so its peak resident memory is its own: bytes per input triangle = (peak RSS − RSS before
-// the call) / input triangles, covering the wedge mesh, the simplifier's working set and the output (the
-// caller's input arrays are excluded). Times are medians of --runs runs (default 3); ratios compare
-// medians measured in this same run.
+// linearly, S = 0 leaves them out) — and any real meshes given with --mesh (their OBJ attributes kept).
+// Each measurement runs in a forked child so its peak resident memory is its own (the child returns the
+// free heap it inherits to the system and resets the inherited peak first): bytes per input triangle =
+// (peak RSS − RSS before the call) / input triangles, covering the wedge mesh, the simplifier's working
+// set and the output (the caller's input arrays are excluded; on small meshes page granularity inflates
+// it). Times are medians of --runs runs (default 3); ratios compare medians measured in this same run.
+#include <malloc.h>
 #include <meshoptimizer.h>
-#include <sys/resource.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -106,6 +107,22 @@ long residentBytes() {
   return resident * sysconf(_SC_PAGESIZE);
 }
 
+// Peak resident bytes since the last resetPeakResident() (VmHWM). A forked child inherits its parent's
+// peak, so the child resets it first (writing 5 to clear_refs, Linux ≥ 4.0).
+void resetPeakResident() { std::ofstream("/proc/self/clear_refs") << "5"; }
+long peakResidentBytes() {
+  std::ifstream status("/proc/self/status");
+  std::string key;
+  long kilobytes = 0;
+  while (status >> key) {
+    if (key == "VmHWM:") {
+      status >> kilobytes;
+      break;
+    }
+  }
+  return kilobytes * 1024L;
+}
+
 struct Sample {
   double seconds = 0;
   double bytesPerTriangle = 0;
@@ -122,6 +139,8 @@ Sample runIsolated(const Mesh& mesh, Contender who, double ratio) {
   const pid_t child = fork();
   if (child == 0) {
     close(pipeFds[0]);
+    malloc_trim(0);  // free heap pages inherited from the parent would otherwise be reused unseen
+    resetPeakResident();
     const long before = residentBytes();
     Sample sample;
     const auto start = std::chrono::steady_clock::now();
@@ -151,9 +170,7 @@ Sample runIsolated(const Mesh& mesh, Contender who, double ratio) {
       sample.evaluationsPerCollapse = double(result.evaluations) / double(std::max<size_t>(1, result.collapses));
     }
     sample.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-    rusage usage;
-    getrusage(RUSAGE_SELF, &usage);
-    sample.bytesPerTriangle = double(usage.ru_maxrss * 1024L - before) / double(mesh.faces());
+    sample.bytesPerTriangle = double(peakResidentBytes() - before) / double(mesh.faces());
     if (write(pipeFds[1], &sample, sizeof sample) != sizeof sample) std::abort();
     _exit(0);
   }
