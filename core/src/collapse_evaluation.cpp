@@ -210,6 +210,77 @@ double groupArea(const SimplifyContext& ctx) {
   return area;
 }
 
+// The two vertices joined to border vertex v by its open border edges; false unless exactly two.
+bool borderNeighbours(const SimplifyContext& ctx, uint32_t v, uint32_t ends[2]) {
+  int count = 0;
+  bool more = false;
+  forEachCorner(ctx.conn, v, [&](uint32_t c) {
+    for (uint32_t end : {ctx.conn.opposite[c] == kBoundary ? ctx.mesh->cornerVertex(nextCorner(c)) : kNone,
+                         ctx.conn.opposite[prevCorner(c)] == kBoundary ? ctx.mesh->cornerVertex(prevCorner(c)) : kNone}) {
+      if (end == kNone) continue;
+      if (count < 2) ends[count++] = end;
+      else more = true;
+    }
+  });
+  return count == 2 && !more;
+}
+
+// Whether the open border is straight at border vertex v — its two border edges collinear to 1e-6 of
+// their lengths, turning back excluded — and then the border's unit direction.
+bool straightBorderAt(const SimplifyContext& ctx, uint32_t v, Vec3* direction) {
+  uint32_t ends[2];
+  if (!borderNeighbours(ctx, v, ends)) return false;
+  const Vec3 p = positionOf(ctx, v), a = positionOf(ctx, ends[0]) - p, b = positionOf(ctx, ends[1]) - p;
+  const double lengths = a.norm() * b.norm();
+  if (!(lengths > 0.0) || a.dot(b) >= 0.0 || a.cross(b).norm() > 1e-6 * lengths) return false;
+  *direction = (b - a).normalized();
+  return true;
+}
+
+// Whether border vertex v is where two straight border runs meet: not straight itself, both border
+// neighbours straight (so each run's line passes through v).
+bool straightCornerAt(const SimplifyContext& ctx, uint32_t v) {
+  uint32_t ends[2];
+  Vec3 unused;
+  return borderNeighbours(ctx, v, ends) && !straightBorderAt(ctx, v, &unused) && straightBorderAt(ctx, ends[0], &unused) &&
+         straightBorderAt(ctx, ends[1], &unused);
+}
+
+// SimplifyOptions::keepStraightBorders. An interior edge with one border end: that end's line when the
+// border is straight there, the end itself when it is a corner of straight runs. A border edge: the line
+// when both ends are straight (collinear then: they share the edge); the other end when only one is.
+// Anything else (curved borders, interior edges joining two border vertices, which the link condition
+// refuses anyway): no constraint, the boundary quadric decides.
+BorderConstraint borderConstraint(const SimplifyContext& ctx, const Candidate& cand) {
+  BorderConstraint border;
+  const bool b1 = ctx.conn.vertexFlags[cand.v1] & kVertexBoundary, b2 = ctx.conn.vertexFlags[cand.v2] & kVertexBoundary;
+  if (!ctx.options.keepStraightBorders || !(b1 || b2) || (b1 && b2 && cand.f2 != kNone)) return border;
+  const Vec3 x1 = positionOf(ctx, cand.v1) - cand.origin, x2 = positionOf(ctx, cand.v2) - cand.origin;
+  if (b1 != b2) {
+    const uint32_t end = b1 ? cand.v1 : cand.v2;
+    Vec3 direction;
+    if (straightBorderAt(ctx, end, &direction)) {
+      border.kind = BorderConstraint::Kind::Line;
+      border.direction = direction;
+    } else if (straightCornerAt(ctx, end)) {
+      border.kind = BorderConstraint::Kind::Corner;
+    }
+    border.point = b1 ? x1 : x2;
+    return border;
+  }
+  Vec3 d1, d2;
+  const bool straight1 = straightBorderAt(ctx, cand.v1, &d1), straight2 = straightBorderAt(ctx, cand.v2, &d2);
+  if (straight1 && straight2) {
+    border.kind = BorderConstraint::Kind::Line;
+    border.point = x1;
+    border.direction = d1;
+  } else if (straight1 != straight2) {
+    border.kind = BorderConstraint::Kind::Corner;
+    border.point = straight1 ? x2 : x1;
+  }
+  return border;
+}
+
 }  // namespace
 
 void reduceGroupQuadric(const SimplifyContext& ctx, const double* q, GeometricQuadric* reduced) {
@@ -266,7 +337,7 @@ Veto evaluateCandidate(SimplifyContext& ctx, uint32_t halfEdge, Candidate* cand)
   } else {
     VolumeConstraint volume;
     if (ctx.options.preserveVolume) volume = volumeConstraint(ctx, *cand);
-    cand->offset = placePosition(reduced, volume, &cand->path);
+    cand->offset = placePosition(reduced, volume, borderConstraint(ctx, *cand), &cand->path);
     cand->cost = placeAttributesAndCost(ctx, *cand, cand->offset, kNone, vanished);
   }
   const double area = groupArea(ctx);

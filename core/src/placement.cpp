@@ -20,7 +20,22 @@ bool invertWellConditioned(const Mat3& a, Mat3* inverse) {
   return condition <= kMaxConditionNumber;
 }
 
-Vec3 placePosition(const GeometricQuadric& reduced, const VolumeConstraint& volume, PlacementPath* path) {
+Vec3 placePosition(const GeometricQuadric& reduced, const VolumeConstraint& volume, const BorderConstraint& border,
+                   PlacementPath* path) {
+  if (border.kind == BorderConstraint::Kind::Corner) {
+    *path = PlacementPath::BorderCorner;
+    return border.point;
+  }
+  if (border.kind == BorderConstraint::Kind::Line) {
+    // Minimize (p + t d)ᵀÂ(p + t d) + 2b̂ᵀ(p + t d) over t: t = −dᵀ(Âp + b̂) / dᵀÂd.
+    *path = PlacementPath::BorderLine;
+    const Vec3& p = border.point;
+    const Vec3& d = border.direction;
+    const double curvature = d.dot(reduced.A * d);
+    if (curvature > reduced.A.trace() / kMaxConditionNumber)
+      return p - d * (d.dot(reduced.A * p + reduced.b) / curvature);
+    return p - d * d.dot(p);
+  }
   const double gg = volume.gradient.squaredNorm();
   const bool constrain = volume.active && gg > 0.0;
   Mat3 inverse;

@@ -15,7 +15,7 @@
 
 namespace lodkit::detail {
 
-enum class PlacementPath : uint8_t { Optimal, VolumeConstrained, Midpoint };
+enum class PlacementPath : uint8_t { Optimal, VolumeConstrained, Midpoint, BorderLine, BorderCorner };
 
 struct VolumeConstraint {
   bool active = false;
@@ -30,8 +30,21 @@ struct VolumeConstraint {
 // and comes for free with the inverse the solve needs anyway.
 constexpr double kMaxConditionNumber = 1e8;
 
-// The chosen position (local coordinates) and which step of the chain produced it.
-Vec3 placePosition(const GeometricQuadric& reduced, const VolumeConstraint& volume, PlacementPath* path);
+// A straight open border's restriction of the position (ours, not the paper's): on the border's line
+// (x = point + t·direction), or at a corner where a straight border ends (x = point). Local coordinates.
+struct BorderConstraint {
+  enum class Kind : uint8_t { None, Line, Corner };
+  Kind kind = Kind::None;
+  Vec3 point = Vec3::Zero();
+  Vec3 direction = Vec3::Zero();  // unit, for Line
+};
+
+// The chosen position (local coordinates) and which step of the chain produced it. A border constraint
+// replaces the chain: the corner itself, or the quadric's minimum along the line (1-D, so the volume
+// constraint, a second condition, is given up there), or — when the quadric is flat along the line —
+// the point of the line nearest the edge midpoint.
+Vec3 placePosition(const GeometricQuadric& reduced, const VolumeConstraint& volume, const BorderConstraint& border,
+                   PlacementPath* path);
 
 // Inverts a symmetric 3×3 matrix when it is well-conditioned (Frobenius condition number at most
 // kMaxConditionNumber, determinant > 0); returns false otherwise.

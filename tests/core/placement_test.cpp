@@ -2,6 +2,7 @@
 // runs bit-identical.
 #include <doctest/doctest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstring>
 
@@ -116,6 +117,44 @@ TEST_CASE("a boundary keeps its shape, memoryless and memory-based, with every m
         CHECK(y <= 1 + 1e-12);
       }
     }
+}
+
+// keepStraightBorders: under a colour weight of 1 (the Table 2 setting) the soft boundary quadric alone
+// lets border vertices drift inwards off the square's outline; with the rule the simplified mesh still
+// covers the square exactly and keeps its four corners.
+TEST_CASE("straight borders keep their line under a large attribute weight") {
+  test::OwnedMesh grid = test::makeGrid(24, 3, [](float x, float y, float* rgb) {
+    rgb[0] = 0.5f + 0.5f * std::sin(17.0f * x) * std::cos(13.0f * y);
+    rgb[1] = std::fabs(std::sin(23.0f * x * y));
+    rgb[2] = x > 0.5f ? 1.0f : 0.0f;
+  });
+  grid.schema.groups.push_back(makeAttributeGroup(AttributeKind::Color, 3));
+  auto area = [](const WedgeMesh& mesh) {
+    double sum = 0.0;
+    for (size_t f = 0; f < mesh.faceCount(); ++f) {
+      const double* a = &mesh.positions[3 * size_t(mesh.cornerVertex(3 * f))];
+      const double* b = &mesh.positions[3 * size_t(mesh.cornerVertex(3 * f + 1))];
+      const double* c = &mesh.positions[3 * size_t(mesh.cornerVertex(3 * f + 2))];
+      sum += 0.5 * ((b[0] - a[0]) * (c[1] - a[1]) - (b[1] - a[1]) * (c[0] - a[0]));
+    }
+    return sum;
+  };
+  auto hasCorner = [](const WedgeMesh& mesh, double cx, double cy) {
+    for (size_t v = 0; v < mesh.vertexCount(); ++v)
+      if (mesh.positions[3 * v] == cx && mesh.positions[3 * v + 1] == cy) return true;
+    return false;
+  };
+  SimplifyOptions options;
+  options.targetFaces = 120;
+  options.attributeWeights = {1.0f};
+  WedgeMesh kept = build(grid), soft = build(grid);
+  REQUIRE(simplify(&kept, options).status.ok());
+  options.keepStraightBorders = false;
+  REQUIRE(simplify(&soft, options).status.ok());
+  CHECK(area(kept) == doctest::Approx(1.0).epsilon(1e-12));  // the outline is exactly the square's
+  for (double cx : {0.0, 1.0})
+    for (double cy : {0.0, 1.0}) CHECK(hasCorner(kept, cx, cy));
+  CHECK(area(soft) < 1.0 - 1e-3);  // the drift the rule removes
 }
 
 TEST_CASE("two runs are bit-identical") {

@@ -55,6 +55,11 @@ struct SimplifyOptions {
   double sharpEdgeWeight = 1.0;  // edges across which wedges differ (creases, seams, material borders)
 
   bool lockBorders = false;           // vertices on open boundaries never move
+  // Straight open borders keep their shape (ours, not the paper's): a collapse at a vertex whose two
+  // border edges are collinear places the vertex on that line, and a collapse along such a line into a
+  // corner keeps the corner. Curved borders are left to the boundary quadric. Without it a large
+  // attribute weight lets border vertices drift off a straight outline (the Table 2 grid).
+  bool keepStraightBorders = true;
   double maxNormalRotationDeg = 60.0; // veto a collapse that turns a surviving face's normal by more
   bool allowComponentRemoval = false; // allow collapses that delete the last faces around a vertex
 
