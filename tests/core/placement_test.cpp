@@ -19,6 +19,18 @@ WedgeMesh build(const test::OwnedMesh& input) {
   return mesh;
 }
 
+// Signed area of a mesh in the z = 0 plane (counter-clockwise faces count positive).
+double planarArea(const WedgeMesh& mesh) {
+  double area = 0.0;
+  for (size_t f = 0; f < mesh.faceCount(); ++f) {
+    const double* a = &mesh.positions[3 * size_t(mesh.cornerVertex(3 * f))];
+    const double* b = &mesh.positions[3 * size_t(mesh.cornerVertex(3 * f + 1))];
+    const double* c = &mesh.positions[3 * size_t(mesh.cornerVertex(3 * f + 2))];
+    area += 0.5 * ((b[0] - a[0]) * (c[1] - a[1]) - (b[1] - a[1]) * (c[0] - a[0]));
+  }
+  return area;
+}
+
 double enclosedVolume(const WedgeMesh& mesh) {
   double volume = 0.0;
   for (size_t f = 0; f < mesh.faceCount(); ++f) {
@@ -101,14 +113,7 @@ TEST_CASE("a boundary keeps its shape, memoryless and memory-based, with every m
       const SimplifyResult result = simplify(&mesh, options);
       REQUIRE(result.status.ok());
       CHECK(result.finalFaces <= 24);
-      double area = 0.0;
-      for (size_t f = 0; f < mesh.faceCount(); ++f) {
-        const double* a = &mesh.positions[3 * size_t(mesh.cornerVertex(3 * f))];
-        const double* b = &mesh.positions[3 * size_t(mesh.cornerVertex(3 * f + 1))];
-        const double* c = &mesh.positions[3 * size_t(mesh.cornerVertex(3 * f + 2))];
-        area += 0.5 * ((b[0] - a[0]) * (c[1] - a[1]) - (b[1] - a[1]) * (c[0] - a[0]));
-      }
-      CHECK(area == doctest::Approx(1.0).epsilon(1e-9));  // the unit square, still exactly covered
+      CHECK(planarArea(mesh) == doctest::Approx(1.0).epsilon(1e-9));  // the unit square, still exactly covered
       for (size_t v = 0; v < mesh.vertexCount(); ++v) {
         const double x = mesh.positions[3 * v], y = mesh.positions[3 * v + 1];
         CHECK(x >= -1e-12);
@@ -129,16 +134,6 @@ TEST_CASE("straight borders keep their line under a large attribute weight") {
     rgb[2] = x > 0.5f ? 1.0f : 0.0f;
   });
   grid.schema.groups.push_back(makeAttributeGroup(AttributeKind::Color, 3));
-  auto area = [](const WedgeMesh& mesh) {
-    double sum = 0.0;
-    for (size_t f = 0; f < mesh.faceCount(); ++f) {
-      const double* a = &mesh.positions[3 * size_t(mesh.cornerVertex(3 * f))];
-      const double* b = &mesh.positions[3 * size_t(mesh.cornerVertex(3 * f + 1))];
-      const double* c = &mesh.positions[3 * size_t(mesh.cornerVertex(3 * f + 2))];
-      sum += 0.5 * ((b[0] - a[0]) * (c[1] - a[1]) - (b[1] - a[1]) * (c[0] - a[0]));
-    }
-    return sum;
-  };
   auto hasCorner = [](const WedgeMesh& mesh, double cx, double cy) {
     for (size_t v = 0; v < mesh.vertexCount(); ++v)
       if (mesh.positions[3 * v] == cx && mesh.positions[3 * v + 1] == cy) return true;
@@ -151,10 +146,10 @@ TEST_CASE("straight borders keep their line under a large attribute weight") {
   REQUIRE(simplify(&kept, options).status.ok());
   options.keepStraightBorders = false;
   REQUIRE(simplify(&soft, options).status.ok());
-  CHECK(area(kept) == doctest::Approx(1.0).epsilon(1e-12));  // the outline is exactly the square's
+  CHECK(planarArea(kept) == doctest::Approx(1.0).epsilon(1e-12));  // the outline is exactly the square's
   for (double cx : {0.0, 1.0})
     for (double cy : {0.0, 1.0}) CHECK(hasCorner(kept, cx, cy));
-  CHECK(area(soft) < 1.0 - 1e-3);  // the drift the rule removes
+  CHECK(planarArea(soft) < 1.0 - 1e-3);  // the drift the rule removes
 }
 
 TEST_CASE("two runs are bit-identical") {
