@@ -41,6 +41,7 @@ const char* const kSimplifyOptionsHelp =
     "  --metric hoppe99|gh98|gh97  quadric (default hoppe99)\n"
     "  --no-memoryless             keep quadrics of the original (paper, 6.1)\n"
     "  --no-volume                 no volume preservation (paper, 6.2)\n"
+    "  --no-straight-borders       let straight open borders move like curved ones (boundary quadric only)\n"
     "  --placement optimal|endpoints\n"
     "  --weight K=V,...            attribute weights α, K in normal, color, uv, tangent, weight, morph\n"
     "  --overdraw                  also optimize for overdraw (meshopt_optimizeOverdraw)\n"
@@ -91,7 +92,7 @@ struct Arguments {
 };
 
 bool isFlag(const std::string& name) {
-  static const char* const kFlags[] = {"--help",     "-h",      "--no-memoryless", "--no-volume",
+  static const char* const kFlags[] = {"--help",     "-h",      "--no-memoryless", "--no-volume", "--no-straight-borders",
                                        "--overdraw", "--force", "--json"};
   for (const char* flag : kFlags)
     if (name == flag) return true;
@@ -150,6 +151,7 @@ std::string parseSimplifyOptions(const Arguments& arguments, LodOptions* options
     return "--metric must be hoppe99, gh98 or gh97, not '" + metric + "'";
   options->simplify.memoryless = !arguments.has("--no-memoryless");
   options->simplify.preserveVolume = !arguments.has("--no-volume");
+  options->simplify.keepStraightBorders = !arguments.has("--no-straight-borders");
   std::string placement = arguments.value("--placement", "optimal");
   if (placement == "optimal")
     options->simplify.placement = Placement::Optimal;

@@ -37,6 +37,8 @@ export interface SimplifyOptions {
   preserveVolume?: boolean;
   /** Vertices on open boundaries never move. Default false. */
   lockBorder?: boolean;
+  /** Straight open borders keep their line and corners (curved ones follow the boundary quadric). Default true. */
+  keepStraightBorders?: boolean;
   /** 'optimal' (default): positions and attributes solved; 'endpoints': output vertices are input vertices. */
   placement?: 'optimal' | 'endpoints';
   /** Layout of the attributes array; absent or [] = no attributes. */
@@ -147,6 +149,8 @@ export interface GenerateLodsOptions {
   metric?: Metric;
   memoryless?: boolean;
   preserveVolume?: boolean;
+  /** See SimplifyOptions.keepStraightBorders. Default true. */
+  keepStraightBorders?: boolean;
   weights?: Partial<Record<'normal' | 'color' | 'texcoord' | 'tangent' | 'weight' | 'morph', number>>;
   /** Side files of a .gltf (buffers, images), by URI. */
   resources?: Record<string, Uint8Array>;

@@ -177,6 +177,7 @@ Status readSimplifyRequest(const json& object, SimplifyRequest* request) {
   if (!(status = readBoolean(object, "memoryless", &options.memoryless)).ok()) return status;
   if (!(status = readBoolean(object, "preserveVolume", &options.preserveVolume)).ok()) return status;
   if (!(status = readBoolean(object, "lockBorder", &options.lockBorders)).ok()) return status;
+  if (!(status = readBoolean(object, "keepStraightBorders", &options.keepStraightBorders)).ok()) return status;
   if (!(status = readBoolean(object, "allowComponentRemoval", &options.allowComponentRemoval)).ok()) return status;
   if (!(status = readNumber(object, "boundaryWeight", 0.0, unbounded, &options.boundaryWeight)).ok()) return status;
   if (!(status = readNumber(object, "sharpEdgeWeight", 0.0, unbounded, &options.sharpEdgeWeight)).ok()) return status;

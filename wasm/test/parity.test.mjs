@@ -47,6 +47,7 @@ const CASES = [
   { mesh: 'armadillo.off', options: { ratio: 0.05 } },
   { mesh: 'cow.off', options: { ratio: 0.1, metric: 'gh97' } },
   { mesh: 'mesh_with_border.off', options: { ratio: 0.2, lockBorder: true } },
+  { mesh: 'mesh_with_border.off', options: { ratio: 0.05, keepStraightBorders: false } },
   { mesh: 'pirate.obj', options: { ratio: 0.1 } },
   { mesh: 'pirate.obj', options: { ratio: 0.25, placement: 'endpoints', keepInputVertices: true } },
 ];
