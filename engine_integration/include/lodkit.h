@@ -47,7 +47,7 @@ extern "C" {
  * the version it was compiled against. */
 #define LODKIT_VERSION_MAJOR 0
 #define LODKIT_VERSION_MINOR 1
-#define LODKIT_VERSION_PATCH 0
+#define LODKIT_VERSION_PATCH 1
 #define LODKIT_VERSION (LODKIT_VERSION_MAJOR * 10000 + LODKIT_VERSION_MINOR * 100 + LODKIT_VERSION_PATCH)
 
 LODKIT_API uint32_t lodkit_version(void);
@@ -215,6 +215,9 @@ typedef struct lodkit_chain_options {
   double screen_height_pixels;
   lodkit_progress_fn progress; /* optional */
   void* progress_user_data;
+  /* Since 0.1.1 (read only when struct_size covers it; older callers get the default). Straight open borders
+   * keep their line and their corners (curved ones follow the boundary quadric); default 1. */
+  int keep_straight_borders;
 } lodkit_chain_options;
 
 /* Sets struct_size and every default above. */

@@ -3,6 +3,7 @@
 // arrays and read back in the caller's own vertex formats.
 #include <algorithm>
 #include <cmath>
+#include <cstddef>
 #include <limits>
 
 #include "capi_internal.h"
@@ -16,8 +17,8 @@ namespace lodkit::capi {
 namespace {
 
 constexpr uint32_t kMaxTargets = 32;
-// lodkit_chain_options as first published (version 0.1).
-constexpr size_t kChainOptionsFirstSize = sizeof(lodkit_chain_options);
+// lodkit_chain_options as first published (version 0.1.0, before keep_straight_borders).
+constexpr size_t kChainOptionsFirstSize = offsetof(lodkit_chain_options, keep_straight_borders);
 constexpr size_t kLevelInfoFirstSize = sizeof(lodkit_level_info);
 const double kDefaultRatios[] = {0.5, 0.25, 0.125, 0.0625};
 
@@ -195,6 +196,7 @@ SimplifyOptions coreOptions(const lodkit_chain_options& options, const MeshInput
       options.placement == LODKIT_PLACEMENT_ENDPOINTS ? Placement::Endpoints : Placement::Optimal;
   core.attributeWeights = input.attributeWeights;
   core.lockBorders = options.lock_borders != 0;
+  core.keepStraightBorders = options.keep_straight_borders != 0;
   core.maxNormalRotationDeg = options.max_normal_rotation_degrees;
   return core;
 }

@@ -11,6 +11,7 @@
  *   +--------------> x
  */
 #include <math.h>
+#include <stddef.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -358,6 +359,13 @@ static void testStructSize(void) {
   grown.known.targets = &target;
   grown.known.target_count = 1;
   grown.fieldOfAFutureVersion = 42.0;
+  CHECK(lodkit_generate_chain(context, &mesh, &grown.known, &chain) == LODKIT_OK);
+  CHECK(lodkit_chain_level_count(chain) == 2);
+  lodkit_chain_destroy(chain);
+  /* A caller built against the 0.1.0 header: its struct ends before keep_straight_borders, which then keeps
+   * its default even if the bytes after the struct say otherwise. */
+  grown.known.keep_straight_borders = 0;
+  grown.known.struct_size = offsetof(lodkit_chain_options, keep_straight_borders);
   CHECK(lodkit_generate_chain(context, &mesh, &grown.known, &chain) == LODKIT_OK);
   CHECK(lodkit_chain_level_count(chain) == 2);
   lodkit_chain_destroy(chain);
