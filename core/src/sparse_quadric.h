@@ -29,7 +29,8 @@ namespace lodkit::detail {
 inline uint32_t sparseQuadricSize(uint32_t m) { return 11 + 4 * m; }
 
 // The geometry and attribute gradients of one face, which is all its quadric needs besides the values at
-// its reference corner: the "cached area·Q_f" of section 6.1 in factored form (4 + 3m floats).
+// its reference corner: section 6.1's "cached area·Q_f" in factored form (4 + 3m floats), here computed
+// when a wedge quadric is rebuilt (mesh_quadrics.cpp).
 struct FaceFrameView {
   float* data;  // [0] area, [1..3] unit normal, [4 .. 4+3m) gradient g_j of each scaled attribute
   uint32_t m;
