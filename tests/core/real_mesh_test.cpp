@@ -85,7 +85,43 @@ void checkMesh(const std::string& relative, bool obj) {
   }
 }
 
+double surfaceArea(const WedgeMesh& mesh) {
+  double area = 0.0;
+  for (uint32_t f = 0; f < mesh.faceCount(); ++f) {
+    const double* p[3];
+    for (int k = 0; k < 3; ++k) p[k] = &mesh.positions[3 * size_t(mesh.cornerVertex(3 * f + k))];
+    const double u[3] = {p[1][0] - p[0][0], p[1][1] - p[0][1], p[1][2] - p[0][2]};
+    const double v[3] = {p[2][0] - p[0][0], p[2][1] - p[0][1], p[2][2] - p[0][2]};
+    const double n[3] = {u[1] * v[2] - u[2] * v[1], u[2] * v[0] - u[0] * v[2], u[0] * v[1] - u[1] * v[0]};
+    area += 0.5 * std::sqrt(n[0] * n[0] + n[1] * n[1] + n[2] * n[2]);
+  }
+  return area;
+}
+
 }  // namespace
+
+// The open surface keeps its extent in both quadric modes: before memory-based quadrics kept the quadric of
+// a wedge whose faces all die, memory-based simplification to 10 % lost 29 % of this surface's area.
+TEST_CASE("mesh_with_border keeps its area, memoryless and memory-based") {
+  const std::string path = test::sharedData("meshes/mesh_with_border.off");
+  if (path.empty()) return;
+  IndexedMesh input;
+  REQUIRE(test::readOffFile(path, &input));
+  WedgeMesh original;
+  REQUIRE(buildWedgeMesh(test::viewOf(input), {}, &original, nullptr).ok());
+  const double area = surfaceArea(original);
+  for (bool memoryless : {true, false})
+    for (double ratio : {0.1, 0.02}) {
+      CAPTURE(memoryless);
+      CAPTURE(ratio);
+      WedgeMesh mesh = original;
+      SimplifyOptions options;
+      options.targetRatio = ratio;
+      options.memoryless = memoryless;
+      REQUIRE(simplify(&mesh, options).status.ok());
+      CHECK(std::fabs(surfaceArea(mesh) - area) < 0.01 * area);
+    }
+}
 
 TEST_CASE("bunny00 stays manifold and reaches its targets") { checkMesh("meshes/bunny00.off", false); }
 TEST_CASE("fandisk (creases) stays manifold and reaches its targets") { checkMesh("meshes/fandisk.off", false); }
