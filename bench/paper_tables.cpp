@@ -175,7 +175,7 @@ Outcome measure(const IndexedMesh& original, const IndexedMesh& simplified, size
 
 Outcome runLodkit(const IndexedMesh& original, SimplifyOptions options, size_t samples) {
   WedgeMesh mesh;
-  Status built = buildWedgeMesh(test::viewOf(original), WeldOptions{}, &mesh, nullptr);
+  Status built = buildWedgeMesh(viewOf(original), WeldOptions{}, &mesh, nullptr);
   Outcome outcome;
   if (!built.ok()) {
     outcome.error = built.message;
@@ -428,7 +428,7 @@ struct Deviations {
 Deviations simplifyAndMeasure(const IndexedMesh& original, const SimplifyOptions& options, size_t samples) {
   Deviations d;
   WedgeMesh mesh;
-  if (!buildWedgeMesh(test::viewOf(original), WeldOptions{}, &mesh, nullptr).ok()) return d;
+  if (!buildWedgeMesh(viewOf(original), WeldOptions{}, &mesh, nullptr).ok()) return d;
   if (!simplify(&mesh, options).status.ok()) return d;
   IndexedMesh simplified;
   toIndexedMesh(mesh, &simplified);

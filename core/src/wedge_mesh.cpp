@@ -265,6 +265,18 @@ Status buildWedgeMesh(const IndexedMeshView& in, const WeldOptions& weld, WedgeM
   return Status::success();
 }
 
+IndexedMeshView viewOf(const IndexedMesh& mesh) {
+  IndexedMeshView view;
+  view.positions = mesh.positions.data();
+  view.attributes = mesh.attributes.empty() ? nullptr : mesh.attributes.data();
+  view.vertexCount = mesh.vertexCount();
+  view.indices = mesh.indices.data();
+  view.indexCount = mesh.indices.size();
+  view.faceMaterials = mesh.faceMaterials.empty() ? nullptr : mesh.faceMaterials.data();
+  view.schema = mesh.schema;
+  return view;
+}
+
 void toIndexedMesh(const WedgeMesh& mesh, IndexedMesh* out) {
   const uint32_t m = mesh.attributeWidth();
   *out = IndexedMesh{};

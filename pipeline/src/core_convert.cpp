@@ -83,18 +83,6 @@ void neutralValue(AttributeKind kind, uint32_t width, float* out) {
 
 }  // namespace
 
-IndexedMeshView packedView(const IndexedMesh& packed) {
-  IndexedMeshView view;
-  view.positions = packed.positions.data();
-  view.attributes = packed.attributes.empty() ? nullptr : packed.attributes.data();
-  view.vertexCount = packed.vertexCount();
-  view.indices = packed.indices.data();
-  view.indexCount = packed.indices.size();
-  view.faceMaterials = packed.faceMaterials.data();
-  view.schema = packed.schema;
-  return view;
-}
-
 CoreLayout makeCoreLayout(const Mesh& mesh, const AttributeWeights& weights) {
   CoreLayout layout;
   for (const Primitive& primitive : mesh.primitives) {

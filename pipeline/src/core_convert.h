@@ -31,8 +31,6 @@ struct VertexOrigin {
   uint32_t vertex = 0;
 };
 
-// A borrowed view of a packed mesh, for buildWedgeMesh (valid while `packed` lives and is unchanged).
-IndexedMeshView packedView(const IndexedMesh& packed);
 
 CoreLayout makeCoreLayout(const Mesh& mesh, const AttributeWeights& weights);
 

@@ -118,7 +118,7 @@ Status buildMeshLods(const Mesh& original, int meshIndex, const LodOptions& opti
   size_t levelCount = byError ? options.errors.size() + 1 : options.ratios.size();
   // One wedge mesh for the whole chain: each level continues simplifying the previous one, and wedge
   // sources keep pointing at the original's vertices (no re-welding between levels).
-  IndexedMeshView view = packedView(originalPacked);
+  IndexedMeshView view = viewOf(originalPacked);
   WedgeMesh wedges;
   Status status = buildWedgeMesh(view, WeldOptions(), &wedges, nullptr);
   if (!status.ok()) return Status::failure(status.code, name + ": " + status.message);

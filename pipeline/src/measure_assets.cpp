@@ -153,7 +153,7 @@ Status countWedges(const Mesh& mesh, size_t* vertices, size_t* wedges) {
   packMesh(mesh, layout, &packed, &origins);
   *vertices = *wedges = 0;
   if (packed.indices.empty()) return Status::success();
-  IndexedMeshView view = packedView(packed);
+  IndexedMeshView view = viewOf(packed);
   WedgeMesh wedgeMesh;
   BuildReport report;
   Status status = buildWedgeMesh(view, WeldOptions(), &wedgeMesh, &report);

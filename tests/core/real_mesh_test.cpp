@@ -62,7 +62,7 @@ void checkMesh(const std::string& relative, bool obj) {
     CAPTURE(relative);
     CAPTURE(ratio);
     WedgeMesh mesh;
-    REQUIRE(buildWedgeMesh(test::viewOf(input), {}, &mesh, nullptr).ok());
+    REQUIRE(buildWedgeMesh(viewOf(input), {}, &mesh, nullptr).ok());
     const Topology before = topologyOf(mesh);
     SimplifyOptions options;
     options.targetRatio = ratio;
@@ -108,7 +108,7 @@ TEST_CASE("mesh_with_border keeps its area, memoryless and memory-based") {
   IndexedMesh input;
   REQUIRE(test::readOffFile(path, &input));
   WedgeMesh original;
-  REQUIRE(buildWedgeMesh(test::viewOf(input), {}, &original, nullptr).ok());
+  REQUIRE(buildWedgeMesh(viewOf(input), {}, &original, nullptr).ok());
   const double area = surfaceArea(original);
   for (bool memoryless : {true, false})
     for (double ratio : {0.1, 0.02}) {

@@ -104,16 +104,4 @@ inline bool readObjFile(const std::string& path, IndexedMesh* mesh) {
   return true;
 }
 
-inline IndexedMeshView viewOf(const IndexedMesh& mesh) {
-  IndexedMeshView view;
-  view.positions = mesh.positions.data();
-  view.attributes = mesh.attributes.empty() ? nullptr : mesh.attributes.data();
-  view.vertexCount = mesh.vertexCount();
-  view.indices = mesh.indices.data();
-  view.indexCount = mesh.indices.size();
-  view.faceMaterials = mesh.faceMaterials.empty() ? nullptr : mesh.faceMaterials.data();
-  view.schema = mesh.schema;
-  return view;
-}
-
 }  // namespace lodkit::test

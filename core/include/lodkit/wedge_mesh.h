@@ -81,4 +81,8 @@ struct IndexedMesh {
 // Converts to an indexed list, dropping wedges no face uses; vertex order follows first use by faces.
 void toIndexedMesh(const WedgeMesh& mesh, IndexedMesh* out);
 
+// A borrowed view of an indexed mesh, for buildWedgeMesh (valid while `mesh` lives and is unchanged);
+// empty attribute and material arrays become null pointers.
+IndexedMeshView viewOf(const IndexedMesh& mesh);
+
 }  // namespace lodkit
