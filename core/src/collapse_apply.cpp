@@ -185,20 +185,19 @@ void applyCollapse(SimplifyContext& ctx, const Candidate& cand) {
   for (const DyingFace* dying : {&dying1, &dying2})
     if (dying->apex != kNone) refreshVertexFlags(mesh, conn, dying->apex);
 
-  // 5. Memoryless: the wedge quadrics of every vertex whose faces changed — v and its neighbours.
-  if (ctx.options.memoryless) {
-    const uint32_t mark = ++s.vertexMark;
-    s.neighbours.assign(1, v1);
-    s.vertexStamp[v1] = mark;
-    forEachCorner(conn, v1, [&](uint32_t c) {
-      for (uint32_t u : {mesh.cornerVertex(nextCorner(c)), mesh.cornerVertex(prevCorner(c))})
-        if (s.vertexStamp[u] != mark) {
-          s.vertexStamp[u] = mark;
-          s.neighbours.push_back(u);
-        }
-    });
+  // 5. v and its neighbours: the vertices whose faces changed. Memoryless, their wedge quadrics are rebuilt.
+  const uint32_t mark = ++s.vertexMark;
+  s.neighbours.assign(1, v1);
+  s.vertexStamp[v1] = mark;
+  forEachCorner(conn, v1, [&](uint32_t c) {
+    for (uint32_t u : {mesh.cornerVertex(nextCorner(c)), mesh.cornerVertex(prevCorner(c))})
+      if (s.vertexStamp[u] != mark) {
+        s.vertexStamp[u] = mark;
+        s.neighbours.push_back(u);
+      }
+  });
+  if (ctx.options.memoryless)
     for (uint32_t u : s.neighbours) refreshWedgeQuadrics(ctx, u);
-  }
 
   ++ctx.collapses;
   ctx.lastError = cand.error;
@@ -219,10 +218,8 @@ void applyCollapse(SimplifyContext& ctx, const Candidate& cand) {
   };
   s.edgesToRank.clear();
   collectEdges(v1, ctx.options.memoryless);
-  forEachCorner(conn, v1, [&](uint32_t c) {
-    for (uint32_t u : {mesh.cornerVertex(nextCorner(c)), mesh.cornerVertex(prevCorner(c))})
-      if (conn.vertexFlags[u] & kVertexVetoed) collectEdges(u, false);
-  });
+  for (size_t i = 1; i < s.neighbours.size(); ++i)
+    if (conn.vertexFlags[s.neighbours[i]] & kVertexVetoed) collectEdges(s.neighbours[i], false);
   // Each edge once (it is met from both its faces); the order does not matter, ranking changes no state
   // but the heap, whose order is (cost, id).
   std::sort(s.edgesToRank.begin(), s.edgesToRank.end());
