@@ -181,6 +181,7 @@ void applyCollapse(SimplifyContext& ctx, const Candidate& cand) {
   conn.vertexFlags[v1] |= conn.vertexFlags[v2] & kVertexLocked;
   mesh.vertexLocked[v1] |= mesh.vertexLocked[v2];
   conn.vertexFlags[v2] = kVertexDead;
+  if (!ctx.input.mergedInto.empty()) ctx.input.mergedInto[v2] = v1;
   refreshVertexFlags(mesh, conn, v1);
   for (const DyingFace* dying : {&dying1, &dying2})
     if (dying->apex != kNone) refreshVertexFlags(mesh, conn, dying->apex);

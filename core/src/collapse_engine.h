@@ -99,6 +99,16 @@ struct SimplifyContext {
     std::vector<FanFace> fan;                       // fold-over check
   } scratch;
 
+  // Endpoints placement: what refineEndpoints needs of the input (empty otherwise).
+  struct Input {
+    std::vector<uint32_t> mergedInto;   // per vertex: the vertex a collapse merged it into, or kNone
+    std::vector<uint32_t> wedgeVertex;  // per wedge
+    std::vector<uint32_t> material;     // per vertex: its faces' one material, kNone if several or none
+    std::vector<double> quadrics;       // per wedge, before the first collapse
+    std::vector<double> positions;      // normalized
+  } input;
+  size_t refinedVertices = 0;
+
   size_t collapses = 0;
   size_t evaluations = 0;
   double lastError = 0.0, worstError = 0.0;
@@ -178,6 +188,11 @@ namespace lodkit::detail {
 // Stages 1–6 of simplify(): checks the options, normalizes, builds connectivity and quadrics, ranks every
 // candidate. Exposed for tests that drive single collapses.
 Status prepareSimplification(WedgeMesh* mesh, const SimplifyOptions& options, SimplifyContext* ctx);
+
+// Endpoints placement (endpoint_refinement.cpp): keeps what refineEndpoints needs of the input, before
+// the first collapse; after the last, moves surviving vertices to merged input vertices that fit better.
+void recordInputForRefinement(SimplifyContext& ctx);
+void refineEndpoints(SimplifyContext& ctx);
 
 // The last stage: compacts the mesh and restores input units.
 void finishSimplification(SimplifyContext* ctx);

@@ -1,7 +1,8 @@
 // simplify(): the pipeline of named stages sharing one SimplifyContext.
 //
 //   checkOptions → normalizeToUnitCube → buildConnectivity → deriveAttributeRules → fillWedgeQuadrics
-//   → rankAllCollapses → collapseUntilTarget → compact (restoring scale)
+//   → rankAllCollapses → collapseUntilTarget → refineEndpoints (Endpoints placement) → compact (restoring
+//   scale)
 #include <algorithm>
 #include <cmath>
 #include <string>
@@ -221,11 +222,15 @@ Status prepareSimplification(WedgeMesh* mesh, const SimplifyOptions& options, Si
   allocateScratch(*ctx);
   fillWedgeQuadrics(*ctx);
   ctx->liveFaces = mesh->faceCount();
+  if (options.placement == Placement::Endpoints && options.refineEndpoints) recordInputForRefinement(*ctx);
   rankAllCollapses(*ctx);
   return Status::success();
 }
 
-void finishSimplification(SimplifyContext* ctx) { compact(*ctx); }
+void finishSimplification(SimplifyContext* ctx) {
+  if (!ctx->input.mergedInto.empty()) refineEndpoints(*ctx);
+  compact(*ctx);
+}
 
 }  // namespace detail
 
@@ -254,6 +259,7 @@ SimplifyResult simplify(WedgeMesh* mesh, const SimplifyOptions& options) {
   result.maxError = ctx.worstError;
   result.scale = ctx.scale;
   result.rejected = ctx.rejected;
+  result.refinedVertices = ctx.refinedVertices;
   if (result.stopReason == StopReason::Cancelled) result.status = Status::failure(StatusCode::Cancelled, "cancelled by the progress callback");
   return result;
 }

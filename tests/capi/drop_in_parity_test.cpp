@@ -60,10 +60,9 @@ TEST_CASE("drop-in parity: armadillo") {
 TEST_CASE("drop-in parity: fandisk (sharp creases)") {
   checkMesh("meshes/fandisk.off");
 }
-// Known shortfall, kept visible rather than loosened: on cow at 1/50 the endpoint-placement drop-in measures
-// about 5 % more rms distance than meshopt_simplify (0.01047 vs 0.00997 on 2026-12-13). Reported in the
-// issue 7 closing note; remove may_fail once the core's endpoint placement catches up.
-TEST_CASE("drop-in parity: cow" * doctest::may_fail()) {
+// Before the endpoint refinement (SimplifyOptions::refineEndpoints) cow at 1/50 measured 5 % more rms
+// distance than meshopt_simplify (0.01049 vs 0.00996); with it 0.00816.
+TEST_CASE("drop-in parity: cow") {
   checkMesh("meshes/cow.off");
 }
 TEST_CASE("drop-in parity: mesh with an open border") {

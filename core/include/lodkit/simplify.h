@@ -60,6 +60,11 @@ struct SimplifyOptions {
   // corner keeps the corner. Curved borders are left to the boundary quadric. Without it a large
   // attribute weight lets border vertices drift off a straight outline (the Table 2 grid).
   bool keepStraightBorders = true;
+  // Endpoints placement (ours, not the paper's): after the last collapse each vertex may move to any input
+  // vertex merged into it when that lowers both how far the input lies from the result (Hoppe 1993's
+  // E_dist, with attributes) and the merged faces' quadric. Lowers the section-7 rms by up to ~20 % at
+  // 1/50 (bench/README); costs up to about half again the time.
+  bool refineEndpoints = true;
   double maxNormalRotationDeg = 60.0; // veto a collapse that turns a surviving face's normal by more
   bool allowComponentRemoval = false; // allow collapses that delete the last faces around a vertex
 
@@ -99,6 +104,7 @@ struct SimplifyResult {
   double finalError = 0.0;  // error of the last collapse performed (relative, see maxError)
   double maxError = 0.0;    // largest error of any collapse performed (relative)
   double scale = 1.0;       // the mesh's largest bounding-box extent: relative × scale = absolute
+  size_t refinedVertices = 0;  // Endpoints placement: vertices refineEndpoints moved
   RejectionCounts rejected;
 };
 
