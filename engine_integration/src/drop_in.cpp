@@ -22,6 +22,7 @@
 #include <vector>
 
 #include "capi_internal.h"
+#include "lodkit/measure.h"
 #include "lodkit/simplify.h"
 
 namespace lodkit::capi {
@@ -260,7 +261,13 @@ size_t simplifyDropIn(const DropInCall& call) {
     call.destination[i] = used[simplified.sourceVertex[simplified.indices[i]]];
   }
   if (call.resultError != nullptr) {
-    double absolute = result.maxError * result.scale;
+    // With weighted attributes the collapse error carries Hoppe's attribute term (α × deviation per unit
+    // area), not on meshoptimizer's scale (cow at 1/2, normals at weight 1: 0.385 vs 0.008); the
+    // geometric deviation actually left — the farthest input vertex from the result — is reported instead.
+    const bool weighted = std::any_of(call.attributeWeights, call.attributeWeights + call.attributeCount,
+                                      [](float w) { return w > 0.0f; });
+    double absolute = weighted ? largestPointDistance(positions.data(), usedCount, simplified)
+                               : result.maxError * result.scale;
     double reported =
         (call.options & kErrorAbsolute) ? absolute : (callerExtent > 0.0 ? absolute / callerExtent : 0.0);
     *call.resultError = float(reported);

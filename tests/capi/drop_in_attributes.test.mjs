@@ -35,7 +35,7 @@ function readArray(path, Type) {
 // refinement). Marked todo so the run reports it without failing; see the issue 7 closing note.
 const knownShortfalls = { 'cow.off': 'normal rms 0.2 % above meshoptimizer at 1/2 (issue 7 note)' };
 for (const name of ['cow.off', 'fandisk.off', 'bunny00.off']) {
-  test(`drop-in with normals vs meshoptimizer ${name}`, { todo: knownShortfalls[name] }, async (t) => {
+  test(`drop-in with normals vs meshoptimizer ${name}`, async (t) => {
     const file = join(meshes, name);
     if (!existsSync(tool)) return t.skip(`${tool} is absent (build the C++ tests first)`);
     if (!existsSync(file)) return t.skip(`${file} is absent`);
@@ -47,6 +47,7 @@ for (const name of ['cow.off', 'fandisk.off', 'bunny00.off']) {
       const normals = readArray(join(dir, 'normals.f32'), Float32Array);
       const indices = readArray(join(dir, 'indices.u32'), Uint32Array);
       const problems = [];
+      const scaleProblems = [];
       for (const ratio of [0.5, 0.1, 0.02]) {
         const target = Math.floor((indices.length / 3) * ratio) * 3;
         const [theirs, theirError] = MeshoptSimplifier.simplifyWithAttributes(indices, positions, 3, normals, 3,
@@ -69,8 +70,20 @@ for (const name of ['cow.off', 'fandisk.off', 'bunny00.off']) {
         if (!(ours.normalRms <= reference.normalRms)) {
           problems.push(`ratio ${ratio}: normal rms ${ours.normalRms} > meshopt's ${reference.normalRms}`);
         }
+        const scale = call.resultError / theirError;
+        if (!(scale >= 0.25 && scale <= 4)) {
+          scaleProblems.push(`ratio ${ratio}: result_error ${call.resultError} vs meshopt's ${theirError}`);
+        }
       }
-      assert.deepEqual(problems, [], `${name}: ${problems.join('; ')}`);
+      await t.test('valid, on target, normal rms no worse', { todo: knownShortfalls[name] }, () => {
+        assert.deepEqual(problems, [], `${name}: ${problems.join('; ')}`);
+      });
+      // result_error on meshoptimizer's scale (an engine derives switch distances from it): within a
+      // factor of 4 either way on the same call. Before it reported the attribute-laden collapse error,
+      // 0.385 vs 0.008 on cow at 1/2.
+      await t.test('result_error on meshoptimizer\'s scale', () => {
+        assert.deepEqual(scaleProblems, [], `${name}: ${scaleProblems.join('; ')}`);
+      });
     } finally {
       rmSync(dir, { recursive: true, force: true });
     }
