@@ -50,12 +50,14 @@ struct Refinement {
   std::vector<std::vector<uint32_t>> members;  // per surviving vertex: the input vertices merged into it
   std::vector<std::vector<uint32_t>> wedges;   // per surviving vertex: the input wedges merged into it
   std::vector<uint32_t> wedgeStart, wedgeList; // per input vertex: its input wedges (CSR)
-  std::vector<double> scaled;                  // per input wedge: scaled attributes, 0 where not in cost
+  std::vector<double> scaled;                  // per input wedge: its scaled attributes, 0 where not in cost
+  std::vector<uint32_t> carried;               // per wedge: the input wedge whose attributes it carries now
   // Scratch for one vertex.
   std::vector<uint32_t> candidates, ring, points, fan, others;
   std::vector<PlacedFace> placedFan, placedOthers;
+  Vec3 fanLow, fanHigh;  // bounds of the fan's corners other than v
   std::vector<double> otherDistance, otherEnergy;  // per point, against the faces that do not move
-  std::vector<double> quadric, attributes;
+  std::vector<double> quadric;
 };
 
 Vec3 inputPosition(const SimplifyContext& ctx, uint32_t u) {
@@ -109,7 +111,7 @@ double deviation(const SimplifyContext& ctx, const Refinement& r, uint32_t u, co
   const double* attributes[3];
   for (uint32_t k = 0; k < 3; ++k) {
     const uint32_t c = 3 * nearest.face + k;
-    const uint32_t wedge = ctx.mesh->cornerVertex(c) == moved ? movedWedge : ctx.mesh->cornerWedge[c];
+    const uint32_t wedge = ctx.mesh->cornerVertex(c) == moved ? movedWedge : r.carried[ctx.mesh->cornerWedge[c]];
     attributes[k] = &r.scaled[size_t(wedge) * m];
   }
   const double* b = nearest.barycentric;
@@ -166,32 +168,27 @@ void groupByVertex(SimplifyContext& ctx, Refinement& r) {
     for (uint32_t j = 0; j < m; ++j)
       if (!ctx.rules.inCost[j]) r.scaled[size_t(w) * m + j] = 0.0;
   }
+  r.carried.resize(wedges);
+  for (uint32_t w = 0; w < wedges; ++w) r.carried[w] = w;
   r.quadric.assign(ctx.quadricSize, 0.0);
-  r.attributes.assign(m, 0.0);
 }
 
 // The memory-based quadric of v's merged wedges at input vertex u's position and attributes.
-double quadricFit(const SimplifyContext& ctx, Refinement& r, uint32_t u) {
-  scaledAttributes(ctx, r.wedgeList[r.wedgeStart[u]], r.attributes.data());
+// (Attributes outside the cost are 0 in r.scaled; both evaluations ignore them: GH98 has none.)
+double quadricFit(const SimplifyContext& ctx, const Refinement& r, uint32_t u) {
+  const double* s = &r.scaled[size_t(r.wedgeList[r.wedgeStart[u]]) * ctx.rules.m];
   const Vec3 x = inputPosition(ctx, u);
-  return ctx.dense ? evaluateDenseQuadric(r.quadric.data(), ctx.rules.m, x, r.attributes.data())
-                   : evaluateQuadric(r.quadric.data(), ctx.rules.m, ctx.rules.inCost.data(), x, r.attributes.data());
+  return ctx.dense ? evaluateDenseQuadric(r.quadric.data(), ctx.rules.m, x, s)
+                   : evaluateQuadric(r.quadric.data(), ctx.rules.m, ctx.rules.inCost.data(), x, s);
 }
 
 // Local E_dist with v at `target` carrying `wedge`'s attributes: only the faces around v move, the rest
 // was measured once. A point farther from the moved fan's bounding box than from the faces that stay
 // keeps its deviation.
 double distanceEnergy(const SimplifyContext& ctx, Refinement& r, uint32_t v, const Vec3& target, uint32_t wedge) {
-  Vec3 low = target, high = target;
+  const Vec3 low = r.fanLow.cwiseMin(target), high = r.fanHigh.cwiseMax(target);
   r.placedFan.clear();
-  for (uint32_t f : r.fan) {
-    r.placedFan.push_back(placeFace(ctx, f, v, target));
-    for (uint32_t k = 0; k < 3; ++k) {
-      const Vec3 x = positionOf(ctx, ctx.mesh->cornerVertex(3 * f + k));
-      low = low.cwiseMin(x);
-      high = high.cwiseMax(x);
-    }
-  }
+  for (uint32_t f : r.fan) r.placedFan.push_back(placeFace(ctx, f, v, target));
   double sum = 0.0;
   for (size_t i = 0; i < r.points.size(); ++i) {
     const uint32_t u = r.points[i];
@@ -217,13 +214,18 @@ void gatherNeighbourhood(SimplifyContext& ctx, Refinement& r, uint32_t v) {
   r.ring.assign(1, v);
   stamp[v] = mark;
   r.fan.clear();
+  r.fanLow = Vec3::Constant(HUGE_VAL);
+  r.fanHigh = Vec3::Constant(-HUGE_VAL);
   forEachCorner(ctx.conn, v, [&](uint32_t c) {
     r.fan.push_back(faceOf(c));
-    for (uint32_t u : {mesh.cornerVertex(nextCorner(c)), mesh.cornerVertex(prevCorner(c))})
+    for (uint32_t u : {mesh.cornerVertex(nextCorner(c)), mesh.cornerVertex(prevCorner(c))}) {
+      r.fanLow = r.fanLow.cwiseMin(positionOf(ctx, u));
+      r.fanHigh = r.fanHigh.cwiseMax(positionOf(ctx, u));
       if (stamp[u] != mark) {
         stamp[u] = mark;
         r.ring.push_back(u);
       }
+    }
   });
   r.points.clear();
   r.others.clear();
@@ -298,7 +300,7 @@ void refineVertex(SimplifyContext& ctx, Refinement& r, uint32_t v) {
   const uint32_t m = ctx.rules.m, from = r.wedgeList[r.wedgeStart[chosen]];
   WedgeMesh& mesh = *ctx.mesh;
   std::copy_n(&mesh.wedgeAttributes[size_t(from) * m], m, &mesh.wedgeAttributes[size_t(w) * m]);
-  std::copy_n(&r.scaled[size_t(from) * m], m, &r.scaled[size_t(w) * m]);
+  r.carried[w] = from;  // w's row of r.scaled stays the input's: w's input vertex is a point of later vertices
   mesh.wedgeSource[w] = mesh.wedgeSource[from];
   ++ctx.refinedVertices;
 }

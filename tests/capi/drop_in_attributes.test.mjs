@@ -30,10 +30,10 @@ function readArray(path, Type) {
   return new Type(bytes.buffer, bytes.byteOffset, bytes.byteLength / Type.BYTES_PER_ELEMENT);
 }
 
-// Known shortfall, kept visible rather than loosened: on cow.off at 1/2 our normal rms is 0.2 % above
-// meshoptimizer's (0.08428 vs 0.08412, mean angle better: 1.78° vs 1.93°; 2.3 % above before the endpoint
+// Known shortfall, kept visible rather than loosened: on cow.off at 1/2 our normal rms is 0.3 % above
+// meshoptimizer's (0.08436 vs 0.08412, mean angle better: 1.78° vs 1.93°; 2.3 % above before the endpoint
 // refinement). Marked todo so the run reports it without failing; see the issue 7 closing note.
-const knownShortfalls = { 'cow.off': 'normal rms 0.2 % above meshoptimizer at 1/2 (issue 7 note)' };
+const knownShortfalls = { 'cow.off': 'normal rms 0.3 % above meshoptimizer at 1/2 (issue 7 note)' };
 for (const name of ['cow.off', 'fandisk.off', 'bunny00.off']) {
   test(`drop-in with normals vs meshoptimizer ${name}`, async (t) => {
     const file = join(meshes, name);
