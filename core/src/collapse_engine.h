@@ -12,6 +12,7 @@
 // rms), so there the edges around the new vertex are re-evaluated at once.
 #pragma once
 
+#include <cmath>
 #include <cstdint>
 #include <vector>
 
@@ -155,6 +156,17 @@ void refreshWedgeQuadrics(SimplifyContext& ctx, uint32_t vertex);
 // its reduced quadric also passes to a surviving wedge (applyCollapse). Dropping it let border vertices
 // wander inwards at no cost (mesh_with_border lost 30 % of its area at 100 faces).
 Veto evaluateCandidate(SimplifyContext& ctx, uint32_t halfEdge, Candidate* candidate);
+
+// One surviving face (a, b, moving corner) when its corner moves from `from` to `to`: DegenerateFace when
+// twice its area falls below 1e-12 of its longest edge squared (far below any sliver a renderer would
+// still draw, but above roundoff), FoldOver when its normal turns by more than acos(cosLimit), else None
+// with its unit normal after the move in *normal. Pure.
+Veto checkMovedFace(const Vec3& a, const Vec3& b, const Vec3& from, const Vec3& to, double cosLimit, Vec3* normal);
+
+// cos(maxNormalRotationDeg): the fold-over limit of checkMovedFace.
+inline double foldOverCosine(const SimplifyOptions& options) {
+  return std::cos(options.maxNormalRotationDeg * 3.14159265358979323846 / 180.0);
+}
 
 // The veto predicates, applied to the candidate evaluated last. Pure: they change nothing but ring purges.
 Veto checkVetoes(SimplifyContext& ctx, const Candidate& candidate);

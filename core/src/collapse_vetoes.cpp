@@ -46,13 +46,12 @@ bool hasFaceWith(SimplifyContext& ctx, uint32_t vertex, uint32_t a, uint32_t b) 
 }
 
 // Fold-over: every face that survives around v1 or v2 keeps its orientation within the threshold, and
-// keeps an area. A face counts as degenerate when twice its area falls below 1e-12 of its longest edge
-// squared — far below any sliver a renderer would still draw, but above roundoff. Two surviving faces that
-// will share an edge (v, x) must not end up folded onto each other either (normals more than ~154° apart),
-// which per-face rotation limits alone do not exclude.
+// keeps an area (checkMovedFace). Two surviving faces that will share an edge (v, x) must not end up
+// folded onto each other either (normals more than ~154° apart), which per-face rotation limits alone do
+// not exclude.
 Veto checkSurvivingFaces(SimplifyContext& ctx, const Candidate& cand) {
   const Vec3 target = cand.origin + cand.offset;
-  const double cosLimit = std::cos(ctx.options.maxNormalRotationDeg * 3.14159265358979323846 / 180.0);
+  const double cosLimit = foldOverCosine(ctx.options);
   constexpr double kFoldedCos = -0.9;
   auto& fan = ctx.scratch.fan;
   fan.clear();
@@ -63,18 +62,9 @@ Veto checkSurvivingFaces(SimplifyContext& ctx, const Candidate& cand) {
       const uint32_t f = faceOf(c);
       if (f == cand.f1 || f == cand.f2) return;
       const uint32_t ia = ctx.mesh->cornerVertex(nextCorner(c)), ib = ctx.mesh->cornerVertex(prevCorner(c));
-      const Vec3 a = positionOf(ctx, ia), b = positionOf(ctx, ib);
-      const Vec3 old = positionOf(ctx, vertex);
-      const Vec3 before = (a - old).cross(b - old);
-      const Vec3 after = (a - target).cross(b - target);
-      const double longest = std::max({(a - target).squaredNorm(), (b - target).squaredNorm(), (a - b).squaredNorm()});
-      const double afterNorm = after.norm();
-      if (!(afterNorm > 1e-12 * longest)) {
-        veto = Veto::DegenerateFace;
-        return;
-      }
-      if (before.dot(after) < cosLimit * before.norm() * afterNorm) veto = Veto::FoldOver;
-      fan.push_back({ia, ib, after / afterNorm});
+      Vec3 normal;
+      veto = checkMovedFace(positionOf(ctx, ia), positionOf(ctx, ib), positionOf(ctx, vertex), target, cosLimit, &normal);
+      if (veto == Veto::None) fan.push_back({ia, ib, normal});
     });
   }
   if (veto != Veto::None) return veto;
@@ -92,6 +82,16 @@ Veto checkSurvivingFaces(SimplifyContext& ctx, const Candidate& cand) {
 }
 
 }  // namespace
+
+Veto checkMovedFace(const Vec3& a, const Vec3& b, const Vec3& from, const Vec3& to, double cosLimit, Vec3* normal) {
+  const Vec3 before = (a - from).cross(b - from), after = (a - to).cross(b - to);
+  const double longest = std::max({(a - to).squaredNorm(), (b - to).squaredNorm(), (a - b).squaredNorm()});
+  const double afterNorm = after.norm();
+  if (!(afterNorm > 1e-12 * longest)) return Veto::DegenerateFace;
+  if (before.dot(after) < cosLimit * before.norm() * afterNorm) return Veto::FoldOver;
+  *normal = after / afterNorm;
+  return Veto::None;
+}
 
 Veto checkVetoes(SimplifyContext& ctx, const Candidate& cand) {
   const uint32_t apex1 = thirdVertex(ctx, cand.f1, cand.v1, cand.v2);

@@ -128,20 +128,16 @@ double deviation(const SimplifyContext& ctx, const Refinement& r, uint32_t u, co
   return nearest.distance + attributeDeviation;
 }
 
-// Whether moving `vertex` to `target` keeps every face around it non-degenerate and within the fold-over
-// limit (the fold-over veto's test, collapse_vetoes.cpp).
+// Whether moving `vertex` to `target` keeps every face around it within the fold-over veto's limits.
 bool moveKeepsFaces(const SimplifyContext& ctx, uint32_t vertex, const Vec3& target) {
-  const double cosLimit = std::cos(ctx.options.maxNormalRotationDeg * 3.14159265358979323846 / 180.0);
+  const double cosLimit = foldOverCosine(ctx.options);
   const Vec3 old = positionOf(ctx, vertex);
   bool ok = true;
   forEachCorner(ctx.conn, vertex, [&](uint32_t c) {
-    if (!ok) return;
-    const Vec3 a = positionOf(ctx, ctx.mesh->cornerVertex(nextCorner(c)));
-    const Vec3 b = positionOf(ctx, ctx.mesh->cornerVertex(prevCorner(c)));
-    const Vec3 before = (a - old).cross(b - old), after = (a - target).cross(b - target);
-    const double longest = std::max({(a - target).squaredNorm(), (b - target).squaredNorm(), (a - b).squaredNorm()});
-    const double afterNorm = after.norm();
-    if (!(afterNorm > 1e-12 * longest) || before.dot(after) < cosLimit * before.norm() * afterNorm) ok = false;
+    Vec3 normal;
+    ok = ok && checkMovedFace(positionOf(ctx, ctx.mesh->cornerVertex(nextCorner(c))),
+                              positionOf(ctx, ctx.mesh->cornerVertex(prevCorner(c))), old, target, cosLimit,
+                              &normal) == Veto::None;
   });
   return ok;
 }
