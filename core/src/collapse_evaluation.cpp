@@ -312,9 +312,6 @@ Veto evaluateCandidate(SimplifyContext& ctx, uint32_t halfEdge, Candidate* cand)
   GeometricQuadric vanished;  // the wedges whose faces all die, with their attributes free
   for (uint32_t g = 0; g < ctx.scratch.groupCount; ++g)
     if (!ctx.scratch.groupSurvives[g]) reduceGroupQuadric(ctx, &ctx.scratch.groupQuadrics[size_t(g) * ctx.quadricSize], &vanished);
-  GeometricQuadric reduced = vanished;
-  for (uint32_t g = 0; g < ctx.scratch.groupCount; ++g)
-    if (ctx.scratch.groupSurvives[g]) reduceGroupQuadric(ctx, &ctx.scratch.groupQuadrics[size_t(g) * ctx.quadricSize], &reduced);
 
   const Vec3 x1 = p1 - cand->origin, x2 = p2 - cand->origin;
   const bool endpoints = ctx.options.placement == Placement::Endpoints;
@@ -335,6 +332,9 @@ Veto evaluateCandidate(SimplifyContext& ctx, uint32_t halfEdge, Candidate* cand)
     // Re-run for the chosen endpoint so the scratch holds its attributes.
     cand->cost = placeAttributesAndCost(ctx, *cand, cand->offset, cand->keptEndpoint, vanished);
   } else {
+    GeometricQuadric reduced = vanished;  // every wedge with its attributes free: the position's quadric
+    for (uint32_t g = 0; g < ctx.scratch.groupCount; ++g)
+      if (ctx.scratch.groupSurvives[g]) reduceGroupQuadric(ctx, &ctx.scratch.groupQuadrics[size_t(g) * ctx.quadricSize], &reduced);
     VolumeConstraint volume;
     if (ctx.options.preserveVolume) volume = volumeConstraint(ctx, *cand);
     cand->offset = placePosition(reduced, volume, borderConstraint(ctx, *cand), &cand->path);
