@@ -43,6 +43,8 @@ const char* const kSimplifyOptionsHelp =
     "  --no-volume                 no volume preservation (paper, 6.2)\n"
     "  --no-straight-borders       let straight open borders move like curved ones (boundary quadric only)\n"
     "  --placement optimal|endpoints\n"
+    "  --no-refine-endpoints       endpoints: keep each collapse's endpoint (no final move to a better-fitting\n"
+    "                              merged input vertex)\n"
     "  --weight K=V,...            attribute weights α, K in normal, color, uv, tangent, weight, morph\n"
     "  --overdraw                  also optimize for overdraw (meshopt_optimizeOverdraw)\n"
     "  --samples N                 error-measure samples per level (default 4 per face, 10k..250k)\n"
@@ -93,7 +95,7 @@ struct Arguments {
 
 bool isFlag(const std::string& name) {
   static const char* const kFlags[] = {"--help",     "-h",      "--no-memoryless", "--no-volume", "--no-straight-borders",
-                                       "--overdraw", "--force", "--json"};
+                                       "--no-refine-endpoints", "--overdraw", "--force", "--json"};
   for (const char* flag : kFlags)
     if (name == flag) return true;
   return false;
@@ -152,6 +154,7 @@ std::string parseSimplifyOptions(const Arguments& arguments, LodOptions* options
   options->simplify.memoryless = !arguments.has("--no-memoryless");
   options->simplify.preserveVolume = !arguments.has("--no-volume");
   options->simplify.keepStraightBorders = !arguments.has("--no-straight-borders");
+  options->simplify.refineEndpoints = !arguments.has("--no-refine-endpoints");
   std::string placement = arguments.value("--placement", "optimal");
   if (placement == "optimal")
     options->simplify.placement = Placement::Optimal;

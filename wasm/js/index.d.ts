@@ -39,6 +39,8 @@ export interface SimplifyOptions {
   lockBorder?: boolean;
   /** Straight open borders keep their line and corners (curved ones follow the boundary quadric). Default true. */
   keepStraightBorders?: boolean;
+  /** With placement 'endpoints': after the last collapse a vertex may move to an input vertex merged into it that fits the input better. Default true. */
+  refineEndpoints?: boolean;
   /** 'optimal' (default): positions and attributes solved; 'endpoints': output vertices are input vertices. */
   placement?: 'optimal' | 'endpoints';
   /** Layout of the attributes array; absent or [] = no attributes. */
@@ -78,6 +80,8 @@ export interface SimplifyReport {
   maxError: number;
   /** The mesh's largest bounding-box extent: relative × scale = input units. */
   scale: number;
+  /** Placement 'endpoints': vertices the endpoint refinement moved. */
+  refinedVertices: number;
   rejected: Record<'linkCondition' | 'foldOver' | 'degenerateFace' | 'tetrahedron' | 'componentRemoval' | 'locked' | 'nonManifold' | 'seam', number>;
 }
 
@@ -151,6 +155,8 @@ export interface GenerateLodsOptions {
   preserveVolume?: boolean;
   /** See SimplifyOptions.keepStraightBorders. Default true. */
   keepStraightBorders?: boolean;
+  /** See SimplifyOptions.refineEndpoints (placement 'endpoints' only). Default true. */
+  refineEndpoints?: boolean;
   weights?: Partial<Record<'normal' | 'color' | 'texcoord' | 'tangent' | 'weight' | 'morph', number>>;
   /** Side files of a .gltf (buffers, images), by URI. */
   resources?: Record<string, Uint8Array>;

@@ -73,7 +73,7 @@ function expectObject(operation, name, value) {
 
 // The option keys the C layer reads (wasm/src/options_json.h); anything else (callbacks, signals) stays in JS.
 const SIMPLIFY_KEYS = [
-  'ratio', 'targetFaces', 'maxError', 'metric', 'memoryless', 'preserveVolume', 'lockBorder', 'keepStraightBorders', 'placement',
+  'ratio', 'targetFaces', 'maxError', 'metric', 'memoryless', 'preserveVolume', 'lockBorder', 'keepStraightBorders', 'refineEndpoints', 'placement',
   'attributeLayout', 'weights', 'weldEpsilon', 'boundaryWeight', 'sharpEdgeWeight', 'maxNormalRotationDeg',
   'allowComponentRemoval', 'keepInputVertices',
 ];
@@ -173,7 +173,7 @@ export function measure(a, b, options = {}) {
   });
 }
 
-const LODS_KEYS = ['levels', 'errors', 'layout', 'metric', 'memoryless', 'preserveVolume', 'keepStraightBorders', 'weights', 'placement',
+const LODS_KEYS = ['levels', 'errors', 'layout', 'metric', 'memoryless', 'preserveVolume', 'keepStraightBorders', 'refineEndpoints', 'weights', 'placement',
   'optimizeOverdraw', 'measureSamples', 'pixelTolerance', 'screenHeightPixels', 'name'];
 
 /** Whether this build of the module has the glTF pipeline (generateLods); needs `ready`. */

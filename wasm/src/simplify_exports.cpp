@@ -55,6 +55,7 @@ json reportToJson(const BuildReport& build, const SimplifyResult& simplified, co
           {"finalError", simplified.finalError},
           {"maxError", simplified.maxError},
           {"scale", simplified.scale},
+          {"refinedVertices", simplified.refinedVertices},
           {"rejected", rejectionsToJson(simplified.rejected)}};
 }
 

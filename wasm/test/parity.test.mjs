@@ -50,6 +50,8 @@ const CASES = [
   { mesh: 'mesh_with_border.off', options: { ratio: 0.05, keepStraightBorders: false } },
   { mesh: 'pirate.obj', options: { ratio: 0.1 } },
   { mesh: 'pirate.obj', options: { ratio: 0.25, placement: 'endpoints', keepInputVertices: true } },
+  { mesh: 'cow.off', options: { ratio: 0.02, placement: 'endpoints' } },
+  { mesh: 'cow.off', options: { ratio: 0.02, placement: 'endpoints', refineEndpoints: false } },
 ];
 
 for (const { mesh: name, options } of CASES) {
@@ -135,3 +137,13 @@ for (const bad of BAD_INPUTS) {
     assert.ok(thrown.message.length > 10, 'the message says something');
   });
 }
+
+test('refineEndpoints moves vertices with endpoint placement only, and can be turned off', { skip }, async (t) => {
+  await lodkit.ready;
+  const mesh = loadMesh('cow.off');
+  if (mesh === null) return t.skip('../shared/data/meshes/cow.off is absent');
+  const run = (options) => lodkit.simplify(mesh.indices, mesh.positions, null, { ratio: 0.02, ...options }).report.refinedVertices;
+  assert.ok(run({ placement: 'endpoints' }) > 0);
+  assert.equal(run({ placement: 'endpoints', refineEndpoints: false }), 0);
+  assert.equal(run({}), 0);
+});
