@@ -348,19 +348,4 @@ MeasureResult measureDeviation(const IndexedMesh& original, const IndexedMesh& s
   return result;
 }
 
-double largestPointDistance(const float* points, size_t pointCount, const IndexedMesh& surface) {
-  if (pointCount == 0 || surface.indices.size() < 3) return 0.0;
-  TriangleBvh bvh;
-  detail::buildTriangleBvh(surface.positions.data(), surface.indices.data(), surface.indices.size() / 3, &bvh);
-  double largest = 0.0;
-  uint32_t hintSlot = 0;
-  for (size_t i = 0; i < pointCount; ++i) {
-    const double query[3] = {points[3 * i], points[3 * i + 1], points[3 * i + 2]};
-    const ClosestPoint closest = detail::findClosestPoint(bvh, query, hintSlot);
-    hintSlot = closest.slot;
-    largest = std::max(largest, closest.squaredDistance);
-  }
-  return std::sqrt(largest);
-}
-
 }  // namespace lodkit

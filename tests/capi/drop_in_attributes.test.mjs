@@ -4,8 +4,9 @@
 // native side runs as a program (capi_drop_in_tool, built with the C++ tests); both index buffers are
 // measured by the same native measure (lodkit/measure.h: two-sided sampled distance, normal deviation).
 // Asserted: our index buffer is valid, reaches the target like meshoptimizer (within 5 % of its
-// triangles, or the target itself), and its normal deviation is no worse. The geometric distances are
-// printed alongside (with attributes in the metric both trade geometry for shading).
+// triangles, or the target itself), and both its normal deviation and its geometric distance (rms) are
+// no worse: the weight means what it means to meshoptimizer (drop_in.cpp, meshoptWeightScale), so neither
+// is bought with the other.
 import { test } from 'node:test';
 import assert from 'node:assert/strict';
 import { execFileSync } from 'node:child_process';
@@ -30,11 +31,7 @@ function readArray(path, Type) {
   return new Type(bytes.buffer, bytes.byteOffset, bytes.byteLength / Type.BYTES_PER_ELEMENT);
 }
 
-// Known shortfall, kept visible rather than loosened: on cow.off at 1/2 our normal rms is 0.3 % above
-// meshoptimizer's (0.08436 vs 0.08412, mean angle better: 1.78° vs 1.93°; 2.3 % above before the endpoint
-// refinement). Marked todo so the run reports it without failing; see the issue 7 closing note.
-const knownShortfalls = { 'cow.off': 'normal rms 0.3 % above meshoptimizer at 1/2 (issue 7 note)' };
-for (const name of ['cow.off', 'fandisk.off', 'bunny00.off']) {
+for (const name of ['cow.off', 'fandisk.off', 'bunny00.off', 'armadillo.off', 'mesh_with_border.off']) {
   test(`drop-in with normals vs meshoptimizer ${name}`, async (t) => {
     const file = join(meshes, name);
     if (!existsSync(tool)) return t.skip(`${tool} is absent (build the C++ tests first)`);
@@ -70,19 +67,33 @@ for (const name of ['cow.off', 'fandisk.off', 'bunny00.off']) {
         if (!(ours.normalRms <= reference.normalRms)) {
           problems.push(`ratio ${ratio}: normal rms ${ours.normalRms} > meshopt's ${reference.normalRms}`);
         }
+        if (!(ours.rmsDistance <= reference.rmsDistance)) {
+          problems.push(`ratio ${ratio}: distance rms ${ours.rmsDistance} > meshopt's ${reference.rmsDistance}`);
+        }
         const scale = call.resultError / theirError;
         if (!(scale >= 0.25 && scale <= 4)) {
           scaleProblems.push(`ratio ${ratio}: result_error ${call.resultError} vs meshopt's ${theirError}`);
         }
       }
-      await t.test('valid, on target, normal rms no worse', { todo: knownShortfalls[name] }, () => {
+      await t.test('valid, on target, normal and distance rms no worse', () => {
         assert.deepEqual(problems, [], `${name}: ${problems.join('; ')}`);
       });
       // result_error on meshoptimizer's scale (an engine derives switch distances from it): within a
-      // factor of 4 either way on the same call. Before it reported the attribute-laden collapse error,
-      // 0.385 vs 0.008 on cow at 1/2.
+      // factor of 4 either way on the same call. With α = weight it was 0.385 vs 0.008 on cow at 1/2.
       await t.test('result_error on meshoptimizer\'s scale', () => {
         assert.deepEqual(scaleProblems, [], `${name}: ${scaleProblems.join('; ')}`);
+      });
+      // Driven by target_error alone (target index count 0), as meshoptimizer's contract has it: the
+      // reported error does not exceed the target (to float rounding), and something was simplified.
+      await t.test('target_error bounds result_error', () => {
+        for (const targetError of [0.001, 0.005, 0.02]) {
+          const call = JSON.parse(runTool('simplify', file, '0', String(targetError), String(normalWeight),
+            join(dir, 'lodkit.u32')));
+          t.diagnostic(`${name} target_error ${targetError}: ${call.indices / 3} of ${indices.length / 3} tris,` +
+            ` result_error ${call.resultError.toFixed(6)}`);
+          assert.ok(call.resultError <= targetError * (1 + 1e-6), `${name}: ${call.resultError} > ${targetError}`);
+          assert.ok(call.indices < indices.length, `${name}: nothing simplified at target_error ${targetError}`);
+        }
       });
     } finally {
       rmSync(dir, { recursive: true, force: true });

@@ -90,10 +90,4 @@ struct MeasureResult {
 MeasureResult measureDeviation(const IndexedMesh& original, const IndexedMesh& simplified,
                                const MeasureOptions& options);
 
-// The largest distance from `pointCount` xyz points to the surface of `surface` (input units) — e.g. the
-// input's vertices against its simplification: the one-sided Hausdorff distance seen at them. 0 when
-// either is empty. Precondition (unchecked, unlike measureDeviation): surface's indices are in range.
-// Time O(faces × log(faces) + points × log(faces)).
-double largestPointDistance(const float* points, size_t pointCount, const IndexedMesh& surface);
-
 }  // namespace lodkit
