@@ -30,6 +30,7 @@ namespace lodkit::detail {
 struct AttributeRules {
   uint32_t m = 0;
   std::vector<double> scale;     // per float: α of its group (1 for a weight-0 group)
+  double weightScale = 1.0;      // SimplifyOptions::meshoptWeights: the factor applied to the weights
   std::vector<uint8_t> inCost;   // per float
   std::vector<float> lower, upper;
   std::vector<AttributeGroup> groups;

@@ -80,15 +80,56 @@ void normalizeToUnitCube(SimplifyContext& ctx) {
   }
 }
 
+size_t targetFaceCount(const SimplifyOptions& options, size_t faces) {
+  if (options.targetFaces > 0) return options.targetFaces;
+  if (options.targetRatio > 0.0) return size_t(std::llround(options.targetRatio * double(faces)));
+  return 0;
+}
+
+// SimplifyOptions::meshoptWeights: the factor turning a meshoptimizer attribute weight w into α with the
+// same balance of attribute against position.
+//
+// meshoptimizer (its quadricFromAttributes) weights a face's attribute quadric by the face's area and
+// normalizes only the positional quadric, so at a vertex it prices a squared attribute deviation Δ² at
+// A·w²·Δ² against a squared distance, A being the area of the faces merged into that vertex (unit-cube
+// units): "a change of 1 in a weighted attribute across distance d is about a change of d in position".
+// Hoppe's quadric prices (α·Δ)² against a squared distance per unit area, so the same balance is
+// α = w·√A. A grows as the mesh coarsens, from the input's mean vertex fan A₀ = 3·area / vertices to
+// about A₀ / r at the target ratio r, while α is one constant per run: the geometric mean of the two,
+// α = w·√(A₀ / √r), is taken. Measured through lodkit_simplifyWithAttributes with the section-7 measure
+// against npm meshoptimizer 1.3 on the same call (normals, weight 1; cow, fandisk, bunny, armadillo,
+// mesh_with_border at 1/2, 1/10, 1/50; 100k samples): normal rms 0.81× and distance rms 0.68× its
+// figures (geometric means), no case worse in either; α = w gave 0.75× and 1.23×, distances worse in 13
+// of 15; the input's scale alone (√A₀) lost normals in 2 cases, the target's alone (√(A₀ / r)) distances
+// in 1.
+double meshoptWeightScale(const SimplifyContext& ctx) {
+  const WedgeMesh& mesh = *ctx.mesh;
+  if (mesh.vertexCount() == 0 || mesh.faceCount() == 0) return 1.0;
+  double area = 0.0;
+  for (size_t f = 0; f < mesh.faceCount(); ++f) {
+    const Vec3 a = positionOf(ctx, mesh.cornerVertex(3 * f)), b = positionOf(ctx, mesh.cornerVertex(3 * f + 1)),
+               c = positionOf(ctx, mesh.cornerVertex(3 * f + 2));
+    area += 0.5 * (b - a).cross(c - a).norm();
+  }
+  const double meanFan = 3.0 * area / double(mesh.vertexCount());
+  const size_t target = targetFaceCount(ctx.options, mesh.faceCount());
+  const double ratio = target > 0 && target < mesh.faceCount() ? double(target) / double(mesh.faceCount()) : 1.0;
+  const double scale = std::sqrt(meanFan / std::sqrt(ratio));
+  return scale > 0.0 && std::isfinite(scale) ? scale : 1.0;
+}
+
 void deriveAttributeRules(SimplifyContext& ctx) {
   const AttributeSchema& schema = ctx.mesh->schema;
   AttributeRules& rules = ctx.rules;
   rules.m = schema.totalWidth();
   rules.groups = schema.groups;
+  const bool given = !ctx.options.attributeWeights.empty();
+  rules.weightScale = given && ctx.options.meshoptWeights ? meshoptWeightScale(ctx) : 1.0;
   for (size_t g = 0; g < schema.groups.size(); ++g) {
     const AttributeGroup& group = schema.groups[g];
-    const float weight = ctx.options.attributeWeights.empty() ? defaultAttributeWeight(group.kind)
-                                                              : ctx.options.attributeWeights[g];
+    // A scaled weight is rounded to float like a given α, so the run equals one given that α.
+    const float weight = given ? float(double(ctx.options.attributeWeights[g]) * rules.weightScale)
+                               : defaultAttributeWeight(group.kind);
     for (uint32_t k = 0; k < group.width; ++k) {
       rules.scale.push_back(weight > 0.0f ? double(weight) : 1.0);
       rules.inCost.push_back(weight > 0.0f && ctx.options.metric != Metric::GH97);
@@ -124,12 +165,6 @@ void rankAllCollapses(SimplifyContext& ctx) {
     if (veto == Veto::None) ctx.heap.set(c, candidate.cost);
     else dropVetoed(ctx, candidate, veto);
   }
-}
-
-size_t targetFaceCount(const SimplifyOptions& options, size_t faces) {
-  if (options.targetFaces > 0) return options.targetFaces;
-  if (options.targetRatio > 0.0) return size_t(std::llround(options.targetRatio * double(faces)));
-  return 0;
 }
 
 // The main loop: pop the cheapest candidate, refresh it (memoryless costs go stale as neighbours move),
@@ -260,6 +295,7 @@ SimplifyResult simplify(WedgeMesh* mesh, const SimplifyOptions& options) {
   result.scale = ctx.scale;
   result.rejected = ctx.rejected;
   result.refinedVertices = ctx.refinedVertices;
+  result.attributeWeightScale = ctx.rules.weightScale;
   if (result.stopReason == StopReason::Cancelled) result.status = Status::failure(StatusCode::Cancelled, "cancelled by the progress callback");
   return result;
 }

@@ -15,7 +15,6 @@
 // ErrorAbsolute. The core's errors are relative to its own mesh's largest side (the used vertices), and
 // are converted both ways through absolute units.
 #include <algorithm>
-#include <cfloat>
 #include <cmath>
 #include <cstdarg>
 #include <cstdio>
@@ -171,41 +170,6 @@ uint32_t localIndex(const std::vector<uint32_t>& used, uint32_t vertex) {
   return uint32_t(std::lower_bound(used.begin(), used.end(), vertex) - used.begin());
 }
 
-// The factor turning a meshoptimizer attribute weight into Hoppe's α (paper, section 4) for the same
-// balance of attribute against position.
-//
-// meshoptimizer (its quadricFromAttributes) weights a face's attribute quadric by the face's area and
-// normalizes only the positional quadric, so at a vertex it prices a squared attribute deviation Δ² at
-// A·w²·Δ² against a squared distance, A being the area of the faces merged into that vertex (unit-cube
-// units): "a change of 1 in a weighted attribute across distance d is about a change of d in position".
-// Hoppe's quadric prices (α·Δ)² against a squared distance per unit area, so the same balance is
-// α = w·√A. A grows as the mesh coarsens, from the input's mean vertex fan A₀ = 3·area / vertices to
-// about A₀ / r at the target ratio r, while α is one constant per run: the geometric mean of the two,
-// α = w·√(A₀ / √r), is taken (r = 1 without a target count). Measured with the section-7 measure against
-// npm meshoptimizer 1.3 on the same call (normals, weight 1; cow, fandisk, bunny, armadillo,
-// mesh_with_border at 1/2, 1/10, 1/50): normal rms 0.81× and distance rms 0.68× its figures (geometric
-// means), no case worse in either; α = w (before) gave 0.75× and 1.23×, distances worse in 13 of 15; the
-// input's scale alone (√A₀) lost normals in 2 cases, the target's alone (√(A₀ / r)) distances in 1.
-double meshoptWeightScale(const WedgeMesh& mesh, double extent, size_t targetFaces) {
-  if (!(extent > 0.0) || mesh.vertexCount() == 0) return 1.0;
-  double area = 0.0;
-  for (size_t f = 0; f < mesh.faceCount(); ++f) {
-    const double* a = &mesh.positions[3 * size_t(mesh.cornerVertex(3 * f))];
-    const double* b = &mesh.positions[3 * size_t(mesh.cornerVertex(3 * f + 1))];
-    const double* c = &mesh.positions[3 * size_t(mesh.cornerVertex(3 * f + 2))];
-    const double u[3] = {b[0] - a[0], b[1] - a[1], b[2] - a[2]};
-    const double v[3] = {c[0] - a[0], c[1] - a[1], c[2] - a[2]};
-    area += 0.5 * std::sqrt(std::pow(u[1] * v[2] - u[2] * v[1], 2) + std::pow(u[2] * v[0] - u[0] * v[2], 2) +
-                            std::pow(u[0] * v[1] - u[1] * v[0], 2));
-  }
-  const double meanFan = 3.0 * area / (extent * extent) / double(mesh.vertexCount());
-  const double ratio = targetFaces > 0 && targetFaces < mesh.faceCount()
-                           ? double(targetFaces) / double(mesh.faceCount())
-                           : 1.0;
-  const double scale = std::sqrt(meanFan / std::sqrt(ratio));
-  return scale > 0.0 && std::isfinite(scale) ? scale : 1.0;
-}
-
 size_t simplifyDropIn(const DropInCall& call) {
   if (!checkCall(call)) return 0;
   dropInError[0] = '\0';
@@ -284,11 +248,7 @@ size_t simplifyDropIn(const DropInCall& call) {
 
   options.placement = Placement::Endpoints;
   options.targetFaces = call.targetIndexCount / 3;
-  const double weightScale = meshoptWeightScale(mesh, coreExtent, options.targetFaces);
-  for (size_t a = 0; a < call.attributeCount; ++a) {
-    options.attributeWeights[a] =
-        float(std::min(double(call.attributeWeights[a]) * weightScale, double(FLT_MAX)));
-  }
+  options.meshoptWeights = true;  // the caller's weights mean what they mean to meshoptimizer
   options.maxError = coreExtent > 0.0 ? targetAbsolute / coreExtent : 0.0;
   options.lockBorders = (call.options & kLockBorder) != 0;
   options.allowComponentRemoval = (call.options & kPrune) != 0;
@@ -302,7 +262,7 @@ size_t simplifyDropIn(const DropInCall& call) {
   }
   if (call.resultError != nullptr) {
     // The largest collapse error, the quantity target_error bounds (so result_error ≤ target_error, as
-    // with meshoptimizer). With weights on meshoptimizer's balance (meshoptWeightScale) its attribute term
+    // with meshoptimizer). With weights on meshoptimizer's balance (meshoptWeights) its attribute term
     // is on meshoptimizer's scale too: 0.3–2.3× its result_error on the calls of
     // tests/capi/drop_in_attributes.test.mjs (it was 20–120× with α = weight).
     const double absolute = result.maxError * result.scale;

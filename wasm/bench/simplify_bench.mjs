@@ -15,10 +15,12 @@
 // Times are the median of --runs runs of the call alone (no file reading). Throughput is input
 // triangles per second. Accuracy is our measure (lodkit.measure, both directions, --samples points
 // per mesh) of each result against the input: geometric rms relative to the bounding-box diagonal,
-// and rms per attribute group. Attribute weights: meshoptimizer multiplies each attribute by its
-// weight before adding its squared error to the squared distance of the unit-scaled mesh; LODkit's α
-// does the same, so both get the same numbers: the core's defaults per kind, as our call reports them
-// (report.attributeWeights, one α per group, repeated for each float of the group).
+// and rms per attribute group. Attribute weights: ours uses the core's default α per kind (as
+// report.attributeWeights gives them, repeated for each float of a group). A meshoptimizer weight means
+// something else — its attribute quadric grows with the area merged into a vertex, α does not
+// (SimplifyOptions.meshoptWeights) — so the weight both meshoptimizer-shaped calls get is α divided by
+// the factor the core applies to meshoptimizer weights on this mesh and target, read from the report of
+// a call with meshoptWeights and unit weights: all three columns then balance attributes alike.
 
 import * as lodkit from '../js/index.mjs';
 import { MeshoptSimplifier } from 'meshoptimizer';
@@ -56,7 +58,10 @@ async function main() {
 
     const ourOptions = { targetFaces, attributeLayout: mesh.attributeLayout };
     const ours = timed(options.runs, () => lodkit.simplify(mesh.indices, mesh.positions, mesh.attributes, ourOptions));
-    const weights = perFloatWeights(mesh.attributeLayout, ours.result.report.attributeWeights);
+    const alphas = ours.result.report.attributeWeights;
+    const probe = lodkit.simplify(mesh.indices, mesh.positions, mesh.attributes,
+      { ...ourOptions, weights: alphas.map(() => 1), meshoptWeights: true });
+    const weights = perFloatWeights(mesh.attributeLayout, alphas.map((alpha, g) => alpha / probe.report.attributeWeights[g]));
     const ends = timed(options.runs, () =>
       lodkit.LodkitSimplifier.simplifyWithAttributes(mesh.indices, mesh.positions, 3, mesh.attributes, m, weights, null, targetFaces * 3, 1, []));
     const theirs = timed(options.runs, () =>
@@ -75,7 +80,7 @@ async function main() {
     }, options.samples);
     const endsAccuracy = accuracy(original, withOriginalVertices(ends.result[0]), options.samples);
     const theirsAccuracy = accuracy(original, withOriginalVertices(theirs.result[0]), options.samples);
-    console.log(`${name}: done (α per float ${weights.map((w) => format(w, 2)).join(' ')})`);
+    console.log(`${name}: done (α per group ${alphas.map((w) => format(w, 2)).join(' ')}; meshoptimizer weight per float ${weights.map((w) => format(w, 2)).join(' ')})`);
     rows.push({ name, faces, targetFaces, ours, ends, theirs, nativeSeconds, oursAccuracy, endsAccuracy, theirsAccuracy, layout: mesh.attributeLayout });
   }
 

@@ -47,6 +47,8 @@ export interface SimplifyOptions {
   attributeLayout?: AttributeGroup[];
   /** Attribute weights α (defaults: the core's defaultAttributeWeight per kind). */
   weights?: AttributeWeights;
+  /** The given weights are meshoptimizer's (simplifyWithAttributes), not α: scaled so attributes weigh against positions as there (SimplifyOptions.meshoptWeights). Default false; LodkitSimplifier sets it. */
+  meshoptWeights?: boolean;
   /** Per-vertex lock flags (1 = never moves), one per vertex. */
   vertexLock?: Uint8Array;
   /** Weld positions closer than this (input units) into one vertex. Default 0: bitwise-equal only. */
@@ -66,7 +68,7 @@ export interface SimplifyOptions {
 }
 
 export interface SimplifyReport {
-  /** α per attribute group, as used. */
+  /** α per attribute group, as used (after meshoptWeights' scaling). */
   attributeWeights: number[];
   build: { inputVertices: number; vertices: number; wedges: number; faces: number; degenerateFaces: number };
   /** Why simplification stopped. */

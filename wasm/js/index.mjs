@@ -75,7 +75,7 @@ function expectObject(operation, name, value) {
 const SIMPLIFY_KEYS = [
   'ratio', 'targetFaces', 'maxError', 'metric', 'memoryless', 'preserveVolume', 'lockBorder', 'keepStraightBorders', 'refineEndpoints', 'placement',
   'attributeLayout', 'weights', 'weldEpsilon', 'boundaryWeight', 'sharpEdgeWeight', 'maxNormalRotationDeg',
-  'allowComponentRemoval', 'keepInputVertices',
+  'allowComponentRemoval', 'keepInputVertices', 'meshoptWeights',
 ];
 
 function pick(options, keys) {

@@ -8,9 +8,9 @@
 //   the returned error is the largest collapse error, in the same units as target_error.
 //   Collapses keep an endpoint (Placement 'endpoints') and every input vertex stays its own wedge
 //   (keepInputVertices), so the output indices name input vertices, as meshoptimizer's do.
-//   attribute_weights[i] weighs float i of each vertex's attributes as one 'generic' group of width 1
-//   (meshoptimizer's weights and LODkit's α both multiply the attribute before its squared error is
-//   added to the squared distance of the unit-cube-scaled mesh).
+//   attribute_weights[i] weighs float i of each vertex's attributes as one 'generic' group of width 1,
+//   with meshoptimizer's meaning (meshoptWeights: its attribute quadric grows with the area merged into
+//   a vertex, Hoppe's α does not; the core scales the weights to the same balance).
 //   Flags: 'LockBorder' → lockBorder; 'Prune' → allowComponentRemoval; 'ErrorAbsolute' as above;
 //   'Sparse', 'Regularize', 'RegularizeLight', 'Permissive', 'PreserveFolds' and 'ErrorClamped' are
 //   accepted and have no effect (they tune meshoptimizer's own algorithm).
@@ -109,6 +109,7 @@ export function makeLodkitSimplifier({ ready, simplify }) {
         allowComponentRemoval: flagSet.has('Prune'),
         attributeLayout: Array.from({ length: attributeCount }, () => ({ kind: 'generic', width: 1 })),
         weights: attributeCount > 0 ? Array.from(weights) : undefined,
+        meshoptWeights: true,
         vertexLock: vertexLock ? vertexLock.subarray(0, vertexCount) : undefined,
       });
     const output = new Uint32Array(result.indices.length);

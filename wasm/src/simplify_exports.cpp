@@ -110,13 +110,15 @@ void runSimplify(const uint32_t* indices, uint32_t indexCount, const float* posi
   view.vertexLocked = vertexLocked;
   view.schema = request.schema;
 
-  // The α of each group, resolved here (as the core would) so the report can say which were used.
+  // The α of each group, resolved here (as the core would) so the report can say which were used. The
+  // defaults are α already: meshoptWeights applies to given weights only, as in the core.
   if (request.options.attributeWeights.empty()) {
     for (const AttributeGroup& group : request.schema.groups) {
       request.options.attributeWeights.push_back(defaultAttributeWeight(group.kind));
     }
+    request.options.meshoptWeights = false;
   }
-  const std::vector<float> weightsUsed = request.options.attributeWeights;
+  std::vector<float> weightsUsed = request.options.attributeWeights;
 
   std::vector<float> widened;
   if (request.keepInputVertices) {
@@ -147,6 +149,7 @@ void runSimplify(const uint32_t* indices, uint32_t indexCount, const float* posi
                                                  : std::move(out.attributes);
   result->sourceVertex = std::move(out.sourceVertex);
   result->error = simplified.maxError;
+  for (float& weight : weightsUsed) weight = float(weight * simplified.attributeWeightScale);
   result->report = reportToJson(build, simplified, weightsUsed).dump();
 }
 

@@ -52,6 +52,7 @@ const CASES = [
   { mesh: 'pirate.obj', options: { ratio: 0.25, placement: 'endpoints', keepInputVertices: true } },
   { mesh: 'cow.off', options: { ratio: 0.02, placement: 'endpoints' } },
   { mesh: 'cow.off', options: { ratio: 0.02, placement: 'endpoints', refineEndpoints: false } },
+  { mesh: 'fandisk.off', options: { ratio: 0.1, placement: 'endpoints', keepInputVertices: true, weights: { normal: 1, color: 1 }, meshoptWeights: true } },
 ];
 
 for (const { mesh: name, options } of CASES) {
@@ -146,4 +147,18 @@ test('refineEndpoints moves vertices with endpoint placement only, and can be tu
   assert.ok(run({ placement: 'endpoints' }) > 0);
   assert.equal(run({ placement: 'endpoints', refineEndpoints: false }), 0);
   assert.equal(run({}), 0);
+});
+
+test('meshoptWeights scales the given weights and reports the α used', { skip }, async (t) => {
+  await lodkit.ready;
+  const mesh = loadMesh('cow.off');
+  if (mesh === null) return t.skip('../shared/data/meshes/cow.off is absent');
+  const layout = mesh.attributeLayout;
+  const run = (options) => lodkit.simplify(mesh.indices, mesh.positions, mesh.attributes, { ratio: 0.1, attributeLayout: layout, ...options }).report.attributeWeights;
+  const given = layout.map(() => 1);
+  const scaled = run({ weights: given, meshoptWeights: true });
+  assert.ok(scaled.every((alpha) => alpha > 0 && alpha < 1), `α ${scaled} should be below the weight 1 on a fine mesh`);
+  assert.ok(scaled.every((alpha) => alpha === scaled[0]), 'one factor for every group');
+  assert.deepEqual(run({ weights: given }), given);
+  assert.deepEqual(run({ meshoptWeights: true }), run({}), 'the defaults are α and stay as they are');
 });

@@ -48,6 +48,12 @@ struct SimplifyOptions {
   // α per attribute group of the schema (paper, section 4: attributes are pre-multiplied by α after the
   // mesh is scaled into the unit cube). Empty: defaultAttributeWeight(kind) for every group.
   std::vector<float> attributeWeights;
+  // attributeWeights are meshoptimizer's (meshopt_simplifyWithAttributes), not α: each is multiplied by
+  // √(A₀ / √r) — A₀ the mean area of a vertex's faces in the unit cube, r the target ratio (1 without a
+  // target) — so attributes weigh against positions as they do there (derivation in simplifier.cpp,
+  // meshoptWeightScale). For meshoptimizer-shaped callers: the drop-in and the JS LodkitSimplifier.
+  // Ignored when attributeWeights is empty (the defaults are α).
+  bool meshoptWeights = false;
 
   // Edge quadrics (section 5, after [GH98]): a plane through the edge perpendicular to the face, scaled
   // by the squared edge length times this weight, added to the corners of the edge.
@@ -105,6 +111,7 @@ struct SimplifyResult {
   double maxError = 0.0;    // largest error of any collapse performed (relative)
   double scale = 1.0;       // the mesh's largest bounding-box extent: relative × scale = absolute
   size_t refinedVertices = 0;  // Endpoints placement: vertices refineEndpoints moved
+  double attributeWeightScale = 1.0;  // the factor meshoptWeights applied to attributeWeights, else 1
   RejectionCounts rejected;
 };
 
