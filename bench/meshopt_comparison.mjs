@@ -77,10 +77,11 @@ function prepareInputs() {
 
 // ---- meshoptimizer --------------------------------------------------------------------------------
 // Packs a mesh's streams into one interleaved attribute buffer plus one weight per float.
-// Weight conversion: LODkit scales the mesh so its largest bounding-box extent is 1 and multiplies each
-// attribute by α (Hoppe 1999 §4); meshoptimizer also rescales positions by the largest extent
-// (meshopt_simplifyScale) and multiplies each attribute float by its weight, with the attribute error
-// at the projected point as in Hoppe 1999. So α converts to a meshopt weight of α per float, unchanged.
+// Weights: the runs pass either our α or meshoptimizer's recommended 1 per float. Neither is an exact
+// conversion: meshoptimizer's attribute quadric grows with the area merged into a vertex and α does not,
+// so α corresponds to a weight of α / √(A₀ / √r) (SimplifyOptions::meshoptWeights; about 0.2–1.6 for our
+// defaults on these meshes): the α runs weigh attributes far less than we do, the w = 1 runs about as much.
+// The tables take the best run per column, so they cover both.
 function packAttributes(streams, weights) {
   const count = streams.length ? streams[0].values.length / streams[0].width : 0;
   const stride = streams.reduce((sum, s) => sum + s.width, 0);
