@@ -47,7 +47,7 @@ extern "C" {
  * the version it was compiled against. */
 #define LODKIT_VERSION_MAJOR 0
 #define LODKIT_VERSION_MINOR 1
-#define LODKIT_VERSION_PATCH 1
+#define LODKIT_VERSION_PATCH 2
 #define LODKIT_VERSION (LODKIT_VERSION_MAJOR * 10000 + LODKIT_VERSION_MINOR * 100 + LODKIT_VERSION_PATCH)
 
 LODKIT_API uint32_t lodkit_version(void);
@@ -218,6 +218,10 @@ typedef struct lodkit_chain_options {
   /* Since 0.1.1 (read only when struct_size covers it; older callers get the default). Straight open borders
    * keep their line and their corners (curved ones follow the boundary quadric); default 1. */
   int keep_straight_borders;
+  int reserved0; /* the 0.1.1 layout's trailing padding, named so later fields lie beyond a 0.1.1 struct_size; ignored */
+  /* Since 0.1.2. With PLACEMENT_ENDPOINTS, after each level's last collapse a vertex may move to an input
+   * vertex merged into it that fits the input better (SimplifyOptions::refineEndpoints); default 1. */
+  int refine_endpoints;
 } lodkit_chain_options;
 
 /* Sets struct_size and every default above. */

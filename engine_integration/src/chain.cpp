@@ -197,6 +197,7 @@ SimplifyOptions coreOptions(const lodkit_chain_options& options, const MeshInput
   core.attributeWeights = input.attributeWeights;
   core.lockBorders = options.lock_borders != 0;
   core.keepStraightBorders = options.keep_straight_borders != 0;
+  core.refineEndpoints = options.refine_endpoints != 0;
   core.maxNormalRotationDeg = options.max_normal_rotation_degrees;
   return core;
 }

@@ -162,6 +162,7 @@ void lodkit_chain_options_init(lodkit_chain_options* options) {
   options->pixel_error = 1.0;
   options->screen_height_pixels = 1080.0;
   options->keep_straight_borders = 1;
+  options->refine_endpoints = 1;
 }
 
 }  // extern "C"

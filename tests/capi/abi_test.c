@@ -375,6 +375,56 @@ static void testStructSize(void) {
   lodkit_context_destroy(context);
 }
 
+/* The input vertices level 1 of a chain to 1/4 with endpoint placement is made of, on the grid bent into
+ * a bump (z = 2 sin(x / 2) cos(y / 3)) so that the endpoint refinement has something to choose. Returns
+ * the vertex count (at most VERTICES) written to sources. */
+static size_t endpointSources(lodkit_context* context, const lodkit_chain_options* options, uint32_t* sources) {
+  static Grid grid;
+  lodkit_mesh_desc mesh;
+  lodkit_chain* chain = NULL;
+  lodkit_level_info info;
+  int i;
+  buildGrid(&grid);
+  for (i = 0; i < VERTICES; ++i) {
+    float* p = grid.vertices[i].position;
+    p[2] = 2.0f * (float)(sin(p[0] / 2.0) * cos(p[1] / 3.0));
+  }
+  describe(&grid, &mesh);
+  memset(&info, 0, sizeof(info));
+  info.struct_size = sizeof(info);
+  if (lodkit_generate_chain(context, &mesh, options, &chain) != LODKIT_OK) return 0;
+  CHECK(lodkit_chain_level_info(chain, 1, &info) == LODKIT_OK);
+  CHECK(info.vertex_count <= VERTICES);
+  CHECK(lodkit_chain_copy_source_vertices(chain, 1, sources, VERTICES) == LODKIT_OK);
+  lodkit_chain_destroy(chain);
+  return info.vertex_count;
+}
+
+/* refine_endpoints (since 0.1.2): on by default, off when asked; a caller built against 0.1.1, whose struct
+ * ends before the field, gets the default whatever follows its struct. */
+static void testRefineEndpoints(void) {
+  lodkit_context* context = NULL;
+  lodkit_chain_options options;
+  double target = 0.25;
+  uint32_t refined[VERTICES], plain[VERTICES], older[VERTICES];
+  size_t refinedCount, plainCount, olderCount;
+  CHECK(lodkit_context_create(NULL, &context) == LODKIT_OK);
+  lodkit_chain_options_init(&options);
+  CHECK(options.refine_endpoints == 1);
+  options.placement = LODKIT_PLACEMENT_ENDPOINTS;
+  options.targets = &target;
+  options.target_count = 1;
+  refinedCount = endpointSources(context, &options, refined);
+  options.refine_endpoints = 0;
+  plainCount = endpointSources(context, &options, plain);
+  CHECK(refinedCount > 0 && refinedCount == plainCount);
+  CHECK(memcmp(refined, plain, refinedCount * sizeof(uint32_t)) != 0); /* some vertex moved */
+  options.struct_size = offsetof(lodkit_chain_options, refine_endpoints);
+  olderCount = endpointSources(context, &options, older);
+  CHECK(olderCount == refinedCount && memcmp(refined, older, refinedCount * sizeof(uint32_t)) == 0);
+  lodkit_context_destroy(context);
+}
+
 /* The drop-in on the same grid: indices into the caller's 81 vertices. With the triangles in row-major
  * order the planar square goes down to the 2 triangles spanning its corners with zero error; in the
  * two-submesh order of the grid above the greedy order differs and the simplifier stops at 4 triangles
@@ -485,6 +535,7 @@ int main(void) {
   testTargetKinds();
   testCancellation();
   testStructSize();
+  testRefineEndpoints();
   testDropIn();
   testAsset();
   if (failures > 0) {
