@@ -378,7 +378,8 @@ static void testStructSize(void) {
 /* The input vertices level 1 of a chain to 1/4 with endpoint placement is made of, on the grid bent into
  * a bump (z = 2 sin(x / 2) cos(y / 3)) so that the endpoint refinement has something to choose. Returns
  * the vertex count (at most VERTICES) written to sources. */
-static size_t endpointSources(lodkit_context* context, const lodkit_chain_options* options, uint32_t* sources) {
+static size_t endpointSources(lodkit_context* context, const lodkit_chain_options* options,
+                              uint32_t* sources) {
   static Grid grid;
   lodkit_mesh_desc mesh;
   lodkit_chain* chain = NULL;
