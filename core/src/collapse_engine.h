@@ -30,6 +30,10 @@ namespace lodkit::detail {
 struct AttributeRules {
   uint32_t m = 0;
   std::vector<double> scale;     // per float: α of its group (1 for a weight-0 group)
+  // The attributes the quadrics carry, a prefix of the m: all of them, but with Endpoints placement only
+  // up to the last one in the cost — attributes outside the cost enter a quadric only through B and e, to
+  // be placed by projection, and kept endpoints place nothing (the drop-in's hidden vertex index).
+  uint32_t quadricWidth = 0;
   double weightScale = 1.0;      // SimplifyOptions::meshoptWeights: the factor applied to the weights
   std::vector<uint8_t> inCost;   // per float
   std::vector<float> lower, upper;
@@ -136,8 +140,8 @@ GeometricQuadric edgeQuadric(const SimplifyContext& ctx, uint32_t c, const Vec3&
 // for the dense one.
 void reduceGroupQuadric(const SimplifyContext& ctx, const double* q, GeometricQuadric* reduced);
 
-// Scaled attributes of a wedge.
-void scaledAttributes(const SimplifyContext& ctx, uint32_t wedge, double* out);
+// The first `count` scaled attributes of a wedge (m for all; rules.quadricWidth for what quadrics read).
+void scaledAttributes(const SimplifyContext& ctx, uint32_t wedge, uint32_t count, double* out);
 
 // Stage "fill quadrics": every wedge's quadric from the faces around its vertex — per corner, area·Q_f
 // of its face plus the edge quadrics of the face's sharp or boundary half-edges at that corner.

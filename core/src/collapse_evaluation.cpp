@@ -107,7 +107,7 @@ void assembleGroupQuadrics(SimplifyContext& ctx, const Candidate& cand) {
   for (uint32_t g = 0; g < s.groupCount; ++g) {
     double* group = &s.groupQuadrics[size_t(g) * size];
     if (ctx.dense) translateDenseQuadric(group, m, cand.origin, s.translated.data());
-    else translateQuadric(group, m, cand.origin, s.translated.data());
+    else translateQuadric(group, ctx.rules.quadricWidth, cand.origin, s.translated.data());
     std::copy(s.translated.begin(), s.translated.begin() + size, group);
   }
 }
@@ -171,7 +171,7 @@ double placeAttributesAndCost(SimplifyContext& ctx, const Candidate& cand, const
       if ((kept == cand.v1) != bool(s.localFromV1[i])) continue;
       const uint32_t g = s.localGroup[i];
       if (s.groupHasKept[g]) return -1.0;  // two wedges of the kept vertex would merge
-      scaledAttributes(ctx, s.localWedges[i], s.groupAttributes.data() + size_t(g) * m);
+      scaledAttributes(ctx, s.localWedges[i], ctx.rules.quadricWidth, s.groupAttributes.data() + size_t(g) * m);
       s.groupHasKept[g] = 1;
     }
     for (uint32_t g = 0; g < s.groupCount; ++g)
@@ -183,18 +183,18 @@ double placeAttributesAndCost(SimplifyContext& ctx, const Candidate& cand, const
     const double* q = &s.groupQuadrics[size_t(g) * size];
     double* attributes = s.groupAttributes.data() + size_t(g) * m;
     if (kept == kNone) {
-      const bool solved = ctx.dense ? solveDenseAttributes(q, m, x, attributes) : solveAttributes(q, m, x, attributes);
+      const bool solved = ctx.dense ? solveDenseAttributes(q, m, x, attributes) : solveAttributes(q, ctx.rules.quadricWidth, x, attributes);
       if (!solved) {  // no area behind this wedge: keep the attributes of its first member
         for (size_t i = 0; i < s.localWedges.size(); ++i)
           if (s.localGroup[i] == g) {
-            scaledAttributes(ctx, s.localWedges[i], attributes);
+            scaledAttributes(ctx, s.localWedges[i], m, attributes);
             break;
           }
       }
       constrainAttributes(ctx, attributes);
     }
     cost += ctx.dense ? evaluateDenseQuadric(q, m, x, attributes)
-                      : evaluateQuadric(q, m, ctx.rules.inCost.data(), x, attributes);
+                      : evaluateQuadric(q, ctx.rules.quadricWidth, ctx.rules.inCost.data(), x, attributes);
   }
   return std::max(cost, 0.0);
 }
@@ -285,7 +285,7 @@ BorderConstraint borderConstraint(const SimplifyContext& ctx, const Candidate& c
 
 void reduceGroupQuadric(const SimplifyContext& ctx, const double* q, GeometricQuadric* reduced) {
   if (ctx.dense) reduceDenseQuadric(q, ctx.rules.m, reduced);
-  else reduceQuadric(q, ctx.rules.m, ctx.rules.inCost.data(), reduced);
+  else reduceQuadric(q, ctx.rules.quadricWidth, ctx.rules.inCost.data(), reduced);
 }
 
 Veto evaluateCandidate(SimplifyContext& ctx, uint32_t halfEdge, Candidate* cand) {

@@ -160,7 +160,7 @@ void groupByVertex(SimplifyContext& ctx, Refinement& r) {
   for (uint32_t w = 0; w < wedges; ++w) r.wedgeList[fill[ctx.input.wedgeVertex[w]]++] = w;
   r.scaled.assign(wedges * m, 0.0);
   for (uint32_t w = 0; w < wedges; ++w) {
-    scaledAttributes(ctx, w, &r.scaled[size_t(w) * m]);
+    scaledAttributes(ctx, w, m, &r.scaled[size_t(w) * m]);
     for (uint32_t j = 0; j < m; ++j)
       if (!ctx.rules.inCost[j]) r.scaled[size_t(w) * m + j] = 0.0;
   }
@@ -175,7 +175,7 @@ double quadricFit(const SimplifyContext& ctx, const Refinement& r, uint32_t u) {
   const double* s = &r.scaled[size_t(r.wedgeList[r.wedgeStart[u]]) * ctx.rules.m];
   const Vec3 x = inputPosition(ctx, u);
   return ctx.dense ? evaluateDenseQuadric(r.quadric.data(), ctx.rules.m, x, s)
-                   : evaluateQuadric(r.quadric.data(), ctx.rules.m, ctx.rules.inCost.data(), x, s);
+                   : evaluateQuadric(r.quadric.data(), ctx.rules.quadricWidth, ctx.rules.inCost.data(), x, s);
 }
 
 // Local E_dist with v at `target` carrying `wedge`'s attributes: only the faces around v move, the rest
@@ -269,7 +269,10 @@ void refineVertex(SimplifyContext& ctx, Refinement& r, uint32_t v) {
   const uint32_t w = onlyWedge(ctx, v), material = fanMaterial(ctx, v);
   if (w == kNone || material == kNone) return;
   std::fill(r.quadric.begin(), r.quadric.end(), 0.0);
-  for (uint32_t iw : r.wedges[v]) addQuadric(r.quadric.data(), &ctx.input.quadrics[size_t(iw) * ctx.quadricSize], ctx.rules.m);
+  for (uint32_t iw : r.wedges[v]) {  // coefficient-wise, so for the sparse and the dense (GH98) form alike
+    const double* stored = &ctx.input.quadrics[size_t(iw) * ctx.quadricSize];
+    for (uint32_t k = 0; k < ctx.quadricSize; ++k) r.quadric[k] += stored[k];
+  }
   const uint32_t current = ctx.positionSource[v];
   const double currentFit = quadricFit(ctx, r, current);
   r.candidates.clear();

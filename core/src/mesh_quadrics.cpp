@@ -36,10 +36,9 @@ GeometricQuadric edgeQuadric(const SimplifyContext& ctx, uint32_t c, const Vec3&
   return planeQuadric(unit, unit.dot(origin - a), weight * edge.squaredNorm());
 }
 
-void scaledAttributes(const SimplifyContext& ctx, uint32_t wedge, double* out) {
-  const uint32_t m = ctx.rules.m;
-  const float* raw = ctx.mesh->wedgeAttributes.data() + size_t(wedge) * m;
-  for (uint32_t j = 0; j < m; ++j) out[j] = double(raw[j]) * ctx.rules.scale[j];
+void scaledAttributes(const SimplifyContext& ctx, uint32_t wedge, uint32_t count, double* out) {
+  const float* raw = ctx.mesh->wedgeAttributes.data() + size_t(wedge) * ctx.rules.m;
+  for (uint32_t j = 0; j < count; ++j) out[j] = double(raw[j]) * ctx.rules.scale[j];
 }
 
 // area·Q_f of face f (equations 1 and 3; the dense GH98 form with the dense metric), in normalized
@@ -51,15 +50,15 @@ void addNormalizedFaceQuadric(SimplifyContext& ctx, uint32_t f, double* q) {
   Vec3 p[3];
   for (uint32_t k = 0; k < 3; ++k) {
     p[k] = positionOf(ctx, ctx.mesh->cornerVertex(3 * f + k));
-    scaledAttributes(ctx, ctx.mesh->cornerWedge[3 * f + k], attr + k * m);
+    scaledAttributes(ctx, ctx.mesh->cornerWedge[3 * f + k], ctx.rules.quadricWidth, attr + k * m);
   }
   if (ctx.dense) {
     addDenseFaceQuadric(q, m, p[0], p[1], p[2], attr, attr + m, attr + 2 * m, origin);
     return;
   }
-  const FaceFrameView frame{ctx.scratch.faceFrame.data(), m};
+  const FaceFrameView frame{ctx.scratch.faceFrame.data(), ctx.rules.quadricWidth};
   computeFaceFrame(p[0], p[1], p[2], attr, attr + m, attr + 2 * m, frame);
-  addFaceQuadric(q, m, frame, p[0], attr, origin, ctx.rules.inCost.data());
+  addFaceQuadric(q, ctx.rules.quadricWidth, frame, p[0], attr, origin, ctx.rules.inCost.data());
 }
 
 void refreshWedgeQuadrics(SimplifyContext& ctx, uint32_t vertex) {
@@ -86,7 +85,7 @@ void refreshWedgeQuadrics(SimplifyContext& ctx, uint32_t vertex) {
 
 void fillWedgeQuadrics(SimplifyContext& ctx) {
   ctx.wedgeQuadrics.assign(ctx.mesh->wedgeCount() * size_t(ctx.quadricSize), 0.0);
-  ctx.scratch.faceFrame.assign(faceFrameSize(ctx.rules.m), 0.0f);
+  ctx.scratch.faceFrame.assign(faceFrameSize(ctx.rules.quadricWidth), 0.0f);
   for (uint32_t v = 0; v < ctx.mesh->vertexCount(); ++v) refreshWedgeQuadrics(ctx, v);
 }
 

@@ -138,7 +138,10 @@ void deriveAttributeRules(SimplifyContext& ctx) {
     }
   }
   ctx.dense = ctx.options.metric == Metric::GH98;
-  ctx.quadricSize = ctx.dense ? denseQuadricSize(rules.m) : sparseQuadricSize(rules.m);
+  rules.quadricWidth = rules.m;
+  if (!ctx.dense && ctx.options.placement == Placement::Endpoints)
+    while (rules.quadricWidth > 0 && !rules.inCost[rules.quadricWidth - 1]) --rules.quadricWidth;
+  ctx.quadricSize = ctx.dense ? denseQuadricSize(rules.m) : sparseQuadricSize(rules.quadricWidth);
 }
 
 void allocateScratch(SimplifyContext& ctx) {

@@ -65,11 +65,6 @@ void addFaceQuadric(double* q, uint32_t m, const FaceFrameView& frame, const Vec
   }
 }
 
-void addQuadric(double* q, const double* other, uint32_t m) {
-  const uint32_t size = sparseQuadricSize(m);
-  for (uint32_t i = 0; i < size; ++i) q[i] += other[i];
-}
-
 void translateQuadric(const double* q, uint32_t m, const Vec3& origin, double* out) {
   const uint32_t size = sparseQuadricSize(m);
   for (uint32_t i = 0; i < size; ++i) out[i] = q[i];

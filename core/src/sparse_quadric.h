@@ -52,9 +52,6 @@ void computeFaceFrame(const Vec3& p1, const Vec3& p2, const Vec3& p3, const doub
 void addFaceQuadric(double* q, uint32_t m, const FaceFrameView& frame, const Vec3& reference,
                     const double* referenceAttributes, const Vec3& origin, const uint8_t* inCost);
 
-// q += other, coefficient by coefficient (wedge unification: "we sum together their wedge quadrics").
-void addQuadric(double* q, const double* other, uint32_t m);
-
 // Writes `q` re-expressed about a new origin: p = origin + x. Used to bring stored (memory-mode) quadrics
 // into the local frame of a collapse, where the numbers are small.
 void translateQuadric(const double* q, uint32_t m, const Vec3& origin, double* out);

@@ -19,27 +19,37 @@ namespace {
 constexpr uint32_t kLifted = 12, kFlatNeighbour = 13;  // P and Q = (3, 2)
 constexpr float kHeight = 0.2f;
 
-test::OwnedMesh liftedGrid() {
-  test::OwnedMesh grid = test::makeGrid(4, 0, [](float, float, float*) {});
+// With `colour`, an RGB field (x, y, 0.5) on the grid, so the quadrics carry attributes.
+test::OwnedMesh liftedGrid(bool colour) {
+  test::OwnedMesh grid = test::makeGrid(4, colour ? 3 : 0, [](float x, float y, float* rgb) {
+    rgb[0] = x;
+    rgb[1] = y;
+    rgb[2] = 0.5f;
+  });
+  if (colour) grid.schema.groups.push_back(makeAttributeGroup(AttributeKind::Color, 3));
   grid.positions[3 * kLifted + 2] = kHeight;
   return grid;
 }
 
 // Collapses P–Q keeping Q's flat position (a choice the engine would not make here, forced so the
 // refinement has something to mend), then finishes. Returns the z of the vertex that replaced P and Q.
-double collapseKeepingFlat(bool refine, size_t* refined) {
-  const test::OwnedMesh grid = liftedGrid();
+double collapseKeepingFlat(bool refine, size_t* refined, Metric metric = Metric::Hoppe99,
+                           bool colour = false) {
+  const test::OwnedMesh grid = liftedGrid(colour);
   WedgeMesh mesh;
   REQUIRE(buildWedgeMesh(grid.view(), {}, &mesh, nullptr).ok());
   SimplifyOptions options;
   options.placement = Placement::Endpoints;
   options.refineEndpoints = refine;
+  options.metric = metric;
   SimplifyContext ctx;
   REQUIRE(prepareSimplification(&mesh, options, &ctx).ok());
   uint32_t halfEdge = kNone;
   for (uint32_t c = 0; c < mesh.cornerWedge.size() && halfEdge == kNone; ++c) {
-    const uint32_t a = mesh.wedgeSource[mesh.cornerWedge[c]], b = mesh.wedgeSource[mesh.cornerWedge[nextCorner(c)]];
-    if ((a == kLifted && b == kFlatNeighbour) || (a == kFlatNeighbour && b == kLifted)) halfEdge = canonicalHalfEdge(ctx.conn, c);
+    const uint32_t a = mesh.wedgeSource[mesh.cornerWedge[c]],
+                   b = mesh.wedgeSource[mesh.cornerWedge[nextCorner(c)]];
+    if ((a == kLifted && b == kFlatNeighbour) || (a == kFlatNeighbour && b == kLifted))
+      halfEdge = canonicalHalfEdge(ctx.conn, c);
   }
   REQUIRE(halfEdge != kNone);
   Candidate candidate;
@@ -65,6 +75,18 @@ TEST_CASE("refinement moves a forced flat endpoint back to the lifted input vert
   CHECK(refined == 0);
   CHECK(collapseKeepingFlat(true, &refined) == double(kHeight));
   CHECK(refined == 1);
+}
+
+TEST_CASE("refinement mends the forced endpoint with a colour field, under every metric") {
+  // The merged quadric is summed whole whatever its form (GH98's dense one: 29 numbers with three
+  // attributes, the sparse one 23).
+  for (Metric metric : {Metric::Hoppe99, Metric::GH98, Metric::GH97}) {
+    CAPTURE(int(metric));
+    size_t refined = 0;
+    CHECK(collapseKeepingFlat(false, &refined, metric, true) == 0.0);
+    CHECK(collapseKeepingFlat(true, &refined, metric, true) == double(kHeight));
+    CHECK(refined == 1);
+  }
 }
 
 namespace {
@@ -109,8 +131,10 @@ TEST_CASE("refined output vertices are input vertices, attributes and all (pirat
     for (size_t v = 0; v < run.output.vertexCount(); ++v) {
       const uint32_t source = run.output.sourceVertex[v];
       REQUIRE(source < input.vertexCount());
-      CHECK(std::memcmp(&run.output.positions[3 * v], &input.positions[3 * size_t(source)], 3 * sizeof(float)) == 0);
-      CHECK(std::memcmp(&run.output.attributes[m * v], &input.attributes[m * size_t(source)], m * sizeof(float)) == 0);
+      CHECK(std::memcmp(&run.output.positions[3 * v], &input.positions[3 * size_t(source)],
+                        3 * sizeof(float)) == 0);
+      CHECK(std::memcmp(&run.output.attributes[m * v], &input.attributes[m * size_t(source)],
+                        m * sizeof(float)) == 0);
     }
   }
 }
@@ -119,7 +143,8 @@ TEST_CASE("refined output vertices are input vertices, attributes and all (pirat
 // the refinement lowers the error at 1/10 and 1/50 on every shared mesh by 2–22 %; at 1/2 it changes it
 // by −0.3 … +1.2 %.
 TEST_CASE("refinement lowers the section-7 error of endpoint simplification on the shared meshes") {
-  for (const char* name : {"meshes/cow.off", "meshes/bunny00.off", "meshes/fandisk.off", "meshes/mesh_with_border.off"}) {
+  for (const char* name :
+       {"meshes/cow.off", "meshes/bunny00.off", "meshes/fandisk.off", "meshes/mesh_with_border.off"}) {
     IndexedMesh input;
     if (!readShared(name, &input)) return;
     for (double ratio : {0.1, 0.02}) {
@@ -135,8 +160,9 @@ TEST_CASE("refinement lowers the section-7 error of endpoint simplification on t
       REQUIRE(before.status.ok());
       REQUIRE(after.status.ok());
       CHECK(after.rmsDistance < before.rmsDistance);
-      MESSAGE(std::string(name) << " at " << ratio << ": rms " << before.rmsDistance << " → " << after.rmsDistance << ", "
-                   << refined.result.refinedVertices << " vertices moved");
+      MESSAGE(std::string(name) << " at " << ratio << ": rms " << before.rmsDistance << " → "
+                                << after.rmsDistance << ", " << refined.result.refinedVertices
+                                << " vertices moved");
     }
   }
 }
