@@ -21,7 +21,8 @@ constexpr float kHeight = 0.2f;
 
 // With `colour`, an RGB field (x, y, 0.5) on the grid, so the quadrics carry attributes.
 test::OwnedMesh liftedGrid(bool colour) {
-  test::OwnedMesh grid = test::makeGrid(4, colour ? 3 : 0, [](float x, float y, float* rgb) {
+  test::OwnedMesh grid = test::makeGrid(4, colour ? 3 : 0, [colour](float x, float y, float* rgb) {
+    if (!colour) return;
     rgb[0] = x;
     rgb[1] = y;
     rgb[2] = 0.5f;
