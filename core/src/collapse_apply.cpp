@@ -120,6 +120,21 @@ void applyCollapse(SimplifyContext& ctx, const Candidate& cand) {
   // Described before any wedge moves to v1, while corners still tell v1 from v2.
   const DyingFace dying1 = describeDyingFace(ctx, cand.f1, v1, v2);
   const DyingFace dying2 = describeDyingFace(ctx, cand.f2, v1, v2);
+  // Memoryless with a kept endpoint, only the faces of the other (dropped) endpoint change — their corner
+  // there takes the kept position and wedges — so only its neighbours need new quadrics (step 5); the
+  // kept endpoint's other faces keep their positions and wedges, as do their quadrics.
+  s.changedNeighbours.clear();
+  if (ctx.options.memoryless && cand.keptEndpoint != kNone) {
+    const uint32_t dropped = cand.keptEndpoint == v1 ? v2 : v1, mark = ++s.vertexMark;
+    s.vertexStamp[v1] = s.vertexStamp[v2] = mark;
+    forEachCorner(conn, dropped, [&](uint32_t c) {
+      for (uint32_t u : {mesh.cornerVertex(nextCorner(c)), mesh.cornerVertex(prevCorner(c))})
+        if (s.vertexStamp[u] != mark) {
+          s.vertexStamp[u] = mark;
+          s.changedNeighbours.push_back(u);
+        }
+    });
+  }
 
   // 1. Unified wedges: representatives take the placed attributes (and, memory-based, the summed quadric).
   std::vector<uint32_t>& representative = s.groupRepresentative;
@@ -197,8 +212,12 @@ void applyCollapse(SimplifyContext& ctx, const Candidate& cand) {
         s.neighbours.push_back(u);
       }
   });
-  if (ctx.options.memoryless)
+  if (ctx.options.memoryless && cand.keptEndpoint != kNone) {
+    refreshWedgeQuadrics(ctx, v1);
+    for (uint32_t u : s.changedNeighbours) refreshWedgeQuadrics(ctx, u);
+  } else if (ctx.options.memoryless) {
     for (uint32_t u : s.neighbours) refreshWedgeQuadrics(ctx, u);
+  }
 
   ++ctx.collapses;
   ctx.lastError = cand.error;

@@ -96,6 +96,7 @@ struct SimplifyContext {
     std::vector<float> faceFrame;                   // one face frame (sparse metrics)
     std::vector<double> cornerAttributes;           // 3 × m, scaled
     std::vector<uint32_t> neighbours;
+    std::vector<uint32_t> changedNeighbours;        // memoryless, kept endpoint: the dropped one's neighbours
     std::vector<uint32_t> groupRepresentative;
     std::vector<uint32_t> edgesToRank;
     struct FanFace {
