@@ -81,6 +81,7 @@ int fail(int code, const std::string& message) {
 struct Arguments {
   std::vector<std::string> positional;
   std::vector<std::pair<std::string, std::string>> options;  // name → value ("" for flags)
+  std::string missingValue;  // an option at the end of the line that takes a value, if any
   bool has(const std::string& name) const {
     for (const auto& option : options)
       if (option.first == name) return true;
@@ -101,7 +102,7 @@ bool isFlag(const std::string& name) {
   return false;
 }
 
-bool parseArguments(int argc, char** argv, Arguments* arguments, std::string* error) {
+void parseArguments(int argc, char** argv, Arguments* arguments) {
   for (int i = 2; i < argc; ++i) {
     std::string token = argv[i];
     if (token.size() > 1 && token[0] == '-' && !std::isdigit(uint8_t(token[1]))) {
@@ -109,13 +110,48 @@ bool parseArguments(int argc, char** argv, Arguments* arguments, std::string* er
         arguments->options.push_back({token == "-h" ? "--help" : token, ""});
         continue;
       }
-      if (i + 1 >= argc) return *error = token + " needs a value", false;
-      arguments->options.push_back({token == "-o" ? "--output" : token, argv[++i]});
+      const std::string name = token == "-o" ? "--output" : token;
+      if (i + 1 >= argc) arguments->missingValue = token;
+      arguments->options.push_back({name, i + 1 < argc ? argv[++i] : ""});
     } else {
       arguments->positional.push_back(token);
     }
   }
-  return true;
+}
+
+// The options each command reads; anything else is refused rather than silently ignored (a misspelt
+// "--no-volum" would otherwise run with the default).
+const char* const kChainOptions[] = {"--help",      "--output",
+                                     "--metric",    "--no-memoryless",
+                                     "--no-volume", "--no-straight-borders",
+                                     "--placement", "--no-refine-endpoints",
+                                     "--weight",    "--overdraw",
+                                     "--samples",   "--force",
+                                     "--json"};
+const char* const kSimplifyOnly[] = {"--ratio", "--faces", "--error"};
+const char* const kLodsOnly[] = {"--levels", "--errors", "--layout"};
+const char* const kMeasureOptions[] = {"--help", "--samples", "--json"};
+const char* const kInfoOptions[] = {"--help", "--json"};
+
+template <size_t N>
+bool listed(const std::string& name, const char* const (&names)[N]) {
+  for (const char* known : names)
+    if (name == known) return true;
+  return false;
+}
+
+// "" when every option belongs to the command, else the problem naming the first that does not.
+std::string unknownOption(const std::string& command, const Arguments& arguments) {
+  for (const auto& option : arguments.options) {
+    const std::string& name = option.first;
+    const bool known = command == "simplify"  ? listed(name, kChainOptions) || listed(name, kSimplifyOnly)
+                       : command == "lods"    ? listed(name, kChainOptions) || listed(name, kLodsOnly)
+                       : command == "measure" ? listed(name, kMeasureOptions)
+                                              : listed(name, kInfoOptions);
+    if (!known)
+      return "unknown option " + name + " for '" + command + "' (see lodkit " + command + " --help)";
+  }
+  return "";
 }
 
 bool parseNumber(const std::string& text, double* out) {
@@ -491,8 +527,12 @@ int main(int argc, char** argv) {
   }
   std::string command = argv[1];
   Arguments arguments;
-  std::string error;
-  if (!parseArguments(argc, argv, &arguments, &error)) return fail(kUsage, error);
+  parseArguments(argc, argv, &arguments);
+  const bool knownCommand =
+      command == "simplify" || command == "lods" || command == "measure" || command == "info";
+  const std::string unknown = knownCommand ? unknownOption(command, arguments) : "";
+  if (!unknown.empty()) return fail(kUsage, unknown);
+  if (!arguments.missingValue.empty()) return fail(kUsage, arguments.missingValue + " needs a value");
   bool help = arguments.has("--help");
   if (command == "simplify") {
     if (help) return std::printf("%s%s", kSimplifyHelp, kSimplifyOptionsHelp), kOk;

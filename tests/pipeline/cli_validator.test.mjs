@@ -139,6 +139,24 @@ test('every command answers --help; bad usage exits 1', { skip: skipBinary }, ()
   assert.equal(run('lods', 'a.glb', '-o', 'b.fbx').code, 1);
 });
 
+test('an option the command does not read is refused, naming it, before anything is read or written', { skip: skipBinary }, () => {
+  const output = join(work, 'never-written.glb');
+  const cases = [
+    [['simplify', 'in.glb', '-o', output, '--no-volum'], "unknown option --no-volum for 'simplify'"],
+    [['simplify', 'in.glb', '-o', output, '--lock-borders', '1'], "unknown option --lock-borders for 'simplify'"],
+    [['simplify', 'in.glb', '-o', output, '--levels', '1,0.5'], "unknown option --levels for 'simplify'"],
+    [['lods', 'in.glb', '-o', output, '--ratio', '0.5'], "unknown option --ratio for 'lods'"],
+    [['measure', 'a.glb', 'b.glb', '--weight', 'normal=1'], "unknown option --weight for 'measure'"],
+    [['info', 'in.glb', '--samples', '10'], "unknown option --samples for 'info'"],
+  ];
+  for (const [args, message] of cases) {
+    const result = run(...args);
+    assert.equal(result.code, 1, `${args.join(' ')}: ${result.stderr}`);
+    assert.ok(result.stderr.includes(message), `${args.join(' ')}: ${result.stderr}`);
+    assert.equal(existsSync(output), false);
+  }
+});
+
 test('measure: identical files are 0 apart; a simplified file is measurably apart', { skip: skipShared }, () => {
   const input = join(shared, 'meshes', 'fandisk.off');
   let result = run('measure', input, input, '--samples', '20000', '--json');
