@@ -42,6 +42,7 @@ const char* const kSimplifyOptionsHelp =
     "  --no-memoryless             keep quadrics of the original (paper, 6.1)\n"
     "  --no-volume                 no volume preservation (paper, 6.2)\n"
     "  --no-straight-borders       let straight open borders move like curved ones (boundary quadric only)\n"
+    "  --lock-borders              vertices on open borders never move\n"
     "  --placement optimal|endpoints\n"
     "  --no-refine-endpoints       endpoints: keep each collapse's endpoint (no final move to a better-fitting\n"
     "                              merged input vertex)\n"
@@ -95,7 +96,7 @@ struct Arguments {
 };
 
 bool isFlag(const std::string& name) {
-  static const char* const kFlags[] = {"--help",     "-h",      "--no-memoryless", "--no-volume", "--no-straight-borders",
+  static const char* const kFlags[] = {"--help",     "-h",      "--no-memoryless", "--no-volume", "--no-straight-borders", "--lock-borders",
                                        "--no-refine-endpoints", "--overdraw", "--force", "--json"};
   for (const char* flag : kFlags)
     if (name == flag) return true;
@@ -123,7 +124,7 @@ void parseArguments(int argc, char** argv, Arguments* arguments) {
 // "--no-volum" would otherwise run with the default).
 const char* const kChainOptions[] = {"--help",      "--output",
                                      "--metric",    "--no-memoryless",
-                                     "--no-volume", "--no-straight-borders",
+                                     "--no-volume", "--no-straight-borders", "--lock-borders",
                                      "--placement", "--no-refine-endpoints",
                                      "--weight",    "--overdraw",
                                      "--samples",   "--force",
@@ -190,6 +191,7 @@ std::string parseSimplifyOptions(const Arguments& arguments, LodOptions* options
   options->simplify.memoryless = !arguments.has("--no-memoryless");
   options->simplify.preserveVolume = !arguments.has("--no-volume");
   options->simplify.keepStraightBorders = !arguments.has("--no-straight-borders");
+  options->simplify.lockBorders = arguments.has("--lock-borders");
   options->simplify.refineEndpoints = !arguments.has("--no-refine-endpoints");
   std::string placement = arguments.value("--placement", "optimal");
   if (placement == "optimal")

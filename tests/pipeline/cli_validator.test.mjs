@@ -139,11 +139,42 @@ test('every command answers --help; bad usage exits 1', { skip: skipBinary }, ()
   assert.equal(run('lods', 'a.glb', '-o', 'b.fbx').code, 1);
 });
 
+test('--lock-borders keeps every open-border vertex of mesh_with_border where it was', { skip: skipShared }, () => {
+  const input = join(shared, 'meshes', 'mesh_with_border.off');
+  const words = readFileSync(input, 'utf8').split(/\s+/).filter((word) => word.length > 0);
+  const [vertexCount, faceCount] = [Number(words[1]), Number(words[2])];
+  const position = (v) => words.slice(4 + 3 * v, 7 + 3 * v).map((x) => Math.fround(Number(x))).join(' ');
+  const edges = new Map();
+  let at = 4 + 3 * vertexCount;
+  for (let f = 0; f < faceCount; ++f) {
+    const corners = words.slice(at + 1, at + 1 + Number(words[at])).map(Number);
+    at += 1 + corners.length;
+    corners.forEach((a, k) => {
+      const b = corners[(k + 1) % corners.length];
+      const key = Math.min(a, b) + ',' + Math.max(a, b);
+      edges.set(key, (edges.get(key) ?? 0) + 1);
+    });
+  }
+  const border = new Set();
+  for (const [key, count] of edges) if (count === 1) for (const v of key.split(',')) border.add(position(Number(v)));
+  const kept = (extra) => {
+    const output = join(work, `locked${extra.length}.obj`);
+    const result = run('simplify', input, '-o', output, '--ratio', '0.1', '--force', ...extra);
+    assert.equal(result.code, 0, result.stderr);
+    const vertices = new Set(readFileSync(output, 'utf8').split('\n').filter((line) => line.startsWith('v '))
+      .map((line) => line.split(/\s+/).slice(1, 4).map((x) => Math.fround(Number(x))).join(' ')));
+    return [...border].filter((p) => vertices.has(p)).length;
+  };
+  assert.ok(border.size > 50, `${border.size} border vertices`);
+  assert.equal(kept(['--lock-borders']), border.size);
+  assert.ok(kept([]) < border.size, 'without the lock some border vertices go');
+});
+
 test('an option the command does not read is refused, naming it, before anything is read or written', { skip: skipBinary }, () => {
   const output = join(work, 'never-written.glb');
   const cases = [
     [['simplify', 'in.glb', '-o', output, '--no-volum'], "unknown option --no-volum for 'simplify'"],
-    [['simplify', 'in.glb', '-o', output, '--lock-borders', '1'], "unknown option --lock-borders for 'simplify'"],
+    [['simplify', 'in.glb', '-o', output, '--lock-border'], "unknown option --lock-border for 'simplify'"],
     [['simplify', 'in.glb', '-o', output, '--levels', '1,0.5'], "unknown option --levels for 'simplify'"],
     [['lods', 'in.glb', '-o', output, '--ratio', '0.5'], "unknown option --ratio for 'lods'"],
     [['measure', 'a.glb', 'b.glb', '--weight', 'normal=1'], "unknown option --weight for 'measure'"],
