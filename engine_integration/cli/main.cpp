@@ -96,8 +96,16 @@ struct Arguments {
 };
 
 bool isFlag(const std::string& name) {
-  static const char* const kFlags[] = {"--help",     "-h",      "--no-memoryless", "--no-volume", "--no-straight-borders", "--lock-borders",
-                                       "--no-refine-endpoints", "--overdraw", "--force", "--json"};
+  static const char* const kFlags[] = {"--help",
+                                       "-h",
+                                       "--no-memoryless",
+                                       "--no-volume",
+                                       "--no-straight-borders",
+                                       "--lock-borders",
+                                       "--no-refine-endpoints",
+                                       "--overdraw",
+                                       "--force",
+                                       "--json"};
   for (const char* flag : kFlags)
     if (name == flag) return true;
   return false;
@@ -122,13 +130,11 @@ void parseArguments(int argc, char** argv, Arguments* arguments) {
 
 // The options each command reads; anything else is refused rather than silently ignored (a misspelt
 // "--no-volum" would otherwise run with the default).
-const char* const kChainOptions[] = {"--help",      "--output",
-                                     "--metric",    "--no-memoryless",
-                                     "--no-volume", "--no-straight-borders", "--lock-borders",
-                                     "--placement", "--no-refine-endpoints",
-                                     "--weight",    "--overdraw",
-                                     "--samples",   "--force",
-                                     "--json"};
+const char* const kChainOptions[] = {"--help",          "--output",    "--metric",
+                                     "--no-memoryless", "--no-volume", "--no-straight-borders",
+                                     "--lock-borders",  "--placement", "--no-refine-endpoints",
+                                     "--weight",        "--overdraw",  "--samples",
+                                     "--force",         "--json"};
 const char* const kSimplifyOnly[] = {"--ratio", "--faces", "--error"};
 const char* const kLodsOnly[] = {"--levels", "--errors", "--layout"};
 const char* const kMeasureOptions[] = {"--help", "--samples", "--json"};
