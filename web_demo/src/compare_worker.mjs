@@ -72,6 +72,8 @@ async function runSide(message, onProgress) {
       ? await lodkit.simplify(model, model.layout, { ...lodkitOptions, targetFaces: target }, { signal, onProgress })
       : await simplifyWithMeshopt(target, meshoptWeights, lockBorder);
   const stats = await measureResult(mesh, wantHeat, signal);
+  // The α each attribute kind ran with (the core's reading of the weights), for the LOD chain download.
+  if (side === 'lodkit') stats.alphaByKind = Object.fromEntries(model.layout.map((group, g) => [group.kind, mesh.report.attributeWeights[g]]));
   const transfer = stats.heat ? [stats.heat.heat.buffer] : [];
   if (!wantMesh) return { result: { mesh: null, stats }, transfer };
   transfer.push(mesh.indices.buffer, mesh.positions.buffer);

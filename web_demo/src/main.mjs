@@ -111,20 +111,28 @@ function weights() {
   };
 }
 
-function lodkitOptions() {
+// The weight fields are in meshoptimizer's units (its README: about 1 for normals and colours). LODkit
+// reads them the same way (meshoptWeights: the core turns each into the α with meshoptimizer's balance
+// of attribute against position), so "the same weight for both" compares like with like.
+function groupWeights(layout) {
+  const byKind = weights();
+  return layout.map((group) => byKind[group.kind] ?? 1);
+}
+
+function lodkitOptions(layout) {
   return {
     metric: $('metric').value,
     memoryless: $('memoryless').checked,
     preserveVolume: $('preserve-volume').checked,
     lockBorder: $('lock-border').checked,
-    weights: weights(),
+    weights: groupWeights(layout),
+    meshoptWeights: true,
   };
 }
 
 // meshoptimizer weighs each attribute float; every float of a group gets the group's weight.
 function meshoptWeights(layout) {
-  const byKind = weights();
-  return layout.flatMap((group) => new Array(group.width).fill(byKind[group.kind] ?? 1));
+  return groupWeights(layout).flatMap((weight, g) => new Array(layout[g].width).fill(weight));
 }
 
 // ----- simplify, measure -----
@@ -152,7 +160,7 @@ async function runSide(side, target, wantHeat, wantMesh) {
     const result = await compareRpc.call('side', {
       side,
       target,
-      lodkitOptions: lodkitOptions(),
+      lodkitOptions: lodkitOptions(demo.model.flat.layout),
       meshoptWeights: meshoptWeights(demo.model.flat.layout),
       lockBorder: $('lock-border').checked,
       wantHeat,
@@ -403,7 +411,9 @@ async function downloadLodChain() {
       metric: $('metric').value,
       memoryless: $('memoryless').checked,
       preserveVolume: $('preserve-volume').checked,
-      weights: weights(),
+      // A chain has one α per kind for all its levels: the α of the last comparison (the weights fields
+      // read as meshoptimizer's at that target), else the core's defaults.
+      weights: demo.stats?.lodkit?.alphaByKind,
       resources: model.resources || {},
     } }, [bytes.buffer], (fraction) => ($('progress-lodkit').value = fraction));
     recordDownload(`${baseName()}-lods.glb`, glb, report);
