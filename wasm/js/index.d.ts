@@ -199,6 +199,7 @@ export type SimplifierFlags =
  * Shaped like meshoptimizer's MeshoptSimplifier: output indices refer to the input vertices, strides in
  * floats, errors relative to the mesh extent unless 'ErrorAbsolute'. 'LockBorder', 'Prune' and
  * 'ErrorAbsolute' have meshoptimizer's meaning; the other flags are accepted and have no effect.
+ * attribute_weights are in meshoptimizer's units (SimplifyOptions.meshoptWeights).
  */
 export const LodkitSimplifier: {
   supported: boolean;
