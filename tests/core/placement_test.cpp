@@ -206,3 +206,33 @@ TEST_CASE("bad options are refused with a message") {
   CHECK(simplify(&mesh, options).status.code == StatusCode::InvalidArgument);
   CHECK(simplify(nullptr, {}).status.code == StatusCode::InvalidArgument);
 }
+
+TEST_CASE("with endpoint placement, attributes outside the cost change nothing") {
+  // They enter no quadric (rules.quadricWidth stops at the last attribute in the cost), as the drop-in's
+  // hidden vertex index relies on: the same collapses, positions and error with and without them.
+  test::OwnedMesh plain = test::makeSphere(10, 14, 1.0f, true);
+  test::OwnedMesh tagged = plain;
+  tagged.attributes.clear();
+  for (size_t v = 0; v < plain.positions.size() / 3; ++v) {
+    tagged.attributes.insert(tagged.attributes.end(), plain.attributes.begin() + 3 * v,
+                             plain.attributes.begin() + 3 * v + 3);
+    tagged.attributes.insert(tagged.attributes.end(), {float(v), float(v % 7)});
+  }
+  tagged.schema.groups.push_back(makeAttributeGroup(AttributeKind::Generic, 2));
+  SimplifyOptions options;
+  options.placement = Placement::Endpoints;
+  options.targetFaces = 60;
+  SimplifyOptions taggedOptions = options;
+  taggedOptions.attributeWeights = {defaultAttributeWeight(AttributeKind::Normal), 0.0f};
+  WedgeMesh a = build(plain), b = build(tagged);
+  const SimplifyResult ra = simplify(&a, options), rb = simplify(&b, taggedOptions);
+  REQUIRE(ra.status.ok());
+  REQUIRE(rb.status.ok());
+  CHECK(ra.finalFaces == rb.finalFaces);
+  CHECK(ra.maxError == rb.maxError);
+  CHECK(a.positions == b.positions);
+  std::vector<uint32_t> cornersA, cornersB;
+  for (size_t c = 0; c < a.cornerWedge.size(); ++c) cornersA.push_back(a.cornerVertex(c));
+  for (size_t c = 0; c < b.cornerWedge.size(); ++c) cornersB.push_back(b.cornerVertex(c));
+  CHECK(cornersA == cornersB);
+}
