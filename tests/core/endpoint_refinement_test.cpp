@@ -111,19 +111,11 @@ EndpointRun simplifyWithEndpoints(const IndexedMesh& input, double ratio, bool r
   return run;
 }
 
-bool readShared(const std::string& relative, IndexedMesh* mesh) {
-  const std::string path = test::sharedData(relative);
-  if (path.empty()) return false;
-  const bool obj = relative.size() > 4 && relative.compare(relative.size() - 4, 4, ".obj") == 0;
-  REQUIRE((obj ? test::readObjFile(path, mesh) : test::readOffFile(path, mesh)));
-  return true;
-}
-
 }  // namespace
 
 TEST_CASE("refined output vertices are input vertices, attributes and all (pirate.obj: seams, materials)") {
   IndexedMesh input;
-  if (!readShared("meshes/pirate.obj", &input)) return;
+  if (!test::readSharedMesh("meshes/pirate.obj", &input)) return;
   const uint32_t m = input.schema.totalWidth();
   for (double ratio : {0.5, 0.1}) {
     CAPTURE(ratio);
@@ -147,7 +139,7 @@ TEST_CASE("refinement lowers the section-7 error of endpoint simplification on t
   for (const char* name :
        {"meshes/cow.off", "meshes/bunny00.off", "meshes/fandisk.off", "meshes/mesh_with_border.off"}) {
     IndexedMesh input;
-    if (!readShared(name, &input)) return;
+    if (!test::readSharedMesh(name, &input)) return;
     for (double ratio : {0.1, 0.02}) {
       CAPTURE(name);
       CAPTURE(ratio);

@@ -69,10 +69,8 @@ TEST_CASE("memoryless wedge quadrics equal rebuilt ones after every collapse: a 
 }
 
 TEST_CASE("memoryless wedge quadrics equal rebuilt ones after every collapse: pirate.obj (seams, borders)") {
-  const std::string path = test::sharedData("meshes/pirate.obj");
-  if (path.empty()) return;
   IndexedMesh input;
-  REQUIRE(test::readObjFile(path, &input));
+  if (!test::readSharedMesh("meshes/pirate.obj", &input)) return;
   WedgeMesh mesh;
   REQUIRE(buildWedgeMesh(viewOf(input), {}, &mesh, nullptr).ok());
   for (Placement placement : {Placement::Optimal, Placement::Endpoints}) {

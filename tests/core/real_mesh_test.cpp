@@ -53,11 +53,9 @@ Topology topologyOf(const WedgeMesh& mesh) {
   return topology;
 }
 
-void checkMesh(const std::string& relative, bool obj) {
-  const std::string path = test::sharedData(relative);
-  if (path.empty()) return;
+void checkMesh(const std::string& relative) {
   IndexedMesh input;
-  REQUIRE((obj ? test::readObjFile(path, &input) : test::readOffFile(path, &input)));
+  if (!test::readSharedMesh(relative, &input)) return;
   for (double ratio : {0.1, 0.01}) {
     CAPTURE(relative);
     CAPTURE(ratio);
@@ -103,10 +101,8 @@ double surfaceArea(const WedgeMesh& mesh) {
 // The open surface keeps its extent in both quadric modes: before memory-based quadrics kept the quadric of
 // a wedge whose faces all die, memory-based simplification to 10 % lost 29 % of this surface's area.
 TEST_CASE("mesh_with_border keeps its area, memoryless and memory-based") {
-  const std::string path = test::sharedData("meshes/mesh_with_border.off");
-  if (path.empty()) return;
   IndexedMesh input;
-  REQUIRE(test::readOffFile(path, &input));
+  if (!test::readSharedMesh("meshes/mesh_with_border.off", &input)) return;
   WedgeMesh original;
   REQUIRE(buildWedgeMesh(viewOf(input), {}, &original, nullptr).ok());
   const double area = surfaceArea(original);
@@ -123,8 +119,8 @@ TEST_CASE("mesh_with_border keeps its area, memoryless and memory-based") {
     }
 }
 
-TEST_CASE("bunny00 stays manifold and reaches its targets") { checkMesh("meshes/bunny00.off", false); }
-TEST_CASE("fandisk (creases) stays manifold and reaches its targets") { checkMesh("meshes/fandisk.off", false); }
-TEST_CASE("armadillo stays manifold and reaches its targets") { checkMesh("meshes/armadillo.off", false); }
-TEST_CASE("pirate.obj keeps its UV and normal seams closed") { checkMesh("meshes/pirate.obj", true); }
-TEST_CASE("mesh_with_border keeps its boundary") { checkMesh("meshes/mesh_with_border.off", false); }
+TEST_CASE("bunny00 stays manifold and reaches its targets") { checkMesh("meshes/bunny00.off"); }
+TEST_CASE("fandisk (creases) stays manifold and reaches its targets") { checkMesh("meshes/fandisk.off"); }
+TEST_CASE("armadillo stays manifold and reaches its targets") { checkMesh("meshes/armadillo.off"); }
+TEST_CASE("pirate.obj keeps its UV and normal seams closed") { checkMesh("meshes/pirate.obj"); }
+TEST_CASE("mesh_with_border keeps its boundary") { checkMesh("meshes/mesh_with_border.off"); }

@@ -178,10 +178,8 @@ TEST_CASE("BVH over many identical triangles stays shallow enough and answers") 
 }
 
 TEST_CASE("BVH queries agree exactly with brute force on the bunny") {
-  const std::string path = lodkit::test::sharedData("meshes/bunny00.off");
-  if (path.empty()) return;
   IndexedMesh bunny;
-  REQUIRE(lodkit::test::readOffFile(path, &bunny));
+  if (!lodkit::test::readSharedMesh("meshes/bunny00.off", &bunny)) return;
   const size_t faceCount = bunny.indices.size() / 3;
   TriangleBvh bvh;
   buildTriangleBvh(bunny.positions.data(), bunny.indices.data(), faceCount, &bvh);

@@ -13,10 +13,8 @@ namespace lodkit {
 namespace {
 
 TEST_CASE("bunny displaced along its normals by delta measures about delta, never more") {
-  const std::string path = lodkit::test::sharedData("meshes/bunny00.off");
-  if (path.empty()) return;
   IndexedMesh bunny;
-  REQUIRE(lodkit::test::readOffFile(path, &bunny));
+  if (!lodkit::test::readSharedMesh("meshes/bunny00.off", &bunny)) return;
   REQUIRE(bunny.indices.size() / 3 == 75408);
 
   MeasureOptions options;
@@ -60,10 +58,8 @@ TEST_CASE("bunny displaced along its normals by delta measures about delta, neve
 }
 
 TEST_CASE("reordering faces and vertices of the bunny changes nothing but the last bits") {
-  const std::string path = lodkit::test::sharedData("meshes/bunny00.off");
-  if (path.empty()) return;
   IndexedMesh bunny;
-  REQUIRE(lodkit::test::readOffFile(path, &bunny));
+  if (!lodkit::test::readSharedMesh("meshes/bunny00.off", &bunny)) return;
 
   // Reverse the vertex order and rotate every face's corners (keeping orientation).
   IndexedMesh reordered = bunny;
@@ -83,10 +79,8 @@ TEST_CASE("reordering faces and vertices of the bunny changes nothing but the la
 }
 
 TEST_CASE("swapping the meshes gives the same figures within sampling noise") {
-  const std::string path = lodkit::test::sharedData("meshes/bunny00.off");
-  if (path.empty()) return;
   IndexedMesh bunny;
-  REQUIRE(lodkit::test::readOffFile(path, &bunny));
+  if (!lodkit::test::readSharedMesh("meshes/bunny00.off", &bunny)) return;
 
   // Each vertex moved along its normal by its own amount in [0, 2δ) (a fixed pseudo-random sequence),
   // so the two one-sided distributions differ and neither is trivial.

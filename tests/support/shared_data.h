@@ -6,6 +6,8 @@
 #include <filesystem>
 #include <string>
 
+#include "mesh_files.h"
+
 namespace lodkit::test {
 
 // Path of a file under ../shared/data, or "" (after a message) when it is not there.
@@ -16,6 +18,16 @@ inline std::string sharedData(const std::string& relative) {
     return {};
   }
   return path.string();
+}
+
+// Reads ../shared/data/<relative> (OBJ by its extension, else OFF) into *mesh; false when the file is absent
+// (the test then skips), a failed check when it is there but does not parse.
+inline bool readSharedMesh(const std::string& relative, IndexedMesh* mesh) {
+  const std::string path = sharedData(relative);
+  if (path.empty()) return false;
+  const bool obj = relative.size() > 4 && relative.compare(relative.size() - 4, 4, ".obj") == 0;
+  REQUIRE((obj ? readObjFile(path, mesh) : readOffFile(path, mesh)));
+  return true;
 }
 
 }  // namespace lodkit::test
