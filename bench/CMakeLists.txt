@@ -9,3 +9,8 @@ target_link_libraries(simplify_bench PRIVATE lodkit_core ${MESHOPTIMIZER_LIBRARY
 add_executable(paper_tables paper_tables.cpp)
 target_include_directories(paper_tables PRIVATE ${CMAKE_SOURCE_DIR}/tests/support)
 target_link_libraries(paper_tables PRIVATE lodkit_core ${MESHOPTIMIZER_LIBRARY})
+
+# One simplification for instruction counting under callgrind (bench/instructions.sh).
+add_executable(core_work core_work.cpp)
+target_include_directories(core_work PRIVATE ${CMAKE_SOURCE_DIR}/tests/support)
+target_link_libraries(core_work PRIVATE lodkit_core ${MESHOPTIMIZER_LIBRARY})

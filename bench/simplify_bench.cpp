@@ -26,80 +26,13 @@
 #include <string>
 #include <vector>
 
+#include "bench_meshes.h"
 #include "lodkit/simplify.h"
-#include "mesh_files.h"
 
 using namespace lodkit;
+using bench::Mesh;
 
 namespace {
-
-struct Mesh {
-  std::string name;
-  std::vector<float> positions, attributes;
-  std::vector<uint32_t> indices;
-  AttributeSchema schema;
-  size_t faces() const { return indices.size() / 3; }
-};
-
-Mesh colourGrid(int n) {  // n × n vertices
-  Mesh mesh;
-  mesh.name = "colour grid " + std::to_string(n) + "x" + std::to_string(n);
-  for (int j = 0; j < n; ++j)
-    for (int i = 0; i < n; ++i) {
-      const float x = float(i) / float(n - 1), y = float(j) / float(n - 1);
-      mesh.positions.insert(mesh.positions.end(), {x, y, 0.0f});
-      mesh.attributes.insert(mesh.attributes.end(), {0.5f + 0.5f * std::sin(9.0f * x) * std::cos(7.0f * y),
-                                                     0.5f + 0.5f * std::sin(13.0f * x * y), x * y});
-    }
-  for (int j = 0; j + 1 < n; ++j)
-    for (int i = 0; i + 1 < n; ++i) {
-      const uint32_t a = uint32_t(j * n + i), b = a + 1, c = a + uint32_t(n), d = c + 1;
-      mesh.indices.insert(mesh.indices.end(), {a, b, d, a, d, c});
-    }
-  mesh.schema.groups.push_back(makeAttributeGroup(AttributeKind::Color, 3));
-  return mesh;
-}
-
-Mesh bumpySphere(int stacks, int slices) {
-  Mesh mesh;
-  mesh.name = "closed bumpy sphere";
-  const double pi = 3.14159265358979323846;
-  auto radius = [](double theta, double phi) { return 1.0 + 0.05 * std::sin(8 * theta) * std::cos(6 * phi); };
-  auto add = [&](double theta, double phi) {
-    const double r = radius(theta, phi);
-    const double x = std::sin(theta) * std::cos(phi), y = std::sin(theta) * std::sin(phi), z = std::cos(theta);
-    mesh.positions.insert(mesh.positions.end(), {float(r * x), float(r * y), float(r * z)});
-    mesh.attributes.insert(mesh.attributes.end(), {float(x), float(y), float(z)});
-  };
-  add(0, 0);
-  for (int i = 1; i < stacks; ++i)
-    for (int j = 0; j < slices; ++j) add(pi * i / stacks, 2 * pi * j / slices);
-  add(pi, 0);
-  const uint32_t south = uint32_t(1 + (stacks - 1) * slices);
-  auto ring = [&](int i, int j) { return uint32_t(1 + (i - 1) * slices + (j % slices)); };
-  for (int j = 0; j < slices; ++j) mesh.indices.insert(mesh.indices.end(), {0u, ring(1, j), ring(1, j + 1)});
-  for (int i = 1; i < stacks - 1; ++i)
-    for (int j = 0; j < slices; ++j)
-      mesh.indices.insert(mesh.indices.end(),
-                          {ring(i, j), ring(i + 1, j), ring(i + 1, j + 1), ring(i, j), ring(i + 1, j + 1), ring(i, j + 1)});
-  for (int j = 0; j < slices; ++j)
-    mesh.indices.insert(mesh.indices.end(), {ring(stacks - 1, j), south, ring(stacks - 1, j + 1)});
-  mesh.schema.groups.push_back(makeAttributeGroup(AttributeKind::Normal, 3));
-  return mesh;
-}
-
-// A real mesh through the test readers (OFF, or OBJ with its colours / UVs / normals).
-bool readMeshFile(const std::string& path, Mesh* mesh) {
-  IndexedMesh read;
-  const bool obj = path.size() > 4 && path.compare(path.size() - 4, 4, ".obj") == 0;
-  if (!(obj ? test::readObjFile(path, &read) : test::readOffFile(path, &read))) return false;
-  mesh->name = path.substr(path.find_last_of('/') + 1);
-  mesh->positions = std::move(read.positions);
-  mesh->attributes = std::move(read.attributes);
-  mesh->indices = std::move(read.indices);
-  mesh->schema = read.schema;
-  return true;
-}
 
 long residentBytes() {
   long pages = 0, resident = 0;
@@ -151,15 +84,8 @@ Sample runIsolated(const Mesh& mesh, Contender who, double ratio) {
                                       mesh.positions.size() / 3, 12, 3 * target, 1.0f, 0, nullptr) /
                      3;
     } else {
-      IndexedMeshView view;
-      view.positions = mesh.positions.data();
-      view.attributes = mesh.attributes.data();
-      view.vertexCount = mesh.positions.size() / 3;
-      view.indices = mesh.indices.data();
-      view.indexCount = mesh.indices.size();
-      view.schema = mesh.schema;
       WedgeMesh wedges;
-      if (!buildWedgeMesh(view, {}, &wedges, nullptr).ok()) std::abort();
+      if (!buildWedgeMesh(bench::viewOf(mesh), {}, &wedges, nullptr).ok()) std::abort();
       SimplifyOptions options;
       options.targetFaces = target;
       options.memoryless = who == Contender::LodkitMemoryless;
@@ -201,7 +127,7 @@ int main(int argc, char** argv) {
     else if (!std::strcmp(argv[i], "--size")) size = std::max(0.0, std::atof(argv[i + 1]));
     else if (!std::strcmp(argv[i], "--mesh")) {
       Mesh mesh;
-      if (!readMeshFile(argv[i + 1], &mesh)) {
+      if (!bench::readMeshFile(argv[i + 1], &mesh)) {
         std::fprintf(stderr, "simplify_bench: cannot read %s\n", argv[i + 1]);
         return 1;
       }
@@ -212,8 +138,8 @@ int main(int argc, char** argv) {
     }
   }
   if (size > 0.0) {
-    meshes.insert(meshes.begin(), bumpySphere(std::max(4, int(700 * size)), std::max(4, int(858 * size))));
-    meshes.insert(meshes.begin(), colourGrid(std::max(3, int(1001 * size))));
+    meshes.insert(meshes.begin(), bench::bumpySphere(std::max(4, int(700 * size)), std::max(4, int(858 * size))));
+    meshes.insert(meshes.begin(), bench::colourGrid(std::max(3, int(1001 * size))));
   }
   std::printf("simplify_bench: median of %d runs, target %.0f %% of the faces, one core\n\n", runs, 100 * ratio);
   std::printf("| mesh | simplifier | faces in → out | M input tri/s | ratio to meshopt_simplify | peak B/input tri | "
