@@ -45,7 +45,8 @@ inline Mesh bumpySphere(int stacks, int slices) {
   auto radius = [](double theta, double phi) { return 1.0 + 0.05 * std::sin(8 * theta) * std::cos(6 * phi); };
   auto add = [&](double theta, double phi) {
     const double r = radius(theta, phi);
-    const double x = std::sin(theta) * std::cos(phi), y = std::sin(theta) * std::sin(phi), z = std::cos(theta);
+    const double x = std::sin(theta) * std::cos(phi), y = std::sin(theta) * std::sin(phi),
+                 z = std::cos(theta);
     mesh.positions.insert(mesh.positions.end(), {float(r * x), float(r * y), float(r * z)});
     mesh.attributes.insert(mesh.attributes.end(), {float(x), float(y), float(z)});
   };
@@ -58,8 +59,8 @@ inline Mesh bumpySphere(int stacks, int slices) {
   for (int j = 0; j < slices; ++j) mesh.indices.insert(mesh.indices.end(), {0u, ring(1, j), ring(1, j + 1)});
   for (int i = 1; i < stacks - 1; ++i)
     for (int j = 0; j < slices; ++j)
-      mesh.indices.insert(mesh.indices.end(),
-                          {ring(i, j), ring(i + 1, j), ring(i + 1, j + 1), ring(i, j), ring(i + 1, j + 1), ring(i, j + 1)});
+      mesh.indices.insert(mesh.indices.end(), {ring(i, j), ring(i + 1, j), ring(i + 1, j + 1), ring(i, j),
+                                               ring(i + 1, j + 1), ring(i, j + 1)});
   for (int j = 0; j < slices; ++j)
     mesh.indices.insert(mesh.indices.end(), {ring(stacks - 1, j), south, ring(stacks - 1, j + 1)});
   mesh.schema.groups.push_back(makeAttributeGroup(AttributeKind::Normal, 3));
@@ -91,15 +92,18 @@ inline void addSmoothNormals(Mesh* mesh) {
       e1[k] = double(mesh->positions[3 * t[1] + k]) - mesh->positions[3 * t[0] + k];
       e2[k] = double(mesh->positions[3 * t[2] + k]) - mesh->positions[3 * t[0] + k];
     }
-    const double cross[3] = {e1[1] * e2[2] - e1[2] * e2[1], e1[2] * e2[0] - e1[0] * e2[2], e1[0] * e2[1] - e1[1] * e2[0]};
+    const double cross[3] = {e1[1] * e2[2] - e1[2] * e2[1], e1[2] * e2[0] - e1[0] * e2[2],
+                             e1[0] * e2[1] - e1[1] * e2[0]};
     for (int c = 0; c < 3; ++c)
       for (int k = 0; k < 3; ++k) normals[3 * t[c] + k] += cross[k];
   }
   mesh->attributes.assign(3 * n, 0.0f);
   for (size_t v = 0; v < n; ++v) {
-    const double length = std::sqrt(normals[3 * v] * normals[3 * v] + normals[3 * v + 1] * normals[3 * v + 1] +
-                                    normals[3 * v + 2] * normals[3 * v + 2]);
-    for (int k = 0; k < 3; ++k) mesh->attributes[3 * v + k] = length > 0.0 ? float(normals[3 * v + k] / length) : 0.0f;
+    const double length =
+        std::sqrt(normals[3 * v] * normals[3 * v] + normals[3 * v + 1] * normals[3 * v + 1] +
+                  normals[3 * v + 2] * normals[3 * v + 2]);
+    for (int k = 0; k < 3; ++k)
+      mesh->attributes[3 * v + k] = length > 0.0 ? float(normals[3 * v + k] / length) : 0.0f;
   }
   mesh->schema.groups = {makeAttributeGroup(AttributeKind::Normal, 3)};
   mesh->name += " + normals";

@@ -1,7 +1,8 @@
 // core_work — one simplification, shaped for instruction counting (bench/instructions.sh runs it under
 // callgrind and collects only inside runLodkit / runMeshopt). A program, not a test.
 //
-//   build/native/bench/core_work [--ratio R] [--normals] [--memory-based] [--meshopt] (--grid N | FILE.off|.obj)
+//   build/native/bench/core_work [--ratio R] [--normals] [--memory-based] [--meshopt] (--grid N |
+//   FILE.off|.obj)
 //
 // runLodkit is what a caller of the core pays: buildWedgeMesh + simplify + toIndexedMesh. --normals
 // replaces the mesh's attributes by smooth vertex normals; --grid N is simplify_bench's colour grid of
@@ -39,8 +40,9 @@ __attribute__((noinline)) Outcome runLodkit(const bench::Mesh& mesh, double rati
 __attribute__((noinline)) Outcome runMeshopt(const bench::Mesh& mesh, double ratio) {
   std::vector<uint32_t> out(mesh.indices.size());
   const size_t target = size_t(ratio * double(mesh.faces()) + 0.5);
-  const size_t indices = meshopt_simplify(out.data(), mesh.indices.data(), mesh.indices.size(), mesh.positions.data(),
-                                          mesh.positions.size() / 3, 12, 3 * target, 1.0f, 0, nullptr);
+  const size_t indices =
+      meshopt_simplify(out.data(), mesh.indices.data(), mesh.indices.size(), mesh.positions.data(),
+                       mesh.positions.size() / 3, 12, 3 * target, 1.0f, 0, nullptr);
   return {indices / 3, 0, 0};
 }
 
@@ -53,19 +55,26 @@ int main(int argc, char** argv) {
   std::string path;
   for (int i = 1; i < argc; ++i) {
     const std::string arg = argv[i];
-    if (arg == "--ratio" && i + 1 < argc) ratio = std::atof(argv[++i]);
-    else if (arg == "--grid" && i + 1 < argc) grid = std::atoi(argv[++i]);
-    else if (arg == "--normals") normals = true;
-    else if (arg == "--memory-based") memoryless = false;
-    else if (arg == "--meshopt") meshopt = true;
-    else if (!arg.empty() && arg[0] != '-') path = arg;
+    if (arg == "--ratio" && i + 1 < argc)
+      ratio = std::atof(argv[++i]);
+    else if (arg == "--grid" && i + 1 < argc)
+      grid = std::atoi(argv[++i]);
+    else if (arg == "--normals")
+      normals = true;
+    else if (arg == "--memory-based")
+      memoryless = false;
+    else if (arg == "--meshopt")
+      meshopt = true;
+    else if (!arg.empty() && arg[0] != '-')
+      path = arg;
     else {
       std::fprintf(stderr, "core_work: unknown option %s\n", arg.c_str());
       return 1;
     }
   }
   bench::Mesh mesh;
-  if (grid >= 3) mesh = bench::colourGrid(grid);
+  if (grid >= 3)
+    mesh = bench::colourGrid(grid);
   else if (path.empty() || !bench::readMeshFile(path, &mesh)) {
     std::fprintf(stderr, "core_work: give --grid N (N >= 3) or a readable mesh file\n");
     return 1;

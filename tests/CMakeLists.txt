@@ -5,7 +5,8 @@ get_filename_component(LODKIT_SHARED_DATA ${CMAKE_SOURCE_DIR}/../shared/data ABS
 
 add_library(lodkit_test_main STATIC ${CMAKE_CURRENT_SOURCE_DIR}/support/test_main.cpp)
 target_include_directories(lodkit_test_main PUBLIC ${DOCTEST_INCLUDE_DIR} ${CMAKE_CURRENT_SOURCE_DIR}/support)
-target_compile_definitions(lodkit_test_main PUBLIC LODKIT_SHARED_DATA="${LODKIT_SHARED_DATA}")
+target_compile_definitions(lodkit_test_main PUBLIC LODKIT_SHARED_DATA="${LODKIT_SHARED_DATA}"
+  LODKIT_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")
 
 # lodkit_add_test(NAME sources... LIBS libs...)
 function(lodkit_add_test name)

@@ -1,6 +1,7 @@
 // Applying a collapse (v1, v2) → v to the mesh, and keeping the heap in step with it.
 #include <algorithm>
 
+#include "assert.h"
 #include "collapse_engine.h"
 #include "dense_quadric.h"
 
@@ -116,6 +117,10 @@ void applyCollapse(SimplifyContext& ctx, const Candidate& cand) {
   auto& s = ctx.scratch;
   const uint32_t m = ctx.rules.m, size = ctx.quadricSize;
   const uint32_t v1 = cand.v1, v2 = cand.v2;
+  LODKIT_ASSERT(v1 != v2 && v1 != kNone && v2 != kNone);
+  LODKIT_ASSERT(!(conn.vertexFlags[v1] & kVertexDead) && !(conn.vertexFlags[v2] & kVertexDead));
+  LODKIT_ASSERT(conn.faceAlive[cand.f1] && (cand.f2 == kNone || conn.faceAlive[cand.f2]));
+  LODKIT_ASSERT(cand.keptEndpoint == kNone || cand.keptEndpoint == v1 || cand.keptEndpoint == v2);
 
   // Described before any wedge moves to v1, while corners still tell v1 from v2.
   const DyingFace dying1 = describeDyingFace(ctx, cand.f1, v1, v2);
@@ -245,6 +250,7 @@ void applyCollapse(SimplifyContext& ctx, const Candidate& cand) {
   std::sort(s.edgesToRank.begin(), s.edgesToRank.end());
   s.edgesToRank.erase(std::unique(s.edgesToRank.begin(), s.edgesToRank.end()), s.edgesToRank.end());
   for (uint32_t edge : s.edgesToRank) rankCandidate(ctx, edge);
+  if (ctx.afterCollapse) ctx.afterCollapse(ctx, cand, ctx.afterCollapseUser);
 }
 
 void countVeto(SimplifyContext& ctx, Veto veto) {

@@ -120,6 +120,10 @@ struct SimplifyContext {
   size_t evaluations = 0;
   double lastError = 0.0, worstError = 0.0;
   RejectionCounts rejected;
+
+  // Tests only (golden traces, validation after every collapse): called after each applied collapse.
+  void (*afterCollapse)(const SimplifyContext& ctx, const Candidate& applied, void* user) = nullptr;
+  void* afterCollapseUser = nullptr;
 };
 
 // Vertex position in normalized coordinates.
@@ -214,4 +218,7 @@ void refineEndpoints(SimplifyContext& ctx);
 
 // The last stage: compacts the mesh and restores input units.
 void finishSimplification(SimplifyContext* ctx);
+
+// simplify() on a context the caller made (tests set its afterCollapse hook first).
+SimplifyResult runSimplification(WedgeMesh* mesh, const SimplifyOptions& options, SimplifyContext* ctx);
 }  // namespace lodkit::detail

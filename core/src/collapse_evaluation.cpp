@@ -2,6 +2,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "assert.h"
 #include "collapse_engine.h"
 #include "dense_quadric.h"
 
@@ -293,6 +294,8 @@ Veto evaluateCandidate(SimplifyContext& ctx, uint32_t halfEdge, Candidate* cand)
   *cand = Candidate{};
   cand->halfEdge = halfEdge;
   ++ctx.evaluations;
+  LODKIT_ASSERT(halfEdge < conn.opposite.size() && conn.faceAlive[faceOf(halfEdge)]);
+  LODKIT_ASSERT(canonicalHalfEdge(conn, halfEdge) == halfEdge || conn.opposite[halfEdge] == kNonManifold);
   const uint32_t twin = conn.opposite[halfEdge];
   if (twin == kNonManifold) return Veto::NonManifold;
   cand->v1 = ctx.mesh->cornerVertex(halfEdge);

@@ -6,6 +6,8 @@
 #include <cstdint>
 #include <vector>
 
+#include "assert.h"
+
 namespace lodkit::detail {
 
 class IndexedHeap {
@@ -27,6 +29,7 @@ class IndexedHeap {
 
   // Inserts id or changes its key.
   void set(uint32_t id, double cost) {
+    LODKIT_ASSERT(id < position_.size() && cost == cost);
     uint32_t at = position_[id];
     if (at == kAbsent) {
       at = uint32_t(entries_.size());
@@ -42,6 +45,7 @@ class IndexedHeap {
   }
 
   void remove(uint32_t id) {
+    LODKIT_ASSERT(id < position_.size());
     const uint32_t at = position_[id];
     if (at == kAbsent) return;
     const uint32_t last = uint32_t(entries_.size() - 1);

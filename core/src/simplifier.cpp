@@ -270,9 +270,7 @@ void finishSimplification(SimplifyContext* ctx) {
   compact(*ctx);
 }
 
-}  // namespace detail
-
-SimplifyResult simplify(WedgeMesh* mesh, const SimplifyOptions& options) {
+SimplifyResult runSimplification(WedgeMesh* mesh, const SimplifyOptions& options, SimplifyContext* ctx) {
   SimplifyResult result;
   if (!mesh) {
     result.status = Status::failure(StatusCode::InvalidArgument, "mesh is null");
@@ -284,23 +282,29 @@ SimplifyResult simplify(WedgeMesh* mesh, const SimplifyOptions& options) {
     result.status = checkOptions(*mesh, options);
     return result;
   }
-  SimplifyContext ctx;
-  result.status = prepareSimplification(mesh, options, &ctx);
+  result.status = prepareSimplification(mesh, options, ctx);
   if (!result.status.ok() || mesh->faceCount() == 0) return result;
-  result.stopReason = collapseUntilTarget(ctx, target);
-  finishSimplification(&ctx);
+  result.stopReason = collapseUntilTarget(*ctx, target);
+  finishSimplification(ctx);
 
   result.finalFaces = mesh->faceCount();
-  result.collapses = ctx.collapses;
-  result.evaluations = ctx.evaluations;
-  result.finalError = ctx.lastError;
-  result.maxError = ctx.worstError;
-  result.scale = ctx.scale;
-  result.rejected = ctx.rejected;
-  result.refinedVertices = ctx.refinedVertices;
-  result.attributeWeightScale = ctx.rules.weightScale;
+  result.collapses = ctx->collapses;
+  result.evaluations = ctx->evaluations;
+  result.finalError = ctx->lastError;
+  result.maxError = ctx->worstError;
+  result.scale = ctx->scale;
+  result.rejected = ctx->rejected;
+  result.refinedVertices = ctx->refinedVertices;
+  result.attributeWeightScale = ctx->rules.weightScale;
   if (result.stopReason == StopReason::Cancelled) result.status = Status::failure(StatusCode::Cancelled, "cancelled by the progress callback");
   return result;
+}
+
+}  // namespace detail
+
+SimplifyResult simplify(WedgeMesh* mesh, const SimplifyOptions& options) {
+  SimplifyContext ctx;
+  return runSimplification(mesh, options, &ctx);
 }
 
 }  // namespace lodkit

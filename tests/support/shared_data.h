@@ -1,4 +1,5 @@
-// Where the shared real meshes live, and how a test skips when they are absent (a fresh clone has none).
+// Where the real test meshes live — tests/data in the repository first (tests/data/README.md says where
+// each file comes from), then ../shared/data — and how a test skips when a file is in neither.
 #pragma once
 
 #include <doctest/doctest.h>
@@ -10,8 +11,10 @@
 
 namespace lodkit::test {
 
-// Path of a file under ../shared/data, or "" (after a message) when it is not there.
+// Path of a file under tests/data or else ../shared/data, or "" (after a message) when it is in neither.
 inline std::string sharedData(const std::string& relative) {
+  const std::filesystem::path kept = std::filesystem::path(LODKIT_TEST_DATA) / relative;
+  if (std::filesystem::exists(kept)) return kept.string();
   std::filesystem::path path = std::filesystem::path(LODKIT_SHARED_DATA) / relative;
   if (!std::filesystem::exists(path)) {
     MESSAGE("skipped: " << path.string() << " is absent");
@@ -20,7 +23,7 @@ inline std::string sharedData(const std::string& relative) {
   return path.string();
 }
 
-// Reads ../shared/data/<relative> (OBJ by its extension, else OFF) into *mesh; false when the file is absent
+// Reads <data>/<relative> (OBJ by its extension, else OFF) into *mesh; false when the file is absent
 // (the test then skips), a failed check when it is there but does not parse.
 inline bool readSharedMesh(const std::string& relative, IndexedMesh* mesh) {
   const std::string path = sharedData(relative);

@@ -1,0 +1,229 @@
+// Golden collapse traces: the exact sequence of collapses (endpoints, kept endpoint, cost and new position,
+// bit for bit) and the exact output bytes of simplify() on a few meshes under every scheme. A change that
+// claims to leave the output unchanged proves it here; one that means to change it re-blesses the table
+// (LODKIT_BLESS=1 build/native/tests/core/core_tests -tc='golden*' prints the new rows) and says in its
+// commit message which rows changed and why. Along the way the whole structure is validated
+// (validation.h) every collapse on small meshes, every faces/400 collapses on larger ones.
+#include <doctest/doctest.h>
+
+#include <algorithm>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <string>
+#include <vector>
+
+#include "collapse_engine.h"
+#include "mesh_builders.h"
+#include "shared_data.h"
+#include "validation.h"
+
+using namespace lodkit;
+using namespace lodkit::detail;
+
+namespace {
+
+// FNV-1a, 64 bit: stable across platforms and runs.
+struct Hash {
+  uint64_t value = 1469598103934665603ull;
+  void bytes(const void* data, size_t size) {
+    const auto* p = static_cast<const unsigned char*>(data);
+    for (size_t i = 0; i < size; ++i) value = (value ^ p[i]) * 1099511628211ull;
+  }
+  template <class T>
+  void add(const T& x) {
+    bytes(&x, sizeof x);
+  }
+  template <class T>
+  void addAll(const std::vector<T>& v) {
+    if (!v.empty()) bytes(v.data(), v.size() * sizeof(T));
+  }
+};
+
+struct Observer {
+  Hash trace;
+  size_t stride = 1;  // validate the whole structure every `stride` collapses
+  size_t seen = 0;
+  std::string problem;  // the first invariant found broken
+};
+
+// After every collapse: the trace, and now and then checkConnectivity / checkQuadrics (validation.h).
+void observeCollapse(const SimplifyContext& constCtx, const Candidate& applied, void* user) {
+  Observer& observer = *static_cast<Observer*>(user);
+  Hash& trace = observer.trace;
+  trace.add(applied.v1);
+  trace.add(applied.v2);
+  trace.add(applied.keptEndpoint);
+  trace.add(applied.cost);
+  for (int k = 0; k < 3; ++k) trace.add(constCtx.positions[3 * size_t(applied.v1) + k]);
+  if (++observer.seen % observer.stride != 0 || !observer.problem.empty()) return;
+  // checkQuadrics rebuilds and restores quadrics: it changes nothing the run can see.
+  SimplifyContext& ctx = const_cast<SimplifyContext&>(constCtx);
+  observer.problem = checkConnectivity(ctx);
+  if (observer.problem.empty()) observer.problem = checkQuadrics(ctx);
+  if (!observer.problem.empty())
+    observer.problem += " (after collapse " + std::to_string(observer.seen) + ")";
+}
+
+struct Golden {
+  const char* name;
+  uint64_t trace, output;
+  size_t collapses;
+};
+
+// Expected figures; LODKIT_BLESS=1 prints the actual table instead of checking.
+const Golden kGolden[] = {
+    {"sphere+normals default", 0x22cbb128844a11e5ull, 0x6fa41d00ec097eafull, 324},
+    {"sphere+normals memory-based", 0x0c03199cb330c64aull, 0x2d81a2a10d696279ull, 324},
+    {"sphere+normals no volume", 0x3cb530b5a8a597fcull, 0x547ffe9f4d6da311ull, 324},
+    {"sphere+normals gh97", 0x741a960ba918140cull, 0xd212cf8ecde59b28ull, 324},
+    {"sphere+normals gh98", 0x6840c1ffcd86fcefull, 0x49914b07c22ccc14ull, 324},
+    {"sphere+normals gh98 memory-based", 0x4ff7fb767ba0234full, 0xdc09a9cdaef1206dull, 324},
+    {"sphere+normals endpoints", 0xb88456b66af52540ull, 0x7d2d50ceb721c69full, 324},
+    {"sphere+normals endpoints memory-based", 0xe20d5408472faaf7ull, 0x125e2424e0563930ull, 324},
+    {"sphere+normals locked borders", 0x22cbb128844a11e5ull, 0x6fa41d00ec097eafull, 324},
+    {"colour grid default", 0x247cb55412befe3cull, 0xae5058ac7fda644aull, 553},
+    {"colour grid memory-based", 0x26a5dcf5dfa82f65ull, 0x396489a7928a4cecull, 555},
+    {"colour grid no volume", 0x247cb55412befe3cull, 0xae5058ac7fda644aull, 553},
+    {"colour grid gh97", 0x009041d873375b62ull, 0x1dc92e8f6c44be0full, 551},
+    {"colour grid gh98", 0x7f0ff1ba41ead7ffull, 0x27e07ccf7d08e950ull, 553},
+    {"colour grid gh98 memory-based", 0x6fdb25c5af58619full, 0x613d717295fd8025ull, 555},
+    {"colour grid endpoints", 0x9114cbad4163b488ull, 0x78c90ff7b161f430ull, 553},
+    {"colour grid endpoints memory-based", 0x7145558339f3ddf3ull, 0x0612df5a77b563c6ull, 554},
+    {"colour grid locked borders", 0x4d354599c02d55eeull, 0x62feccd39267e5aeull, 519},
+    {"meshes/pirate.obj default", 0x4a694ef62d30611dull, 0xecfbc97eafa4a660ull, 2341},
+    {"meshes/pirate.obj memory-based", 0x8aa397f9fec4e0fdull, 0xd315a2469ba2291bull, 2346},
+    {"meshes/pirate.obj no volume", 0x43cca4528daa85f6ull, 0xf8b21dec54798b24ull, 2345},
+    {"meshes/pirate.obj gh97", 0x1261514dd1f01a8cull, 0x1b3909ea4299a8d3ull, 2342},
+    {"meshes/pirate.obj gh98", 0xc11e53597b0dc0fcull, 0x2f5dafcf11dd4d7aull, 2342},
+    {"meshes/pirate.obj gh98 memory-based", 0x80ba582ce980dddcull, 0xc8f015e87382eb83ull, 2345},
+    {"meshes/pirate.obj endpoints", 0x776f74356df06ed2ull, 0xbd5a7e4a055c7377ull, 2356},
+    {"meshes/pirate.obj endpoints memory-based", 0xc99afbc9b2e2ec89ull, 0x2199dc35149b77ccull, 2357},
+    {"meshes/pirate.obj locked borders", 0x2a1a5421b8c72c68ull, 0x1e3e9bf1ae1da74cull, 2233},
+    {"meshes/mesh_with_border.off default", 0xfd85354034f51c7full, 0xe463bb34ed699de7ull, 487},
+    {"meshes/mesh_with_border.off memory-based", 0xb310665081cf4729ull, 0x319991fe4b91af93ull, 487},
+    {"meshes/mesh_with_border.off no volume", 0x19638fa7a4b6cf52ull, 0x100d12accf370b81ull, 487},
+    {"meshes/mesh_with_border.off gh97", 0xfd85354034f51c7full, 0xe463bb34ed699de7ull, 487},
+    {"meshes/mesh_with_border.off endpoints", 0x07bfb82fc76349e7ull, 0x2b13b510d4cc53dbull, 486},
+    {"meshes/mesh_with_border.off endpoints memory-based", 0x7341cac4eeb0ed85ull, 0xe4dc457d80ed7572ull, 486},
+    {"meshes/mesh_with_border.off locked borders", 0x819691c470e7570aull, 0x714389e27f8a2d79ull, 457},
+    {"meshes/cow.off default", 0xb3e269ec01d079a1ull, 0x099a12e750c3d5d7ull, 2612},
+    {"meshes/cow.off memory-based", 0xe0b77e3cc395924eull, 0xa0668990d3eacec1ull, 2612},
+    {"meshes/cow.off no volume", 0x2bdb1292d365ff16ull, 0x4b9fdafaae47789eull, 2612},
+    {"meshes/cow.off gh97", 0xb3e269ec01d079a1ull, 0x099a12e750c3d5d7ull, 2612},
+    {"meshes/cow.off endpoints", 0xebe4d7cdde4fe2b2ull, 0x6b8cb4c6a51a72dbull, 2612},
+    {"meshes/cow.off endpoints memory-based", 0x89a4dea2fb7709cdull, 0x5ede4f0a88f498fbull, 2612},
+    {"meshes/cow.off locked borders", 0xb3e269ec01d079a1ull, 0x099a12e750c3d5d7ull, 2612},
+    {"meshes/fandisk.off default", 0x4bcd3ace529106c3ull, 0x9544a346578f1b32ull, 5826},
+    {"meshes/fandisk.off memory-based", 0x0b0061f0b2ec20c0ull, 0xfb519c61f4517171ull, 5826},
+    {"meshes/fandisk.off no volume", 0x5cd2a2fc1a2b3545ull, 0x21d22fb4a067fb28ull, 5826},
+    {"meshes/fandisk.off gh97", 0x4bcd3ace529106c3ull, 0x9544a346578f1b32ull, 5826},
+    {"meshes/fandisk.off endpoints", 0x7cc034c118168c51ull, 0xbc1bea2dc4a44c2dull, 5826},
+    {"meshes/fandisk.off endpoints memory-based", 0xa7d939e6f1cc8a66ull, 0xa40a3ece9ff54aefull, 5826},
+    {"meshes/fandisk.off locked borders", 0x4bcd3ace529106c3ull, 0x9544a346578f1b32ull, 5826},
+};
+
+const Golden* expected(const std::string& name) {
+  for (const Golden& g : kGolden)
+    if (name == g.name) return &g;
+  return nullptr;
+}
+
+void checkGolden(const std::string& name, const WedgeMesh& input, const SimplifyOptions& options) {
+  WedgeMesh mesh = input;
+  SimplifyContext ctx;
+  Observer observer;
+  observer.stride = std::max<size_t>(1, input.faceCount() / 400);
+  ctx.afterCollapse = observeCollapse;
+  ctx.afterCollapseUser = &observer;
+  const SimplifyResult result = runSimplification(&mesh, options, &ctx);
+  REQUIRE(result.status.ok());
+  CAPTURE(name);
+  CHECK_MESSAGE(observer.problem.empty(), observer.problem);
+  const Hash& trace = observer.trace;
+  Hash output;
+  output.addAll(mesh.positions);
+  output.addAll(mesh.wedgeVertex);
+  output.addAll(mesh.wedgeAttributes);
+  output.addAll(mesh.wedgeSource);
+  output.addAll(mesh.cornerWedge);
+  output.addAll(mesh.faceMaterial);
+  if (std::getenv("LODKIT_BLESS")) {
+    std::printf("    {\"%s\", 0x%016llxull, 0x%016llxull, %zu},\n", name.c_str(),
+                static_cast<unsigned long long>(trace.value), static_cast<unsigned long long>(output.value),
+                result.collapses);
+    return;
+  }
+  const Golden* golden = expected(name);
+  REQUIRE(golden != nullptr);
+  CHECK(result.collapses == golden->collapses);
+  CHECK(trace.value == golden->trace);
+  CHECK(output.value == golden->output);
+}
+
+WedgeMesh build(const test::OwnedMesh& owned) {
+  WedgeMesh mesh;
+  REQUIRE(buildWedgeMesh(owned.view(), {}, &mesh, nullptr).ok());
+  return mesh;
+}
+
+// Every scheme the options select, on one mesh, to a tenth of its faces (GH98 only with attributes).
+void checkSchemes(const std::string& name, const WedgeMesh& mesh, double ratio) {
+  struct Scheme {
+    const char* label;
+    void (*set)(SimplifyOptions*);
+  };
+  const Scheme schemes[] = {
+      {"default", [](SimplifyOptions*) {}},
+      {"memory-based", [](SimplifyOptions* o) { o->memoryless = false; }},
+      {"no volume", [](SimplifyOptions* o) { o->preserveVolume = false; }},
+      {"gh97", [](SimplifyOptions* o) { o->metric = Metric::GH97; }},
+      {"gh98", [](SimplifyOptions* o) { o->metric = Metric::GH98; }},
+      {"gh98 memory-based",
+       [](SimplifyOptions* o) {
+         o->metric = Metric::GH98;
+         o->memoryless = false;
+       }},
+      {"endpoints", [](SimplifyOptions* o) { o->placement = Placement::Endpoints; }},
+      {"endpoints memory-based",
+       [](SimplifyOptions* o) {
+         o->placement = Placement::Endpoints;
+         o->memoryless = false;
+       }},
+      {"locked borders", [](SimplifyOptions* o) { o->lockBorders = true; }},
+  };
+  for (const Scheme& scheme : schemes) {
+    SimplifyOptions options;
+    options.targetRatio = ratio;
+    scheme.set(&options);
+    if (options.metric == Metric::GH98 && mesh.attributeWidth() == 0) continue;
+    checkGolden(name + " " + scheme.label, mesh, options);
+  }
+}
+
+}  // namespace
+
+TEST_CASE("golden traces: a sphere with normals") {
+  checkSchemes("sphere+normals", build(test::makeSphere(16, 24, 1.0f, true)), 0.1);
+}
+
+TEST_CASE("golden traces: a colour grid with straight borders") {
+  test::OwnedMesh grid = test::makeGrid(24, 3, [](float x, float y, float* rgb) {
+    rgb[0] = 0.5f + 0.5f * std::sin(9.0f * x) * std::cos(7.0f * y);
+    rgb[1] = 0.5f + 0.5f * std::sin(13.0f * x * y);
+    rgb[2] = x * y;
+  });
+  grid.schema.groups.push_back(makeAttributeGroup(AttributeKind::Color, 3));
+  checkSchemes("colour grid", build(grid), 0.1);
+}
+
+TEST_CASE("golden traces: real meshes (seams, creases, borders)") {
+  for (const char* file :
+       {"meshes/pirate.obj", "meshes/mesh_with_border.off", "meshes/cow.off", "meshes/fandisk.off"}) {
+    IndexedMesh input;
+    if (!test::readSharedMesh(file, &input)) continue;
+    WedgeMesh mesh;
+    REQUIRE(buildWedgeMesh(viewOf(input), {}, &mesh, nullptr).ok());
+    checkSchemes(file, mesh, 0.1);
+  }
+}
