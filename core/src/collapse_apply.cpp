@@ -3,7 +3,7 @@
 
 #include "assert.h"
 #include "collapse_engine.h"
-#include "dense_quadric.h"
+#include "quadric_metric.h"
 
 namespace lodkit::detail {
 namespace {
@@ -25,9 +25,12 @@ DyingFace describeDyingFace(const SimplifyContext& ctx, uint32_t f, uint32_t v1,
   uint32_t c1 = kNone, c2 = kNone, c3 = kNone;
   for (uint32_t c = 3 * f; c < 3 * f + 3; ++c) {
     const uint32_t v = ctx.mesh->cornerVertex(c);
-    if (v == v1) c1 = c;
-    else if (v == v2) c2 = c;
-    else c3 = c;
+    if (v == v1)
+      c1 = c;
+    else if (v == v2)
+      c2 = c;
+    else
+      c3 = c;
   }
   dying.face = f;
   dying.side1 = halfEdgeBetween(c1, c3);
@@ -51,22 +54,22 @@ void stitchTwins(SimplifyContext& ctx, const DyingFace& dying) {
   if (t1 == kBoundary || t2 == kBoundary) return;
   const uint32_t canonical = std::min(t1, t2), other = std::max(t1, t2);
   if (!ctx.heap.contains(other)) return;
-  const double key = ctx.heap.contains(canonical) ? std::max(ctx.heap.costOf(canonical), ctx.heap.costOf(other))
-                                                  : ctx.heap.costOf(other);
+  const double key = ctx.heap.contains(canonical)
+                         ? std::max(ctx.heap.costOf(canonical), ctx.heap.costOf(other))
+                         : ctx.heap.costOf(other);
   ctx.heap.remove(other);
   ctx.heap.set(canonical, key);
 }
 
 // Each unified wedge is represented by one of its members: the kept endpoint's wedge when a position is
 // kept (so its attributes and source vertex stay exactly), else the lowest-numbered member.
-void chooseRepresentatives(SimplifyContext& ctx, const Candidate& cand, std::vector<uint32_t>* representative) {
-  auto& s = ctx.scratch;
-  representative->assign(s.groupCount, kNone);
-  for (size_t i = 0; i < s.localWedges.size(); ++i) {
-    const uint32_t g = s.localGroup[i], w = s.localWedges[i];
+void chooseRepresentatives(const Evaluation& e, std::vector<uint32_t>* representative) {
+  representative->assign(e.groupCount, kNone);
+  for (size_t i = 0; i < e.wedges.size(); ++i) {
+    const uint32_t g = e.wedgeGroup[i], w = e.wedges[i];
     uint32_t& rep = (*representative)[g];
-    if (cand.keptEndpoint != kNone) {
-      const bool atKept = (cand.keptEndpoint == cand.v1) == bool(s.localFromV1[i]);
+    if (e.keptEndpoint != kNone) {
+      const bool atKept = (e.keptEndpoint == e.v1) == bool(e.wedgeAtV1[i]);
       if (atKept || rep == kNone) rep = w;  // a kept member always wins
     } else if (rep == kNone || w < rep) {
       rep = w;
@@ -77,24 +80,26 @@ void chooseRepresentatives(SimplifyContext& ctx, const Candidate& cand, std::vec
 // Memory-based: the quadric of every unified wedge that loses all its faces, reduced over its attributes,
 // joins the geometric part of the first surviving wedge (collapse_engine.h, evaluateCandidate), so the
 // new vertex remembers the faces and border edges that wedge accumulated.
-void inheritVanishingQuadrics(SimplifyContext& ctx, const std::vector<uint32_t>& representative) {
-  const auto& s = ctx.scratch;
+template <class Metric>
+void inheritVanishingQuadrics(SimplifyContext& ctx, const Evaluation& e,
+                              const std::vector<uint32_t>& representative) {
+  const uint32_t size = ctx.setup.quadricSize;
   uint32_t heir = kNone;
-  for (uint32_t g = 0; g < s.groupCount && heir == kNone; ++g)
-    if (s.groupSurvives[g]) heir = representative[g];
+  for (uint32_t g = 0; g < e.groupCount && heir == kNone; ++g)
+    if (e.groupSurvives[g]) heir = representative[g];
   if (heir == kNone) return;
   GeometricQuadric vanished;
-  for (uint32_t g = 0; g < s.groupCount; ++g)
-    if (!s.groupSurvives[g]) reduceGroupQuadric(ctx, &ctx.wedgeQuadrics[size_t(representative[g]) * ctx.quadricSize], &vanished);
-  double* into = &ctx.wedgeQuadrics[size_t(heir) * ctx.quadricSize];
-  if (ctx.dense) addDenseGeometric(into, ctx.rules.m, vanished);
-  else addGeometricToQuadric(into, vanished);
+  for (uint32_t g = 0; g < e.groupCount; ++g)
+    if (!e.groupSurvives[g])
+      Metric::reduce(ctx.setup, &ctx.wedgeQuadrics[size_t(representative[g]) * size], &vanished);
+  Metric::addGeometric(ctx.setup, &ctx.wedgeQuadrics[size_t(heir) * size], vanished);
 }
 
 }  // namespace
 
 void rankCandidate(SimplifyContext& ctx, uint32_t halfEdge) {
-  Candidate candidate;
+  Evaluation& candidate = ctx.work.ranking;
+  ++ctx.evaluations;
   const Veto veto = evaluateCandidate(ctx, halfEdge, &candidate);
   if (veto != Veto::None) {
     dropVetoed(ctx, candidate, veto);
@@ -103,7 +108,7 @@ void rankCandidate(SimplifyContext& ctx, uint32_t halfEdge) {
   ctx.heap.set(halfEdge, candidate.cost);
 }
 
-void dropVetoed(SimplifyContext& ctx, const Candidate& candidate, Veto veto) {
+void dropVetoed(SimplifyContext& ctx, const Evaluation& candidate, Veto veto) {
   countVeto(ctx, veto);
   ctx.heap.remove(candidate.halfEdge);
   if (veto == Veto::NonManifold || veto == Veto::Locked) return;  // permanent: no collapse lifts them
@@ -111,16 +116,21 @@ void dropVetoed(SimplifyContext& ctx, const Candidate& candidate, Veto veto) {
     if (v != kNone) ctx.conn.vertexFlags[v] |= kVertexVetoed;
 }
 
-void applyCollapse(SimplifyContext& ctx, const Candidate& cand) {
+namespace {
+
+template <class Metric>
+void apply(SimplifyContext& ctx, const Evaluation& cand) {
   WedgeMesh& mesh = *ctx.mesh;
   Connectivity& conn = ctx.conn;
-  auto& s = ctx.scratch;
-  const uint32_t m = ctx.rules.m, size = ctx.quadricSize;
+  Workspace& s = ctx.work;
+  const SimplifyOptions& options = ctx.setup.options;
+  const uint32_t m = ctx.setup.rules.m, size = ctx.setup.quadricSize;
   const uint32_t v1 = cand.v1, v2 = cand.v2;
   LODKIT_ASSERT(v1 != v2 && v1 != kNone && v2 != kNone);
   LODKIT_ASSERT(!(conn.vertexFlags[v1] & kVertexDead) && !(conn.vertexFlags[v2] & kVertexDead));
   LODKIT_ASSERT(conn.faceAlive[cand.f1] && (cand.f2 == kNone || conn.faceAlive[cand.f2]));
   LODKIT_ASSERT(cand.keptEndpoint == kNone || cand.keptEndpoint == v1 || cand.keptEndpoint == v2);
+  LODKIT_ASSERT(cand.wedges.size() == cand.wedgeGroup.size() && cand.groupCount > 0);
 
   // Described before any wedge moves to v1, while corners still tell v1 from v2.
   const DyingFace dying1 = describeDyingFace(ctx, cand.f1, v1, v2);
@@ -129,7 +139,7 @@ void applyCollapse(SimplifyContext& ctx, const Candidate& cand) {
   // there takes the kept position and wedges — so only its neighbours need new quadrics (step 5); the
   // kept endpoint's other faces keep their positions and wedges, as do their quadrics.
   s.changedNeighbours.clear();
-  if (ctx.options.memoryless && cand.keptEndpoint != kNone) {
+  if (options.memoryless && cand.keptEndpoint != kNone) {
     const uint32_t dropped = cand.keptEndpoint == v1 ? v2 : v1, mark = ++s.vertexMark;
     s.vertexStamp[v1] = s.vertexStamp[v2] = mark;
     forEachCorner(conn, dropped, [&](uint32_t c) {
@@ -143,23 +153,26 @@ void applyCollapse(SimplifyContext& ctx, const Candidate& cand) {
 
   // 1. Unified wedges: representatives take the placed attributes (and, memory-based, the summed quadric).
   std::vector<uint32_t>& representative = s.groupRepresentative;
-  chooseRepresentatives(ctx, cand, &representative);
-  for (size_t i = 0; i < s.localWedges.size(); ++i) {
-    const uint32_t g = s.localGroup[i], w = s.localWedges[i], rep = representative[g];
+  chooseRepresentatives(cand, &representative);
+  ++s.stamp;
+  for (size_t i = 0; i < cand.wedges.size(); ++i) {
+    const uint32_t g = cand.wedgeGroup[i], w = cand.wedges[i], rep = representative[g];
+    s.wedgeStamp[w] = s.stamp;
+    s.wedgeLocal[w] = uint32_t(i);
     mesh.wedgeVertex[w] = v1;
-    if (w != rep && !ctx.options.memoryless) {
+    if (w != rep && !options.memoryless) {
       double* into = &ctx.wedgeQuadrics[size_t(rep) * size];
       const double* from = &ctx.wedgeQuadrics[size_t(w) * size];
       for (uint32_t k = 0; k < size; ++k) into[k] += from[k];
     }
   }
-  if (!ctx.options.memoryless) inheritVanishingQuadrics(ctx, representative);
+  if (!options.memoryless) inheritVanishingQuadrics<Metric>(ctx, cand, representative);
   if (cand.keptEndpoint == kNone) {
-    for (uint32_t g = 0; g < s.groupCount; ++g) {
-      if (!s.groupSurvives[g]) continue;
+    for (uint32_t g = 0; g < cand.groupCount; ++g) {
+      if (!cand.groupSurvives[g]) continue;
       float* raw = mesh.wedgeAttributes.data() + size_t(representative[g]) * m;
-      const double* scaled = s.groupAttributes.data() + size_t(g) * m;
-      for (uint32_t j = 0; j < m; ++j) raw[j] = float(scaled[j] / ctx.rules.scale[j]);
+      const double* scaled = cand.groupAttributes.data() + size_t(g) * m;
+      for (uint32_t j = 0; j < m; ++j) raw[j] = float(scaled[j] / ctx.setup.rules.scale[j]);
     }
   }
 
@@ -178,7 +191,8 @@ void applyCollapse(SimplifyContext& ctx, const Candidate& cand) {
     if (vertex != kNone) purgeRing(conn, vertex);
   for (uint32_t vertex : {v1, v2})
     forEachCorner(conn, vertex, [&](uint32_t c) {
-      mesh.cornerWedge[c] = representative[s.localGroup[s.wedgeLocal[mesh.cornerWedge[c]]]];
+      LODKIT_ASSERT(s.wedgeStamp[mesh.cornerWedge[c]] == s.stamp);
+      mesh.cornerWedge[c] = representative[cand.wedgeGroup[s.wedgeLocal[mesh.cornerWedge[c]]]];
     });
   if (conn.firstCorner[v2] != kNone) {
     if (conn.firstCorner[v1] == kNone) {
@@ -191,7 +205,8 @@ void applyCollapse(SimplifyContext& ctx, const Candidate& cand) {
 
   // 4. The new position: a kept endpoint's exactly, else the placed one.
   if (cand.keptEndpoint != kNone) {
-    for (int k = 0; k < 3; ++k) ctx.positions[3 * size_t(v1) + k] = ctx.positions[3 * size_t(cand.keptEndpoint) + k];
+    for (int k = 0; k < 3; ++k)
+      ctx.positions[3 * size_t(v1) + k] = ctx.positions[3 * size_t(cand.keptEndpoint) + k];
     ctx.positionSource[v1] = ctx.positionSource[cand.keptEndpoint];
   } else {
     const Vec3 p = cand.origin + cand.offset;
@@ -206,7 +221,8 @@ void applyCollapse(SimplifyContext& ctx, const Candidate& cand) {
   for (const DyingFace* dying : {&dying1, &dying2})
     if (dying->apex != kNone) refreshVertexFlags(mesh, conn, dying->apex);
 
-  // 5. v and its neighbours: the vertices whose faces changed. Memoryless, their wedge quadrics are rebuilt.
+  // 5. v and its neighbours: the vertices whose faces changed. Memoryless, the frames of v's faces are
+  //    computed anew and the wedge quadrics of v and its neighbours rebuilt from their faces' frames.
   const uint32_t mark = ++s.vertexMark;
   s.neighbours.assign(1, v1);
   s.vertexStamp[v1] = mark;
@@ -217,10 +233,11 @@ void applyCollapse(SimplifyContext& ctx, const Candidate& cand) {
         s.neighbours.push_back(u);
       }
   });
-  if (ctx.options.memoryless && cand.keptEndpoint != kNone) {
+  if (!ctx.faceFrames.empty()) refreshFaceFrames(ctx, v1);
+  if (options.memoryless && cand.keptEndpoint != kNone) {
     refreshWedgeQuadrics(ctx, v1);
     for (uint32_t u : s.changedNeighbours) refreshWedgeQuadrics(ctx, u);
-  } else if (ctx.options.memoryless) {
+  } else if (options.memoryless) {
     for (uint32_t u : s.neighbours) refreshWedgeQuadrics(ctx, u);
   }
 
@@ -242,7 +259,7 @@ void applyCollapse(SimplifyContext& ctx, const Candidate& cand) {
     });
   };
   s.edgesToRank.clear();
-  collectEdges(v1, ctx.options.memoryless);
+  collectEdges(v1, options.memoryless);
   for (size_t i = 1; i < s.neighbours.size(); ++i)
     if (conn.vertexFlags[s.neighbours[i]] & kVertexVetoed) collectEdges(s.neighbours[i], false);
   // Each edge once (it is met from both its faces); the order does not matter, ranking changes no state
@@ -253,18 +270,41 @@ void applyCollapse(SimplifyContext& ctx, const Candidate& cand) {
   if (ctx.afterCollapse) ctx.afterCollapse(ctx, cand, ctx.afterCollapseUser);
 }
 
+}  // namespace
+
+void applyCollapse(SimplifyContext& ctx, const Evaluation& candidate) {
+  withMetric(ctx.setup, [&](auto metric) { apply<decltype(metric)>(ctx, candidate); });
+}
+
 void countVeto(SimplifyContext& ctx, Veto veto) {
   RejectionCounts& r = ctx.rejected;
   switch (veto) {
-    case Veto::None: break;
-    case Veto::LinkCondition: ++r.linkCondition; break;
-    case Veto::FoldOver: ++r.foldOver; break;
-    case Veto::DegenerateFace: ++r.degenerateFace; break;
-    case Veto::Tetrahedron: ++r.tetrahedron; break;
-    case Veto::ComponentRemoval: ++r.componentRemoval; break;
-    case Veto::Locked: ++r.locked; break;
-    case Veto::NonManifold: ++r.nonManifold; break;
-    case Veto::Seam: ++r.seam; break;
+    case Veto::None:
+      break;
+    case Veto::LinkCondition:
+      ++r.linkCondition;
+      break;
+    case Veto::FoldOver:
+      ++r.foldOver;
+      break;
+    case Veto::DegenerateFace:
+      ++r.degenerateFace;
+      break;
+    case Veto::Tetrahedron:
+      ++r.tetrahedron;
+      break;
+    case Veto::ComponentRemoval:
+      ++r.componentRemoval;
+      break;
+    case Veto::Locked:
+      ++r.locked;
+      break;
+    case Veto::NonManifold:
+      ++r.nonManifold;
+      break;
+    case Veto::Seam:
+      ++r.seam;
+      break;
   }
 }
 

@@ -1,5 +1,12 @@
 // The edge-collapse engine: one context shared by the named stages of simplify() (see simplifier.cpp).
 //
+// The context is three things: the Setup, fixed once prepareSimplification returns (options, attribute
+// rules, quadric layout); the mesh state, which only applyCollapse changes (positions, connectivity,
+// quadrics, heap, counters); and a Workspace of scratch arrays sized once and reused, which carry no
+// meaning from one call to the next. What is known about one candidate collapse is an Evaluation value:
+// evaluateCandidate returns it, the vetoes read it, applyCollapse applies it — never "whatever was
+// evaluated last".
+//
 // A candidate collapse is a canonical half-edge (the lower-numbered corner of a twin pair, or a boundary
 // half-edge). Its cost is the minimum of the vertex quadric of equation 4 over the unified wedges;
 // candidates wait in an indexed heap ordered by that cost, then pass the veto predicates, then apply.
@@ -10,6 +17,9 @@
 // min (Q₁+Q₂+Q_u) ≥ min (Q₂+Q_u)), so the order is that of eager re-evaluation at a fraction of the
 // evaluations. Memoryless costs move both ways and a stale key misorders collapses (cow at 2 %: +60 %
 // rms), so there the edges around the new vertex are re-evaluated at once.
+//
+// The metric is a compile-time policy (quadric_metric.h): the hot functions are templates instantiated
+// once for the sparse quadric (Hoppe 1999, GH97) and once for the dense one (GH98).
 #pragma once
 
 #include <cmath>
@@ -29,19 +39,31 @@ namespace lodkit::detail {
 // (GH97, weight 0), and how they are constrained after placement.
 struct AttributeRules {
   uint32_t m = 0;
-  std::vector<double> scale;     // per float: α of its group (1 for a weight-0 group)
+  std::vector<double> scale;  // per float: α of its group (1 for a weight-0 group)
   // The attributes the quadrics carry, a prefix of the m: all of them, but with Endpoints placement only
   // up to the last one in the cost — attributes outside the cost enter a quadric only through B and e, to
   // be placed by projection, and kept endpoints place nothing (the drop-in's hidden vertex index).
   uint32_t quadricWidth = 0;
-  double weightScale = 1.0;      // SimplifyOptions::meshoptWeights: the factor applied to the weights
-  std::vector<uint8_t> inCost;   // per float
+  double weightScale = 1.0;     // SimplifyOptions::meshoptWeights: the factor applied to the weights
+  std::vector<uint8_t> inCost;  // per float
   std::vector<float> lower, upper;
   std::vector<AttributeGroup> groups;
 };
 
-// The outcome of evaluating one candidate; the per-wedge details live in the context's scratch.
-struct Candidate {
+// What one run is: fixed once prepareSimplification returns.
+struct Setup {
+  SimplifyOptions options;
+  AttributeRules rules;
+  bool dense = false;          // GH98
+  uint32_t quadricSize = 0;    // doubles per wedge/group quadric
+  uint32_t frameSize = 0;      // floats per cached face frame (sparse metrics, memoryless), else 0
+  double foldOverCos = 0.5;    // cos(maxNormalRotationDeg)
+  Vec3 center = Vec3::Zero();  // normalized = (p − center) / scale
+  double scale = 1.0;
+};
+
+// Everything evaluateCandidate found out about one candidate collapse (v1, v2) → v.
+struct Evaluation {
   uint32_t halfEdge = kNone;
   uint32_t v1 = kNone, v2 = kNone;  // v1 survives (keeps its index); v2 is removed
   uint32_t f1 = kNone, f2 = kNone;  // the faces that disappear (f2 = kNone on a boundary edge)
@@ -51,60 +73,71 @@ struct Candidate {
   double cost = 0.0;
   double error = 0.0;
   PlacementPath path = PlacementPath::Optimal;
+
+  // Figure 5's unification: the distinct wedges around v1, then v2, and the unified wedge of each.
+  std::vector<uint32_t> wedges;
+  std::vector<uint8_t> wedgeAtV1;
+  std::vector<uint32_t> wedgeGroup;
+  uint32_t groupCount = 0;
+  std::vector<uint8_t> groupSurvives;   // per unified wedge: keeps a face after the collapse
+  std::vector<double> groupQuadrics;    // groupCount × quadricSize, in the local frame
+  std::vector<double> groupAttributes;  // groupCount × m, scaled, as placed
 };
 
 enum class Veto : uint8_t {
-  None, LinkCondition, FoldOver, DegenerateFace, Tetrahedron, ComponentRemoval, Locked, NonManifold, Seam
+  None,
+  LinkCondition,
+  FoldOver,
+  DegenerateFace,
+  Tetrahedron,
+  ComponentRemoval,
+  Locked,
+  NonManifold,
+  Seam
+};
+
+// Scratch arrays, sized once per run and reused: no allocation per collapse, no meaning between calls.
+struct Workspace {
+  std::vector<uint32_t> wedgeStamp, wedgeLocal;  // per wedge: a local index, valid while the stamp matches
+  uint32_t stamp = 0;
+  std::vector<uint32_t> vertexStamp;  // per vertex: marks of the current ring walk
+  uint32_t vertexMark = 0;
+  std::vector<uint8_t> wedgeSurvives;    // per local wedge, while grouping
+  std::vector<uint8_t> groupHasKept;     // per group: has a wedge of the kept endpoint
+  std::vector<uint32_t> parent;          // union-find over local wedges
+  std::vector<double> translated;        // one quadric
+  std::vector<float> faceFrame;          // one face frame (sparse metrics, uncached)
+  std::vector<double> cornerAttributes;  // 3 × m, scaled
+  std::vector<uint32_t> neighbours;
+  std::vector<uint32_t> changedNeighbours;  // memoryless, kept endpoint: the dropped one's neighbours
+  std::vector<uint32_t> groupRepresentative;
+  std::vector<uint32_t> edgesToRank;
+  struct FanFace {
+    uint32_t a, b;  // the face's vertices other than the collapsing one
+    Vec3 normal;    // unit normal after the collapse
+  };
+  std::vector<FanFace> fan;  // fold-over check
+  Evaluation ranking;        // rankCandidate's
 };
 
 struct SimplifyContext {
+  Setup setup;
+
+  // The mesh state.
   WedgeMesh* mesh = nullptr;
-  SimplifyOptions options;
-  AttributeRules rules;
-  bool dense = false;         // GH98
-  uint32_t quadricSize = 0;   // doubles per wedge/group quadric
-
-  std::vector<double> positions;        // normalized: (p − center) / scale
-  std::vector<uint32_t> positionSource; // per vertex: the input vertex whose exact position it still has
-  Vec3 center = Vec3::Zero();
-  double scale = 1.0;
-
+  std::vector<double> positions;         // normalized: (p − center) / scale
+  std::vector<uint32_t> positionSource;  // per vertex: the input vertex whose exact position it still has
   Connectivity conn;
   // quadricSize per wedge, normalized coordinates. Memory-based: summed over the original faces and
   // accumulated by collapses. Memoryless: rebuilt from the current faces around every vertex whose faces
   // a collapse changed (v and its neighbours), so an evaluation only sums the wedges of its two rings.
   std::vector<double> wedgeQuadrics;
+  // Memoryless, sparse metrics: per face, its frame (area, normal, attribute gradients; sparse_quadric.h)
+  // as of the face's last change — a wedge quadric is rebuilt from its faces' frames, and a collapse
+  // computes frames only for the faces it changed (those around the new vertex).
+  std::vector<float> faceFrames;
   IndexedHeap heap;
   size_t liveFaces = 0;
-
-  // Scratch of the current evaluation, sized once and reused (no allocation per collapse).
-  struct Scratch {
-    std::vector<uint32_t> wedgeStamp, wedgeLocal;   // per wedge: local index valid when stamp matches
-    std::vector<uint32_t> vertexStamp;              // per vertex: link-condition marks
-    uint32_t vertexMark = 0;
-    uint32_t stamp = 0;
-    std::vector<uint32_t> localWedges;              // distinct wedges around v1 and v2
-    std::vector<uint8_t> localFromV1, localSurvives;
-    std::vector<uint32_t> parent;                   // union-find over local wedges
-    std::vector<uint32_t> localGroup;
-    uint32_t groupCount = 0;
-    std::vector<double> groupQuadrics;              // groupCount × quadricSize
-    std::vector<double> groupAttributes;            // groupCount × m, scaled
-    std::vector<uint8_t> groupSurvives;
-    std::vector<uint8_t> groupHasKept;              // Endpoints placement: group has a kept wedge
-    std::vector<double> translated;                 // one quadric
-    std::vector<float> faceFrame;                   // one face frame (sparse metrics)
-    std::vector<double> cornerAttributes;           // 3 × m, scaled
-    std::vector<uint32_t> neighbours;
-    std::vector<uint32_t> changedNeighbours;        // memoryless, kept endpoint: the dropped one's neighbours
-    std::vector<uint32_t> groupRepresentative;
-    std::vector<uint32_t> edgesToRank;
-    struct FanFace {
-      uint32_t a, b;  // the face's vertices other than the collapsing one
-      Vec3 normal;    // unit normal after the collapse
-    };
-    std::vector<FanFace> fan;                       // fold-over check
-  } scratch;
 
   // Endpoints placement: what refineEndpoints needs of the input (empty otherwise).
   struct Input {
@@ -121,8 +154,10 @@ struct SimplifyContext {
   double lastError = 0.0, worstError = 0.0;
   RejectionCounts rejected;
 
+  mutable Workspace work;
+
   // Tests only (golden traces, validation after every collapse): called after each applied collapse.
-  void (*afterCollapse)(const SimplifyContext& ctx, const Candidate& applied, void* user) = nullptr;
+  void (*afterCollapse)(const SimplifyContext& ctx, const Evaluation& applied, void* user) = nullptr;
   void* afterCollapseUser = nullptr;
 };
 
@@ -140,11 +175,6 @@ bool isSharpBetween(const SimplifyContext& ctx, uint32_t c, uint32_t from, uint3
 // The edge quadric of section 5 for the half-edge of corner c in its face, in the frame of `origin`.
 GeometricQuadric edgeQuadric(const SimplifyContext& ctx, uint32_t c, const Vec3& origin);
 
-// Adds to `reduced` a wedge or group quadric minimized over its attributes (the position error left when
-// the attributes are free): A − BBᵀ/α, b − Be/α, c − eᵀe/α for the sparse metric, the Schur complement
-// for the dense one.
-void reduceGroupQuadric(const SimplifyContext& ctx, const double* q, GeometricQuadric* reduced);
-
 // The first `count` scaled attributes of a wedge (m for all; rules.quadricWidth for what quadrics read).
 void scaledAttributes(const SimplifyContext& ctx, uint32_t wedge, uint32_t count, double* out);
 
@@ -153,43 +183,51 @@ void scaledAttributes(const SimplifyContext& ctx, uint32_t wedge, uint32_t count
 void fillWedgeQuadrics(SimplifyContext& ctx);
 
 // The same for the wedges of one vertex, from the mesh as it is now (memoryless: after a collapse, for v
-// and each of its neighbours).
+// and each of its neighbours). With cached face frames, from the frames as they are.
 void refreshWedgeQuadrics(SimplifyContext& ctx, uint32_t vertex);
 
+// Memoryless, sparse metrics: recomputes the cached frames of the faces around `vertex`.
+void refreshFaceFrames(SimplifyContext& ctx, uint32_t vertex);
+
 // Evaluates the collapse of a canonical half-edge: unifies wedges (Figure 5), assembles the variable-size
-// vertex quadric (equation 4), places the vertex (placement.h) and its wedges' attributes. Returns a
-// veto when the collapse is impossible whatever the placement (non-manifold, locked).
+// vertex quadric (equation 4), places the vertex (placement.h) and its wedges' attributes, into *out.
+// Returns a veto when the collapse is impossible whatever the placement (non-manifold, locked, a seam under
+// Endpoints placement); *out then names the edge (halfEdge, v1, v2) but nothing more. Changes no state.
 //
 // A wedge whose faces all die (v2's only wedge when v2 has just f1 and f2, e.g. a border vertex of
 // valence 3) leaves no attributes to place, but its quadric still holds faces and border edges (all it
 // accumulated, memory-based), so it stays in the position's cost with its attributes free; memory-based,
 // its reduced quadric also passes to a surviving wedge (applyCollapse). Dropping it let border vertices
 // wander inwards at no cost (mesh_with_border lost 30 % of its area at 100 faces).
-Veto evaluateCandidate(SimplifyContext& ctx, uint32_t halfEdge, Candidate* candidate);
+Veto evaluateCandidate(const SimplifyContext& ctx, uint32_t halfEdge, Evaluation* out);
 
 // One surviving face (a, b, moving corner) when its corner moves from `from` to `to`: DegenerateFace when
 // twice its area falls below 1e-12 of its longest edge squared (far below any sliver a renderer would
 // still draw, but above roundoff), FoldOver when its normal turns by more than acos(cosLimit), else None
 // with its unit normal after the move in *normal. Pure.
-Veto checkMovedFace(const Vec3& a, const Vec3& b, const Vec3& from, const Vec3& to, double cosLimit, Vec3* normal);
+Veto checkMovedFace(const Vec3& a, const Vec3& b, const Vec3& from, const Vec3& to, double cosLimit,
+                    Vec3* normal);
 
 // cos(maxNormalRotationDeg): the fold-over limit of checkMovedFace.
 inline double foldOverCosine(const SimplifyOptions& options) {
   return std::cos(options.maxNormalRotationDeg * 3.14159265358979323846 / 180.0);
 }
 
-// The veto predicates, applied to the candidate evaluated last. Pure: they change nothing but ring purges.
-Veto checkVetoes(SimplifyContext& ctx, const Candidate& candidate);
+// The veto predicates, applied to an evaluated candidate against the mesh as it is. Pure.
+Veto checkVetoes(const SimplifyContext& ctx, const Evaluation& candidate);
 
-// Applies the candidate evaluated last and refreshes the heap around it.
-void applyCollapse(SimplifyContext& ctx, const Candidate& candidate);
+// Applies an evaluated, unvetoed candidate and refreshes the heap around it.
+void applyCollapse(SimplifyContext& ctx, const Evaluation& candidate);
 
 // (Re-)evaluates a canonical half-edge and files it in the heap (or removes it when vetoed).
 void rankCandidate(SimplifyContext& ctx, uint32_t halfEdge);
 
 // Takes a vetoed candidate out of the heap; a veto that a nearby collapse may lift marks its endpoints
 // so the next collapse next to them ranks it again.
-void dropVetoed(SimplifyContext& ctx, const Candidate& candidate, Veto veto);
+void dropVetoed(SimplifyContext& ctx, const Evaluation& candidate, Veto veto);
+
+// Adds one to the rejection counter of a veto.
+void countVeto(SimplifyContext& ctx, Veto veto);
 
 // The canonical half-edge of corner c's edge, or kNone for a non-manifold edge.
 inline uint32_t canonicalHalfEdge(const Connectivity& conn, uint32_t c) {
@@ -199,14 +237,6 @@ inline uint32_t canonicalHalfEdge(const Connectivity& conn, uint32_t c) {
   return c < opposite ? c : opposite;
 }
 
-}  // namespace lodkit::detail
-
-namespace lodkit::detail {
-// Adds one to the rejection counter of a veto.
-void countVeto(SimplifyContext& ctx, Veto veto);
-}  // namespace lodkit::detail
-
-namespace lodkit::detail {
 // Stages 1–6 of simplify(): checks the options, normalizes, builds connectivity and quadrics, ranks every
 // candidate. Exposed for tests that drive single collapses.
 Status prepareSimplification(WedgeMesh* mesh, const SimplifyOptions& options, SimplifyContext* ctx);
@@ -221,4 +251,5 @@ void finishSimplification(SimplifyContext* ctx);
 
 // simplify() on a context the caller made (tests set its afterCollapse hook first).
 SimplifyResult runSimplification(WedgeMesh* mesh, const SimplifyOptions& options, SimplifyContext* ctx);
+
 }  // namespace lodkit::detail

@@ -4,7 +4,7 @@
 
 #include "assert.h"
 #include "collapse_engine.h"
-#include "dense_quadric.h"
+#include "quadric_metric.h"
 
 namespace lodkit::detail {
 namespace {
@@ -35,25 +35,45 @@ uint32_t cornerAcross(const SimplifyContext& ctx, uint32_t cornerOfVertex, uint3
   return isTwin(twin) ? twin : kNone;
 }
 
-// Stage 1: the distinct wedges around v1 and v2, whether each keeps a face after the collapse.
-void gatherWedges(SimplifyContext& ctx, const Candidate& cand) {
-  auto& s = ctx.scratch;
-  ++s.stamp;
-  s.localWedges.clear();
-  s.localFromV1.clear();
-  s.localSurvives.clear();
-  for (uint32_t vertex : {cand.v1, cand.v2}) {
+// Stage 1: the distinct wedges around v1 and v2, whether each keeps a face after the collapse. Two
+// smooth vertices (interior, manifold, one wedge each) need no ring walk: their wedges are v1's and v2's,
+// and a wedge survives unless all its vertex's faces are f1 and f2 (at most two of any ring's first three
+// corners are).
+void gatherWedges(const SimplifyContext& ctx, Evaluation& e) {
+  Workspace& work = ctx.work;
+  ++work.stamp;
+  e.wedges.clear();
+  e.wedgeAtV1.clear();
+  work.wedgeSurvives.clear();
+  const uint8_t smooth = ctx.conn.vertexFlags[e.v1] & ctx.conn.vertexFlags[e.v2] & kVertexSmooth;
+  for (uint32_t vertex : {e.v1, e.v2}) {
+    if (smooth) {
+      const uint32_t first = ctx.conn.firstCorner[vertex];
+      uint32_t c = first;
+      bool survives = false;
+      for (int k = 0; k < 3 && !survives; ++k, c = ctx.conn.nextAroundVertex[c]) {
+        survives = faceOf(c) != e.f1 && faceOf(c) != e.f2;
+        if (k > 0 && c == first) break;
+      }
+      const uint32_t w = ctx.mesh->cornerWedge[first];
+      work.wedgeStamp[w] = work.stamp;
+      work.wedgeLocal[w] = uint32_t(e.wedges.size());
+      e.wedges.push_back(w);
+      e.wedgeAtV1.push_back(vertex == e.v1);
+      work.wedgeSurvives.push_back(survives);
+      continue;
+    }
     forEachCorner(ctx.conn, vertex, [&](uint32_t c) {
       const uint32_t w = ctx.mesh->cornerWedge[c];
-      if (s.wedgeStamp[w] != s.stamp) {
-        s.wedgeStamp[w] = s.stamp;
-        s.wedgeLocal[w] = uint32_t(s.localWedges.size());
-        s.localWedges.push_back(w);
-        s.localFromV1.push_back(vertex == cand.v1);
-        s.localSurvives.push_back(0);
+      if (work.wedgeStamp[w] != work.stamp) {
+        work.wedgeStamp[w] = work.stamp;
+        work.wedgeLocal[w] = uint32_t(e.wedges.size());
+        e.wedges.push_back(w);
+        e.wedgeAtV1.push_back(vertex == e.v1);
+        work.wedgeSurvives.push_back(0);
       }
       const uint32_t f = faceOf(c);
-      if (f != cand.f1 && f != cand.f2) s.localSurvives[s.wedgeLocal[w]] = 1;
+      if (f != e.f1 && f != e.f2) work.wedgeSurvives[work.wedgeLocal[w]] = 1;
     });
   }
 }
@@ -62,60 +82,63 @@ void gatherWedges(SimplifyContext& ctx, const Candidate& cand) {
 // adjacent along (v, v3). Their wedges wa (at v1) and wb (at v2) are unified when both extended into f,
 // i.e. f's own corners at v1 and v2 are wa and wb — then no discontinuity separated them. Zero, one or
 // two pairs result; union-find closes them transitively.
-void unifyWedges(SimplifyContext& ctx, const Candidate& cand) {
-  auto& s = ctx.scratch;
-  const uint32_t count = uint32_t(s.localWedges.size());
-  s.parent.resize(count);
-  for (uint32_t i = 0; i < count; ++i) s.parent[i] = i;
+void unifyWedges(const SimplifyContext& ctx, Evaluation& e) {
+  Workspace& work = ctx.work;
+  const uint32_t count = uint32_t(e.wedges.size());
+  work.parent.resize(count);
+  for (uint32_t i = 0; i < count; ++i) work.parent[i] = i;
   const std::vector<uint32_t>& cornerWedge = ctx.mesh->cornerWedge;
-  for (uint32_t f : {cand.f1, cand.f2}) {
+  for (uint32_t f : {e.f1, e.f2}) {
     if (f == kNone) continue;
     uint32_t c1 = kNone, c2 = kNone, c3 = kNone;
     for (uint32_t c = 3 * f; c < 3 * f + 3; ++c) {
       const uint32_t v = ctx.mesh->cornerVertex(c);
-      if (v == cand.v1) c1 = c;
-      else if (v == cand.v2) c2 = c;
-      else c3 = c;
+      if (v == e.v1)
+        c1 = c;
+      else if (v == e.v2)
+        c2 = c;
+      else
+        c3 = c;
     }
     const uint32_t acrossA = cornerAcross(ctx, c1, c3);
     const uint32_t acrossB = cornerAcross(ctx, c2, c3);
     if (acrossA == kNone || acrossB == kNone) continue;
     if (cornerWedge[acrossA] != cornerWedge[c1] || cornerWedge[acrossB] != cornerWedge[c2]) continue;
-    unite(s.parent, s.wedgeLocal[cornerWedge[c1]], s.wedgeLocal[cornerWedge[c2]]);
+    unite(work.parent, work.wedgeLocal[cornerWedge[c1]], work.wedgeLocal[cornerWedge[c2]]);
   }
-  s.localGroup.resize(count);
-  s.groupCount = 0;
+  e.wedgeGroup.resize(count);
+  e.groupCount = 0;
   for (uint32_t i = 0; i < count; ++i) {
-    const uint32_t root = findRoot(s.parent, i);
-    s.localGroup[i] = root == i ? s.groupCount++ : s.localGroup[root];
+    const uint32_t root = findRoot(work.parent, i);
+    e.wedgeGroup[i] = root == i ? e.groupCount++ : e.wedgeGroup[root];
   }
-  s.groupSurvives.assign(s.groupCount, 0);
-  for (uint32_t i = 0; i < count; ++i) s.groupSurvives[s.localGroup[i]] |= s.localSurvives[i];
+  e.groupSurvives.assign(e.groupCount, 0);
+  for (uint32_t i = 0; i < count; ++i) e.groupSurvives[e.wedgeGroup[i]] |= work.wedgeSurvives[i];
 }
 
 // Stage 3: the quadric of every unified wedge, in the frame of the edge midpoint: the sum of its members'
 // stored quadrics (memory-based: of the original faces; memoryless, section 6.1: of the mesh simplified
 // so far — a face counts once per corner it has at v1 or v2, equations 3 and 4), moved to the local frame.
-void assembleGroupQuadrics(SimplifyContext& ctx, const Candidate& cand) {
-  auto& s = ctx.scratch;
-  const uint32_t size = ctx.quadricSize, m = ctx.rules.m;
-  s.groupQuadrics.assign(size_t(s.groupCount) * size, 0.0);
-  for (size_t i = 0; i < s.localWedges.size(); ++i) {
-    const double* stored = &ctx.wedgeQuadrics[size_t(s.localWedges[i]) * size];
-    double* group = &s.groupQuadrics[size_t(s.localGroup[i]) * size];
+template <class Metric>
+void assembleGroupQuadrics(const SimplifyContext& ctx, Evaluation& e) {
+  const uint32_t size = ctx.setup.quadricSize;
+  Workspace& work = ctx.work;
+  e.groupQuadrics.assign(size_t(e.groupCount) * size, 0.0);
+  for (size_t i = 0; i < e.wedges.size(); ++i) {
+    const double* stored = &ctx.wedgeQuadrics[size_t(e.wedges[i]) * size];
+    double* group = &e.groupQuadrics[size_t(e.wedgeGroup[i]) * size];
     for (uint32_t k = 0; k < size; ++k) group[k] += stored[k];
   }
-  for (uint32_t g = 0; g < s.groupCount; ++g) {
-    double* group = &s.groupQuadrics[size_t(g) * size];
-    if (ctx.dense) translateDenseQuadric(group, m, cand.origin, s.translated.data());
-    else translateQuadric(group, ctx.rules.quadricWidth, cand.origin, s.translated.data());
-    std::copy(s.translated.begin(), s.translated.begin() + size, group);
+  for (uint32_t g = 0; g < e.groupCount; ++g) {
+    double* group = &e.groupQuadrics[size_t(g) * size];
+    Metric::translate(ctx.setup, group, e.origin, work.translated.data());
+    std::copy(work.translated.begin(), work.translated.begin() + size, group);
   }
 }
 
 // g_VOL and d_VOL of section 6.2 over the faces around the edge (each once): the volume between the old
 // surface and the new cone from x is Σ_f (area_f/3)·n_fᵀ(x − a_f), linear in x.
-VolumeConstraint volumeConstraint(SimplifyContext& ctx, const Candidate& cand) {
+VolumeConstraint volumeConstraint(const SimplifyContext& ctx, const Evaluation& cand) {
   VolumeConstraint volume;
   volume.active = true;
   for (uint32_t vertex : {cand.v1, cand.v2}) {
@@ -136,7 +159,7 @@ VolumeConstraint volumeConstraint(SimplifyContext& ctx, const Candidate& cand) {
 // Colours and weights are clamped to their bounds, normals and tangents renormalized (end of section 4);
 // tangent handedness snaps back to ±1 and skin weights are renormalized to sum 1.
 void constrainAttributes(const SimplifyContext& ctx, double* scaled) {
-  const AttributeRules& rules = ctx.rules;
+  const AttributeRules& rules = ctx.setup.rules;
   for (uint32_t j = 0; j < rules.m; ++j)
     scaled[j] = std::clamp(scaled[j] / rules.scale[j], double(rules.lower[j]), double(rules.upper[j]));
   uint32_t offset = 0;
@@ -161,53 +184,52 @@ void constrainAttributes(const SimplifyContext& ctx, double* scaled) {
 // Attributes of every surviving unified wedge at offset x, and the total cost there. With a kept
 // endpoint, a group takes the attributes of its member wedge at that endpoint; a group without one (a
 // wedge that would need a position no input vertex has) makes the choice infeasible (returns < 0).
-double placeAttributesAndCost(SimplifyContext& ctx, const Candidate& cand, const Vec3& x, uint32_t kept,
+template <class Metric>
+double placeAttributesAndCost(const SimplifyContext& ctx, Evaluation& e, const Vec3& x, uint32_t kept,
                               const GeometricQuadric& vanished) {
-  auto& s = ctx.scratch;
-  const uint32_t m = ctx.rules.m, size = ctx.quadricSize;
-  s.groupAttributes.assign(size_t(s.groupCount) * m, 0.0);
+  const Setup& setup = ctx.setup;
+  const uint32_t m = setup.rules.m, size = setup.quadricSize;
+  e.groupAttributes.assign(size_t(e.groupCount) * m, 0.0);
   if (kept != kNone) {
-    s.groupHasKept.assign(s.groupCount, 0);
-    for (size_t i = 0; i < s.localWedges.size(); ++i) {
-      if ((kept == cand.v1) != bool(s.localFromV1[i])) continue;
-      const uint32_t g = s.localGroup[i];
-      if (s.groupHasKept[g]) return -1.0;  // two wedges of the kept vertex would merge
-      scaledAttributes(ctx, s.localWedges[i], ctx.rules.quadricWidth, s.groupAttributes.data() + size_t(g) * m);
-      s.groupHasKept[g] = 1;
+    std::vector<uint8_t>& hasKept = ctx.work.groupHasKept;
+    hasKept.assign(e.groupCount, 0);
+    for (size_t i = 0; i < e.wedges.size(); ++i) {
+      if ((kept == e.v1) != bool(e.wedgeAtV1[i])) continue;
+      const uint32_t g = e.wedgeGroup[i];
+      if (hasKept[g]) return -1.0;  // two wedges of the kept vertex would merge
+      scaledAttributes(ctx, e.wedges[i], setup.rules.quadricWidth, e.groupAttributes.data() + size_t(g) * m);
+      hasKept[g] = 1;
     }
-    for (uint32_t g = 0; g < s.groupCount; ++g)
-      if (s.groupSurvives[g] && !s.groupHasKept[g]) return -1.0;
+    for (uint32_t g = 0; g < e.groupCount; ++g)
+      if (e.groupSurvives[g] && !hasKept[g]) return -1.0;
   }
   double cost = vanished.evaluate(x);
-  for (uint32_t g = 0; g < s.groupCount; ++g) {
-    if (!s.groupSurvives[g]) continue;
-    const double* q = &s.groupQuadrics[size_t(g) * size];
-    double* attributes = s.groupAttributes.data() + size_t(g) * m;
+  for (uint32_t g = 0; g < e.groupCount; ++g) {
+    if (!e.groupSurvives[g]) continue;
+    const double* q = &e.groupQuadrics[size_t(g) * size];
+    double* attributes = e.groupAttributes.data() + size_t(g) * m;
     if (kept == kNone) {
-      const bool solved = ctx.dense ? solveDenseAttributes(q, m, x, attributes) : solveAttributes(q, ctx.rules.quadricWidth, x, attributes);
-      if (!solved) {  // no area behind this wedge: keep the attributes of its first member
-        for (size_t i = 0; i < s.localWedges.size(); ++i)
-          if (s.localGroup[i] == g) {
-            scaledAttributes(ctx, s.localWedges[i], m, attributes);
+      if (!Metric::solveAttributes(setup, q, x,
+                                   attributes)) {  // no area behind this wedge: keep its first member's
+        for (size_t i = 0; i < e.wedges.size(); ++i)
+          if (e.wedgeGroup[i] == g) {
+            scaledAttributes(ctx, e.wedges[i], m, attributes);
             break;
           }
       }
       constrainAttributes(ctx, attributes);
     }
-    cost += ctx.dense ? evaluateDenseQuadric(q, m, x, attributes)
-                      : evaluateQuadric(q, ctx.rules.quadricWidth, ctx.rules.inCost.data(), x, attributes);
+    cost += Metric::evaluate(setup, q, x, attributes);
   }
   return std::max(cost, 0.0);
 }
 
-double groupArea(const SimplifyContext& ctx) {
-  const auto& s = ctx.scratch;
+template <class Metric>
+double groupArea(const SimplifyContext& ctx, const Evaluation& e) {
   double area = 0.0;
-  for (uint32_t g = 0; g < s.groupCount; ++g) {
-    if (!s.groupSurvives[g]) continue;
-    const double* q = &s.groupQuadrics[size_t(g) * ctx.quadricSize];
-    area += ctx.dense ? denseQuadricArea(q, ctx.rules.m) : q[10];
-  }
+  for (uint32_t g = 0; g < e.groupCount; ++g)
+    if (e.groupSurvives[g])
+      area += Metric::area(ctx.setup, &e.groupQuadrics[size_t(g) * ctx.setup.quadricSize]);
   return area;
 }
 
@@ -216,11 +238,14 @@ bool borderNeighbours(const SimplifyContext& ctx, uint32_t v, uint32_t ends[2]) 
   int count = 0;
   bool more = false;
   forEachCorner(ctx.conn, v, [&](uint32_t c) {
-    for (uint32_t end : {ctx.conn.opposite[c] == kBoundary ? ctx.mesh->cornerVertex(nextCorner(c)) : kNone,
-                         ctx.conn.opposite[prevCorner(c)] == kBoundary ? ctx.mesh->cornerVertex(prevCorner(c)) : kNone}) {
+    for (uint32_t end :
+         {ctx.conn.opposite[c] == kBoundary ? ctx.mesh->cornerVertex(nextCorner(c)) : kNone,
+          ctx.conn.opposite[prevCorner(c)] == kBoundary ? ctx.mesh->cornerVertex(prevCorner(c)) : kNone}) {
       if (end == kNone) continue;
-      if (count < 2) ends[count++] = end;
-      else more = true;
+      if (count < 2)
+        ends[count++] = end;
+      else
+        more = true;
     }
   });
   return count == 2 && !more;
@@ -243,8 +268,8 @@ bool straightBorderAt(const SimplifyContext& ctx, uint32_t v, Vec3* direction) {
 bool straightCornerAt(const SimplifyContext& ctx, uint32_t v) {
   uint32_t ends[2];
   Vec3 unused;
-  return borderNeighbours(ctx, v, ends) && !straightBorderAt(ctx, v, &unused) && straightBorderAt(ctx, ends[0], &unused) &&
-         straightBorderAt(ctx, ends[1], &unused);
+  return borderNeighbours(ctx, v, ends) && !straightBorderAt(ctx, v, &unused) &&
+         straightBorderAt(ctx, ends[0], &unused) && straightBorderAt(ctx, ends[1], &unused);
 }
 
 // SimplifyOptions::keepStraightBorders. An interior edge with one border end: that end's line when the
@@ -252,10 +277,11 @@ bool straightCornerAt(const SimplifyContext& ctx, uint32_t v) {
 // when both ends are straight (collinear then: they share the edge); the other end when only one is.
 // Anything else (curved borders, interior edges joining two border vertices, which the link condition
 // refuses anyway): no constraint, the boundary quadric decides.
-BorderConstraint borderConstraint(const SimplifyContext& ctx, const Candidate& cand) {
+BorderConstraint borderConstraint(const SimplifyContext& ctx, const Evaluation& cand) {
   BorderConstraint border;
-  const bool b1 = ctx.conn.vertexFlags[cand.v1] & kVertexBoundary, b2 = ctx.conn.vertexFlags[cand.v2] & kVertexBoundary;
-  if (!ctx.options.keepStraightBorders || !(b1 || b2) || (b1 && b2 && cand.f2 != kNone)) return border;
+  const bool b1 = ctx.conn.vertexFlags[cand.v1] & kVertexBoundary,
+             b2 = ctx.conn.vertexFlags[cand.v2] & kVertexBoundary;
+  if (!ctx.setup.options.keepStraightBorders || !(b1 || b2) || (b1 && b2 && cand.f2 != kNone)) return border;
   const Vec3 x1 = positionOf(ctx, cand.v1) - cand.origin, x2 = positionOf(ctx, cand.v2) - cand.origin;
   if (b1 != b2) {
     const uint32_t end = b1 ? cand.v1 : cand.v2;
@@ -282,70 +308,76 @@ BorderConstraint borderConstraint(const SimplifyContext& ctx, const Candidate& c
   return border;
 }
 
-}  // namespace
-
-void reduceGroupQuadric(const SimplifyContext& ctx, const double* q, GeometricQuadric* reduced) {
-  if (ctx.dense) reduceDenseQuadric(q, ctx.rules.m, reduced);
-  else reduceQuadric(q, ctx.rules.quadricWidth, ctx.rules.inCost.data(), reduced);
-}
-
-Veto evaluateCandidate(SimplifyContext& ctx, uint32_t halfEdge, Candidate* cand) {
+template <class Metric>
+Veto evaluate(const SimplifyContext& ctx, uint32_t halfEdge, Evaluation* e) {
   const Connectivity& conn = ctx.conn;
-  *cand = Candidate{};
-  cand->halfEdge = halfEdge;
-  ++ctx.evaluations;
+  const Setup& setup = ctx.setup;
   LODKIT_ASSERT(halfEdge < conn.opposite.size() && conn.faceAlive[faceOf(halfEdge)]);
   LODKIT_ASSERT(canonicalHalfEdge(conn, halfEdge) == halfEdge || conn.opposite[halfEdge] == kNonManifold);
+  e->halfEdge = halfEdge;
+  e->v1 = e->v2 = e->f1 = e->f2 = e->keptEndpoint = kNone;
+  e->cost = e->error = 0.0;
+  e->path = PlacementPath::Optimal;
+  e->groupCount = 0;
+  e->wedges.clear();
   const uint32_t twin = conn.opposite[halfEdge];
   if (twin == kNonManifold) return Veto::NonManifold;
-  cand->v1 = ctx.mesh->cornerVertex(halfEdge);
-  cand->v2 = ctx.mesh->cornerVertex(nextCorner(halfEdge));
-  cand->f1 = faceOf(halfEdge);
-  cand->f2 = isTwin(twin) ? faceOf(twin) : kNone;
-  const uint8_t flags1 = conn.vertexFlags[cand->v1], flags2 = conn.vertexFlags[cand->v2];
+  e->v1 = ctx.mesh->cornerVertex(halfEdge);
+  e->v2 = ctx.mesh->cornerVertex(nextCorner(halfEdge));
+  e->f1 = faceOf(halfEdge);
+  e->f2 = isTwin(twin) ? faceOf(twin) : kNone;
+  const uint8_t flags1 = conn.vertexFlags[e->v1], flags2 = conn.vertexFlags[e->v2];
   if ((flags1 | flags2) & kVertexComplex) return Veto::NonManifold;
   const bool locked1 = flags1 & kVertexLocked, locked2 = flags2 & kVertexLocked;
   if (locked1 && locked2) return Veto::Locked;
 
-  const Vec3 p1 = positionOf(ctx, cand->v1), p2 = positionOf(ctx, cand->v2);
-  cand->origin = 0.5 * (p1 + p2);
-  gatherWedges(ctx, *cand);
-  unifyWedges(ctx, *cand);
-  assembleGroupQuadrics(ctx, *cand);
+  const Vec3 p1 = positionOf(ctx, e->v1), p2 = positionOf(ctx, e->v2);
+  e->origin = 0.5 * (p1 + p2);
+  gatherWedges(ctx, *e);
+  unifyWedges(ctx, *e);
+  assembleGroupQuadrics<Metric>(ctx, *e);
   GeometricQuadric vanished;  // the wedges whose faces all die, with their attributes free
-  for (uint32_t g = 0; g < ctx.scratch.groupCount; ++g)
-    if (!ctx.scratch.groupSurvives[g]) reduceGroupQuadric(ctx, &ctx.scratch.groupQuadrics[size_t(g) * ctx.quadricSize], &vanished);
+  for (uint32_t g = 0; g < e->groupCount; ++g)
+    if (!e->groupSurvives[g])
+      Metric::reduce(setup, &e->groupQuadrics[size_t(g) * setup.quadricSize], &vanished);
 
-  const Vec3 x1 = p1 - cand->origin, x2 = p2 - cand->origin;
-  const bool endpoints = ctx.options.placement == Placement::Endpoints;
+  const Vec3 x1 = p1 - e->origin, x2 = p2 - e->origin;
+  const bool endpoints = setup.options.placement == Placement::Endpoints;
   if (locked1 || locked2 || endpoints) {
     // Keep one endpoint: the locked one, or the cheaper of the two feasible ones.
     double best = -1.0;
-    for (uint32_t keep : {cand->v1, cand->v2}) {
-      if ((locked1 && keep != cand->v1) || (locked2 && keep != cand->v2)) continue;
-      const Vec3 x = keep == cand->v1 ? x1 : x2;
-      const double cost = placeAttributesAndCost(ctx, *cand, x, keep, vanished);
+    for (uint32_t keep : {e->v1, e->v2}) {
+      if ((locked1 && keep != e->v1) || (locked2 && keep != e->v2)) continue;
+      const Vec3 x = keep == e->v1 ? x1 : x2;
+      const double cost = placeAttributesAndCost<Metric>(ctx, *e, x, keep, vanished);
       if (cost >= 0.0 && (best < 0.0 || cost < best)) {
         best = cost;
-        cand->keptEndpoint = keep;
+        e->keptEndpoint = keep;
       }
     }
     if (best < 0.0) return locked1 || locked2 ? Veto::Locked : Veto::Seam;
-    cand->offset = cand->keptEndpoint == cand->v1 ? x1 : x2;
-    // Re-run for the chosen endpoint so the scratch holds its attributes.
-    cand->cost = placeAttributesAndCost(ctx, *cand, cand->offset, cand->keptEndpoint, vanished);
+    e->offset = e->keptEndpoint == e->v1 ? x1 : x2;
+    // Re-run for the chosen endpoint so the evaluation holds its attributes.
+    e->cost = placeAttributesAndCost<Metric>(ctx, *e, e->offset, e->keptEndpoint, vanished);
   } else {
     GeometricQuadric reduced = vanished;  // every wedge with its attributes free: the position's quadric
-    for (uint32_t g = 0; g < ctx.scratch.groupCount; ++g)
-      if (ctx.scratch.groupSurvives[g]) reduceGroupQuadric(ctx, &ctx.scratch.groupQuadrics[size_t(g) * ctx.quadricSize], &reduced);
+    for (uint32_t g = 0; g < e->groupCount; ++g)
+      if (e->groupSurvives[g])
+        Metric::reduce(setup, &e->groupQuadrics[size_t(g) * setup.quadricSize], &reduced);
     VolumeConstraint volume;
-    if (ctx.options.preserveVolume) volume = volumeConstraint(ctx, *cand);
-    cand->offset = placePosition(reduced, volume, borderConstraint(ctx, *cand), &cand->path);
-    cand->cost = placeAttributesAndCost(ctx, *cand, cand->offset, kNone, vanished);
+    if (setup.options.preserveVolume) volume = volumeConstraint(ctx, *e);
+    e->offset = placePosition(reduced, volume, borderConstraint(ctx, *e), &e->path);
+    e->cost = placeAttributesAndCost<Metric>(ctx, *e, e->offset, kNone, vanished);
   }
-  const double area = groupArea(ctx);
-  cand->error = area > 0.0 ? std::sqrt(cand->cost / area) : 0.0;
+  const double area = groupArea<Metric>(ctx, *e);
+  e->error = area > 0.0 ? std::sqrt(e->cost / area) : 0.0;
   return Veto::None;
+}
+
+}  // namespace
+
+Veto evaluateCandidate(const SimplifyContext& ctx, uint32_t halfEdge, Evaluation* out) {
+  return withMetric(ctx.setup, [&](auto metric) { return evaluate<decltype(metric)>(ctx, halfEdge, out); });
 }
 
 }  // namespace lodkit::detail

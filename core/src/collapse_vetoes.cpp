@@ -18,8 +18,8 @@ uint32_t thirdVertex(const SimplifyContext& ctx, uint32_t f, uint32_t a, uint32_
 // Link condition (Dey et al.; Hoppe 1993): the vertices adjacent to both v1 and v2 must be exactly the
 // apexes of the faces on the edge, otherwise the collapse pinches the surface into a non-manifold one.
 // An interior edge whose two ends both lie on a boundary would join two boundary stretches: refused too.
-bool linkConditionHolds(SimplifyContext& ctx, const Candidate& cand, uint32_t apex1, uint32_t apex2) {
-  auto& s = ctx.scratch;
+bool linkConditionHolds(const SimplifyContext& ctx, const Evaluation& cand, uint32_t apex1, uint32_t apex2) {
+  Workspace& s = ctx.work;
   const uint32_t mark = ++s.vertexMark;
   if (cand.f2 != kNone && (ctx.conn.vertexFlags[cand.v1] & kVertexBoundary) &&
       (ctx.conn.vertexFlags[cand.v2] & kVertexBoundary))
@@ -36,7 +36,7 @@ bool linkConditionHolds(SimplifyContext& ctx, const Candidate& cand, uint32_t ap
   return holds;
 }
 
-bool hasFaceWith(SimplifyContext& ctx, uint32_t vertex, uint32_t a, uint32_t b) {
+bool hasFaceWith(const SimplifyContext& ctx, uint32_t vertex, uint32_t a, uint32_t b) {
   bool found = false;
   forEachCorner(ctx.conn, vertex, [&](uint32_t c) {
     const uint32_t u = ctx.mesh->cornerVertex(nextCorner(c)), w = ctx.mesh->cornerVertex(prevCorner(c));
@@ -49,11 +49,11 @@ bool hasFaceWith(SimplifyContext& ctx, uint32_t vertex, uint32_t a, uint32_t b) 
 // keeps an area (checkMovedFace). Two surviving faces that will share an edge (v, x) must not end up
 // folded onto each other either (normals more than ~154° apart), which per-face rotation limits alone do
 // not exclude.
-Veto checkSurvivingFaces(SimplifyContext& ctx, const Candidate& cand) {
+Veto checkSurvivingFaces(const SimplifyContext& ctx, const Evaluation& cand) {
   const Vec3 target = cand.origin + cand.offset;
-  const double cosLimit = foldOverCosine(ctx.options);
+  const double cosLimit = ctx.setup.foldOverCos;
   constexpr double kFoldedCos = -0.9;
-  auto& fan = ctx.scratch.fan;
+  auto& fan = ctx.work.fan;
   fan.clear();
   Veto veto = Veto::None;
   for (uint32_t vertex : {cand.v1, cand.v2}) {
@@ -63,7 +63,8 @@ Veto checkSurvivingFaces(SimplifyContext& ctx, const Candidate& cand) {
       if (f == cand.f1 || f == cand.f2) return;
       const uint32_t ia = ctx.mesh->cornerVertex(nextCorner(c)), ib = ctx.mesh->cornerVertex(prevCorner(c));
       Vec3 normal;
-      veto = checkMovedFace(positionOf(ctx, ia), positionOf(ctx, ib), positionOf(ctx, vertex), target, cosLimit, &normal);
+      veto = checkMovedFace(positionOf(ctx, ia), positionOf(ctx, ib), positionOf(ctx, vertex), target,
+                            cosLimit, &normal);
       if (veto == Veto::None) fan.push_back({ia, ib, normal});
     });
   }
@@ -83,7 +84,8 @@ Veto checkSurvivingFaces(SimplifyContext& ctx, const Candidate& cand) {
 
 }  // namespace
 
-Veto checkMovedFace(const Vec3& a, const Vec3& b, const Vec3& from, const Vec3& to, double cosLimit, Vec3* normal) {
+Veto checkMovedFace(const Vec3& a, const Vec3& b, const Vec3& from, const Vec3& to, double cosLimit,
+                    Vec3* normal) {
   const Vec3 before = (a - from).cross(b - from), after = (a - to).cross(b - to);
   const double longest = std::max({(a - to).squaredNorm(), (b - to).squaredNorm(), (a - b).squaredNorm()});
   const double afterNorm = after.norm();
@@ -93,7 +95,7 @@ Veto checkMovedFace(const Vec3& a, const Vec3& b, const Vec3& from, const Vec3& 
   return Veto::None;
 }
 
-Veto checkVetoes(SimplifyContext& ctx, const Candidate& cand) {
+Veto checkVetoes(const SimplifyContext& ctx, const Evaluation& cand) {
   const uint32_t apex1 = thirdVertex(ctx, cand.f1, cand.v1, cand.v2);
   const uint32_t apex2 = cand.f2 != kNone ? thirdVertex(ctx, cand.f2, cand.v1, cand.v2) : kNone;
   if (!linkConditionHolds(ctx, cand, apex1, apex2)) return Veto::LinkCondition;
@@ -101,10 +103,11 @@ Veto checkVetoes(SimplifyContext& ctx, const Candidate& cand) {
   // both v1 and v2 already form a face with them (a tetrahedron, or a valence-3 apex).
   if (apex2 != kNone && hasFaceWith(ctx, cand.v1, apex1, apex2) && hasFaceWith(ctx, cand.v2, apex1, apex2))
     return Veto::Tetrahedron;
-  if (!ctx.options.allowComponentRemoval) {
+  if (!ctx.setup.options.allowComponentRemoval) {
     bool keepsAFace = false;
     for (uint32_t vertex : {cand.v1, cand.v2})
-      forEachCorner(ctx.conn, vertex, [&](uint32_t c) { keepsAFace |= faceOf(c) != cand.f1 && faceOf(c) != cand.f2; });
+      forEachCorner(ctx.conn, vertex,
+                    [&](uint32_t c) { keepsAFace |= faceOf(c) != cand.f1 && faceOf(c) != cand.f2; });
     if (!keepsAFace) return Veto::ComponentRemoval;
   }
   return checkSurvivingFaces(ctx, cand);

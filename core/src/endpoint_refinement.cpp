@@ -106,7 +106,7 @@ void closestOnFace(const SimplifyContext& ctx, uint32_t u, const PlacedFace& pla
 // `moved` carries input wedge `movedWedge`'s attributes.
 double deviation(const SimplifyContext& ctx, const Refinement& r, uint32_t u, const Closest& nearest,
                  uint32_t moved, uint32_t movedWedge) {
-  const uint32_t m = ctx.rules.m;
+  const uint32_t m = ctx.setup.rules.m;
   if (m == 0) return nearest.distance;
   const double* attributes[3];
   for (uint32_t k = 0; k < 3; ++k) {
@@ -130,7 +130,7 @@ double deviation(const SimplifyContext& ctx, const Refinement& r, uint32_t u, co
 
 // Whether moving `vertex` to `target` keeps every face around it within the fold-over veto's limits.
 bool moveKeepsFaces(const SimplifyContext& ctx, uint32_t vertex, const Vec3& target) {
-  const double cosLimit = foldOverCosine(ctx.options);
+  const double cosLimit = ctx.setup.foldOverCos;
   const Vec3 old = positionOf(ctx, vertex);
   bool ok = true;
   forEachCorner(ctx.conn, vertex, [&](uint32_t c) {
@@ -144,7 +144,7 @@ bool moveKeepsFaces(const SimplifyContext& ctx, uint32_t vertex, const Vec3& tar
 
 void groupByVertex(SimplifyContext& ctx, Refinement& r) {
   const size_t vertices = ctx.mesh->vertexCount(), wedges = ctx.input.wedgeVertex.size();
-  const uint32_t m = ctx.rules.m;
+  const uint32_t m = ctx.setup.rules.m;
   r.members.assign(vertices, {});
   r.wedges.assign(vertices, {});
   for (uint32_t u = 0; u < vertices; ++u) r.members[survivorOf(ctx.input.mergedInto, u)].push_back(u);
@@ -162,20 +162,20 @@ void groupByVertex(SimplifyContext& ctx, Refinement& r) {
   for (uint32_t w = 0; w < wedges; ++w) {
     scaledAttributes(ctx, w, m, &r.scaled[size_t(w) * m]);
     for (uint32_t j = 0; j < m; ++j)
-      if (!ctx.rules.inCost[j]) r.scaled[size_t(w) * m + j] = 0.0;
+      if (!ctx.setup.rules.inCost[j]) r.scaled[size_t(w) * m + j] = 0.0;
   }
   r.carried.resize(wedges);
   for (uint32_t w = 0; w < wedges; ++w) r.carried[w] = w;
-  r.quadric.assign(ctx.quadricSize, 0.0);
+  r.quadric.assign(ctx.setup.quadricSize, 0.0);
 }
 
 // The memory-based quadric of v's merged wedges at input vertex u's position and attributes.
 // (Attributes outside the cost are 0 in r.scaled; both evaluations ignore them: GH98 has none.)
 double quadricFit(const SimplifyContext& ctx, const Refinement& r, uint32_t u) {
-  const double* s = &r.scaled[size_t(r.wedgeList[r.wedgeStart[u]]) * ctx.rules.m];
+  const double* s = &r.scaled[size_t(r.wedgeList[r.wedgeStart[u]]) * ctx.setup.rules.m];
   const Vec3 x = inputPosition(ctx, u);
-  return ctx.dense ? evaluateDenseQuadric(r.quadric.data(), ctx.rules.m, x, s)
-                   : evaluateQuadric(r.quadric.data(), ctx.rules.quadricWidth, ctx.rules.inCost.data(), x, s);
+  return ctx.setup.dense ? evaluateDenseQuadric(r.quadric.data(), ctx.setup.rules.m, x, s)
+                   : evaluateQuadric(r.quadric.data(), ctx.setup.rules.quadricWidth, ctx.setup.rules.inCost.data(), x, s);
 }
 
 // Local E_dist with v at `target` carrying `wedge`'s attributes: only the faces around v move, the rest
@@ -205,8 +205,8 @@ double distanceEnergy(const SimplifyContext& ctx, Refinement& r, uint32_t v, con
 // around its neighbours (which do not), and each point's deviation from the latter.
 void gatherNeighbourhood(SimplifyContext& ctx, Refinement& r, uint32_t v) {
   const WedgeMesh& mesh = *ctx.mesh;
-  auto& stamp = ctx.scratch.vertexStamp;
-  const uint32_t mark = ++ctx.scratch.vertexMark;
+  auto& stamp = ctx.work.vertexStamp;
+  const uint32_t mark = ++ctx.work.vertexMark;
   r.ring.assign(1, v);
   stamp[v] = mark;
   r.fan.clear();
@@ -270,8 +270,8 @@ void refineVertex(SimplifyContext& ctx, Refinement& r, uint32_t v) {
   if (w == kNone || material == kNone) return;
   std::fill(r.quadric.begin(), r.quadric.end(), 0.0);
   for (uint32_t iw : r.wedges[v]) {  // coefficient-wise, so for the sparse and the dense (GH98) form alike
-    const double* stored = &ctx.input.quadrics[size_t(iw) * ctx.quadricSize];
-    for (uint32_t k = 0; k < ctx.quadricSize; ++k) r.quadric[k] += stored[k];
+    const double* stored = &ctx.input.quadrics[size_t(iw) * ctx.setup.quadricSize];
+    for (uint32_t k = 0; k < ctx.setup.quadricSize; ++k) r.quadric[k] += stored[k];
   }
   const uint32_t current = ctx.positionSource[v];
   const double currentFit = quadricFit(ctx, r, current);
@@ -296,7 +296,7 @@ void refineVertex(SimplifyContext& ctx, Refinement& r, uint32_t v) {
   const Vec3 x = inputPosition(ctx, chosen);
   for (int k = 0; k < 3; ++k) ctx.positions[3 * size_t(v) + k] = x[k];
   ctx.positionSource[v] = chosen;
-  const uint32_t m = ctx.rules.m, from = r.wedgeList[r.wedgeStart[chosen]];
+  const uint32_t m = ctx.setup.rules.m, from = r.wedgeList[r.wedgeStart[chosen]];
   WedgeMesh& mesh = *ctx.mesh;
   std::copy_n(&mesh.wedgeAttributes[size_t(from) * m], m, &mesh.wedgeAttributes[size_t(w) * m]);
   r.carried[w] = from;  // w's row of r.scaled stays the input's: w's input vertex is a point of later vertices

@@ -3,7 +3,7 @@
 #include <cmath>
 
 #include "collapse_engine.h"
-#include "dense_quadric.h"
+#include "quadric_metric.h"
 
 namespace lodkit::detail {
 
@@ -12,7 +12,8 @@ bool isSharp(const SimplifyContext& ctx, uint32_t c) {
 }
 
 bool isSharpBetween(const SimplifyContext& ctx, uint32_t c, uint32_t from, uint32_t to) {
-  if (ctx.conn.vertexFlags[from] & ctx.conn.vertexFlags[to] & kVertexSmooth) return false;  // both ends smooth
+  if (ctx.conn.vertexFlags[from] & ctx.conn.vertexFlags[to] & kVertexSmooth)
+    return false;  // both ends smooth
   const uint32_t twin = ctx.conn.opposite[c];
   if (!isTwin(twin)) return true;
   const std::vector<uint32_t>& wedge = ctx.mesh->cornerWedge;
@@ -31,38 +32,66 @@ GeometricQuadric edgeQuadric(const SimplifyContext& ctx, uint32_t c, const Vec3&
   const Vec3 planeNormal = edge.cross(faceNormal);
   const double length = planeNormal.norm();
   if (!(length > 0.0)) return {};
-  const double weight = ctx.conn.opposite[c] == kBoundary ? ctx.options.boundaryWeight : ctx.options.sharpEdgeWeight;
+  const SimplifyOptions& options = ctx.setup.options;
+  const double weight = ctx.conn.opposite[c] == kBoundary ? options.boundaryWeight : options.sharpEdgeWeight;
   const Vec3 unit = planeNormal / length;
   return planeQuadric(unit, unit.dot(origin - a), weight * edge.squaredNorm());
 }
 
 void scaledAttributes(const SimplifyContext& ctx, uint32_t wedge, uint32_t count, double* out) {
-  const float* raw = ctx.mesh->wedgeAttributes.data() + size_t(wedge) * ctx.rules.m;
-  for (uint32_t j = 0; j < count; ++j) out[j] = double(raw[j]) * ctx.rules.scale[j];
+  const AttributeRules& rules = ctx.setup.rules;
+  const float* raw = ctx.mesh->wedgeAttributes.data() + size_t(wedge) * rules.m;
+  for (uint32_t j = 0; j < count; ++j) out[j] = double(raw[j]) * rules.scale[j];
 }
 
-// area·Q_f of face f (equations 1 and 3; the dense GH98 form with the dense metric), in normalized
-// coordinates, added to q.
-void addNormalizedFaceQuadric(SimplifyContext& ctx, uint32_t f, double* q) {
-  const uint32_t m = ctx.rules.m;
-  double* attr = ctx.scratch.cornerAttributes.data();
-  const Vec3 origin = Vec3::Zero();
-  Vec3 p[3];
+namespace {
+
+// Positions and scaled attributes (the quadrics' width, stride m) of face f's corners.
+void gatherCorners(const SimplifyContext& ctx, uint32_t f, Vec3 p[3], double* attributes) {
+  const uint32_t m = ctx.setup.rules.m;
   for (uint32_t k = 0; k < 3; ++k) {
     p[k] = positionOf(ctx, ctx.mesh->cornerVertex(3 * f + k));
-    scaledAttributes(ctx, ctx.mesh->cornerWedge[3 * f + k], ctx.rules.quadricWidth, attr + k * m);
+    scaledAttributes(ctx, ctx.mesh->cornerWedge[3 * f + k], ctx.setup.rules.quadricWidth, attributes + k * m);
   }
-  if (ctx.dense) {
-    addDenseFaceQuadric(q, m, p[0], p[1], p[2], attr, attr + m, attr + 2 * m, origin);
-    return;
-  }
-  const FaceFrameView frame{ctx.scratch.faceFrame.data(), ctx.rules.quadricWidth};
-  computeFaceFrame(p[0], p[1], p[2], attr, attr + m, attr + 2 * m, frame);
-  addFaceQuadric(q, ctx.rules.quadricWidth, frame, p[0], attr, origin, ctx.rules.inCost.data());
 }
 
-void refreshWedgeQuadrics(SimplifyContext& ctx, uint32_t vertex) {
-  const uint32_t size = ctx.quadricSize, m = ctx.rules.m;
+void computeFrameOf(const SimplifyContext& ctx, uint32_t f, float* frame) {
+  Vec3 p[3];
+  double* attributes = ctx.work.cornerAttributes.data();
+  const uint32_t m = ctx.setup.rules.m;
+  gatherCorners(ctx, f, p, attributes);
+  computeFaceFrame(p[0], p[1], p[2], attributes, attributes + m, attributes + 2 * m,
+                   ctx.setup.rules.quadricWidth, frame);
+}
+
+// area·Q_f of face f (equations 1 and 3), in normalized coordinates, added to q. Sparse: from the face's
+// frame — the cached one when frames are cached — anchored at its first corner.
+void addFaceQuadricOf(const SimplifyContext& ctx, SparseMetric, uint32_t f, double* q) {
+  const AttributeRules& rules = ctx.setup.rules;
+  const float* frame = ctx.faceFrames.empty() ? nullptr : &ctx.faceFrames[size_t(f) * ctx.setup.frameSize];
+  if (!frame) {
+    computeFrameOf(ctx, f, ctx.work.faceFrame.data());
+    frame = ctx.work.faceFrame.data();
+  }
+  double* reference = ctx.work.cornerAttributes.data();
+  scaledAttributes(ctx, ctx.mesh->cornerWedge[3 * f], rules.quadricWidth, reference);
+  addFaceQuadric(q, rules.quadricWidth, FaceFrameView{frame, rules.quadricWidth},
+                 positionOf(ctx, ctx.mesh->cornerVertex(3 * f)), reference, Vec3::Zero(),
+                 rules.inCost.data());
+}
+
+// The dense GH98 form of the same, from the corners.
+void addFaceQuadricOf(const SimplifyContext& ctx, DenseMetric, uint32_t f, double* q) {
+  Vec3 p[3];
+  double* attributes = ctx.work.cornerAttributes.data();
+  const uint32_t m = ctx.setup.rules.m;
+  gatherCorners(ctx, f, p, attributes);
+  addDenseFaceQuadric(q, m, p[0], p[1], p[2], attributes, attributes + m, attributes + 2 * m, Vec3::Zero());
+}
+
+template <class Metric>
+void refreshWedgeQuadricsOf(SimplifyContext& ctx, uint32_t vertex) {
+  const uint32_t size = ctx.setup.quadricSize;
   const std::vector<uint32_t>& cornerWedge = ctx.mesh->cornerWedge;
   forEachCorner(ctx.conn, vertex, [&](uint32_t c) {
     std::fill_n(&ctx.wedgeQuadrics[size_t(cornerWedge[c]) * size], size, 0.0);
@@ -70,23 +99,42 @@ void refreshWedgeQuadrics(SimplifyContext& ctx, uint32_t vertex) {
   const Vec3 origin = Vec3::Zero();
   forEachCorner(ctx.conn, vertex, [&](uint32_t c) {
     double* q = &ctx.wedgeQuadrics[size_t(cornerWedge[c]) * size];
-    addNormalizedFaceQuadric(ctx, faceOf(c), q);
+    addFaceQuadricOf(ctx, Metric{}, faceOf(c), q);
     // Section 5: a sharp or boundary half-edge's edge quadric goes to the corners at both its ends —
     // here, the half-edges of this face that start (c) and end (prev(c)) at this corner.
     const uint32_t next = ctx.mesh->cornerVertex(nextCorner(c)), prev = ctx.mesh->cornerVertex(prevCorner(c));
     for (uint32_t h : {c, prevCorner(c)}) {
       if (!(h == c ? isSharpBetween(ctx, h, vertex, next) : isSharpBetween(ctx, h, prev, vertex))) continue;
-      const GeometricQuadric edge = edgeQuadric(ctx, h, origin);
-      if (ctx.dense) addDenseGeometric(q, m, edge);
-      else addGeometricToQuadric(q, edge);
+      Metric::addGeometric(ctx.setup, q, edgeQuadric(ctx, h, origin));
     }
   });
 }
 
+}  // namespace
+
+void refreshWedgeQuadrics(SimplifyContext& ctx, uint32_t vertex) {
+  withMetric(ctx.setup, [&](auto metric) { refreshWedgeQuadricsOf<decltype(metric)>(ctx, vertex); });
+}
+
+void refreshFaceFrames(SimplifyContext& ctx, uint32_t vertex) {
+  const uint32_t size = ctx.setup.frameSize;
+  forEachCorner(ctx.conn, vertex, [&](uint32_t c) {
+    computeFrameOf(ctx, faceOf(c), &ctx.faceFrames[size_t(faceOf(c)) * size]);
+  });
+}
+
 void fillWedgeQuadrics(SimplifyContext& ctx) {
-  ctx.wedgeQuadrics.assign(ctx.mesh->wedgeCount() * size_t(ctx.quadricSize), 0.0);
-  ctx.scratch.faceFrame.assign(faceFrameSize(ctx.rules.quadricWidth), 0.0f);
+  const Setup& setup = ctx.setup;
+  ctx.wedgeQuadrics.assign(ctx.mesh->wedgeCount() * size_t(setup.quadricSize), 0.0);
+  ctx.work.faceFrame.assign(faceFrameSize(setup.rules.quadricWidth), 0.0f);
+  // Frames once per face (a face has three corners); kept for the run when memoryless rebuilds need them.
+  if (setup.frameSize > 0) {
+    ctx.faceFrames.resize(ctx.mesh->faceCount() * size_t(setup.frameSize));
+    for (uint32_t f = 0; f < ctx.mesh->faceCount(); ++f)
+      computeFrameOf(ctx, f, &ctx.faceFrames[size_t(f) * setup.frameSize]);
+  }
   for (uint32_t v = 0; v < ctx.mesh->vertexCount(); ++v) refreshWedgeQuadrics(ctx, v);
+  if (!setup.options.memoryless) std::vector<float>().swap(ctx.faceFrames);
 }
 
 }  // namespace lodkit::detail

@@ -9,6 +9,7 @@
 
 #include "collapse_engine.h"
 #include "dense_quadric.h"
+#include "sparse_quadric.h"
 #include "lodkit/simplify.h"
 
 namespace lodkit {
@@ -69,14 +70,14 @@ void normalizeToUnitCube(SimplifyContext& ctx) {
       lo[k] = std::min(lo[k], mesh.positions[3 * v + k]);
       hi[k] = std::max(hi[k], mesh.positions[3 * v + k]);
     }
-  ctx.center = mesh.vertexCount() ? Vec3(0.5 * (lo + hi)) : Vec3::Zero();
+  ctx.setup.center = mesh.vertexCount() ? Vec3(0.5 * (lo + hi)) : Vec3::Zero();
   const double extent = mesh.vertexCount() ? (hi - lo).maxCoeff() : 0.0;
-  ctx.scale = extent > 0.0 ? extent : 1.0;
+  ctx.setup.scale = extent > 0.0 ? extent : 1.0;
   ctx.positions.resize(mesh.positions.size());
   ctx.positionSource.resize(mesh.vertexCount());
   for (size_t v = 0; v < mesh.vertexCount(); ++v) {
     ctx.positionSource[v] = uint32_t(v);
-    for (int k = 0; k < 3; ++k) ctx.positions[3 * v + k] = (mesh.positions[3 * v + k] - ctx.center[k]) / ctx.scale;
+    for (int k = 0; k < 3; ++k) ctx.positions[3 * v + k] = (mesh.positions[3 * v + k] - ctx.setup.center[k]) / ctx.setup.scale;
   }
 }
 
@@ -112,7 +113,7 @@ double meshoptWeightScale(const SimplifyContext& ctx) {
     area += 0.5 * (b - a).cross(c - a).norm();
   }
   const double meanFan = 3.0 * area / double(mesh.vertexCount());
-  const size_t target = targetFaceCount(ctx.options, mesh.faceCount());
+  const size_t target = targetFaceCount(ctx.setup.options, mesh.faceCount());
   const double ratio = target > 0 && target < mesh.faceCount() ? double(target) / double(mesh.faceCount()) : 1.0;
   const double scale = std::sqrt(meanFan / std::sqrt(ratio));
   return scale > 0.0 && std::isfinite(scale) ? scale : 1.0;
@@ -120,50 +121,52 @@ double meshoptWeightScale(const SimplifyContext& ctx) {
 
 void deriveAttributeRules(SimplifyContext& ctx) {
   const AttributeSchema& schema = ctx.mesh->schema;
-  AttributeRules& rules = ctx.rules;
+  AttributeRules& rules = ctx.setup.rules;
   rules.m = schema.totalWidth();
   rules.groups = schema.groups;
-  const bool given = !ctx.options.attributeWeights.empty();
-  rules.weightScale = given && ctx.options.meshoptWeights ? meshoptWeightScale(ctx) : 1.0;
+  const bool given = !ctx.setup.options.attributeWeights.empty();
+  rules.weightScale = given && ctx.setup.options.meshoptWeights ? meshoptWeightScale(ctx) : 1.0;
   for (size_t g = 0; g < schema.groups.size(); ++g) {
     const AttributeGroup& group = schema.groups[g];
     // A scaled weight is rounded to float like a given α, so the run equals one given that α.
-    const float weight = given ? float(double(ctx.options.attributeWeights[g]) * rules.weightScale)
+    const float weight = given ? float(double(ctx.setup.options.attributeWeights[g]) * rules.weightScale)
                                : defaultAttributeWeight(group.kind);
     for (uint32_t k = 0; k < group.width; ++k) {
       rules.scale.push_back(weight > 0.0f ? double(weight) : 1.0);
-      rules.inCost.push_back(weight > 0.0f && ctx.options.metric != Metric::GH97);
+      rules.inCost.push_back(weight > 0.0f && ctx.setup.options.metric != Metric::GH97);
       rules.lower.push_back(group.lowerBound);
       rules.upper.push_back(group.upperBound);
     }
   }
-  ctx.dense = ctx.options.metric == Metric::GH98;
+  ctx.setup.dense = ctx.setup.options.metric == Metric::GH98;
   rules.quadricWidth = rules.m;
-  if (!ctx.dense && ctx.options.placement == Placement::Endpoints)
+  if (!ctx.setup.dense && ctx.setup.options.placement == Placement::Endpoints)
     while (rules.quadricWidth > 0 && !rules.inCost[rules.quadricWidth - 1]) --rules.quadricWidth;
-  ctx.quadricSize = ctx.dense ? denseQuadricSize(rules.m) : sparseQuadricSize(rules.quadricWidth);
+  ctx.setup.quadricSize = ctx.setup.dense ? denseQuadricSize(rules.m) : sparseQuadricSize(rules.quadricWidth);
+  // Face frames are cached for the sparse metrics (computed once per face when filling, kept for the
+  // memoryless rebuilds); the dense form is rebuilt from the corners.
+  ctx.setup.frameSize = ctx.setup.dense ? 0 : faceFrameSize(rules.quadricWidth);
+  ctx.setup.foldOverCos = foldOverCosine(ctx.setup.options);
 }
 
-void allocateScratch(SimplifyContext& ctx) {
-  auto& s = ctx.scratch;
+void allocateWorkspace(SimplifyContext& ctx) {
+  Workspace& s = ctx.work;
   const WedgeMesh& mesh = *ctx.mesh;
   s.wedgeStamp.assign(mesh.wedgeCount(), 0);
   s.wedgeLocal.assign(mesh.wedgeCount(), 0);
   s.vertexStamp.assign(mesh.vertexCount(), 0);
-  s.translated.assign(ctx.quadricSize, 0.0);
-  s.cornerAttributes.assign(3 * size_t(ctx.rules.m) + 3, 0.0);
-  for (auto* v : {&s.localWedges, &s.parent, &s.localGroup, &s.neighbours, &s.groupRepresentative, &s.edgesToRank})
-    v->reserve(64);
-  s.groupQuadrics.reserve(32 * size_t(ctx.quadricSize));
-  s.groupAttributes.reserve(32 * size_t(ctx.rules.m));
+  s.translated.assign(ctx.setup.quadricSize, 0.0);
+  s.cornerAttributes.assign(3 * size_t(ctx.setup.rules.m) + 3, 0.0);
+  for (auto* v : {&s.parent, &s.neighbours, &s.groupRepresentative, &s.edgesToRank}) v->reserve(64);
 }
 
 void rankAllCollapses(SimplifyContext& ctx) {
   const uint32_t corners = uint32_t(ctx.mesh->cornerWedge.size());
   ctx.heap.reset(corners, corners / 2 + 16);
-  Candidate candidate;
+  Evaluation& candidate = ctx.work.ranking;
   for (uint32_t c = 0; c < corners; ++c) {
     if (canonicalHalfEdge(ctx.conn, c) != c) continue;
+    ++ctx.evaluations;
     const Veto veto = evaluateCandidate(ctx, c, &candidate);
     if (veto == Veto::None) ctx.heap.set(c, candidate.cost);
     else dropVetoed(ctx, candidate, veto);
@@ -177,10 +180,12 @@ StopReason collapseUntilTarget(SimplifyContext& ctx, size_t target) {
   const double planned = double(initial > target ? initial - target : 1);
   size_t nextReport = 0;
   bool overErrorBound = false;
-  Candidate cand;
+  Evaluation cand;
+  const SimplifyOptions& options = ctx.setup.options;
   while (ctx.liveFaces > target && !ctx.heap.empty()) {
     const uint32_t h = ctx.heap.topId();
     const double key = ctx.heap.topCost();
+    ++ctx.evaluations;
     const Veto staticVeto = evaluateCandidate(ctx, h, &cand);
     if (staticVeto != Veto::None) {
       dropVetoed(ctx, cand, staticVeto);
@@ -190,7 +195,7 @@ StopReason collapseUntilTarget(SimplifyContext& ctx, size_t target) {
       ctx.heap.set(h, cand.cost);
       if (ctx.heap.topId() != h) continue;
     }
-    if (cand.error > ctx.options.maxError) {  // out for now; a nearby collapse ranks it again
+    if (cand.error > options.maxError) {  // out for now; a nearby collapse ranks it again
       ctx.heap.remove(h);
       for (uint32_t v : {cand.v1, cand.v2}) ctx.conn.vertexFlags[v] |= kVertexVetoed;
       overErrorBound = true;
@@ -202,9 +207,9 @@ StopReason collapseUntilTarget(SimplifyContext& ctx, size_t target) {
       continue;
     }
     applyCollapse(ctx, cand);
-    if (ctx.options.progress && ctx.collapses >= nextReport) {
+    if (options.progress && ctx.collapses >= nextReport) {
       nextReport = ctx.collapses + 4096;
-      if (!ctx.options.progress(std::min(1.0, double(initial - ctx.liveFaces) / planned))) return StopReason::Cancelled;
+      if (!options.progress(std::min(1.0, double(initial - ctx.liveFaces) / planned))) return StopReason::Cancelled;
     }
   }
   if (ctx.liveFaces <= target) return StopReason::TargetReached;
@@ -215,7 +220,7 @@ StopReason collapseUntilTarget(SimplifyContext& ctx, size_t target) {
 // input units. Vertices that still sit exactly where an input vertex was keep its bits exactly.
 void compact(SimplifyContext& ctx) {
   WedgeMesh& mesh = *ctx.mesh;
-  const uint32_t m = ctx.rules.m;
+  const uint32_t m = ctx.setup.rules.m;
   WedgeMesh out;
   out.schema = mesh.schema;
   std::vector<uint32_t> wedgeId(mesh.wedgeCount(), kNone), vertexId(mesh.vertexCount(), kNone);
@@ -231,7 +236,7 @@ void compact(SimplifyContext& ctx) {
           const uint32_t source = ctx.positionSource[v];
           for (int k = 0; k < 3; ++k)
             out.positions.push_back(source != kNone ? mesh.positions[3 * size_t(source) + k]
-                                                    : ctx.positions[3 * size_t(v) + k] * ctx.scale + ctx.center[k]);
+                                                    : ctx.positions[3 * size_t(v) + k] * ctx.setup.scale + ctx.setup.center[k]);
           out.vertexLocked.push_back(mesh.vertexLocked[v]);
         }
         wedgeId[w] = uint32_t(out.wedgeVertex.size());
@@ -253,11 +258,11 @@ Status prepareSimplification(WedgeMesh* mesh, const SimplifyOptions& options, Si
   Status status = checkOptions(*mesh, options);
   if (!status.ok()) return status;
   ctx->mesh = mesh;
-  ctx->options = options;
+  ctx->setup.options = options;
   normalizeToUnitCube(*ctx);
   buildConnectivity(*mesh, options.lockBorders, &ctx->conn);
   deriveAttributeRules(*ctx);
-  allocateScratch(*ctx);
+  allocateWorkspace(*ctx);
   fillWedgeQuadrics(*ctx);
   ctx->liveFaces = mesh->faceCount();
   if (options.placement == Placement::Endpoints && options.refineEndpoints) recordInputForRefinement(*ctx);
@@ -292,10 +297,10 @@ SimplifyResult runSimplification(WedgeMesh* mesh, const SimplifyOptions& options
   result.evaluations = ctx->evaluations;
   result.finalError = ctx->lastError;
   result.maxError = ctx->worstError;
-  result.scale = ctx->scale;
+  result.scale = ctx->setup.scale;
   result.rejected = ctx->rejected;
   result.refinedVertices = ctx->refinedVertices;
-  result.attributeWeightScale = ctx->rules.weightScale;
+  result.attributeWeightScale = ctx->setup.rules.weightScale;
   if (result.stopReason == StopReason::Cancelled) result.status = Status::failure(StatusCode::Cancelled, "cancelled by the progress callback");
   return result;
 }

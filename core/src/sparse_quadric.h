@@ -28,11 +28,14 @@ namespace lodkit::detail {
 
 inline uint32_t sparseQuadricSize(uint32_t m) { return 11 + 4 * m; }
 
+// The summed face area of a quadric (its α block, before scaling): the weight of equation 3.
+inline double quadricArea(const double* q) { return q[10]; }
+
 // The geometry and attribute gradients of one face, which is all its quadric needs besides the values at
 // its reference corner: section 6.1's "cached area·Q_f" in factored form (4 + 3m floats), here computed
 // when a wedge quadric is rebuilt (mesh_quadrics.cpp).
 struct FaceFrameView {
-  float* data;  // [0] area, [1..3] unit normal, [4 .. 4+3m) gradient g_j of each scaled attribute
+  const float* data;  // [0] area, [1..3] unit normal, [4 .. 4+3m) gradient g_j of each scaled attribute
   uint32_t m;
   float area() const { return data[0]; }
   Vec3 normal() const { return {data[1], data[2], data[3]}; }
@@ -44,8 +47,9 @@ inline uint32_t faceFrameSize(uint32_t m) { return 4 + 3 * m; }
 // solves the section-4 4×4 system in closed form: with e1 = p2 − p1, e2 = p3 − p1 and the dual basis
 // u1 = (e2 × n)/(e1·(e2 × n)), u2 = (n × e1)/(e1·(e2 × n)), the field g = Δs_2 u1 + Δs_3 u2 satisfies
 // g·e1 = Δs_2, g·e2 = Δs_3 and g·n = 0.
+// Writes faceFrameSize(m) floats to `frame`.
 void computeFaceFrame(const Vec3& p1, const Vec3& p2, const Vec3& p3, const double* s1, const double* s2,
-                      const double* s3, FaceFrameView frame);
+                      const double* s3, uint32_t m, float* frame);
 
 // Adds area·Q_f, written in local coordinates x = p − origin, to quadric q. `reference` is the face's
 // first corner (position and scaled attributes) from which the frame's planes are anchored.

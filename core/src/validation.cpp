@@ -108,7 +108,7 @@ std::string checkConnectivity(const SimplifyContext& ctx) {
 
 std::string checkQuadrics(SimplifyContext& ctx) {
   const WedgeMesh& mesh = *ctx.mesh;
-  const uint32_t size = ctx.quadricSize;
+  const uint32_t size = ctx.setup.quadricSize;
   std::vector<double> stored;
   for (uint32_t v = 0; v < mesh.vertexCount(); ++v) {
     if (ctx.conn.vertexFlags[v] & kVertexDead) continue;
@@ -119,7 +119,7 @@ std::string checkQuadrics(SimplifyContext& ctx) {
     });
     for (double value : stored)
       if (!std::isfinite(value)) return at("vertex", v) + " has a non-finite wedge quadric";
-    if (!ctx.options.memoryless) continue;
+    if (!ctx.setup.options.memoryless) continue;
     refreshWedgeQuadrics(ctx, v);
     size_t offset = 0;
     bool equal = true;

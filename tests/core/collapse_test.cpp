@@ -49,9 +49,9 @@ struct Bench {
     FAIL("no edge between mesh vertices " << va << " and " << vb);
     return kNone;
   }
-  uint32_t survivingGroups() const {
+  static uint32_t survivingGroups(const Evaluation& e) {
     uint32_t count = 0;
-    for (uint32_t g = 0; g < ctx.scratch.groupCount; ++g) count += ctx.scratch.groupSurvives[g];
+    for (uint32_t g = 0; g < e.groupCount; ++g) count += e.groupSurvives[g];
     return count;
   }
   // Distinct wedges around a mesh vertex.
@@ -100,9 +100,9 @@ TEST_CASE("Figure 5, one pair: an edge without discontinuities unifies its two w
   test::OwnedMesh grid = test::makeGrid(4, 3, [](float x, float y, float* c) { c[0] = x, c[1] = y, c[2] = 0.5f; });
   grid.schema.groups.push_back(makeAttributeGroup(AttributeKind::Color, 3));
   Bench bench(grid);
-  Candidate cand;
+  Evaluation cand;
   REQUIRE(evaluateCandidate(bench.ctx, bench.edge(gridVertex(4, 2, 1), gridVertex(4, 2, 2)), &cand) == Veto::None);
-  CHECK(bench.ctx.scratch.groupCount == 1);
+  CHECK(cand.groupCount == 1);
   REQUIRE(checkVetoes(bench.ctx, cand) == Veto::None);
   applyCollapse(bench.ctx, cand);
   CHECK(bench.wedgesAround(cand.v1) == 1);
@@ -112,10 +112,10 @@ TEST_CASE("Figure 5, two pairs: a collapse along a seam keeps both sides' wedges
   // Region B = the quads right of x = 2; the vertical line x = 2 is a colour seam.
   Bench bench(regionGrid([](size_t f) { return (f / 2) % 4 >= 2; }));
   const uint32_t v1 = gridVertex(4, 2, 1), v2 = gridVertex(4, 2, 2);
-  Candidate cand;
+  Evaluation cand;
   REQUIRE(evaluateCandidate(bench.ctx, bench.edge(v1, v2), &cand) == Veto::None);
-  CHECK(bench.ctx.scratch.groupCount == 2);
-  CHECK(bench.survivingGroups() == 2);
+  CHECK(cand.groupCount == 2);
+  CHECK(Bench::survivingGroups(cand) == 2);
   REQUIRE(checkVetoes(bench.ctx, cand) == Veto::None);
   applyCollapse(bench.ctx, cand);
   CHECK(bench.wedgesAround(cand.v1) == 2);
@@ -133,12 +133,12 @@ TEST_CASE("Figure 5, zero pairs: an edge into a sector bounded by seams on both 
   // The centre's only wedge is its region-X copy, so look vertices up by position.
   const uint32_t edge =
       bench.meshEdge(bench.vertexAtInput(gridVertex(4, 2, 1), grid), bench.vertexAtInput(gridVertex(4, 2, 2), grid));
-  Candidate cand;
+  Evaluation cand;
   REQUIRE(evaluateCandidate(bench.ctx, edge, &cand) == Veto::None);
   // Wedges around the edge: (2,1) outside, (2,1) in X, the centre in X — none unified.
-  CHECK(bench.ctx.scratch.localWedges.size() == 3);
-  CHECK(bench.ctx.scratch.groupCount == 3);
-  CHECK(bench.survivingGroups() == 2);  // (2,1)'s X wedge lived only in the two removed faces
+  CHECK(cand.wedges.size() == 3);
+  CHECK(cand.groupCount == 3);
+  CHECK(Bench::survivingGroups(cand) == 2);  // (2,1)'s X wedge lived only in the two removed faces
   REQUIRE(checkVetoes(bench.ctx, cand) == Veto::None);
   applyCollapse(bench.ctx, cand);
   CHECK(bench.wedgesAround(cand.v1) == 2);  // the seam around X still separates inside from outside

@@ -53,7 +53,7 @@ double collapseKeepingFlat(bool refine, size_t* refined, Metric metric = Metric:
       halfEdge = canonicalHalfEdge(ctx.conn, c);
   }
   REQUIRE(halfEdge != kNone);
-  Candidate candidate;
+  Evaluation candidate;
   REQUIRE(evaluateCandidate(ctx, halfEdge, &candidate) == Veto::None);
   candidate.keptEndpoint = mesh.positions[3 * size_t(candidate.v1) + 2] == 0.0 ? candidate.v1 : candidate.v2;
   REQUIRE(checkVetoes(ctx, candidate) == Veto::None);

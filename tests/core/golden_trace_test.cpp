@@ -48,7 +48,7 @@ struct Observer {
 };
 
 // After every collapse: the trace, and now and then checkConnectivity / checkQuadrics (validation.h).
-void observeCollapse(const SimplifyContext& constCtx, const Candidate& applied, void* user) {
+void observeCollapse(const SimplifyContext& constCtx, const Evaluation& applied, void* user) {
   Observer& observer = *static_cast<Observer*>(user);
   Hash& trace = observer.trace;
   trace.add(applied.v1);

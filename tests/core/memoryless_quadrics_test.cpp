@@ -28,12 +28,12 @@ size_t staleQuadricsAfterCollapses(WedgeMesh mesh, Placement placement, size_t c
   auto storedOf = [&](uint32_t v, std::vector<double>* out) {  // v's wedges' quadrics, in ring order
     out->clear();
     forEachCorner(ctx.conn, v, [&](uint32_t c) {
-      const double* q = &ctx.wedgeQuadrics[size_t(mesh.cornerWedge[c]) * ctx.quadricSize];
-      out->insert(out->end(), q, q + ctx.quadricSize);
+      const double* q = &ctx.wedgeQuadrics[size_t(mesh.cornerWedge[c]) * ctx.setup.quadricSize];
+      out->insert(out->end(), q, q + ctx.setup.quadricSize);
     });
   };
   while (done < collapses && !ctx.heap.empty()) {
-    Candidate candidate;
+    Evaluation candidate;
     const uint32_t halfEdge = ctx.heap.topId();
     Veto veto = evaluateCandidate(ctx, halfEdge, &candidate);
     if (veto == Veto::None) veto = checkVetoes(ctx, candidate);

@@ -60,7 +60,7 @@ TEST_CASE("Q_f(v) is the squared distance to the plane plus the attribute deviat
       for (double& value : corner) value = random.next();
     std::vector<float> frameData(faceFrameSize(m));
     FaceFrameView frame{frameData.data(), m};
-    computeFaceFrame(p[0], p[1], p[2], s[0], s[1], s[2], frame);
+    computeFaceFrame(p[0], p[1], p[2], s[0], s[1], s[2], m, frameData.data());
     std::vector<double> q(sparseQuadricSize(m), 0.0);
     const Vec3 origin = random.vec() * 0.1;
     addFaceQuadric(q.data(), m, frame, p[0], s[0], origin, inCost);
@@ -140,7 +140,7 @@ TEST_CASE("eliminating the attributes leaves the quadric minimized over s") {
     for (auto& corner : s)
       for (double& value : corner) value = random.next();
     FaceFrameView frame{frameData.data(), m};
-    computeFaceFrame(p[0], p[1], p[2], s[0], s[1], s[2], frame);
+    computeFaceFrame(p[0], p[1], p[2], s[0], s[1], s[2], m, frameData.data());
     addFaceQuadric(q.data(), m, frame, p[0], s[0], Vec3::Zero(), inCost);
   }
   GeometricQuadric reduced;
@@ -173,7 +173,7 @@ TEST_CASE("on a planar face the GH98 attribute error tends to the new metric's a
     addDenseFaceQuadric(dense.data(), 1, p[0], p[1], p[2], s0, s1, s2, Vec3::Zero());
     std::vector<float> frameData(faceFrameSize(1));
     FaceFrameView frame{frameData.data(), 1};
-    computeFaceFrame(p[0], p[1], p[2], s0, s1, s2, frame);
+    computeFaceFrame(p[0], p[1], p[2], s0, s1, s2, 1, frameData.data());
     std::vector<double> sparse(sparseQuadricSize(1), 0.0);
     addFaceQuadric(sparse.data(), 1, frame, p[0], s0, Vec3::Zero(), inCost);
     const double s[1] = {alpha * attribute};

@@ -97,7 +97,7 @@ TEST_CASE("a fold-over is refused") {
     if (mesh.wedgeSource[mesh.cornerWedge[c]] == 4 && mesh.wedgeSource[mesh.cornerWedge[nextCorner(c)]] == 5)
       halfEdge = canonicalHalfEdge(ctx.conn, c);
   REQUIRE(halfEdge != kNone);
-  Candidate cand;
+  Evaluation cand;
   REQUIRE(evaluateCandidate(ctx, halfEdge, &cand) == Veto::None);
   CHECK(checkVetoes(ctx, cand) == Veto::None);  // the optimal placement is fine
   cand.offset = Vec3(-2.0, 0.0, 0.0);           // far left of the grid: faces around vertex 5 flip
