@@ -14,3 +14,8 @@ target_link_libraries(paper_tables PRIVATE lodkit_core ${MESHOPTIMIZER_LIBRARY})
 add_executable(core_work core_work.cpp)
 target_include_directories(core_work PRIVATE ${CMAKE_SOURCE_DIR}/tests/support)
 target_link_libraries(core_work PRIVATE lodkit_core ${MESHOPTIMIZER_LIBRARY})
+
+# The section-7 measure of simplify() on fixed inputs, for comparing two builds line by line.
+add_executable(quality quality.cpp)
+target_include_directories(quality PRIVATE ${CMAKE_SOURCE_DIR}/tests/support)
+target_link_libraries(quality PRIVATE lodkit_core)

@@ -234,6 +234,10 @@ void apply(SimplifyContext& ctx, const Evaluation& cand) {
       }
   });
   if (!ctx.faceFrames.empty()) refreshFaceFrames(ctx, v1);
+  if (!ctx.vertexVolume.empty()) {
+    forEachCorner(conn, v1, [&](uint32_t c) { refreshFaceVolume(ctx, faceOf(c)); });
+    for (uint32_t u : s.neighbours) refreshVertexVolume(ctx, u);
+  }
   if (options.memoryless && cand.keptEndpoint != kNone) {
     refreshWedgeQuadrics(ctx, v1);
     for (uint32_t u : s.changedNeighbours) refreshWedgeQuadrics(ctx, u);

@@ -136,6 +136,10 @@ struct SimplifyContext {
   // as of the face's last change — a wedge quadric is rebuilt from its faces' frames, and a collapse
   // computes frames only for the faces it changed (those around the new vertex).
   std::vector<float> faceFrames;
+  // With preserveVolume and optimal placement (volume_constraint.cpp): per face N_f = (area/3)·n, per
+  // vertex S_v, their sum over its current faces — refreshed for the faces around the new vertex, and
+  // for it and its neighbours, after every collapse.
+  std::vector<double> faceVolume, vertexVolume;
   IndexedHeap heap;
   size_t liveFaces = 0;
 
@@ -185,6 +189,12 @@ void fillWedgeQuadrics(SimplifyContext& ctx);
 // The same for the wedges of one vertex, from the mesh as it is now (memoryless: after a collapse, for v
 // and each of its neighbours). With cached face frames, from the frames as they are.
 void refreshWedgeQuadrics(SimplifyContext& ctx, uint32_t vertex);
+
+// g_VOL and d_VOL of section 6.2 for a candidate, from the per-vertex volume sums (volume_constraint.cpp).
+VolumeConstraint volumeConstraint(const SimplifyContext& ctx, const Evaluation& candidate);
+// Recomputes one face's N_f from its corners, and one vertex's S_v from its faces' N_f.
+void refreshFaceVolume(SimplifyContext& ctx, uint32_t face);
+void refreshVertexVolume(SimplifyContext& ctx, uint32_t vertex);
 
 // Memoryless, sparse metrics: recomputes the cached frames of the faces around `vertex`.
 void refreshFaceFrames(SimplifyContext& ctx, uint32_t vertex);

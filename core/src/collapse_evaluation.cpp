@@ -85,6 +85,14 @@ void gatherWedges(const SimplifyContext& ctx, Evaluation& e) {
 void unifyWedges(const SimplifyContext& ctx, Evaluation& e) {
   Workspace& work = ctx.work;
   const uint32_t count = uint32_t(e.wedges.size());
+  if (ctx.conn.vertexFlags[e.v1] & ctx.conn.vertexFlags[e.v2] & kVertexSmooth) {
+    // Two smooth vertices: f1's corners at v1 and v2 are their only wedges, and so are the corners across
+    // (interior, manifold: both outer neighbours exist), so the one pair unifies everything.
+    e.wedgeGroup.assign(count, 0);
+    e.groupCount = 1;
+    e.groupSurvives.assign(1, work.wedgeSurvives[0] | work.wedgeSurvives[1]);
+    return;
+  }
   work.parent.resize(count);
   for (uint32_t i = 0; i < count; ++i) work.parent[i] = i;
   const std::vector<uint32_t>& cornerWedge = ctx.mesh->cornerWedge;
@@ -134,26 +142,6 @@ void assembleGroupQuadrics(const SimplifyContext& ctx, Evaluation& e) {
     Metric::translate(ctx.setup, group, e.origin, work.translated.data());
     std::copy(work.translated.begin(), work.translated.begin() + size, group);
   }
-}
-
-// g_VOL and d_VOL of section 6.2 over the faces around the edge (each once): the volume between the old
-// surface and the new cone from x is Σ_f (area_f/3)·n_fᵀ(x − a_f), linear in x.
-VolumeConstraint volumeConstraint(const SimplifyContext& ctx, const Evaluation& cand) {
-  VolumeConstraint volume;
-  volume.active = true;
-  for (uint32_t vertex : {cand.v1, cand.v2}) {
-    forEachCorner(ctx.conn, vertex, [&](uint32_t c) {
-      const uint32_t f = faceOf(c);
-      if (vertex == cand.v2 && (f == cand.f1 || f == cand.f2)) return;
-      const Vec3 a = positionOf(ctx, ctx.mesh->cornerVertex(3 * f));
-      const Vec3 b = positionOf(ctx, ctx.mesh->cornerVertex(3 * f + 1));
-      const Vec3 d = positionOf(ctx, ctx.mesh->cornerVertex(3 * f + 2));
-      const Vec3 weightedNormal = (b - a).cross(d - a) / 6.0;  // (area/3)·n
-      volume.gradient += weightedNormal;
-      volume.offset += weightedNormal.dot(cand.origin - a);
-    });
-  }
-  return volume;
 }
 
 // Colours and weights are clamped to their bounds, normals and tangents renormalized (end of section 4);

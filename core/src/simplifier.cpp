@@ -264,6 +264,12 @@ Status prepareSimplification(WedgeMesh* mesh, const SimplifyOptions& options, Si
   deriveAttributeRules(*ctx);
   allocateWorkspace(*ctx);
   fillWedgeQuadrics(*ctx);
+  if (options.preserveVolume && options.placement == Placement::Optimal) {
+    ctx->faceVolume.resize(3 * mesh->faceCount());
+    ctx->vertexVolume.resize(3 * mesh->vertexCount());
+    for (uint32_t f = 0; f < mesh->faceCount(); ++f) refreshFaceVolume(*ctx, f);
+    for (uint32_t v = 0; v < mesh->vertexCount(); ++v) refreshVertexVolume(*ctx, v);
+  }
   ctx->liveFaces = mesh->faceCount();
   if (options.placement == Placement::Endpoints && options.refineEndpoints) recordInputForRefinement(*ctx);
   rankAllCollapses(*ctx);
