@@ -2,13 +2,21 @@
 // case, so that two builds can be compared line by line (a change that alters output must not make these
 // worse). A program, not a test.
 //
-//   build/native/bench/quality [--samples N] [--ratios R1,R2,...] [--memory-based] [--endpoints]
-//   [FILE.off|.obj]...
+//   build/native/bench/quality [--samples N] [--ratios R1,R2,...] [--jitter K] [--memory-based] [--endpoints]
+//                              [FILE.off|.obj]...
+//
+// Simplification is chaotic where many collapses cost (nearly) the same — symmetric tessellations, planar
+// CAD faces: a roundoff-level change reorders ties and moves a single run's rms by several per cent
+// either way. --jitter K runs each case K times with the input positions moved by up to 1e-6 of the
+// bounding box (seeds 1..K) and prints the mean rms and its spread (max/min − 1): two builds differ
+// where their means differ by more than the spread.
 //
 // Default inputs: the generated colour grid (101 × 101) and bumpy sphere with normals, and, when present,
 // tests/data or ../shared/data meshes: bunny00 (+ smooth normals), cow, fandisk, pirate (UVs + normals),
 // mesh_with_border. Ratios 0.25, 0.1, 0.02. Figures: geometric rms relative to the bounding-box diagonal,
 // then each attribute group's rms.
+#include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
@@ -39,11 +47,39 @@ IndexedMesh indexedOf(const bench::Mesh& mesh) {
   return out;
 }
 
+// The mesh with every position moved by up to 1e-6 of its largest extent, pseudo-randomly from the seed
+// and the position's own bits, so vertices that share a position (seams) still share it.
+bench::Mesh jittered(const bench::Mesh& mesh, uint64_t seed) {
+  bench::Mesh out = mesh;
+  float lo[3] = {INFINITY, INFINITY, INFINITY}, hi[3] = {-INFINITY, -INFINITY, -INFINITY};
+  for (size_t i = 0; i < mesh.positions.size(); ++i) {
+    lo[i % 3] = std::min(lo[i % 3], mesh.positions[i]);
+    hi[i % 3] = std::max(hi[i % 3], mesh.positions[i]);
+  }
+  const double extent = std::max({hi[0] - lo[0], hi[1] - lo[1], hi[2] - lo[2]});
+  for (size_t v = 0; 3 * v < mesh.positions.size(); ++v) {
+    uint64_t state = seed * 0x9E3779B97F4A7C15ull;
+    for (int k = 0; k < 3; ++k) {
+      uint32_t bits;
+      std::memcpy(&bits, &mesh.positions[3 * v + k], sizeof bits);
+      state = (state ^ bits) * 0xff51afd7ed558ccdull;
+      state ^= state >> 33;
+    }
+    for (int k = 0; k < 3; ++k) {
+      state = state * 6364136223846793005ull + 1442695040888963407ull;
+      const double unit = double(state >> 11) / double(1ull << 53) * 2.0 - 1.0;
+      out.positions[3 * v + k] = float(mesh.positions[3 * v + k] + unit * 1e-6 * extent);
+    }
+  }
+  return out;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
   size_t samples = 200000;
   std::vector<double> ratios = {0.25, 0.1, 0.02};
+  int jitter = 0;
   SimplifyOptions base;
   std::vector<bench::Mesh> meshes;
   std::vector<std::string> files;
@@ -55,7 +91,9 @@ int main(int argc, char** argv) {
       ratios.clear();
       for (char* token = std::strtok(argv[++i], ","); token; token = std::strtok(nullptr, ","))
         ratios.push_back(std::atof(token));
-    } else if (arg == "--memory-based")
+    } else if (arg == "--jitter" && i + 1 < argc)
+      jitter = std::max(0, std::atoi(argv[++i]));
+    else if (arg == "--memory-based")
       base.memoryless = false;
     else if (arg == "--endpoints")
       base.placement = Placement::Endpoints;
@@ -88,23 +126,45 @@ int main(int argc, char** argv) {
   }
   MeasureOptions measure;
   measure.samples = samples;
-  std::printf("| input | ratio | faces | geometric rms | attribute rms |\n|---|---|---|---|---|\n");
+  std::printf("| input | ratio | faces | geometric rms | attribute rms |%s\n|---|---|---|---|---|%s\n",
+              jitter ? " spread |" : "", jitter ? "---|" : "");
   for (const bench::Mesh& mesh : meshes) {
     const IndexedMesh original = indexedOf(mesh);
     for (double ratio : ratios) {
-      WedgeMesh wedges;
-      if (!buildWedgeMesh(bench::viewOf(mesh), {}, &wedges, nullptr).ok()) return 1;
-      SimplifyOptions options = base;
-      options.targetRatio = ratio;
-      const SimplifyResult result = simplify(&wedges, options);
-      IndexedMesh simplified;
-      toIndexedMesh(wedges, &simplified);
-      const MeasureResult m = measureDeviation(original, simplified, measure);
-      std::printf("| %s | %.2f | %zu | %.4e |", mesh.name.c_str(), ratio, result.finalFaces,
-                  m.relativeRmsDistance);
-      for (const AttributeDeviation& a : m.attributes)
-        std::printf(" %s %.4e", attributeKindName(a.kind), a.rms);
-      std::printf(" |\n");
+      std::vector<double> sum, low, high;
+      size_t faces = 0;
+      const int runs = std::max(1, jitter);
+      for (int run = 0; run < runs; ++run) {
+        const bench::Mesh input = jitter ? jittered(mesh, uint64_t(run + 1)) : mesh;
+        WedgeMesh wedges;
+        if (!buildWedgeMesh(bench::viewOf(input), {}, &wedges, nullptr).ok()) return 1;
+        SimplifyOptions options = base;
+        options.targetRatio = ratio;
+        faces = simplify(&wedges, options).finalFaces;
+        IndexedMesh simplified;
+        toIndexedMesh(wedges, &simplified);
+        const MeasureResult m = measureDeviation(original, simplified, measure);
+        std::vector<double> figures = {m.relativeRmsDistance};
+        for (const AttributeDeviation& a : m.attributes) figures.push_back(a.rms);
+        if (sum.empty()) sum.assign(figures.size(), 0.0), low = high = figures;
+        for (size_t k = 0; k < figures.size(); ++k) {
+          sum[k] += figures[k] / runs;
+          low[k] = std::min(low[k], figures[k]);
+          high[k] = std::max(high[k], figures[k]);
+        }
+      }
+      std::printf("| %s | %.3f | %zu | %.4e |", mesh.name.c_str(), ratio, faces, sum[0]);
+      const AttributeSchema& schema = mesh.schema;
+      for (size_t g = 0; g < schema.groups.size(); ++g)
+        std::printf(" %s %.4e", attributeKindName(schema.groups[g].kind), sum[g + 1]);
+      std::printf(" |");
+      if (jitter) {
+        double spread = 0.0;
+        for (size_t k = 0; k < sum.size(); ++k)
+          if (low[k] > 0.0) spread = std::max(spread, high[k] / low[k] - 1.0);
+        std::printf(" %.3f |", spread);
+      }
+      std::printf("\n");
     }
   }
   return 0;

@@ -2,6 +2,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "assert.h"
 #include "collapse_engine.h"
 #include "quadric_metric.h"
 
@@ -64,56 +65,69 @@ void computeFrameOf(const SimplifyContext& ctx, uint32_t f, float* frame) {
                    ctx.setup.rules.quadricWidth, frame);
 }
 
-// area·Q_f of face f (equations 1 and 3), in normalized coordinates, added to q. Sparse: from the face's
-// frame — the cached one when frames are cached — anchored at its first corner.
-void addFaceQuadricOf(const SimplifyContext& ctx, SparseMetric, uint32_t f, double* q) {
-  const AttributeRules& rules = ctx.setup.rules;
-  const float* frame = ctx.faceFrames.empty() ? nullptr : &ctx.faceFrames[size_t(f) * ctx.setup.frameSize];
-  if (!frame) {
-    computeFrameOf(ctx, f, ctx.work.faceFrame.data());
-    frame = ctx.work.faceFrame.data();
-  }
-  double* reference = ctx.work.cornerAttributes.data();
-  scaledAttributes(ctx, ctx.mesh->cornerWedge[3 * f], rules.quadricWidth, reference);
-  addFaceQuadric(q, rules.quadricWidth, FaceFrameView{frame, rules.quadricWidth},
-                 positionOf(ctx, ctx.mesh->cornerVertex(3 * f)), reference, Vec3::Zero(),
-                 rules.inCost.data());
-}
-
-// The dense GH98 form of the same, from the corners.
-void addFaceQuadricOf(const SimplifyContext& ctx, DenseMetric, uint32_t f, double* q) {
-  Vec3 p[3];
-  double* attributes = ctx.work.cornerAttributes.data();
-  const uint32_t m = ctx.setup.rules.m;
-  gatherCorners(ctx, f, p, attributes);
-  addDenseFaceQuadric(q, m, p[0], p[1], p[2], attributes, attributes + m, attributes + 2 * m, Vec3::Zero());
-}
-
+// Section 5: a sharp or boundary half-edge's edge quadric goes to the corners at both its ends — here,
+// the half-edges of corner c's face that start (c) and end (prev(c)) at `vertex`.
 template <class Metric>
-void refreshWedgeQuadricsOf(SimplifyContext& ctx, uint32_t vertex) {
+void addEdgeQuadricsAt(const SimplifyContext& ctx, uint32_t vertex, uint32_t c, double* q) {
+  const uint32_t next = ctx.mesh->cornerVertex(nextCorner(c)), prev = ctx.mesh->cornerVertex(prevCorner(c));
+  if (isSharpBetween(ctx, c, vertex, next))
+    Metric::addGeometric(ctx.setup, q, edgeQuadric(ctx, c, Vec3::Zero()));
+  if (isSharpBetween(ctx, prevCorner(c), prev, vertex))
+    Metric::addGeometric(ctx.setup, q, edgeQuadric(ctx, prevCorner(c), Vec3::Zero()));
+}
+
+// Zeroes the quadric of every wedge of `vertex`, each once.
+void zeroWedgeQuadrics(SimplifyContext& ctx, uint32_t vertex) {
   const uint32_t size = ctx.setup.quadricSize;
-  const std::vector<uint32_t>& cornerWedge = ctx.mesh->cornerWedge;
+  Workspace& work = ctx.work;
+  ++work.stamp;
   forEachCorner(ctx.conn, vertex, [&](uint32_t c) {
-    std::fill_n(&ctx.wedgeQuadrics[size_t(cornerWedge[c]) * size], size, 0.0);
+    const uint32_t w = ctx.mesh->cornerWedge[c];
+    if (work.wedgeStamp[w] == work.stamp) return;
+    work.wedgeStamp[w] = work.stamp;
+    std::fill_n(&ctx.wedgeQuadrics[size_t(w) * size], size, 0.0);
   });
-  const Vec3 origin = Vec3::Zero();
+}
+
+// Sparse: area·Q_f of each face around the vertex from its cached frame (equations 1 and 3), anchored at
+// the vertex itself — its position, and its corner's wedge's attributes, lie on the face's planes.
+void refreshWedgeQuadricsOf(SimplifyContext& ctx, SparseMetric, uint32_t vertex) {
+  const Setup& setup = ctx.setup;
+  const uint32_t size = setup.quadricSize, width = setup.rules.quadricWidth;
+  LODKIT_ASSERT(ctx.faceFrames.size() == ctx.mesh->faceCount() * size_t(setup.frameSize));
+  zeroWedgeQuadrics(ctx, vertex);
+  const Vec3 position = positionOf(ctx, vertex), origin = Vec3::Zero();
+  double* reference = ctx.work.cornerAttributes.data();
+  uint32_t referenceWedge = kNone;
   forEachCorner(ctx.conn, vertex, [&](uint32_t c) {
-    double* q = &ctx.wedgeQuadrics[size_t(cornerWedge[c]) * size];
-    addFaceQuadricOf(ctx, Metric{}, faceOf(c), q);
-    // Section 5: a sharp or boundary half-edge's edge quadric goes to the corners at both its ends —
-    // here, the half-edges of this face that start (c) and end (prev(c)) at this corner.
-    const uint32_t next = ctx.mesh->cornerVertex(nextCorner(c)), prev = ctx.mesh->cornerVertex(prevCorner(c));
-    for (uint32_t h : {c, prevCorner(c)}) {
-      if (!(h == c ? isSharpBetween(ctx, h, vertex, next) : isSharpBetween(ctx, h, prev, vertex))) continue;
-      Metric::addGeometric(ctx.setup, q, edgeQuadric(ctx, h, origin));
-    }
+    const uint32_t w = ctx.mesh->cornerWedge[c];
+    if (w != referenceWedge && width > 0) scaledAttributes(ctx, w, width, reference);
+    referenceWedge = w;
+    double* q = &ctx.wedgeQuadrics[size_t(w) * size];
+    const FaceFrameView frame{&ctx.faceFrames[size_t(faceOf(c)) * setup.frameSize], width};
+    addFaceQuadric(q, width, frame, position, reference, origin, setup.rules.inCost.data());
+    addEdgeQuadricsAt<SparseMetric>(ctx, vertex, c, q);
+  });
+}
+
+// Dense (GH98): from the face's corners.
+void refreshWedgeQuadricsOf(SimplifyContext& ctx, DenseMetric, uint32_t vertex) {
+  const uint32_t size = ctx.setup.quadricSize, m = ctx.setup.rules.m;
+  zeroWedgeQuadrics(ctx, vertex);
+  double* attributes = ctx.work.cornerAttributes.data();
+  forEachCorner(ctx.conn, vertex, [&](uint32_t c) {
+    double* q = &ctx.wedgeQuadrics[size_t(ctx.mesh->cornerWedge[c]) * size];
+    Vec3 p[3];
+    gatherCorners(ctx, faceOf(c), p, attributes);
+    addDenseFaceQuadric(q, m, p[0], p[1], p[2], attributes, attributes + m, attributes + 2 * m, Vec3::Zero());
+    addEdgeQuadricsAt<DenseMetric>(ctx, vertex, c, q);
   });
 }
 
 }  // namespace
 
 void refreshWedgeQuadrics(SimplifyContext& ctx, uint32_t vertex) {
-  withMetric(ctx.setup, [&](auto metric) { refreshWedgeQuadricsOf<decltype(metric)>(ctx, vertex); });
+  withMetric(ctx.setup, [&](auto metric) { refreshWedgeQuadricsOf(ctx, metric, vertex); });
 }
 
 void refreshFaceFrames(SimplifyContext& ctx, uint32_t vertex) {
