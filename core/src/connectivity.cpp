@@ -2,38 +2,35 @@
 
 #include <algorithm>
 
+#include "radix_sort.h"
+
 namespace lodkit::detail {
 namespace {
-
-struct HalfEdgeKey {
-  uint32_t low, high, corner;
-};
 
 // Twins by sorting half-edges on their unordered vertex pair: a pair seen once is a boundary; twice with
 // opposite directions, twins; anything else is non-manifold.
 void linkTwins(const WedgeMesh& mesh, Connectivity* conn) {
   const uint32_t corners = uint32_t(mesh.cornerWedge.size());
-  std::vector<HalfEdgeKey> keys(corners);
+  std::vector<uint32_t> low(corners), high(corners), order(corners);
   for (uint32_t c = 0; c < corners; ++c) {
     const uint32_t a = mesh.cornerVertex(c), b = mesh.cornerVertex(nextCorner(c));
-    keys[c] = {std::min(a, b), std::max(a, b), c};
+    low[c] = std::min(a, b);
+    high[c] = std::max(a, b);
+    order[c] = c;
   }
-  std::sort(keys.begin(), keys.end(), [](const HalfEdgeKey& x, const HalfEdgeKey& y) {
-    if (x.low != y.low) return x.low < y.low;
-    if (x.high != y.high) return x.high < y.high;
-    return x.corner < y.corner;
-  });
+  radixSort(order, 2, [&](uint32_t c, uint32_t k) { return k == 0 ? low[c] : high[c]; });
   conn->opposite.assign(corners, kBoundary);
-  for (size_t i = 0; i < keys.size();) {
+  auto samePair = [&](uint32_t x, uint32_t y) { return low[x] == low[y] && high[x] == high[y]; };
+  for (size_t i = 0; i < order.size();) {
     size_t j = i + 1;
-    while (j < keys.size() && keys[j].low == keys[i].low && keys[j].high == keys[i].high) ++j;
+    while (j < order.size() && samePair(order[j], order[i])) ++j;
     if (j - i == 2) {
-      const uint32_t c0 = keys[i].corner, c1 = keys[i + 1].corner;
+      const uint32_t c0 = order[i], c1 = order[i + 1];
       const bool opposed = mesh.cornerVertex(c0) == mesh.cornerVertex(nextCorner(c1));
       conn->opposite[c0] = opposed ? c1 : kNonManifold;
       conn->opposite[c1] = opposed ? c0 : kNonManifold;
     } else if (j - i > 2) {
-      for (size_t k = i; k < j; ++k) conn->opposite[keys[k].corner] = kNonManifold;
+      for (size_t k = i; k < j; ++k) conn->opposite[order[k]] = kNonManifold;
     }
     i = j;
   }
@@ -76,8 +73,10 @@ void buildConnectivity(const WedgeMesh& mesh, bool lockBorders, Connectivity* co
   std::vector<uint32_t> ringSize(vertices, 0);
   for (uint32_t c = 0; c < corners; ++c) {
     const uint32_t v = mesh.cornerVertex(c);
-    if (conn->firstCorner[v] == kNone) conn->firstCorner[v] = c;
-    else conn->nextAroundVertex[lastCorner[v]] = c;
+    if (conn->firstCorner[v] == kNone)
+      conn->firstCorner[v] = c;
+    else
+      conn->nextAroundVertex[lastCorner[v]] = c;
     lastCorner[v] = c;
     ++ringSize[v];
   }
@@ -97,7 +96,8 @@ void buildConnectivity(const WedgeMesh& mesh, bool lockBorders, Connectivity* co
   }
   for (size_t v = 0; v < vertices; ++v) {
     uint8_t& flags = conn->vertexFlags[v];
-    if (conn->firstCorner[v] == kNone) flags |= kVertexDead;
+    if (conn->firstCorner[v] == kNone)
+      flags |= kVertexDead;
     else if (!(flags & kVertexComplex) && !isSingleFan(*conn, conn->firstCorner[v], ringSize[v]))
       flags |= kVertexComplex;
     if (mesh.vertexLocked[v] || (lockBorders && (flags & kVertexBoundary))) flags |= kVertexLocked;
@@ -121,8 +121,10 @@ void refreshVertexFlags(const WedgeMesh& mesh, Connectivity& conn, uint32_t vert
     c = conn.nextAroundVertex[c];
   } while (c != first);
   flags = uint8_t(flags & ~(kVertexBoundary | kVertexSmooth));
-  if (boundary) flags |= kVertexBoundary;
-  else if (oneWedge && !(flags & kVertexComplex)) flags |= kVertexSmooth;
+  if (boundary)
+    flags |= kVertexBoundary;
+  else if (oneWedge && !(flags & kVertexComplex))
+    flags |= kVertexSmooth;
 }
 
 void purgeRing(Connectivity& conn, uint32_t vertex) {
@@ -130,8 +132,10 @@ void purgeRing(Connectivity& conn, uint32_t vertex) {
   if (first == kNone) return;
   uint32_t prev = first;
   for (uint32_t c = conn.nextAroundVertex[first]; c != first; c = conn.nextAroundVertex[c]) {
-    if (conn.faceAlive[faceOf(c)]) prev = c;
-    else conn.nextAroundVertex[prev] = conn.nextAroundVertex[c];
+    if (conn.faceAlive[faceOf(c)])
+      prev = c;
+    else
+      conn.nextAroundVertex[prev] = conn.nextAroundVertex[c];
   }
   if (conn.faceAlive[faceOf(first)]) return;
   if (prev == first) {

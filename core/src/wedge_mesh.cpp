@@ -1,15 +1,18 @@
 // Building the wedge mesh from an indexed triangle list, and converting back.
 //
 // Stages: validate → weld positions into vertices → merge identical corners into wedges → drop
-// degenerate faces → number vertices and wedges by first use. Every grouping step sorts keys rather than
-// hashing them, so the numbering never depends on addresses or hash seeds (determinism, issue 2 item 8).
+// degenerate faces → number vertices and wedges by first use. Every grouping step sorts keys (radix sort,
+// linear whatever the input) rather than hashing them, so the numbering never depends on addresses or
+// hash seeds (determinism, issue 2 item 8) and no crafted input makes it quadratic.
+#include "lodkit/wedge_mesh.h"
+
 #include <algorithm>
 #include <cmath>
 #include <cstring>
 #include <numeric>
 #include <string>
 
-#include "lodkit/wedge_mesh.h"
+#include "radix_sort.h"
 
 namespace lodkit {
 namespace {
@@ -29,20 +32,20 @@ Status validate(const IndexedMeshView& in) {
   for (size_t g = 0; g < in.schema.groups.size(); ++g) {
     const uint32_t width = in.schema.groups[g].width;
     if (width == 0 || width > 16)
-      return Status::failure(StatusCode::InvalidArgument, "schema.groups[" + std::to_string(g) +
-                                                              "].width = " + std::to_string(width) +
-                                                              " (must be 1..16)");
+      return Status::failure(
+          StatusCode::InvalidArgument,
+          "schema.groups[" + std::to_string(g) + "].width = " + std::to_string(width) + " (must be 1..16)");
   }
   if (in.indexCount % 3 != 0)
-    return Status::failure(StatusCode::SizeMismatch, "indexCount = " + std::to_string(in.indexCount) +
-                                                         " is not a multiple of 3");
+    return Status::failure(StatusCode::SizeMismatch,
+                           "indexCount = " + std::to_string(in.indexCount) + " is not a multiple of 3");
   if (in.vertexCount > 0 && !in.positions)
     return Status::failure(StatusCode::InvalidArgument, "positions is null but vertexCount > 0");
   if (in.indexCount > 0 && !in.indices)
     return Status::failure(StatusCode::InvalidArgument, "indices is null but indexCount > 0");
   if (m > 0 && in.vertexCount > 0 && !in.attributes)
-    return Status::failure(StatusCode::InvalidArgument,
-                           "attributes is null but the schema has " + std::to_string(m) + " floats per vertex");
+    return Status::failure(StatusCode::InvalidArgument, "attributes is null but the schema has " +
+                                                            std::to_string(m) + " floats per vertex");
   if (in.vertexCount >= kUnused)
     return Status::failure(StatusCode::InvalidArgument, "more than 2^32 - 2 vertices");
   for (size_t i = 0; i < in.indexCount; ++i) {
@@ -53,13 +56,14 @@ Status validate(const IndexedMeshView& in) {
   }
   for (size_t i = 0; i < in.vertexCount * 3; ++i) {
     if (!std::isfinite(in.positions[i]))
-      return Status::failure(StatusCode::NonFinite, "positions[" + std::to_string(i / 3) + "]." +
-                                                        "xyz"[i % 3] + " is not finite");
+      return Status::failure(StatusCode::NonFinite,
+                             "positions[" + std::to_string(i / 3) + "]." + "xyz"[i % 3] + " is not finite");
   }
   for (size_t i = 0; i < in.vertexCount * m; ++i) {
     if (!std::isfinite(in.attributes[i]))
       return Status::failure(StatusCode::NonFinite, "attributes of vertex " + std::to_string(i / m) +
-                                                        ", float " + std::to_string(i % m) + " is not finite");
+                                                        ", float " + std::to_string(i % m) +
+                                                        " is not finite");
   }
   return Status::success();
 }
@@ -71,12 +75,8 @@ std::vector<uint32_t> weldPositions(const IndexedMeshView& in, double epsilon) {
   std::iota(order.begin(), order.end(), 0u);
   std::vector<uint32_t> representative(n);
   if (epsilon <= 0.0) {
-    auto key = [&](uint32_t v, int axis) { return canonicalBits(in.positions[3 * v + axis]); };
-    std::sort(order.begin(), order.end(), [&](uint32_t a, uint32_t b) {
-      for (int axis = 0; axis < 3; ++axis)
-        if (key(a, axis) != key(b, axis)) return key(a, axis) < key(b, axis);
-      return a < b;
-    });
+    auto key = [&](uint32_t v, uint32_t axis) { return canonicalBits(in.positions[3 * size_t(v) + axis]); };
+    detail::radixSort(order, 3, key);
     for (size_t i = 0; i < n;) {
       size_t j = i + 1;
       while (j < n && key(order[i], 0) == key(order[j], 0) && key(order[i], 1) == key(order[j], 1) &&
@@ -114,7 +114,8 @@ std::vector<uint32_t> weldPositions(const IndexedMeshView& in, double epsilon) {
         for (int64_t dz = -1; dz <= 1; ++dz) {
           CellEntry probe{cx + dx, cy + dy, cz + dz, 0};
           for (auto it = std::lower_bound(cells.begin(), cells.end(), probe, less);
-               it != cells.end() && it->x == probe.x && it->y == probe.y && it->z == probe.z && it->vertex < v;
+               it != cells.end() && it->x == probe.x && it->y == probe.y && it->z == probe.z &&
+               it->vertex < v;
                ++it) {
             const uint32_t u = it->vertex;
             if (representative[u] != u) continue;
@@ -146,9 +147,8 @@ std::vector<uint32_t> classifyAttributes(const IndexedMeshView& in, const std::v
     }
     return 0;
   };
-  std::sort(order.begin(), order.end(), [&](uint32_t a, uint32_t b) {
-    const int c = compare(a, b);
-    return c != 0 ? c < 0 : a < b;
+  detail::radixSort(order, 1 + m, [&](uint32_t v, uint32_t k) {
+    return k == 0 ? welded[v] : canonicalBits(in.attributes[size_t(v) * m + k - 1]);
   });
   std::vector<uint32_t> cls(n);
   for (size_t i = 0; i < n;) {
@@ -174,7 +174,8 @@ bool hasZeroArea(const float* positions, uint32_t a, uint32_t b, uint32_t c) {
 
 }  // namespace
 
-Status buildWedgeMesh(const IndexedMeshView& in, const WeldOptions& weld, WedgeMesh* mesh, BuildReport* report) {
+Status buildWedgeMesh(const IndexedMeshView& in, const WeldOptions& weld, WedgeMesh* mesh,
+                      BuildReport* report) {
   if (!mesh) return Status::failure(StatusCode::InvalidArgument, "mesh (the output) is null");
   *mesh = WedgeMesh{};
   Status status = validate(in);
@@ -198,40 +199,39 @@ Status buildWedgeMesh(const IndexedMeshView& in, const WeldOptions& weld, WedgeM
 
   // A wedge is a distinct (attribute class, material) pair among the kept corners. Sort the pairs, then
   // number wedges and vertices by first use so the layout follows the face order.
-  struct CornerKey {
-    uint32_t attributeClass, material, corner;
-  };
-  std::vector<CornerKey> keys;
-  keys.reserve(keptFaces.size() * 3);
+  const size_t corners = keptFaces.size() * 3;
+  std::vector<uint32_t> cornerClass(corners), cornerMaterial(corners), cornerInput(corners), order(corners);
   for (size_t i = 0; i < keptFaces.size(); ++i) {
     const uint32_t f = keptFaces[i];
-    const uint32_t material = in.faceMaterials ? in.faceMaterials[f] : 0u;
-    for (uint32_t k = 0; k < 3; ++k)
-      keys.push_back({attributeClass[in.indices[3 * f + k]], material, uint32_t(3 * i + k)});
+    for (uint32_t k = 0; k < 3; ++k) {
+      cornerInput[3 * i + k] = in.indices[3 * size_t(f) + k];
+      cornerClass[3 * i + k] = attributeClass[cornerInput[3 * i + k]];
+      cornerMaterial[3 * i + k] = in.faceMaterials ? in.faceMaterials[f] : 0u;
+    }
   }
-  std::sort(keys.begin(), keys.end(), [](const CornerKey& a, const CornerKey& b) {
-    if (a.attributeClass != b.attributeClass) return a.attributeClass < b.attributeClass;
-    if (a.material != b.material) return a.material < b.material;
-    return a.corner < b.corner;
-  });
-  std::vector<uint32_t> cornerGroup(keys.size());
-  std::vector<uint32_t> groupClass, groupSource;  // source: the lowest input vertex used by the group's corners
-  for (size_t i = 0; i < keys.size(); ++i) {
-    const uint32_t inputVertex = in.indices[3 * size_t(keptFaces[keys[i].corner / 3]) + keys[i].corner % 3];
-    if (i == 0 || keys[i].attributeClass != keys[i - 1].attributeClass || keys[i].material != keys[i - 1].material) {
-      groupClass.push_back(keys[i].attributeClass);
+  std::iota(order.begin(), order.end(), 0u);
+  detail::radixSort(order, 2,
+                    [&](uint32_t c, uint32_t k) { return k == 0 ? cornerClass[c] : cornerMaterial[c]; });
+  std::vector<uint32_t> cornerGroup(corners);
+  std::vector<uint32_t> groupClass,
+      groupSource;  // source: the lowest input vertex used by the group's corners
+  for (size_t i = 0; i < corners; ++i) {
+    const uint32_t c = order[i], inputVertex = cornerInput[c];
+    if (i == 0 || cornerClass[c] != cornerClass[order[i - 1]] ||
+        cornerMaterial[c] != cornerMaterial[order[i - 1]]) {
+      groupClass.push_back(cornerClass[c]);
       groupSource.push_back(inputVertex);
     }
     groupSource.back() = std::min(groupSource.back(), inputVertex);
-    cornerGroup[keys[i].corner] = uint32_t(groupClass.size() - 1);
+    cornerGroup[c] = uint32_t(groupClass.size() - 1);
   }
 
   std::vector<uint32_t> groupWedge(groupClass.size(), kUnused);
   std::vector<uint32_t> vertexId(in.vertexCount, kUnused);
   mesh->schema = in.schema;
-  mesh->cornerWedge.resize(keys.size());
+  mesh->cornerWedge.resize(corners);
   mesh->faceMaterial.resize(keptFaces.size());
-  for (size_t corner = 0; corner < keys.size(); ++corner) {
+  for (size_t corner = 0; corner < corners; ++corner) {
     const uint32_t group = cornerGroup[corner];
     if (groupWedge[group] == kUnused) {
       const uint32_t source = groupSource[group];
