@@ -105,7 +105,6 @@ struct Workspace {
   std::vector<uint8_t> wedgeSurvives;    // per local wedge, while grouping
   std::vector<uint8_t> groupHasKept;     // per group: has a wedge of the kept endpoint
   std::vector<uint32_t> parent;          // union-find over local wedges
-  std::vector<double> translated;        // one quadric
   std::vector<float> faceFrame;          // one face frame (sparse metrics, uncached)
   std::vector<double> cornerAttributes;  // 3 × m, scaled
   std::vector<uint32_t> neighbours;

@@ -130,18 +130,21 @@ void unifyWedges(const SimplifyContext& ctx, Evaluation& e) {
 template <class Metric>
 void assembleGroupQuadrics(const SimplifyContext& ctx, Evaluation& e) {
   const uint32_t size = ctx.setup.quadricSize;
-  Workspace& work = ctx.work;
-  e.groupQuadrics.assign(size_t(e.groupCount) * size, 0.0);
+  e.groupQuadrics.resize(size_t(e.groupCount) * size);
+  std::vector<uint8_t>& started = ctx.work.groupHasKept;  // per group: its first member was copied
+  started.assign(e.groupCount, 0);
   for (size_t i = 0; i < e.wedges.size(); ++i) {
     const double* stored = &ctx.wedgeQuadrics[size_t(e.wedges[i]) * size];
-    double* group = &e.groupQuadrics[size_t(e.wedgeGroup[i]) * size];
-    for (uint32_t k = 0; k < size; ++k) group[k] += stored[k];
-  }
-  for (uint32_t g = 0; g < e.groupCount; ++g) {
+    const uint32_t g = e.wedgeGroup[i];
     double* group = &e.groupQuadrics[size_t(g) * size];
-    Metric::translate(ctx.setup, group, e.origin, work.translated.data());
-    std::copy(work.translated.begin(), work.translated.begin() + size, group);
+    if (!started[g])
+      std::copy_n(stored, size, group);
+    else
+      for (uint32_t k = 0; k < size; ++k) group[k] += stored[k];
+    started[g] = 1;
   }
+  for (uint32_t g = 0; g < e.groupCount; ++g)
+    Metric::translate(ctx.setup, &e.groupQuadrics[size_t(g) * size], e.origin);
 }
 
 // Colours and weights are clamped to their bounds, normals and tangents renormalized (end of section 4);
@@ -177,7 +180,7 @@ double placeAttributesAndCost(const SimplifyContext& ctx, Evaluation& e, const V
                               const GeometricQuadric& vanished) {
   const Setup& setup = ctx.setup;
   const uint32_t m = setup.rules.m, size = setup.quadricSize;
-  e.groupAttributes.assign(size_t(e.groupCount) * m, 0.0);
+  e.groupAttributes.resize(size_t(e.groupCount) * m);  // every surviving group's is written below
   if (kept != kNone) {
     std::vector<uint8_t>& hasKept = ctx.work.groupHasKept;
     hasKept.assign(e.groupCount, 0);

@@ -27,8 +27,12 @@ MatD unpackA(const double* q, uint32_t d) {
   return a;
 }
 
-inline double* bOf(double* q, uint32_t d) { return q + d * (d + 1) / 2; }
-inline const double* bOf(const double* q, uint32_t d) { return q + d * (d + 1) / 2; }
+inline double* bOf(double* q, uint32_t d) {
+  return q + d * (d + 1) / 2;
+}
+inline const double* bOf(const double* q, uint32_t d) {
+  return q + d * (d + 1) / 2;
+}
 
 // The attribute block S with a relative floor on its diagonal: S is positive semidefinite and singular
 // only for a face with collinear positions (dropped at build time), so the floor only guards roundoff.
@@ -41,8 +45,8 @@ Eigen::LDLT<MatS> factorS(const MatD& a, uint32_t m) {
 
 }  // namespace
 
-void addDenseFaceQuadric(double* q, uint32_t m, const Vec3& p1, const Vec3& p2, const Vec3& p3, const double* s1,
-                         const double* s2, const double* s3, const Vec3& origin) {
+void addDenseFaceQuadric(double* q, uint32_t m, const Vec3& p1, const Vec3& p2, const Vec3& p3,
+                         const double* s1, const double* s2, const double* s3, const Vec3& origin) {
   const uint32_t d = 3 + m;
   VecD q1(d), q2(d), q3(d);
   for (int k = 0; k < 3; ++k) {
@@ -89,21 +93,19 @@ void addDenseQuadric(double* q, const double* other, uint32_t m) {
   for (uint32_t i = 0; i < size; ++i) q[i] += other[i];
 }
 
-void translateDenseQuadric(const double* q, uint32_t m, const Vec3& origin, double* out) {
+void translateDenseQuadricInPlace(double* q, uint32_t m, const Vec3& origin) {
   const uint32_t d = 3 + m;
-  const uint32_t size = denseQuadricSize(m);
-  for (uint32_t i = 0; i < size; ++i) out[i] = q[i];
-  const double* b = bOf(q, d);
-  double* bOut = bOf(out, d);
-  // v = o' + x with o' = (origin, 0): b' = A o' + b, c' = o'ᵀA o' + 2 bᵀo' + c.
+  double* b = bOf(q, d);
+  // v = o' + x with o' = (origin, 0): b' = A o' + b, c' = o'ᵀA o' + 2 bᵀo' + c (c from the old b first).
+  double ao[kMaxD];
   double quadratic = 0.0;
   for (uint32_t r = 0; r < d; ++r) {
-    double ao = 0.0;
-    for (int k = 0; k < 3; ++k) ao += entry(q, d, r, k) * origin[k];
-    bOut[r] = ao + b[r];
-    if (r < 3) quadratic += origin[r] * ao;
+    ao[r] = 0.0;
+    for (int k = 0; k < 3; ++k) ao[r] += entry(q, d, r, k) * origin[k];
+    if (r < 3) quadratic += origin[r] * ao[r];
   }
-  bOut[d] = quadratic + 2.0 * (b[0] * origin[0] + b[1] * origin[1] + b[2] * origin[2]) + b[d];
+  b[d] = quadratic + 2.0 * (b[0] * origin[0] + b[1] * origin[1] + b[2] * origin[2]) + b[d];
+  for (uint32_t r = 0; r < d; ++r) b[r] = ao[r] + b[r];
 }
 
 void reduceDenseQuadric(const double* q, uint32_t m, GeometricQuadric* reduced) {

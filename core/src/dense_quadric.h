@@ -30,8 +30,8 @@ void addDenseGeometric(double* q, uint32_t m, const GeometricQuadric& g);
 
 void addDenseQuadric(double* q, const double* other, uint32_t m);
 
-// Re-expresses q about a new origin in the position coordinates (attributes unchanged).
-void translateDenseQuadric(const double* q, uint32_t m, const Vec3& origin, double* out);
+// Re-expresses q, in place, about a new origin in the position coordinates (attributes unchanged).
+void translateDenseQuadricInPlace(double* q, uint32_t m, const Vec3& origin);
 
 // Eliminates the attribute block S: adds P − R S⁻¹Rᵀ, b_p − R S⁻¹ b_s, c − b_sᵀS⁻¹b_s to `reduced`.
 void reduceDenseQuadric(const double* q, uint32_t m, GeometricQuadric* reduced);

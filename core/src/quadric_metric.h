@@ -17,8 +17,9 @@ namespace lodkit::detail {
 struct SparseMetric {
   // Attribute floats a quadric carries (and solveAttributes writes).
   static uint32_t width(const Setup& s) { return s.rules.quadricWidth; }
-  static void translate(const Setup& s, const double* q, const Vec3& origin, double* out) {
-    translateQuadric(q, s.rules.quadricWidth, origin, out);
+  // Re-expresses q, in place, about a new origin.
+  static void translate(const Setup& s, double* q, const Vec3& origin) {
+    translateQuadricInPlace(q, s.rules.quadricWidth, origin);
   }
   static void reduce(const Setup& s, const double* q, GeometricQuadric* reduced) {
     reduceQuadric(q, s.rules.quadricWidth, s.rules.inCost.data(), reduced);
@@ -37,8 +38,8 @@ struct SparseMetric {
 
 struct DenseMetric {
   static uint32_t width(const Setup& s) { return s.rules.m; }
-  static void translate(const Setup& s, const double* q, const Vec3& origin, double* out) {
-    translateDenseQuadric(q, s.rules.m, origin, out);
+  static void translate(const Setup& s, double* q, const Vec3& origin) {
+    translateDenseQuadricInPlace(q, s.rules.m, origin);
   }
   static void reduce(const Setup& s, const double* q, GeometricQuadric* reduced) {
     reduceDenseQuadric(q, s.rules.m, reduced);

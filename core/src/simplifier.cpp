@@ -155,7 +155,6 @@ void allocateWorkspace(SimplifyContext& ctx) {
   s.wedgeStamp.assign(mesh.wedgeCount(), 0);
   s.wedgeLocal.assign(mesh.wedgeCount(), 0);
   s.vertexStamp.assign(mesh.vertexCount(), 0);
-  s.translated.assign(ctx.setup.quadricSize, 0.0);
   s.cornerAttributes.assign(3 * size_t(ctx.setup.rules.m) + 3, 0.0);
   for (auto* v : {&s.parent, &s.neighbours, &s.groupRepresentative, &s.edgesToRank}) v->reserve(64);
 }
