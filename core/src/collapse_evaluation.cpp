@@ -55,10 +55,7 @@ void gatherWedges(const SimplifyContext& ctx, Evaluation& e) {
         survives = faceOf(c) != e.f1 && faceOf(c) != e.f2;
         if (k > 0 && c == first) break;
       }
-      const uint32_t w = ctx.mesh->cornerWedge[first];
-      work.wedgeStamp[w] = work.stamp;
-      work.wedgeLocal[w] = uint32_t(e.wedges.size());
-      e.wedges.push_back(w);
+      e.wedges.push_back(ctx.mesh->cornerWedge[first]);  // unifyWedges needs no local index for these
       e.wedgeAtV1.push_back(vertex == e.v1);
       work.wedgeSurvives.push_back(survives);
       continue;
@@ -88,9 +85,11 @@ void unifyWedges(const SimplifyContext& ctx, Evaluation& e) {
   if (ctx.conn.vertexFlags[e.v1] & ctx.conn.vertexFlags[e.v2] & kVertexSmooth) {
     // Two smooth vertices: f1's corners at v1 and v2 are their only wedges, and so are the corners across
     // (interior, manifold: both outer neighbours exist), so the one pair unifies everything.
-    e.wedgeGroup.assign(count, 0);
+    e.wedgeGroup.resize(2);
+    e.wedgeGroup[0] = e.wedgeGroup[1] = 0;
     e.groupCount = 1;
-    e.groupSurvives.assign(1, work.wedgeSurvives[0] | work.wedgeSurvives[1]);
+    e.groupSurvives.resize(1);
+    e.groupSurvives[0] = work.wedgeSurvives[0] | work.wedgeSurvives[1];
     return;
   }
   work.parent.resize(count);
@@ -131,6 +130,14 @@ template <class Metric>
 void assembleGroupQuadrics(const SimplifyContext& ctx, Evaluation& e) {
   const uint32_t size = ctx.setup.quadricSize;
   e.groupQuadrics.resize(size_t(e.groupCount) * size);
+  if (e.groupCount == 1 && e.wedges.size() == 2) {  // a smooth pair
+    const double* a = &ctx.wedgeQuadrics[size_t(e.wedges[0]) * size];
+    const double* b = &ctx.wedgeQuadrics[size_t(e.wedges[1]) * size];
+    double* group = e.groupQuadrics.data();
+    for (uint32_t k = 0; k < size; ++k) group[k] = a[k] + b[k];
+    Metric::translate(ctx.setup, group, e.origin);
+    return;
+  }
   std::vector<uint8_t>& started = ctx.work.groupHasKept;  // per group: its first member was copied
   started.assign(e.groupCount, 0);
   for (size_t i = 0; i < e.wedges.size(); ++i) {

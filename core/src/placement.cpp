@@ -6,22 +6,25 @@
 namespace lodkit::detail {
 
 bool invertWellConditioned(const Mat3& a, Mat3* inverse) {
-  // Adjugate over determinant; Â is symmetric positive semidefinite, so det ≤ 0 means singular.
-  const double c00 = a(1, 1) * a(2, 2) - a(1, 2) * a(2, 1), c01 = a(1, 2) * a(2, 0) - a(1, 0) * a(2, 2),
-               c02 = a(1, 0) * a(2, 1) - a(1, 1) * a(2, 0);
+  // Â is symmetric (every quadric stores one triangle), so is its adjugate: six cofactors. Positive
+  // semidefinite, so det ≤ 0 means singular.
+  const double c00 = a(1, 1) * a(2, 2) - a(1, 2) * a(1, 2), c01 = a(1, 2) * a(0, 2) - a(0, 1) * a(2, 2),
+               c02 = a(0, 1) * a(1, 2) - a(1, 1) * a(0, 2), c11 = a(0, 0) * a(2, 2) - a(0, 2) * a(0, 2),
+               c12 = a(0, 2) * a(0, 1) - a(0, 0) * a(1, 2), c22 = a(0, 0) * a(1, 1) - a(0, 1) * a(0, 1);
   const double det = a(0, 0) * c00 + a(0, 1) * c01 + a(0, 2) * c02;
   if (!(det > 0.0) || !std::isfinite(det)) return false;
-  Mat3 adjugate;
-  adjugate << c00, a(0, 2) * a(2, 1) - a(0, 1) * a(2, 2), a(0, 1) * a(1, 2) - a(0, 2) * a(1, 1),
-      c01, a(0, 0) * a(2, 2) - a(0, 2) * a(2, 0), a(0, 2) * a(1, 0) - a(0, 0) * a(1, 2),
-      c02, a(0, 1) * a(2, 0) - a(0, 0) * a(2, 1), a(0, 0) * a(1, 1) - a(0, 1) * a(1, 0);
-  *inverse = adjugate / det;
-  const double condition = a.norm() * inverse->norm();
-  return condition <= kMaxConditionNumber;
+  const double i00 = c00 / det, i01 = c01 / det, i02 = c02 / det, i11 = c11 / det, i12 = c12 / det,
+               i22 = c22 / det;
+  *inverse << i00, i01, i02, i01, i11, i12, i02, i12, i22;
+  // ‖Â‖_F²·‖Â⁻¹‖_F² ≤ kMaxConditionNumber², without the square roots.
+  const double normA = a(0, 0) * a(0, 0) + a(1, 1) * a(1, 1) + a(2, 2) * a(2, 2) +
+                       2.0 * (a(0, 1) * a(0, 1) + a(0, 2) * a(0, 2) + a(1, 2) * a(1, 2));
+  const double normInverse = i00 * i00 + i11 * i11 + i22 * i22 + 2.0 * (i01 * i01 + i02 * i02 + i12 * i12);
+  return normA * normInverse <= kMaxConditionNumber * kMaxConditionNumber;
 }
 
-Vec3 placePosition(const GeometricQuadric& reduced, const VolumeConstraint& volume, const BorderConstraint& border,
-                   PlacementPath* path) {
+Vec3 placePosition(const GeometricQuadric& reduced, const VolumeConstraint& volume,
+                   const BorderConstraint& border, PlacementPath* path) {
   if (border.kind == BorderConstraint::Kind::Corner) {
     *path = PlacementPath::BorderCorner;
     return border.point;

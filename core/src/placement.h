@@ -43,11 +43,11 @@ struct BorderConstraint {
 // replaces the chain: the corner itself, or the quadric's minimum along the line (1-D, so the volume
 // constraint, a second condition, is given up there), or — when the quadric is flat along the line —
 // the point of the line nearest the edge midpoint.
-Vec3 placePosition(const GeometricQuadric& reduced, const VolumeConstraint& volume, const BorderConstraint& border,
-                   PlacementPath* path);
+Vec3 placePosition(const GeometricQuadric& reduced, const VolumeConstraint& volume,
+                   const BorderConstraint& border, PlacementPath* path);
 
-// Inverts a symmetric 3×3 matrix when it is well-conditioned (Frobenius condition number at most
-// kMaxConditionNumber, determinant > 0); returns false otherwise.
+// Inverts a symmetric 3×3 matrix (only its upper triangle is read) when it is well-conditioned (Frobenius
+// condition number at most kMaxConditionNumber, determinant > 0); returns false otherwise.
 bool invertWellConditioned(const Mat3& a, Mat3* inverse);
 
 }  // namespace lodkit::detail
