@@ -70,6 +70,8 @@ void computeFrameOf(const SimplifyContext& ctx, uint32_t f, float* frame) {
 template <class Metric>
 void addEdgeQuadricsAt(const SimplifyContext& ctx, uint32_t vertex, uint32_t c, double* q) {
   const uint32_t next = ctx.mesh->cornerVertex(nextCorner(c)), prev = ctx.mesh->cornerVertex(prevCorner(c));
+  const uint8_t* flags = ctx.conn.vertexFlags.data();
+  if (flags[vertex] & flags[next] & flags[prev] & kVertexSmooth) return;  // no sharp edge between smooth ends
   if (isSharpBetween(ctx, c, vertex, next))
     Metric::addGeometric(ctx.setup, q, edgeQuadric(ctx, c, Vec3::Zero()));
   if (isSharpBetween(ctx, prevCorner(c), prev, vertex))
@@ -79,6 +81,10 @@ void addEdgeQuadricsAt(const SimplifyContext& ctx, uint32_t vertex, uint32_t c, 
 // Zeroes the quadric of every wedge of `vertex`, each once.
 void zeroWedgeQuadrics(SimplifyContext& ctx, uint32_t vertex) {
   const uint32_t size = ctx.setup.quadricSize;
+  if (ctx.conn.vertexFlags[vertex] & kVertexSmooth) {  // one wedge
+    std::fill_n(&ctx.wedgeQuadrics[size_t(ctx.mesh->cornerWedge[ctx.conn.firstCorner[vertex]]) * size], size, 0.0);
+    return;
+  }
   Workspace& work = ctx.work;
   ++work.stamp;
   forEachCorner(ctx.conn, vertex, [&](uint32_t c) {
