@@ -6,7 +6,8 @@
 //
 // runLodkit is what a caller of the core pays: buildWedgeMesh + simplify + toIndexedMesh. --normals
 // replaces the mesh's attributes by smooth vertex normals; --grid N is simplify_bench's colour grid of
-// N × N vertices. Prints the faces reached and the counters the figures are divided by.
+// N × N vertices; --threads N is SimplifyOptions::threads (default 1: instruction counts are per core).
+// Prints the faces reached and the counters the figures are divided by.
 #include <meshoptimizer.h>
 
 #include <cstdio>
@@ -25,12 +26,14 @@ struct Outcome {
   size_t faces = 0, collapses = 0, evaluations = 0;
 };
 
-__attribute__((noinline)) Outcome runLodkit(const bench::Mesh& mesh, double ratio, bool memoryless) {
+__attribute__((noinline)) Outcome runLodkit(const bench::Mesh& mesh, double ratio, bool memoryless,
+                                            unsigned threads) {
   WedgeMesh wedges;
   if (!buildWedgeMesh(bench::viewOf(mesh), {}, &wedges, nullptr).ok()) std::abort();
   SimplifyOptions options;
   options.targetRatio = ratio;
   options.memoryless = memoryless;
+  options.threads = threads;
   const SimplifyResult result = simplify(&wedges, options);
   IndexedMesh out;
   toIndexedMesh(wedges, &out);
@@ -52,6 +55,7 @@ int main(int argc, char** argv) {
   double ratio = 0.1;
   bool normals = false, memoryless = true, meshopt = false;
   int grid = 0;
+  unsigned threads = 1;
   std::string path;
   for (int i = 1; i < argc; ++i) {
     const std::string arg = argv[i];
@@ -61,6 +65,8 @@ int main(int argc, char** argv) {
       grid = std::atoi(argv[++i]);
     else if (arg == "--normals")
       normals = true;
+    else if (arg == "--threads" && i + 1 < argc)
+      threads = unsigned(std::atoi(argv[++i]));
     else if (arg == "--memory-based")
       memoryless = false;
     else if (arg == "--meshopt")
@@ -80,7 +86,7 @@ int main(int argc, char** argv) {
     return 1;
   }
   if (normals) bench::addSmoothNormals(&mesh);
-  const Outcome outcome = meshopt ? runMeshopt(mesh, ratio) : runLodkit(mesh, ratio, memoryless);
+  const Outcome outcome = meshopt ? runMeshopt(mesh, ratio) : runLodkit(mesh, ratio, memoryless, threads);
   std::printf("input_faces %zu\nfaces %zu\ncollapses %zu\nevaluations %zu\n", mesh.faces(), outcome.faces,
               outcome.collapses, outcome.evaluations);
   return 0;

@@ -3,7 +3,10 @@
 // worse). A program, not a test.
 //
 //   build/native/bench/quality [--samples N] [--ratios R1,R2,...] [--jitter K] [--memory-based] [--endpoints]
-//                              [FILE.off|.obj]...
+//                              [--large] [FILE.off|.obj]...
+//
+// --large measures simplify_bench's 2 M-face colour grid and 1.2 M-face bumpy sphere instead (the region
+// path of region_simplify.h) — with files, as well as them.
 //
 // Simplification is chaotic where many collapses cost (nearly) the same — symmetric tessellations, planar
 // CAD faces: a roundoff-level change reorders ties and moves a single run's rms by several per cent
@@ -93,7 +96,10 @@ int main(int argc, char** argv) {
         ratios.push_back(std::atof(token));
     } else if (arg == "--jitter" && i + 1 < argc)
       jitter = std::max(0, std::atoi(argv[++i]));
-    else if (arg == "--memory-based")
+    else if (arg == "--large") {
+      meshes.push_back(bench::colourGrid(1001));
+      meshes.push_back(bench::bumpySphere(700, 858));
+    } else if (arg == "--memory-based")
       base.memoryless = false;
     else if (arg == "--endpoints")
       base.placement = Placement::Endpoints;
@@ -104,7 +110,7 @@ int main(int argc, char** argv) {
       return 1;
     }
   }
-  if (files.empty()) {
+  if (files.empty() && meshes.empty()) {
     meshes.push_back(bench::colourGrid(101));
     meshes.push_back(bench::bumpySphere(60, 80));
     bench::Mesh mesh;

@@ -4,6 +4,10 @@ file(GLOB LODKIT_CORE_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/
 
 # EIGEN_DONT_VECTORIZE: WASM builds Eigen scalar; natively its SSE2 kernels would round the small solves
 # differently in the last bits, and native and WASM results must be identical (issue 2, item 8).
+if(NOT EMSCRIPTEN)
+  find_package(Threads REQUIRED)
+endif()
+
 function(lodkit_core_library name asserts)
   add_library(${name} STATIC ${LODKIT_CORE_SOURCES})
   target_include_directories(${name} PUBLIC
@@ -11,6 +15,9 @@ function(lodkit_core_library name asserts)
     $<INSTALL_INTERFACE:include>)
   target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
   target_link_libraries(${name} PRIVATE lodkit_eigen)
+  if(NOT EMSCRIPTEN)
+    target_link_libraries(${name} PUBLIC Threads::Threads)
+  endif()
   target_compile_options(${name} PRIVATE -fno-exceptions -Wall -Wextra)
   target_compile_definitions(${name} PRIVATE EIGEN_NO_DEBUG EIGEN_DONT_PARALLELIZE EIGEN_MPL2_ONLY EIGEN_DONT_VECTORIZE
     LODKIT_ASSERTS=${asserts})

@@ -246,9 +246,23 @@ inline uint32_t canonicalHalfEdge(const Connectivity& conn, uint32_t c) {
   return c < opposite ? c : opposite;
 }
 
+// What a run of `options` on `mesh` is: the options checked, the normalization and the attribute rules.
+Status makeSetup(const WedgeMesh& mesh, const SimplifyOptions& options, Setup* setup);
+
 // Stages 1–6 of simplify(): checks the options, normalizes, builds connectivity and quadrics, ranks every
-// candidate. Exposed for tests that drive single collapses.
-Status prepareSimplification(WedgeMesh* mesh, const SimplifyOptions& options, SimplifyContext* ctx);
+// candidate. With `fixed`, the normalization and attribute rules are taken from it instead of *mesh (a
+// region of a larger mesh is simplified in that mesh's units and weights); the options still come from
+// `options`. `frozen` (per vertex, optional) marks vertices no collapse may touch: a region's border.
+// Exposed for tests that drive single collapses.
+Status prepareSimplification(WedgeMesh* mesh, const SimplifyOptions& options, SimplifyContext* ctx,
+                             const Setup* fixed = nullptr, const uint8_t* frozen = nullptr);
+
+// The main loop: collapses until `target` faces remain, nothing can be collapsed, or (region passes,
+// region_simplify.h) every candidate's cost exceeds maxCost; why it stopped.
+StopReason collapseUntilTarget(SimplifyContext& ctx, size_t target, double maxCost = INFINITY);
+
+// The target face count of `options` on a mesh of `faces` faces (0: none, error bound or vetoes stop).
+size_t targetFaceCount(const SimplifyOptions& options, size_t faces);
 
 // Endpoints placement (endpoint_refinement.cpp): keeps what refineEndpoints needs of the input, before
 // the first collapse; after the last, moves surviving vertices to merged input vertices that fit better.

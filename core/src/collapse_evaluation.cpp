@@ -327,7 +327,7 @@ Veto evaluate(const SimplifyContext& ctx, uint32_t halfEdge, Evaluation* e) {
   const uint8_t flags1 = conn.vertexFlags[e->v1], flags2 = conn.vertexFlags[e->v2];
   if ((flags1 | flags2) & kVertexComplex) return Veto::NonManifold;
   const bool locked1 = flags1 & kVertexLocked, locked2 = flags2 & kVertexLocked;
-  if (locked1 && locked2) return Veto::Locked;
+  if ((locked1 && locked2) || ((flags1 | flags2) & kVertexFrozen)) return Veto::Locked;
 
   const Vec3 p1 = positionOf(ctx, e->v1), p2 = positionOf(ctx, e->v2);
   e->origin = 0.5 * (p1 + p2);

@@ -61,7 +61,7 @@ bool isSingleFan(const Connectivity& conn, uint32_t first, size_t ringSize) {
 
 }  // namespace
 
-void buildConnectivity(const WedgeMesh& mesh, bool lockBorders, Connectivity* conn) {
+void buildConnectivity(const WedgeMesh& mesh, bool lockBorders, const uint8_t* frozen, Connectivity* conn) {
   const uint32_t corners = uint32_t(mesh.cornerWedge.size());
   const size_t vertices = mesh.vertexCount();
   linkTwins(mesh, conn);
@@ -101,6 +101,7 @@ void buildConnectivity(const WedgeMesh& mesh, bool lockBorders, Connectivity* co
     else if (!(flags & kVertexComplex) && !isSingleFan(*conn, conn->firstCorner[v], ringSize[v]))
       flags |= kVertexComplex;
     if (mesh.vertexLocked[v] || (lockBorders && (flags & kVertexBoundary))) flags |= kVertexLocked;
+    if (frozen && frozen[v]) flags |= kVertexFrozen | kVertexLocked;
     if (!(flags & (kVertexDead | kVertexComplex))) refreshVertexFlags(mesh, *conn, uint32_t(v));
   }
 }

@@ -30,6 +30,7 @@ enum VertexFlag : uint8_t {
   kVertexDead = 8,      // removed by a collapse
   kVertexVetoed = 16,   // an edge here left the heap on a veto that a nearby collapse may lift
   kVertexSmooth = 32,   // interior, manifold, one wedge: no edge is sharp at this end
+  kVertexFrozen = 64,   // no edge here collapses (a region's border, region_simplify.h)
 };
 
 
@@ -42,8 +43,8 @@ struct Connectivity {
 };
 
 // Builds rings, twins and vertex flags (boundary, complex, locked from mesh.vertexLocked; with
-// lockBorders, boundary vertices are locked too). O(F log F).
-void buildConnectivity(const WedgeMesh& mesh, bool lockBorders, Connectivity* out);
+// lockBorders, boundary vertices are locked too; frozen from `frozen`, per vertex, when given). O(F).
+void buildConnectivity(const WedgeMesh& mesh, bool lockBorders, const uint8_t* frozen, Connectivity* out);
 
 // Recomputes kVertexBoundary and kVertexSmooth of `vertex` from its ring, and kVertexDead when it has no
 // faces left. O(ring length).

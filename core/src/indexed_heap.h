@@ -26,6 +26,11 @@ class IndexedHeap {
   uint32_t topId() const { return entries_[0].id; }
   double topCost() const { return entries_[0].cost; }
   double costOf(uint32_t id) const { return entries_[position_[id]].cost; }
+  // Calls visit(cost) for every entry, in heap order.
+  template <class Visit>
+  void forEachCost(Visit&& visit) const {
+    for (const Entry& e : entries_) visit(e.cost);
+  }
 
   // Inserts id or changes its key.
   void set(uint32_t id, double cost) {

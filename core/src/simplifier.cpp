@@ -1,29 +1,27 @@
 // simplify(): the pipeline of named stages sharing one SimplifyContext.
 //
-//   checkOptions → normalizeToUnitCube → buildConnectivity → deriveAttributeRules → fillWedgeQuadrics
-//   → rankAllCollapses → collapseUntilTarget → refineEndpoints (Endpoints placement) → compact (restoring
-//   scale)
+//   checkOptions → chooseNormalization → deriveAttributeRules → normalizePositions → buildConnectivity
+//   → fillWedgeQuadrics → rankAllCollapses → collapseUntilTarget → refineEndpoints (Endpoints placement) →
+//   compact (restoring scale)
 #include <algorithm>
 #include <cmath>
 #include <string>
 
 #include "collapse_engine.h"
 #include "dense_quadric.h"
-#include "sparse_quadric.h"
 #include "lodkit/simplify.h"
+#include "region_simplify.h"
+#include "sparse_quadric.h"
 
-namespace lodkit {
+namespace lodkit::detail {
 namespace {
-
-using namespace detail;
 
 Status checkOptions(const WedgeMesh& mesh, const SimplifyOptions& options) {
   const size_t groups = mesh.schema.groups.size();
   if (!options.attributeWeights.empty() && options.attributeWeights.size() != groups)
-    return Status::failure(StatusCode::SizeMismatch, "attributeWeights has " +
-                                                         std::to_string(options.attributeWeights.size()) +
-                                                         " entries but the schema has " + std::to_string(groups) +
-                                                         " attribute groups");
+    return Status::failure(StatusCode::SizeMismatch,
+                           "attributeWeights has " + std::to_string(options.attributeWeights.size()) +
+                               " entries but the schema has " + std::to_string(groups) + " attribute groups");
   for (size_t g = 0; g < options.attributeWeights.size(); ++g) {
     const float w = options.attributeWeights[g];
     if (!(w >= 0.0f) || !std::isfinite(w))
@@ -53,39 +51,49 @@ Status checkOptions(const WedgeMesh& mesh, const SimplifyOptions& options) {
     return Status::failure(StatusCode::SizeMismatch, "the wedge mesh's arrays disagree in size");
   for (size_t c = 0; c < corners; ++c)
     if (mesh.cornerWedge[c] >= mesh.wedgeCount())
-      return Status::failure(StatusCode::IndexOutOfRange, "cornerWedge[" + std::to_string(c) + "] is out of range");
+      return Status::failure(StatusCode::IndexOutOfRange,
+                             "cornerWedge[" + std::to_string(c) + "] is out of range");
   for (size_t w = 0; w < mesh.wedgeCount(); ++w)
     if (mesh.wedgeVertex[w] >= mesh.vertexCount())
-      return Status::failure(StatusCode::IndexOutOfRange, "wedgeVertex[" + std::to_string(w) + "] is out of range");
+      return Status::failure(StatusCode::IndexOutOfRange,
+                             "wedgeVertex[" + std::to_string(w) + "] is out of range");
   return Status::success();
 }
 
 // Section 3: "for scale-invariance, the mesh is resized to tightly fit in the unit cube" — here centred
 // on the origin, so stored quadrics stay well conditioned.
-void normalizeToUnitCube(SimplifyContext& ctx) {
-  const WedgeMesh& mesh = *ctx.mesh;
+void chooseNormalization(const WedgeMesh& mesh, Setup* setup) {
   Vec3 lo = Vec3::Constant(INFINITY), hi = Vec3::Constant(-INFINITY);
   for (size_t v = 0; v < mesh.vertexCount(); ++v)
     for (int k = 0; k < 3; ++k) {
       lo[k] = std::min(lo[k], mesh.positions[3 * v + k]);
       hi[k] = std::max(hi[k], mesh.positions[3 * v + k]);
     }
-  ctx.setup.center = mesh.vertexCount() ? Vec3(0.5 * (lo + hi)) : Vec3::Zero();
+  setup->center = mesh.vertexCount() ? Vec3(0.5 * (lo + hi)) : Vec3::Zero();
   const double extent = mesh.vertexCount() ? (hi - lo).maxCoeff() : 0.0;
-  ctx.setup.scale = extent > 0.0 ? extent : 1.0;
+  setup->scale = extent > 0.0 ? extent : 1.0;
+}
+
+void normalizePositions(SimplifyContext& ctx) {
+  const WedgeMesh& mesh = *ctx.mesh;
   ctx.positions.resize(mesh.positions.size());
   ctx.positionSource.resize(mesh.vertexCount());
   for (size_t v = 0; v < mesh.vertexCount(); ++v) {
     ctx.positionSource[v] = uint32_t(v);
-    for (int k = 0; k < 3; ++k) ctx.positions[3 * v + k] = (mesh.positions[3 * v + k] - ctx.setup.center[k]) / ctx.setup.scale;
+    for (int k = 0; k < 3; ++k)
+      ctx.positions[3 * v + k] = (mesh.positions[3 * v + k] - ctx.setup.center[k]) / ctx.setup.scale;
   }
 }
+
+}  // namespace
 
 size_t targetFaceCount(const SimplifyOptions& options, size_t faces) {
   if (options.targetFaces > 0) return options.targetFaces;
   if (options.targetRatio > 0.0) return size_t(std::llround(options.targetRatio * double(faces)));
   return 0;
 }
+
+namespace {
 
 // SimplifyOptions::meshoptWeights: the factor turning a meshoptimizer attribute weight w into α with the
 // same balance of attribute against position.
@@ -103,50 +111,56 @@ size_t targetFaceCount(const SimplifyOptions& options, size_t faces) {
 // figures (geometric means), no case worse in either; α = w gave 0.75× and 1.23×, distances worse in 13
 // of 15; the input's scale alone (√A₀) lost normals in 2 cases, the target's alone (√(A₀ / r)) distances
 // in 1.
-double meshoptWeightScale(const SimplifyContext& ctx) {
-  const WedgeMesh& mesh = *ctx.mesh;
+double meshoptWeightScale(const WedgeMesh& mesh, const Setup& setup) {
   if (mesh.vertexCount() == 0 || mesh.faceCount() == 0) return 1.0;
+  auto normalized = [&](size_t corner) {
+    const uint32_t v = mesh.cornerVertex(corner);
+    return Vec3((Vec3(mesh.positions[3 * size_t(v)], mesh.positions[3 * size_t(v) + 1],
+                      mesh.positions[3 * size_t(v) + 2]) -
+                 setup.center) /
+                setup.scale);
+  };
   double area = 0.0;
   for (size_t f = 0; f < mesh.faceCount(); ++f) {
-    const Vec3 a = positionOf(ctx, mesh.cornerVertex(3 * f)), b = positionOf(ctx, mesh.cornerVertex(3 * f + 1)),
-               c = positionOf(ctx, mesh.cornerVertex(3 * f + 2));
+    const Vec3 a = normalized(3 * f), b = normalized(3 * f + 1), c = normalized(3 * f + 2);
     area += 0.5 * (b - a).cross(c - a).norm();
   }
   const double meanFan = 3.0 * area / double(mesh.vertexCount());
-  const size_t target = targetFaceCount(ctx.setup.options, mesh.faceCount());
-  const double ratio = target > 0 && target < mesh.faceCount() ? double(target) / double(mesh.faceCount()) : 1.0;
+  const size_t target = targetFaceCount(setup.options, mesh.faceCount());
+  const double ratio =
+      target > 0 && target < mesh.faceCount() ? double(target) / double(mesh.faceCount()) : 1.0;
   const double scale = std::sqrt(meanFan / std::sqrt(ratio));
   return scale > 0.0 && std::isfinite(scale) ? scale : 1.0;
 }
 
-void deriveAttributeRules(SimplifyContext& ctx) {
-  const AttributeSchema& schema = ctx.mesh->schema;
-  AttributeRules& rules = ctx.setup.rules;
+void deriveAttributeRules(const WedgeMesh& mesh, Setup* setup) {
+  const AttributeSchema& schema = mesh.schema;
+  AttributeRules& rules = setup->rules;
   rules.m = schema.totalWidth();
   rules.groups = schema.groups;
-  const bool given = !ctx.setup.options.attributeWeights.empty();
-  rules.weightScale = given && ctx.setup.options.meshoptWeights ? meshoptWeightScale(ctx) : 1.0;
+  const bool given = !setup->options.attributeWeights.empty();
+  rules.weightScale = given && setup->options.meshoptWeights ? meshoptWeightScale(mesh, *setup) : 1.0;
   for (size_t g = 0; g < schema.groups.size(); ++g) {
     const AttributeGroup& group = schema.groups[g];
     // A scaled weight is rounded to float like a given α, so the run equals one given that α.
-    const float weight = given ? float(double(ctx.setup.options.attributeWeights[g]) * rules.weightScale)
+    const float weight = given ? float(double(setup->options.attributeWeights[g]) * rules.weightScale)
                                : defaultAttributeWeight(group.kind);
     for (uint32_t k = 0; k < group.width; ++k) {
       rules.scale.push_back(weight > 0.0f ? double(weight) : 1.0);
-      rules.inCost.push_back(weight > 0.0f && ctx.setup.options.metric != Metric::GH97);
+      rules.inCost.push_back(weight > 0.0f && setup->options.metric != Metric::GH97);
       rules.lower.push_back(group.lowerBound);
       rules.upper.push_back(group.upperBound);
     }
   }
-  ctx.setup.dense = ctx.setup.options.metric == Metric::GH98;
+  setup->dense = setup->options.metric == Metric::GH98;
   rules.quadricWidth = rules.m;
-  if (!ctx.setup.dense && ctx.setup.options.placement == Placement::Endpoints)
+  if (!setup->dense && setup->options.placement == Placement::Endpoints)
     while (rules.quadricWidth > 0 && !rules.inCost[rules.quadricWidth - 1]) --rules.quadricWidth;
-  ctx.setup.quadricSize = ctx.setup.dense ? denseQuadricSize(rules.m) : sparseQuadricSize(rules.quadricWidth);
+  setup->quadricSize = setup->dense ? denseQuadricSize(rules.m) : sparseQuadricSize(rules.quadricWidth);
   // Face frames are cached for the sparse metrics (computed once per face when filling, kept for the
   // memoryless rebuilds); the dense form is rebuilt from the corners.
-  ctx.setup.frameSize = ctx.setup.dense ? 0 : faceFrameSize(rules.quadricWidth);
-  ctx.setup.foldOverCos = foldOverCosine(ctx.setup.options);
+  setup->frameSize = setup->dense ? 0 : faceFrameSize(rules.quadricWidth);
+  setup->foldOverCos = foldOverCosine(setup->options);
 }
 
 void allocateWorkspace(SimplifyContext& ctx) {
@@ -167,14 +181,18 @@ void rankAllCollapses(SimplifyContext& ctx) {
     if (canonicalHalfEdge(ctx.conn, c) != c) continue;
     ++ctx.evaluations;
     const Veto veto = evaluateCandidate(ctx, c, &candidate);
-    if (veto == Veto::None) ctx.heap.set(c, candidate.cost);
-    else dropVetoed(ctx, candidate, veto);
+    if (veto == Veto::None)
+      ctx.heap.set(c, candidate.cost);
+    else
+      dropVetoed(ctx, candidate, veto);
   }
 }
 
+}  // namespace
+
 // The main loop: pop the cheapest candidate, refresh it (memoryless costs go stale as neighbours move),
 // veto, apply. Returns why it stopped.
-StopReason collapseUntilTarget(SimplifyContext& ctx, size_t target) {
+StopReason collapseUntilTarget(SimplifyContext& ctx, size_t target, double maxCost) {
   const size_t initial = ctx.liveFaces;
   const double planned = double(initial > target ? initial - target : 1);
   size_t nextReport = 0;
@@ -184,6 +202,7 @@ StopReason collapseUntilTarget(SimplifyContext& ctx, size_t target) {
   while (ctx.liveFaces > target && !ctx.heap.empty()) {
     const uint32_t h = ctx.heap.topId();
     const double key = ctx.heap.topCost();
+    if (key > maxCost) return StopReason::ErrorBound;
     ++ctx.evaluations;
     const Veto staticVeto = evaluateCandidate(ctx, h, &cand);
     if (staticVeto != Veto::None) {
@@ -192,7 +211,7 @@ StopReason collapseUntilTarget(SimplifyContext& ctx, size_t target) {
     }
     if (cand.cost > key) {  // stale and now dearer: file it again, and carry on if it is still the cheapest
       ctx.heap.set(h, cand.cost);
-      if (ctx.heap.topId() != h) continue;
+      if (ctx.heap.topId() != h || cand.cost > maxCost) continue;
     }
     if (cand.error > options.maxError) {  // out for now; a nearby collapse ranks it again
       ctx.heap.remove(h);
@@ -208,12 +227,15 @@ StopReason collapseUntilTarget(SimplifyContext& ctx, size_t target) {
     applyCollapse(ctx, cand);
     if (options.progress && ctx.collapses >= nextReport) {
       nextReport = ctx.collapses + 4096;
-      if (!options.progress(std::min(1.0, double(initial - ctx.liveFaces) / planned))) return StopReason::Cancelled;
+      if (!options.progress(std::min(1.0, double(initial - ctx.liveFaces) / planned)))
+        return StopReason::Cancelled;
     }
   }
   if (ctx.liveFaces <= target) return StopReason::TargetReached;
   return overErrorBound ? StopReason::ErrorBound : StopReason::NoValidCollapse;
 }
+
+namespace {
 
 // Drops dead faces and unused wedges and vertices (renumbered by first use) and maps positions back to
 // input units. Vertices that still sit exactly where an input vertex was keep its bits exactly.
@@ -235,13 +257,15 @@ void compact(SimplifyContext& ctx) {
           const uint32_t source = ctx.positionSource[v];
           for (int k = 0; k < 3; ++k)
             out.positions.push_back(source != kNone ? mesh.positions[3 * size_t(source) + k]
-                                                    : ctx.positions[3 * size_t(v) + k] * ctx.setup.scale + ctx.setup.center[k]);
+                                                    : ctx.positions[3 * size_t(v) + k] * ctx.setup.scale +
+                                                          ctx.setup.center[k]);
           out.vertexLocked.push_back(mesh.vertexLocked[v]);
         }
         wedgeId[w] = uint32_t(out.wedgeVertex.size());
         out.wedgeVertex.push_back(vertexId[v]);
         out.wedgeSource.push_back(mesh.wedgeSource[w]);
-        for (uint32_t j = 0; j < m; ++j) out.wedgeAttributes.push_back(mesh.wedgeAttributes[size_t(w) * m + j]);
+        for (uint32_t j = 0; j < m; ++j)
+          out.wedgeAttributes.push_back(mesh.wedgeAttributes[size_t(w) * m + j]);
       }
       out.cornerWedge.push_back(wedgeId[w]);
     }
@@ -251,16 +275,30 @@ void compact(SimplifyContext& ctx) {
 
 }  // namespace
 
-namespace detail {
-
-Status prepareSimplification(WedgeMesh* mesh, const SimplifyOptions& options, SimplifyContext* ctx) {
-  Status status = checkOptions(*mesh, options);
+Status makeSetup(const WedgeMesh& mesh, const SimplifyOptions& options, Setup* setup) {
+  Status status = checkOptions(mesh, options);
   if (!status.ok()) return status;
+  *setup = Setup{};
+  setup->options = options;
+  chooseNormalization(mesh, setup);
+  deriveAttributeRules(mesh, setup);
+  return Status::success();
+}
+
+Status prepareSimplification(WedgeMesh* mesh, const SimplifyOptions& options, SimplifyContext* ctx,
+                             const Setup* fixed, const uint8_t* frozen) {
+  if (fixed) {
+    Status status = checkOptions(*mesh, options);
+    if (!status.ok()) return status;
+    ctx->setup = *fixed;
+    ctx->setup.options = options;
+  } else {
+    Status status = makeSetup(*mesh, options, &ctx->setup);
+    if (!status.ok()) return status;
+  }
   ctx->mesh = mesh;
-  ctx->setup.options = options;
-  normalizeToUnitCube(*ctx);
-  buildConnectivity(*mesh, options.lockBorders, &ctx->conn);
-  deriveAttributeRules(*ctx);
+  normalizePositions(*ctx);
+  buildConnectivity(*mesh, options.lockBorders, frozen, &ctx->conn);
   allocateWorkspace(*ctx);
   fillWedgeQuadrics(*ctx);
   if (options.preserveVolume && options.placement == Placement::Optimal) {
@@ -292,6 +330,7 @@ SimplifyResult runSimplification(WedgeMesh* mesh, const SimplifyOptions& options
     result.status = checkOptions(*mesh, options);
     return result;
   }
+  if (usesRegions(*mesh, options)) return simplifyInRegions(mesh, options);  // *ctx unused there
   result.status = prepareSimplification(mesh, options, ctx);
   if (!result.status.ok() || mesh->faceCount() == 0) return result;
   result.stopReason = collapseUntilTarget(*ctx, target);
@@ -306,15 +345,18 @@ SimplifyResult runSimplification(WedgeMesh* mesh, const SimplifyOptions& options
   result.rejected = ctx->rejected;
   result.refinedVertices = ctx->refinedVertices;
   result.attributeWeightScale = ctx->setup.rules.weightScale;
-  if (result.stopReason == StopReason::Cancelled) result.status = Status::failure(StatusCode::Cancelled, "cancelled by the progress callback");
+  if (result.stopReason == StopReason::Cancelled)
+    result.status = Status::failure(StatusCode::Cancelled, "cancelled by the progress callback");
   return result;
 }
 
-}  // namespace detail
+}  // namespace lodkit::detail
+
+namespace lodkit {
 
 SimplifyResult simplify(WedgeMesh* mesh, const SimplifyOptions& options) {
-  SimplifyContext ctx;
-  return runSimplification(mesh, options, &ctx);
+  detail::SimplifyContext ctx;
+  return detail::runSimplification(mesh, options, &ctx);
 }
 
 }  // namespace lodkit

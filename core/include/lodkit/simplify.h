@@ -74,7 +74,12 @@ struct SimplifyOptions {
   double maxNormalRotationDeg = 60.0; // veto a collapse that turns a surviving face's normal by more
   bool allowComponentRemoval = false; // allow collapses that delete the last faces around a vertex
 
-  ProgressCallback progress;  // optional
+  // Threads to use: 0 = every core, 1 = the calling thread only. The output is the same for every value:
+  // meshes of at least 200,000 faces are simplified in regions fixed by the mesh alone (memoryless with
+  // optimal placement; core/src/region_simplify.h), which threads share out; smaller ones use one.
+  unsigned threads = 0;
+
+  ProgressCallback progress;  // optional; with threads, called from one thread at a time
 };
 
 // Why candidate collapses were refused (a candidate may be counted once per time it reached the top).
