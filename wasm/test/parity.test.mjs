@@ -6,7 +6,7 @@ import assert from 'node:assert/strict';
 import { test } from 'node:test';
 
 import { loadLodkit } from './load.mjs';
-import { readObj, readOff, sharedFile, withNormalsAndColors } from './meshes.mjs';
+import { grid, readObj, readOff, sharedFile, withNormalsAndColors } from './meshes.mjs';
 import { NATIVE_VECTORIZES_EIGEN, bytesOf, referenceHelper, runReference } from './reference.mjs';
 
 const { lodkit, skip: moduleMissing } = await loadLodkit();
@@ -70,6 +70,18 @@ for (const { mesh: name, options } of CASES) {
     });
   }
 }
+
+// Meshes of 200,000 faces and more go through the region path (core/src/region_simplify.h): its
+// partition, passes and stitching must give WASM's single thread the bytes of native's threads.
+test('simplify equals native on a 211,250-face bumpy grid with normals and colours (the region path)', { skip, todo: NATIVE_VECTORIZES_EIGEN }, async () => {
+  await lodkit.ready;
+  const mesh = withNormalsAndColors(grid(325, 0.05));
+  for (const ratio of [0.1, 0.01]) {
+    const options = { ratio, attributeLayout: mesh.attributeLayout };
+    const wasm = lodkit.simplify(mesh.indices, mesh.positions, mesh.attributes, options);
+    assertSameSimplification(wasm, nativeSimplify(mesh, options), `bumpy grid at ${ratio}`);
+  }
+});
 
 test('measure equals native on bunny00 at 10 % with normals and colours', { skip }, async (t) => {
   await lodkit.ready;
