@@ -13,6 +13,7 @@
 #include <string>
 
 #include "bvh.h"
+#include "lodkit/parallel.h"
 #include "sampling.h"
 
 namespace lodkit {
@@ -127,6 +128,7 @@ struct GroupSums {
 struct DirectionSums {
   size_t samples = 0;
   double squaredDistance = 0.0;
+  double fourthPowerDistance = 0.0;  // Σ d⁴, for the rms estimate's standard error
   double maxDistance = 0.0;
   std::vector<GroupSums> groups;
 };
@@ -249,6 +251,7 @@ void measureDirection(const MeasuredMesh& from, const MeasuredMesh& to, size_t c
       hintSlot = closest.slot;
       const double distance = std::sqrt(closest.squaredDistance);
       sums->squaredDistance += closest.squaredDistance;
+      sums->fourthPowerDistance += closest.squaredDistance * closest.squaredDistance;
       sums->maxDistance = std::max(sums->maxDistance, distance);
       if (width == 0) continue;
       interpolateAttributes(fromMesh, sample.face, sample.barycentric, width, buffers->fromValues.data());
@@ -270,10 +273,44 @@ bool hasArea(const MeasuredMesh& mesh) {
 
 }  // namespace
 
+namespace {
+
+Status noArea(const char* name) {
+  return Status::failure(
+      StatusCode::EmptyMesh,
+      std::string(name) + " mesh: every face has zero area, so there is no surface to sample");
+}
+
+MeasureResult measureAgainst(const MeasuredMesh& measuredOriginal, const IndexedMesh& simplified,
+                             const MeasureOptions& options);
+
+}  // namespace
+
+struct MeasureReference {
+  MeasuredMesh measured;
+};
+
+Status prepareMeasureReference(const IndexedMesh& original, std::shared_ptr<const MeasureReference>* out) {
+  out->reset();
+  Status status = validateMesh(original, "original");
+  if (!status.ok()) return status;
+  auto reference = std::make_shared<MeasureReference>();
+  prepareMesh(original, &reference->measured);
+  if (!hasArea(reference->measured)) return noArea("original");
+  *out = std::move(reference);
+  return Status::success();
+}
+
+MeasureResult measureDeviation(const MeasureReference& original, const IndexedMesh& simplified,
+                               const MeasureOptions& options) {
+  return measureAgainst(original.measured, simplified, options);
+}
+
 MeasureResult measureDeviation(const IndexedMesh& original, const IndexedMesh& simplified,
                                const MeasureOptions& options) {
+  std::shared_ptr<const MeasureReference> reference;
   MeasureResult result;
-  if (options.samples == 0) {
+  if (options.samples == 0) {  // checked first, as measureAgainst would, before any work on the original
     result.status =
         Status::failure(StatusCode::InvalidArgument, "MeasureOptions::samples is 0; at least 1 is needed");
     return result;
@@ -281,39 +318,60 @@ MeasureResult measureDeviation(const IndexedMesh& original, const IndexedMesh& s
   Status status = validateMesh(original, "original");
   if (status.ok()) status = validateMesh(simplified, "simplified");
   if (status.ok()) status = validateSchemas(original.schema, simplified.schema);
+  if (status.ok()) status = prepareMeasureReference(original, &reference);
   if (!status.ok()) {
     result.status = status;
     return result;
   }
+  return measureDeviation(*reference, simplified, options);
+}
 
-  MeasuredMesh measuredOriginal, measuredSimplified;
-  prepareMesh(original, &measuredOriginal);
+namespace {
+
+MeasureResult measureAgainst(const MeasuredMesh& measuredOriginal, const IndexedMesh& simplified,
+                             const MeasureOptions& options) {
+  MeasureResult result;
+  const IndexedMesh& original = *measuredOriginal.mesh;
+  if (options.samples == 0) {
+    result.status =
+        Status::failure(StatusCode::InvalidArgument, "MeasureOptions::samples is 0; at least 1 is needed");
+    return result;
+  }
+  Status status = validateMesh(simplified, "simplified");
+  if (status.ok()) status = validateSchemas(original.schema, simplified.schema);
+  if (!status.ok()) {
+    result.status = status;
+    return result;
+  }
+  MeasuredMesh measuredSimplified;
   prepareMesh(simplified, &measuredSimplified);
-  if (!hasArea(measuredOriginal) || !hasArea(measuredSimplified)) {
-    result.status = Status::failure(StatusCode::EmptyMesh,
-                                    std::string(hasArea(measuredOriginal) ? "simplified" : "original") +
-                                        " mesh: every face has zero area, so there is no surface to sample");
+  if (!hasArea(measuredSimplified)) {
+    result.status = noArea("simplified");
     return result;
   }
 
   const AttributeSchema& schema = original.schema;
-  BlockBuffers buffers;
-  const size_t blockSize = std::min(kBlockSamples, options.samples);
-  buffers.samples.resize(blockSize);
-  buffers.pending.reserve(blockSize);
-  buffers.order.resize(blockSize);
-  buffers.fromValues.resize(schema.totalWidth());
-  buffers.toValues.resize(schema.totalWidth());
-
   DirectionSums forward, backward;
   forward.groups.resize(schema.groups.size());
   backward.groups.resize(schema.groups.size());
-  SplitMix64 forwardStream{options.seed};
   SplitMix64 seedMixer{options.seed ^ kReverseStreamKey};
-  SplitMix64 backwardStream{seedMixer.next()};
-  measureDirection(measuredOriginal, measuredSimplified, options.samples, &forwardStream, &buffers, &forward);
-  measureDirection(measuredSimplified, measuredOriginal, options.samples, &backwardStream, &buffers,
-                   &backward);
+  const uint64_t backwardSeed = seedMixer.next();
+  // The two directions are independent (each its own stream and buffers): one thread each when there
+  // are two, with the same sums either way.
+  parallelFor(2, options.threads, [&](size_t direction) {
+    BlockBuffers buffers;
+    const size_t blockSize = std::min(kBlockSamples, options.samples);
+    buffers.samples.resize(blockSize);
+    buffers.pending.reserve(blockSize);
+    buffers.order.resize(blockSize);
+    buffers.fromValues.resize(schema.totalWidth());
+    buffers.toValues.resize(schema.totalWidth());
+    SplitMix64 stream{direction == 0 ? options.seed : backwardSeed};
+    if (direction == 0)
+      measureDirection(measuredOriginal, measuredSimplified, options.samples, &stream, &buffers, &forward);
+    else
+      measureDirection(measuredSimplified, measuredOriginal, options.samples, &stream, &buffers, &backward);
+  });
 
   const double total = static_cast<double>(forward.samples + backward.samples);
   result.originalToSimplified = {forward.samples, std::sqrt(forward.squaredDistance / forward.samples),
@@ -321,6 +379,13 @@ MeasureResult measureDeviation(const IndexedMesh& original, const IndexedMesh& s
   result.simplifiedToOriginal = {backward.samples, std::sqrt(backward.squaredDistance / backward.samples),
                                  backward.maxDistance};
   result.rmsDistance = std::sqrt((forward.squaredDistance + backward.squaredDistance) / total);
+  // rms = √m with m the mean of d²; its standard error is about se(m) / (2m), se(m)² = (mean d⁴ − m²) / n.
+  const double meanSquare = (forward.squaredDistance + backward.squaredDistance) / total;
+  const double meanFourth = (forward.fourthPowerDistance + backward.fourthPowerDistance) / total;
+  result.rmsRelativeStandardError =
+      meanSquare > 0.0
+          ? std::sqrt(std::max(0.0, meanFourth - meanSquare * meanSquare) / total) / (2.0 * meanSquare)
+          : 0.0;
   result.maxDistance = std::max(forward.maxDistance, backward.maxDistance);
   result.hausdorffDistance = result.maxDistance;
   double diagonal2 = 0.0;
@@ -347,5 +412,7 @@ MeasureResult measureDeviation(const IndexedMesh& original, const IndexedMesh& s
   }
   return result;
 }
+
+}  // namespace
 
 }  // namespace lodkit

@@ -1,4 +1,4 @@
-#include "parallel.h"
+#include "lodkit/parallel.h"
 
 #include <algorithm>
 #include <atomic>
@@ -11,7 +11,7 @@
 #define LODKIT_HAS_THREADS 0
 #endif
 
-namespace lodkit::detail {
+namespace lodkit {
 
 unsigned threadCount(unsigned requested) {
 #if LODKIT_HAS_THREADS
@@ -42,4 +42,4 @@ void parallelFor(size_t count, unsigned threads, const std::function<void(size_t
 #endif
 }
 
-}  // namespace lodkit::detail
+}  // namespace lodkit

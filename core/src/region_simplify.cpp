@@ -6,7 +6,7 @@
 #include <mutex>
 #include <numeric>
 
-#include "parallel.h"
+#include "lodkit/parallel.h"
 #include "radix_sort.h"
 
 namespace lodkit::detail {

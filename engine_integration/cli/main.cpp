@@ -44,11 +44,15 @@ const char* const kSimplifyOptionsHelp =
     "  --no-straight-borders       let straight open borders move like curved ones (boundary quadric only)\n"
     "  --lock-borders              vertices on open borders never move\n"
     "  --placement optimal|endpoints\n"
-    "  --no-refine-endpoints       endpoints: keep each collapse's endpoint (no final move to a better-fitting\n"
+    "  --no-refine-endpoints       endpoints: keep each collapse's endpoint (no final move to a "
+    "better-fitting\n"
     "                              merged input vertex)\n"
     "  --weight K=V,...            attribute weights α, K in normal, color, uv, tangent, weight, morph\n"
     "  --overdraw                  also optimize for overdraw (meshopt_optimizeOverdraw)\n"
-    "  --samples N                 error-measure samples per level (default 4 per face, 10k..250k)\n"
+    "  --samples N                 error-measure samples per level and direction (default 1 per 4 faces,\n"
+    "                              10k..50k; the report's rmsUncertainty is the rms's relative standard "
+    "error)\n"
+    "  --threads N                 threads (default 0: every core); the output is the same for any N\n"
     "  --force                     overwrite OUT if it exists (even the input: it is read first)\n"
     "  --json                      print a JSON report on stdout\n";
 
@@ -68,7 +72,7 @@ const char* const kLodsHelp =
     "mesh's bounding-box diagonal); ACMR (vertex cache of 16) is triangle-weighted. --json has per mesh.\n";
 
 const char* const kMeasureHelp =
-    "usage: lodkit measure ORIGINAL SIMPLIFIED [--samples N] [--json]\n"
+    "usage: lodkit measure ORIGINAL SIMPLIFIED [--samples N] [--threads N] [--json]\n"
     "  Samples N points (default 1000000) on each mesh, projects them on the other and reports rms and\n"
     "  max distance, Hausdorff distance and per-attribute deviation (paper, section 7).\n";
 
@@ -134,10 +138,10 @@ const char* const kChainOptions[] = {"--help",          "--output",    "--metric
                                      "--no-memoryless", "--no-volume", "--no-straight-borders",
                                      "--lock-borders",  "--placement", "--no-refine-endpoints",
                                      "--weight",        "--overdraw",  "--samples",
-                                     "--force",         "--json"};
+                                     "--threads",       "--force",     "--json"};
 const char* const kSimplifyOnly[] = {"--ratio", "--faces", "--error"};
 const char* const kLodsOnly[] = {"--levels", "--errors", "--layout"};
-const char* const kMeasureOptions[] = {"--help", "--samples", "--json"};
+const char* const kMeasureOptions[] = {"--help", "--samples", "--threads", "--json"};
 const char* const kInfoOptions[] = {"--help", "--json"};
 
 template <size_t N>
@@ -183,6 +187,17 @@ bool parseList(const std::string& text, std::vector<double>* out) {
   return !out->empty();
 }
 
+// --threads N (default 0, every core) into *threads; false when N is not a whole number >= 0.
+bool parseThreads(const Arguments& arguments, unsigned* threads) {
+  if (!arguments.has("--threads")) return true;
+  double value;
+  if (!parseNumber(arguments.value("--threads"), &value) || value < 0 || value != std::floor(value) ||
+      value > 4096)
+    return false;
+  *threads = unsigned(value);
+  return true;
+}
+
 // Options shared by simplify and lods; returns "" or the problem.
 std::string parseSimplifyOptions(const Arguments& arguments, LodOptions* options) {
   std::string metric = arguments.value("--metric", "hoppe99");
@@ -207,6 +222,7 @@ std::string parseSimplifyOptions(const Arguments& arguments, LodOptions* options
   else
     return "--placement must be optimal or endpoints";
   options->optimizeOverdraw = arguments.has("--overdraw");
+  if (!parseThreads(arguments, &options->threads)) return "--threads must be a whole number >= 0";
   if (arguments.has("--samples")) {
     double samples;
     if (!parseNumber(arguments.value("--samples"), &samples) || samples < 1)
@@ -400,6 +416,8 @@ int runMeasure(const Arguments& arguments) {
   if (arguments.positional.size() != 2)
     return fail(kUsage, "expected ORIGINAL and SIMPLIFIED (see lodkit measure --help)");
   MeasureOptions options;
+  if (!parseThreads(arguments, &options.threads))
+    return fail(kUsage, "--threads must be a whole number >= 0");
   if (arguments.has("--samples")) {
     double samples;
     if (!parseNumber(arguments.value("--samples"), &samples) || samples < 1)

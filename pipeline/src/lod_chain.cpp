@@ -10,10 +10,13 @@
 // the chain first, so thresholds decrease). The last level's threshold is 0: never culled.
 #include <chrono>
 #include <cmath>
+#include <condition_variable>
 #include <map>
+#include <mutex>
 
 #include "core_convert.h"
 #include "lodkit/measure.h"
+#include "lodkit/parallel.h"
 #include "optimize.h"
 
 namespace lodkit {
@@ -48,16 +51,23 @@ Bounds boundsOf(const Mesh& mesh) {
   return bounds;
 }
 
-// Four samples per original face (10 k .. 250 k per direction) keep the rms of a level stable to about
-// two digits; the measure's cost is linear in the samples, and it dominates a chain's time otherwise.
+// One sample per four original faces, 10 k .. 50 k per direction: the rms is then good to about ±0.5 %
+// (its standard error, LevelReport::rmsUncertainty: bunny00's levels 0.13–0.18 % at 250 k, 0.4–0.6 % at
+// 19 k). The measure's cost is linear in the samples; at the former 4 per face (up to 250 k) it was 80 %
+// of `lodkit lods` on bunny00 (callgrind), at this default about a fifth. --samples sets any other count.
 size_t defaultSamples(size_t faces) {
-  return std::max<size_t>(10'000, std::min<size_t>(250'000, 4 * faces));
+  return std::max<size_t>(10'000, std::min<size_t>(50'000, faces / 4));
 }
 
 struct ProgressRelay {
   PipelineProgress progress;
   void* user;
   size_t mesh, meshCount, level, levelCount;
+  std::mutex* serialize;  // meshes built in parallel report one at a time
+  bool report(double fraction) const {
+    std::lock_guard<std::mutex> lock(*serialize);
+    return progress(mesh, meshCount, fraction, user);
+  }
 };
 
 // The original vertex each vertex of a level stands for, per primitive (the shared-vertices layout).
@@ -101,7 +111,90 @@ Status mapToOriginal(const IndexedMesh& original, const std::vector<VertexOrigin
   return Status::success();
 }
 
-Status buildMeshLods(const Mesh& original, int meshIndex, const LodOptions& options,
+// Level `level` of a chain: the original (level 0, or ratio 1), or `wedges` simplified further to the
+// level's target; its mesh and report go to lods->levels / lods->reports[level], its packed form (what
+// is measured) to *packed, the original vertex of each of its vertices to *toOriginal (shared vertices).
+Status makeLevel(const Mesh& original, const IndexedMesh& originalPacked,
+                 const std::vector<VertexOrigin>& origins, const CoreLayout& layout,
+                 const LodOptions& options, unsigned threads, const ProgressRelay& relay, size_t level,
+                 WedgeMesh* wedges, MeshLods* lods, IndexedMesh* packed,
+                 std::vector<std::vector<uint32_t>>* toOriginal) {
+  using Clock = std::chrono::steady_clock;
+  const Clock::time_point start = Clock::now();
+  const bool byError = !options.errors.empty();
+  const size_t originalFaces = originalPacked.indices.size() / 3;
+  LevelReport report;
+  const double ratio = byError ? (level == 0 ? 1.0 : 0.0) : options.ratios[level];
+  const bool simplified = byError ? level > 0 : ratio < 1.0;
+  Mesh current;
+  if (!simplified) {
+    current = original;
+    for (const Primitive& primitive : current.primitives) {
+      std::vector<uint32_t> identity(primitive.vertexCount());
+      for (size_t v = 0; v < identity.size(); ++v) identity[v] = uint32_t(v);
+      toOriginal->push_back(std::move(identity));
+    }
+  } else {
+    SimplifyOptions simplifyOptions = options.simplify;
+    simplifyOptions.attributeWeights = layout.weights;
+    simplifyOptions.targetRatio = 0.0;
+    if (byError) {
+      simplifyOptions.maxError = options.errors[level - 1];
+      simplifyOptions.targetFaces = 0;
+      report.errorBound = simplifyOptions.maxError;
+    } else {
+      simplifyOptions.targetFaces = std::max<size_t>(1, size_t(std::llround(ratio * double(originalFaces))));
+    }
+    simplifyOptions.threads = threads;
+    if (relay.progress) {
+      simplifyOptions.progress = [&relay, level](double fraction) {
+        return relay.report((double(level) + fraction) / double(relay.levelCount));
+      };
+    }
+    SimplifyResult result;
+    if (byError || wedges->faceCount() > simplifyOptions.targetFaces)
+      result = simplify(wedges, simplifyOptions);
+    if (!result.status.ok()) return result.status;
+    report.simplifierError = result.maxError;
+    toIndexedMesh(*wedges, packed);
+    unpackMesh(original, origins, layout, *packed, &current);
+    if (options.layout == LodLayout::SharedVertices) {
+      Status status = mapToOriginal(originalPacked, origins, *packed, current, toOriginal);
+      if (!status.ok()) return status;
+    }
+  }
+  for (const Primitive& primitive : current.primitives) {
+    if (primitive.kind != PrimitiveKind::Triangles) continue;
+    report.triangles += primitive.triangleCount();
+    report.vertices += primitive.vertexCount();
+  }
+  report.targetRatio =
+      byError ? double(report.triangles) / double(std::max<size_t>(originalFaces, 1)) : ratio;
+  report.seconds = std::chrono::duration<double>(Clock::now() - start).count();
+  lods->levels[level] = std::move(current);
+  lods->reports[level] = report;
+  return Status::success();
+}
+
+// A simplified level measured against the chain's original, into its report (on one thread: the other
+// is making the next level).
+Status measureLevel(const MeasureReference& original, const LodOptions& options, size_t originalFaces,
+                    const IndexedMesh& packed, LevelReport* report) {
+  const auto start = std::chrono::steady_clock::now();
+  MeasureOptions measure;
+  measure.samples = options.measureSamples ? options.measureSamples : defaultSamples(originalFaces);
+  measure.threads = 1;
+  MeasureResult deviation = measureDeviation(original, packed, measure);
+  if (!deviation.status.ok()) return deviation.status;
+  report->rmsError = deviation.rmsDistance;
+  report->maxError = deviation.maxDistance;
+  report->relativeRmsError = deviation.relativeRmsDistance;
+  report->rmsUncertainty = deviation.rmsRelativeStandardError;
+  report->seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  return Status::success();
+}
+
+Status buildMeshLods(const Mesh& original, int meshIndex, const LodOptions& options, unsigned threads,
                      const ProgressRelay& relay, MeshLods* lods) {
   using Clock = std::chrono::steady_clock;
   lods->mesh = meshIndex;
@@ -124,74 +217,53 @@ Status buildMeshLods(const Mesh& original, int meshIndex, const LodOptions& opti
   if (!status.ok()) return Status::failure(status.code, name + ": " + status.message);
   // Per level and primitive: the original vertex of each vertex (the shared-vertices layout needs it).
   std::vector<std::vector<std::vector<uint32_t>>> toOriginal(levelCount);
-  for (size_t level = 0; level < levelCount; ++level) {
-    Clock::time_point start = Clock::now();
-    LevelReport report;
-    double ratio = byError ? (level == 0 ? 1.0 : 0.0) : options.ratios[level];
-    bool simplified = byError ? level > 0 : ratio < 1.0;
-    Mesh current;
-    if (!simplified) {
-      current = original;
-      for (const Primitive& primitive : current.primitives) {
-        std::vector<uint32_t> identity(primitive.vertexCount());
-        for (size_t v = 0; v < identity.size(); ++v) identity[v] = uint32_t(v);
-        toOriginal[level].push_back(std::move(identity));
+  std::vector<IndexedMesh> packedLevels(levelCount);  // each simplified level, until it is measured
+  lods->levels.resize(levelCount);
+  lods->reports.resize(levelCount);
+  // Levels are made in order (each continues the previous one) by one task while a second measures each
+  // finished level against the original: on two threads the measure hides behind the simplification, on
+  // one it follows it. Each level's figures go to its own report: the same on any number of threads.
+  std::mutex mutex;
+  std::condition_variable levelMade;
+  size_t made = 0;
+  Status makeStatus, measureStatus;
+  parallelFor(2, threads, [&](size_t task) {
+    if (task == 0) {
+      for (size_t level = 0; level < levelCount && makeStatus.ok(); ++level) {
+        Status levelStatus = makeLevel(original, originalPacked, origins, layout, options, threads, relay,
+                                       level, &wedges, lods, &packedLevels[level], &toOriginal[level]);
+        std::lock_guard<std::mutex> lock(mutex);
+        makeStatus = levelStatus.ok() ? levelStatus
+                                      : Status::failure(levelStatus.code, name + ": " + levelStatus.message);
+        made = makeStatus.ok() ? level + 1 : levelCount;
+        levelMade.notify_all();
       }
-    } else {
-      SimplifyOptions simplifyOptions = options.simplify;
-      simplifyOptions.attributeWeights = layout.weights;
-      simplifyOptions.targetRatio = 0.0;
-      if (byError) {
-        simplifyOptions.maxError = options.errors[level - 1];
-        simplifyOptions.targetFaces = 0;
-        report.errorBound = simplifyOptions.maxError;
-      } else {
-        simplifyOptions.targetFaces =
-            std::max<size_t>(1, size_t(std::llround(ratio * double(originalFaces))));
-      }
-      if (relay.progress) {
-        simplifyOptions.progress = [&relay, level](double fraction) {
-          return relay.progress(relay.mesh, relay.meshCount,
-                                (double(level) + fraction) / double(relay.levelCount), relay.user);
-        };
-      }
-      SimplifyResult result;
-      if (byError || wedges.faceCount() > simplifyOptions.targetFaces)
-        result = simplify(&wedges, simplifyOptions);
-      if (!result.status.ok())
-        return Status::failure(result.status.code, name + ": " + result.status.message);
-      report.simplifierError = result.maxError;
-      IndexedMesh simplifiedPacked;
-      toIndexedMesh(wedges, &simplifiedPacked);
-      unpackMesh(original, origins, layout, simplifiedPacked, &current);
-      if (options.layout == LodLayout::SharedVertices) {
-        status = mapToOriginal(originalPacked, origins, simplifiedPacked, current, &toOriginal[level]);
-        if (!status.ok()) return Status::failure(status.code, name + ": " + status.message);
-      }
-      MeasureOptions measure;
-      measure.samples = options.measureSamples ? options.measureSamples : defaultSamples(originalFaces);
-      if (!simplifiedPacked.indices.empty()) {
-        MeasureResult deviation = measureDeviation(originalPacked, simplifiedPacked, measure);
-        if (!deviation.status.ok()) {
-          return Status::failure(deviation.status.code, name + ": measuring level " + std::to_string(level) +
-                                                            ": " + deviation.status.message);
-        }
-        report.rmsError = deviation.rmsDistance;
-        report.maxError = deviation.maxDistance;
-        report.relativeRmsError = deviation.relativeRmsDistance;
-      }
+      return;
     }
-    for (const Primitive& primitive : current.primitives) {
-      if (primitive.kind != PrimitiveKind::Triangles) continue;
-      report.triangles += primitive.triangleCount();
-      report.vertices += primitive.vertexCount();
+    std::shared_ptr<const MeasureReference> reference;  // the original's BVH, built once for the chain
+    for (size_t level = 0; level < levelCount; ++level) {
+      {
+        std::unique_lock<std::mutex> lock(mutex);
+        levelMade.wait(lock, [&] { return made > level; });
+        if (!makeStatus.ok()) return;
+      }
+      if (packedLevels[level].indices.empty()) continue;
+      if (!reference) measureStatus = prepareMeasureReference(originalPacked, &reference);
+      if (measureStatus.ok())
+        measureStatus =
+            measureLevel(*reference, options, originalFaces, packedLevels[level], &lods->reports[level]);
+      if (!measureStatus.ok()) {
+        measureStatus =
+            Status::failure(measureStatus.code, name + ": measuring level " + std::to_string(level) + ": " +
+                                                    measureStatus.message);
+        return;
+      }
+      packedLevels[level] = IndexedMesh{};  // the making task writes only later levels
     }
-    report.targetRatio =
-        byError ? double(report.triangles) / double(std::max<size_t>(originalFaces, 1)) : ratio;
-    report.seconds = std::chrono::duration<double>(Clock::now() - start).count();
-    lods->levels.push_back(std::move(current));
-    lods->reports.push_back(report);
-  }
+  });
+  if (!makeStatus.ok()) return makeStatus;
+  if (!measureStatus.ok()) return measureStatus;
+
   // Optimization and ACMR. Per level, except for shared vertices, where the levels' index lists are
   // optimized together over the original's vertices.
   for (size_t level = 0; level < levelCount; ++level) {
@@ -279,19 +351,40 @@ Status buildLods(const Asset& asset, const LodOptions& options, std::vector<Mesh
   if (meshCount == 0)
     return Status::failure(StatusCode::EmptyMesh, asset.sourceName + ": no triangle meshes to simplify");
   size_t levelCount = options.errors.empty() ? options.ratios.size() : options.errors.size() + 1;
+  std::vector<size_t> meshes;
+  for (size_t m = 0; m < asset.meshes.size(); ++m)
+    if (asset.meshes[m].triangleCount() > 0) meshes.push_back(m);
+  // Several meshes: one per thread. One mesh: it has the threads.
+  const unsigned outer = meshes.size() > 1 ? options.threads : 1,
+                 inner = meshes.size() > 1 ? 1 : options.threads;
+  std::vector<MeshLods> chains(meshes.size());
+  std::vector<Status> statuses(meshes.size());
+  std::mutex serialize;
   size_t done = 0;
-  for (size_t m = 0; m < asset.meshes.size(); ++m) {
-    if (asset.meshes[m].triangleCount() == 0) continue;
-    MeshLods chain;
-    ProgressRelay relay{progress, progressUser, done, meshCount, 0, levelCount};
-    Status status = buildMeshLods(asset.meshes[m], int(m), options, relay, &chain);
-    if (!status.ok()) return Status::failure(status.code, asset.sourceName + ": " + status.message);
-    lods->push_back(std::move(chain));
-    ++done;
-    if (progress && !progress(done, meshCount, 1.0, progressUser)) {
-      return Status::failure(StatusCode::Cancelled, "cancelled");
+  bool cancelled = false;
+  parallelFor(meshes.size(), outer, [&](size_t i) {
+    {
+      std::lock_guard<std::mutex> lock(serialize);
+      if (cancelled) {
+        statuses[i] = Status::failure(StatusCode::Cancelled, "cancelled");
+        return;
+      }
     }
-  }
+    ProgressRelay relay{progress, progressUser, i, meshCount, 0, levelCount, &serialize};
+    Status status = buildMeshLods(asset.meshes[meshes[i]], int(meshes[i]), options, inner, relay, &chains[i]);
+    std::lock_guard<std::mutex> lock(serialize);
+    if (!status.ok()) {
+      statuses[i] = Status::failure(status.code, asset.sourceName + ": " + status.message);
+      if (status.code == StatusCode::Cancelled) cancelled = true;
+      return;
+    }
+    ++done;
+    if (progress && !progress(done, meshCount, 1.0, progressUser)) cancelled = true;
+  });
+  for (const Status& status : statuses)  // the first failure in mesh order
+    if (!status.ok()) return status;
+  if (cancelled) return Status::failure(StatusCode::Cancelled, "cancelled");
+  *lods = std::move(chains);
   return Status::success();
 }
 

@@ -7,7 +7,7 @@
 // value, so a seam or crease (vertices that share a position but not their attributes) is respected —
 // and their deviations are combined the same way.
 //
-// Single-threaded and deterministic: the same inputs and options give bit-identical results on every
+// Deterministic on any number of threads: the same inputs and options give bit-identical results on every
 // platform (own PRNG, no hashing, no address-dependent order; -ffp-contract=off). Angles go through the
 // C library's atan2, whose last bit may differ between platforms; every other figure is plain IEEE
 // arithmetic.
@@ -15,6 +15,7 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <memory>
 #include <vector>
 
 #include "lodkit/attributes.h"
@@ -32,6 +33,9 @@ struct MeasureOptions {
   // Seeds the sampling of both directions (the direction from the simplified mesh back to the original
   // uses a stream derived from it). Equal seeds give equal samples.
   uint64_t seed = 1;
+  // Threads: 0 = every core; the two directions run on one each when there are two. The result is the
+  // same for every value.
+  unsigned threads = 0;
 };
 
 // Distances of the points sampled on one mesh to their closest points on the other.
@@ -65,6 +69,9 @@ struct MeasureResult {
   // The same, divided by `diagonal` (so 0.001 is 0.1 % of the original's bounding-box diagonal).
   double relativeRmsDistance = 0.0;
   double relativeMaxDistance = 0.0;
+  // How far the rms may be from the rms of infinitely many samples: its estimated standard error,
+  // relative (0.01: the rms is good to about ±1 %, two standard errors ±2 %). Shrinks as 1/√samples.
+  double rmsRelativeStandardError = 0.0;
   // The symmetric Hausdorff distance seen by the samples: the larger of the two one-sided maxima
   // (equal to maxDistance, named for callers who ask for it).
   double hausdorffDistance = 0.0;
@@ -88,6 +95,17 @@ struct MeasureResult {
 // Memory: about 85 bytes per face of each mesh (40 more while its BVH is built) plus a fixed block of
 // 65,536 samples (≈ 4.7 MB); time O(faces × log(faces) + samples × log(faces)).
 MeasureResult measureDeviation(const IndexedMesh& original, const IndexedMesh& simplified,
+                               const MeasureOptions& options);
+
+// An original prepared once for measuring several meshes against it (a chain's levels): its validated
+// arrays, area table and BVH. It borrows `original`, which must outlive it unchanged.
+struct MeasureReference;
+
+// Prepares `original` (the preconditions and statuses of measureDeviation for the original mesh).
+Status prepareMeasureReference(const IndexedMesh& original, std::shared_ptr<const MeasureReference>* out);
+
+// measureDeviation against a prepared original: the same result as measuring against its mesh.
+MeasureResult measureDeviation(const MeasureReference& original, const IndexedMesh& simplified,
                                const MeasureOptions& options);
 
 }  // namespace lodkit

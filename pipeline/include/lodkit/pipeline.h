@@ -51,12 +51,16 @@ struct LodOptions {
   AttributeWeights weights;
   LodLayout layout = LodLayout::MsftLod;
   bool optimizeOverdraw = false;  // meshopt_optimizeOverdraw after the vertex-cache pass
-  // Samples of the error measure per level and direction: 0 = max(10'000, min(250'000, 4 × faces)).
+  // Samples of the error measure per level and direction: 0 = max(10'000, min(50'000, faces / 4)).
   size_t measureSamples = 0;
   // Screen-coverage thresholds: a level is good enough while its measured error projects to at most
   // `pixelTolerance` pixels on a screen `screenHeightPixels` tall (see LevelReport::screenCoverage).
   double pixelTolerance = 1.0;
   double screenHeightPixels = 1080.0;
+  // Threads: 0 = every core, 1 = the calling thread. Meshes of an asset are built in parallel (each on
+  // one thread) when there are several; one mesh's levels share the threads (region passes of a large
+  // level, the levels' measurements). The output is the same for every value.
+  unsigned threads = 0;
 };
 
 struct LevelReport {
@@ -68,6 +72,7 @@ struct LevelReport {
   double rmsError = 0.0;          // measured against the original, input units (lodkit measure)
   double maxError = 0.0;          // measured Hausdorff distance, input units
   double relativeRmsError = 0.0;  // rmsError / bounding-box diagonal
+  double rmsUncertainty = 0.0;    // the rms's estimated relative standard error (MeasureResult)
   double acmrBefore = 0.0;        // meshopt_analyzeVertexCache, cache 16, before optimization
   double acmrAfter = 0.0;
   double seconds = 0.0;  // simplification + optimization + measurement of this level
@@ -83,7 +88,8 @@ struct MeshLods {
   double diagonal = 0.0;             // of level 0's bounding box
 };
 
-// Called with (mesh number, mesh count, fraction of that mesh done); return false to cancel.
+// Called with (mesh number, mesh count, fraction of that mesh done); return false to cancel. With
+// threads, called from one thread at a time, meshes interleaved.
 using PipelineProgress = bool (*)(size_t mesh, size_t meshCount, double fraction, void* user);
 
 // Builds the chain of every mesh with triangles. Each level is simplified from the previous one and

@@ -10,7 +10,8 @@
 namespace lodkit {
 
 // {"level", "triangles", "vertices", "targetRatio", "errorBound", "simplifierError", "rmsError",
-//  "maxError", "relativeRmsError", "acmrBefore", "acmrAfter", "seconds", "screenCoverage"}: the fields of
+//  "maxError", "relativeRmsError", "rmsUncertainty", "acmrBefore", "acmrAfter", "seconds",
+//  "screenCoverage"}: the fields of
 // LevelReport (lodkit/pipeline.h) under their own names, plus the level's number.
 inline nlohmann::json levelReportJson(const LevelReport& report, size_t level) {
   return {{"level", level},
@@ -22,6 +23,7 @@ inline nlohmann::json levelReportJson(const LevelReport& report, size_t level) {
           {"rmsError", report.rmsError},
           {"maxError", report.maxError},
           {"relativeRmsError", report.relativeRmsError},
+          {"rmsUncertainty", report.rmsUncertainty},
           {"acmrBefore", report.acmrBefore},
           {"acmrAfter", report.acmrAfter},
           {"seconds", report.seconds},
