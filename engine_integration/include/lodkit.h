@@ -47,7 +47,7 @@ extern "C" {
  * the version it was compiled against. */
 #define LODKIT_VERSION_MAJOR 0
 #define LODKIT_VERSION_MINOR 1
-#define LODKIT_VERSION_PATCH 2
+#define LODKIT_VERSION_PATCH 3
 #define LODKIT_VERSION (LODKIT_VERSION_MAJOR * 10000 + LODKIT_VERSION_MINOR * 100 + LODKIT_VERSION_PATCH)
 
 LODKIT_API uint32_t lodkit_version(void);
@@ -222,6 +222,11 @@ typedef struct lodkit_chain_options {
   /* Since 0.1.2. With PLACEMENT_ENDPOINTS, after each level's last collapse a vertex may move to an input
    * vertex merged into it that fits the input better (SimplifyOptions::refineEndpoints); default 1. */
   int refine_endpoints;
+  int reserved1; /* the 0.1.2 layout's trailing padding, named so later fields lie beyond a 0.1.2 struct_size; ignored */
+  /* Since 0.1.3. Threads the chain may use: 0 (default) = every core, 1 = the calling thread only. The chain
+   * is the same for every value (meshes of 200,000 triangles and more are simplified in regions fixed by the
+   * mesh alone; a level's measurement runs beside the next level's simplification). */
+  uint32_t threads;
 } lodkit_chain_options;
 
 /* Sets struct_size and every default above. */

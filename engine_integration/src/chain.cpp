@@ -198,6 +198,7 @@ SimplifyOptions coreOptions(const lodkit_chain_options& options, const MeshInput
   core.lockBorders = options.lock_borders != 0;
   core.keepStraightBorders = options.keep_straight_borders != 0;
   core.refineEndpoints = options.refine_endpoints != 0;
+  core.threads = options.threads;
   core.maxNormalRotationDeg = options.max_normal_rotation_degrees;
   return core;
 }
@@ -298,6 +299,7 @@ lodkit_result generate(lodkit_context* context, const lodkit_mesh_desc* mesh,
     } else if (options.measure_error) {
       MeasureOptions measure;
       measure.samples = options.measure_samples;
+      measure.threads = options.threads;
       MeasureResult measured = measureDeviation(original, simplified, measure);
       if (!measured.status.ok()) {
         return fail(context, toResult(measured.status.code), "measuring level %u: %s", k + 1,

@@ -163,6 +163,7 @@ void lodkit_chain_options_init(lodkit_chain_options* options) {
   options->screen_height_pixels = 1080.0;
   options->keep_straight_borders = 1;
   options->refine_endpoints = 1;
+  options->threads = 0;
 }
 
 }  // extern "C"

@@ -530,6 +530,84 @@ static void testAsset(void) {
   lodkit_context_destroy(context);
 }
 
+/* threads (since 0.1.3): 0 by default; a chain of a mesh big enough for the region path (a bumpy 330 × 330
+ * grid of 217,800 triangles) is the same on one thread and on two, index for index and position for
+ * position. (A caller built against 0.1.2 cannot tell: every thread count gives the same chain.) */
+static void testThreads(void) {
+  enum { N = 331, LARGE_VERTICES = N * N, LARGE_TRIANGLES = 2 * (N - 1) * (N - 1) };
+  static float positions[LARGE_VERTICES][3];
+  static uint32_t indices[3 * LARGE_TRIANGLES];
+  static uint32_t levelIndices[2][3 * LARGE_TRIANGLES];
+  static float levelPositions[2][3 * LARGE_VERTICES];
+  size_t counts[2] = {0, 0}, vertexCounts[2] = {0, 0};
+  lodkit_context* context = NULL;
+  lodkit_mesh_desc mesh;
+  lodkit_vertex_stream position;
+  lodkit_chain_options options;
+  double target = 0.02;
+  int x, y, run;
+  size_t cursor = 0;
+  for (y = 0; y < N; ++y)
+    for (x = 0; x < N; ++x) {
+      positions[y * N + x][0] = (float)x / (N - 1);
+      positions[y * N + x][1] = (float)y / (N - 1);
+      positions[y * N + x][2] = 0.05f * (float)(sin(6.0 * x / N) * cos(5.0 * y / N));
+    }
+  for (y = 0; y + 1 < N; ++y)
+    for (x = 0; x + 1 < N; ++x) {
+      uint32_t a = (uint32_t)(y * N + x), b = a + 1, c = a + N, d = c + 1;
+      uint32_t quad[6] = {a, b, d, a, d, c};
+      memcpy(&indices[cursor], quad, sizeof(quad));
+      cursor += 6;
+    }
+  memset(&position, 0, sizeof(position));
+  position.semantic = LODKIT_SEMANTIC_POSITION;
+  position.component_type = LODKIT_COMPONENT_FLOAT32;
+  position.component_count = 3;
+  position.data = positions;
+  position.stride = sizeof(positions[0]);
+  lodkit_mesh_desc_init(&mesh);
+  mesh.vertex_count = LARGE_VERTICES;
+  mesh.streams = &position;
+  mesh.stream_count = 1;
+  mesh.indices = indices;
+  mesh.index_count = 3 * LARGE_TRIANGLES;
+  mesh.index_type = LODKIT_INDEX_UINT32;
+  CHECK(lodkit_context_create(NULL, &context) == LODKIT_OK);
+  lodkit_chain_options_init(&options);
+  CHECK(options.threads == 0);
+  options.targets = &target;
+  options.target_count = 1;
+  options.measure_error = 0;
+  for (run = 0; run < 2; ++run) {
+    lodkit_chain* chain = NULL;
+    lodkit_level_info info;
+    lodkit_output_stream out;
+    options.threads = (uint32_t)(run + 1);
+    CHECK(lodkit_generate_chain(context, &mesh, &options, &chain) == LODKIT_OK);
+    if (chain == NULL) continue;
+    info.struct_size = sizeof(info);
+    CHECK(lodkit_chain_level_info(chain, 1, &info) == LODKIT_OK);
+    counts[run] = info.index_count;
+    vertexCounts[run] = info.vertex_count;
+    CHECK(lodkit_chain_copy_indices(chain, 1, LODKIT_INDEX_UINT32, levelIndices[run], 3 * LARGE_TRIANGLES) ==
+          LODKIT_OK);
+    memset(&out, 0, sizeof(out));
+    out.semantic = LODKIT_SEMANTIC_POSITION;
+    out.component_type = LODKIT_COMPONENT_FLOAT32;
+    out.component_count = 3;
+    out.data = levelPositions[run];
+    out.stride = 3 * sizeof(float);
+    CHECK(lodkit_chain_copy_stream(chain, 1, &out) == LODKIT_OK);
+    lodkit_chain_destroy(chain);
+  }
+  CHECK(counts[0] > 0 && counts[0] <= (size_t)(3 * target * LARGE_TRIANGLES) + 3);
+  CHECK(counts[0] == counts[1] && vertexCounts[0] == vertexCounts[1]);
+  CHECK(memcmp(levelIndices[0], levelIndices[1], counts[0] * sizeof(uint32_t)) == 0);
+  CHECK(memcmp(levelPositions[0], levelPositions[1], vertexCounts[0] * 3 * sizeof(float)) == 0);
+  lodkit_context_destroy(context);
+}
+
 int main(void) {
   testVersion();
   testChain();
@@ -537,6 +615,7 @@ int main(void) {
   testCancellation();
   testStructSize();
   testRefineEndpoints();
+  testThreads();
   testDropIn();
   testAsset();
   if (failures > 0) {
