@@ -10,7 +10,8 @@
 // free heap it inherits to the system and resets the inherited peak first): bytes per input triangle =
 // (peak RSS − RSS before the call) / input triangles, covering the wedge mesh, the simplifier's working
 // set and the output (the caller's input arrays are excluded; on small meshes page granularity inflates
-// it). Times are medians of --runs runs (default 3); ratios compare medians measured in this same run.
+// it). Times are medians of --runs interleaved rounds (default 3); ratios compare medians measured in
+// this same run. "all cores" is SimplifyOptions::threads = 0: the same output as one thread.
 #include <malloc.h>
 #include <meshoptimizer.h>
 #include <sys/wait.h>
@@ -63,7 +64,7 @@ struct Sample {
   double evaluationsPerCollapse = 0;  // LODkit only
 };
 
-enum class Contender { Meshopt, LodkitMemory, LodkitMemoryless };
+enum class Contender { Meshopt, LodkitMemory, LodkitMemoryless, LodkitMemorylessOneThread };
 
 // Runs one contender in a forked child, so peak memory is measured per run.
 Sample runIsolated(const Mesh& mesh, Contender who, double ratio) {
@@ -88,7 +89,8 @@ Sample runIsolated(const Mesh& mesh, Contender who, double ratio) {
       if (!buildWedgeMesh(bench::viewOf(mesh), {}, &wedges, nullptr).ok()) std::abort();
       SimplifyOptions options;
       options.targetFaces = target;
-      options.memoryless = who == Contender::LodkitMemoryless;
+      options.memoryless = who != Contender::LodkitMemory;
+      options.threads = who == Contender::LodkitMemorylessOneThread ? 1 : 0;
       const SimplifyResult result = simplify(&wedges, options);
       IndexedMesh out;
       toIndexedMesh(wedges, &out);
@@ -108,11 +110,18 @@ Sample runIsolated(const Mesh& mesh, Contender who, double ratio) {
   return sample;
 }
 
-Sample median(const Mesh& mesh, Contender who, double ratio, int runs) {
-  std::vector<Sample> samples;
-  for (int r = 0; r < runs; ++r) samples.push_back(runIsolated(mesh, who, ratio));
-  std::sort(samples.begin(), samples.end(), [](const Sample& a, const Sample& b) { return a.seconds < b.seconds; });
-  return samples[samples.size() / 2];
+// The median of each contender over `runs` rounds, the contenders interleaved within every round so
+// that a busy spell of the shared machine hits them all alike.
+std::vector<Sample> interleavedMedians(const Mesh& mesh, const std::vector<Contender>& contenders, double ratio, int runs) {
+  std::vector<std::vector<Sample>> samples(contenders.size());
+  for (int r = 0; r < runs; ++r)
+    for (size_t c = 0; c < contenders.size(); ++c) samples[c].push_back(runIsolated(mesh, contenders[c], ratio));
+  std::vector<Sample> medians;
+  for (std::vector<Sample>& runsOf : samples) {
+    std::sort(runsOf.begin(), runsOf.end(), [](const Sample& a, const Sample& b) { return a.seconds < b.seconds; });
+    medians.push_back(runsOf[runsOf.size() / 2]);
+  }
+  return medians;
 }
 
 }  // namespace
@@ -141,14 +150,18 @@ int main(int argc, char** argv) {
     meshes.insert(meshes.begin(), bench::bumpySphere(std::max(4, int(700 * size)), std::max(4, int(858 * size))));
     meshes.insert(meshes.begin(), bench::colourGrid(std::max(3, int(1001 * size))));
   }
-  std::printf("simplify_bench: median of %d runs, target %.0f %% of the faces, one core\n\n", runs, 100 * ratio);
+  std::printf("simplify_bench: median of %d interleaved runs, target %.0f %% of the faces; one thread unless said\n\n",
+              runs, 100 * ratio);
   std::printf("| mesh | simplifier | faces in → out | M input tri/s | ratio to meshopt_simplify | peak B/input tri | "
               "evaluations / collapse |\n");
   std::printf("|---|---|---|---|---|---|---|\n");
   for (const Mesh& mesh : meshes) {
-    const Sample meshopt = median(mesh, Contender::Meshopt, ratio, runs);
-    const Sample memory = median(mesh, Contender::LodkitMemory, ratio, runs);
-    const Sample memoryless = median(mesh, Contender::LodkitMemoryless, ratio, runs);
+    const std::vector<Sample> medians =
+        interleavedMedians(mesh,
+                           {Contender::Meshopt, Contender::LodkitMemory, Contender::LodkitMemorylessOneThread,
+                            Contender::LodkitMemoryless},
+                           ratio, runs);
+    const Sample &meshopt = medians[0], &memory = medians[1], &oneThread = medians[2], &memoryless = medians[3];
     const double input = double(mesh.faces());
     auto row = [&](const char* who, const Sample& s) {
       std::printf("| %s | %s | %zu → %zu | %.3f | %.3f | %.0f | %s |\n", mesh.name.c_str(), who, mesh.faces(), s.faces,
@@ -157,7 +170,8 @@ int main(int argc, char** argv) {
     };
     row("meshopt_simplify 0.18 (geometry only)", meshopt);
     row("LODkit hoppe99 + volume (memory-based)", memory);
-    row("LODkit hoppe99 + memoryless + volume (default)", memoryless);
+    row("LODkit hoppe99 + memoryless + volume (default, 1 thread)", oneThread);
+    row("LODkit hoppe99 + memoryless + volume (default, all cores)", memoryless);
   }
   return 0;
 }

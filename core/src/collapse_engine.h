@@ -105,7 +105,6 @@ struct Workspace {
   std::vector<uint8_t> wedgeSurvives;    // per local wedge, while grouping
   std::vector<uint8_t> groupHasKept;     // per group: has a wedge of the kept endpoint
   std::vector<uint32_t> parent;          // union-find over local wedges
-  std::vector<float> faceFrame;          // one face frame (sparse metrics, uncached)
   std::vector<double> cornerAttributes;  // 3 × m, scaled
   std::vector<uint32_t> neighbours;
   std::vector<uint32_t> changedNeighbours;  // memoryless, kept endpoint: the dropped one's neighbours
@@ -135,6 +134,7 @@ struct SimplifyContext {
   // as of the face's last change — a wedge quadric is rebuilt from its faces' frames, and a collapse
   // computes frames only for the faces it changed (those around the new vertex).
   std::vector<float> faceFrames;
+  std::vector<double> faceOffsets;  // per face: its planes' values at the origin (sparse_quadric.h)
   // With preserveVolume and optimal placement (volume_constraint.cpp): per face N_f = (area/3)·n, per
   // vertex S_v, their sum over its current faces — refreshed for the faces around the new vertex, and
   // for it and its neighbours, after every collapse.

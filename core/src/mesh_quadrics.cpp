@@ -56,13 +56,22 @@ void gatherCorners(const SimplifyContext& ctx, uint32_t f, Vec3 p[3], double* at
   }
 }
 
-void computeFrameOf(const SimplifyContext& ctx, uint32_t f, float* frame) {
+// Face f's frame and its planes' offsets at the origin, anchored at its first corner (so the three
+// corners' wedges get the very same planes).
+void computeFrameOf(const SimplifyContext& ctx, uint32_t f, float* frame, double* offsets) {
   Vec3 p[3];
   double* attributes = ctx.work.cornerAttributes.data();
-  const uint32_t m = ctx.setup.rules.m;
+  const uint32_t m = ctx.setup.rules.m, width = ctx.setup.rules.quadricWidth;
   gatherCorners(ctx, f, p, attributes);
-  computeFaceFrame(p[0], p[1], p[2], attributes, attributes + m, attributes + 2 * m,
-                   ctx.setup.rules.quadricWidth, frame);
+  computeFaceFrame(p[0], p[1], p[2], attributes, attributes + m, attributes + 2 * m, width, frame);
+  faceOffsets(width, FaceFrameView{frame, width}, p[0], attributes, Vec3::Zero(), offsets);
+}
+
+// Recomputes face f's cached frame and offsets.
+void refreshFace(SimplifyContext& ctx, uint32_t f) {
+  const Setup& setup = ctx.setup;
+  computeFrameOf(ctx, f, &ctx.faceFrames[size_t(f) * setup.frameSize],
+                 &ctx.faceOffsets[size_t(f) * faceOffsetCount(setup.rules.quadricWidth)]);
 }
 
 // Section 5: a sharp or boundary half-edge's edge quadric goes to the corners at both its ends — here,
@@ -82,7 +91,8 @@ void addEdgeQuadricsAt(const SimplifyContext& ctx, uint32_t vertex, uint32_t c, 
 void zeroWedgeQuadrics(SimplifyContext& ctx, uint32_t vertex) {
   const uint32_t size = ctx.setup.quadricSize;
   if (ctx.conn.vertexFlags[vertex] & kVertexSmooth) {  // one wedge
-    std::fill_n(&ctx.wedgeQuadrics[size_t(ctx.mesh->cornerWedge[ctx.conn.firstCorner[vertex]]) * size], size, 0.0);
+    std::fill_n(&ctx.wedgeQuadrics[size_t(ctx.mesh->cornerWedge[ctx.conn.firstCorner[vertex]]) * size], size,
+                0.0);
     return;
   }
   Workspace& work = ctx.work;
@@ -95,23 +105,18 @@ void zeroWedgeQuadrics(SimplifyContext& ctx, uint32_t vertex) {
   });
 }
 
-// Sparse: area·Q_f of each face around the vertex from its cached frame (equations 1 and 3), anchored at
-// the vertex itself — its position, and its corner's wedge's attributes, lie on the face's planes.
+// Sparse: area·Q_f of each face around the vertex from its cached frame and offsets (equations 1 and 3).
 void refreshWedgeQuadricsOf(SimplifyContext& ctx, SparseMetric, uint32_t vertex) {
   const Setup& setup = ctx.setup;
-  const uint32_t size = setup.quadricSize, width = setup.rules.quadricWidth;
+  const uint32_t size = setup.quadricSize, width = setup.rules.quadricWidth,
+                 offsetCount = faceOffsetCount(width);
   LODKIT_ASSERT(ctx.faceFrames.size() == ctx.mesh->faceCount() * size_t(setup.frameSize));
   zeroWedgeQuadrics(ctx, vertex);
-  const Vec3 position = positionOf(ctx, vertex), origin = Vec3::Zero();
-  double* reference = ctx.work.cornerAttributes.data();
-  uint32_t referenceWedge = kNone;
   forEachCorner(ctx.conn, vertex, [&](uint32_t c) {
-    const uint32_t w = ctx.mesh->cornerWedge[c];
-    if (w != referenceWedge && width > 0) scaledAttributes(ctx, w, width, reference);
-    referenceWedge = w;
-    double* q = &ctx.wedgeQuadrics[size_t(w) * size];
-    const FaceFrameView frame{&ctx.faceFrames[size_t(faceOf(c)) * setup.frameSize], width};
-    addFaceQuadric(q, width, frame, position, reference, origin, setup.rules.inCost.data());
+    const uint32_t f = faceOf(c);
+    double* q = &ctx.wedgeQuadrics[size_t(ctx.mesh->cornerWedge[c]) * size];
+    const FaceFrameView frame{&ctx.faceFrames[size_t(f) * setup.frameSize], width};
+    addFaceQuadricAt(q, width, frame, &ctx.faceOffsets[size_t(f) * offsetCount], setup.rules.inCost.data());
     addEdgeQuadricsAt<SparseMetric>(ctx, vertex, c, q);
   });
 }
@@ -137,24 +142,23 @@ void refreshWedgeQuadrics(SimplifyContext& ctx, uint32_t vertex) {
 }
 
 void refreshFaceFrames(SimplifyContext& ctx, uint32_t vertex) {
-  const uint32_t size = ctx.setup.frameSize;
-  forEachCorner(ctx.conn, vertex, [&](uint32_t c) {
-    computeFrameOf(ctx, faceOf(c), &ctx.faceFrames[size_t(faceOf(c)) * size]);
-  });
+  forEachCorner(ctx.conn, vertex, [&](uint32_t c) { refreshFace(ctx, faceOf(c)); });
 }
 
 void fillWedgeQuadrics(SimplifyContext& ctx) {
   const Setup& setup = ctx.setup;
   ctx.wedgeQuadrics.assign(ctx.mesh->wedgeCount() * size_t(setup.quadricSize), 0.0);
-  ctx.work.faceFrame.assign(faceFrameSize(setup.rules.quadricWidth), 0.0f);
   // Frames once per face (a face has three corners); kept for the run when memoryless rebuilds need them.
   if (setup.frameSize > 0) {
     ctx.faceFrames.resize(ctx.mesh->faceCount() * size_t(setup.frameSize));
-    for (uint32_t f = 0; f < ctx.mesh->faceCount(); ++f)
-      computeFrameOf(ctx, f, &ctx.faceFrames[size_t(f) * setup.frameSize]);
+    ctx.faceOffsets.resize(ctx.mesh->faceCount() * size_t(faceOffsetCount(setup.rules.quadricWidth)));
+    for (uint32_t f = 0; f < ctx.mesh->faceCount(); ++f) refreshFace(ctx, f);
   }
   for (uint32_t v = 0; v < ctx.mesh->vertexCount(); ++v) refreshWedgeQuadrics(ctx, v);
-  if (!setup.options.memoryless) std::vector<float>().swap(ctx.faceFrames);
+  if (!setup.options.memoryless) {
+    std::vector<float>().swap(ctx.faceFrames);
+    std::vector<double>().swap(ctx.faceOffsets);
+  }
 }
 
 }  // namespace lodkit::detail

@@ -59,10 +59,18 @@ inline uint32_t faceFrameSize(uint32_t m) {
 void computeFaceFrame(const Vec3& p1, const Vec3& p2, const Vec3& p3, const double* s1, const double* s2,
                       const double* s3, uint32_t m, float* frame);
 
-// Adds area·Q_f, written in local coordinates x = p − origin, to quadric q. `reference` is the face's
-// first corner (position and scaled attributes) from which the frame's planes are anchored.
-void addFaceQuadric(double* q, uint32_t m, const FaceFrameView& frame, const Vec3& reference,
-                    const double* referenceAttributes, const Vec3& origin, const uint8_t* inCost);
+// area·Q_f in local coordinates x = p − origin, in two steps so the planes' offsets can be kept with the
+// frame: faceOffsets writes the plane's value at `origin`, d = nᵀ(origin − reference), to offsets[0] and
+// each field's, d_j = s_j(reference) + g_jᵀ(origin − reference), to offsets[1 + j] — `reference` being a
+// corner of the face (position and scaled attributes) on its planes; addFaceQuadricAt adds area·Q_f,
+// from the frame and those offsets, to quadric q.
+inline uint32_t faceOffsetCount(uint32_t m) {
+  return 1 + m;
+}
+void faceOffsets(uint32_t m, const FaceFrameView& frame, const Vec3& reference,
+                 const double* referenceAttributes, const Vec3& origin, double* offsets);
+void addFaceQuadricAt(double* q, uint32_t m, const FaceFrameView& frame, const double* offsets,
+                      const uint8_t* inCost);
 
 // Writes `q` re-expressed about a new origin: p = origin + x. Used to bring stored quadrics into the local
 // frame of a collapse, where the numbers are small. The in-place form overwrites q.
@@ -113,12 +121,18 @@ inline Vec3 times(const double* q, const Vec3& x) {
 
 }  // namespace sparse
 
-inline void addFaceQuadric(double* q, uint32_t m, const FaceFrameView& frame, const Vec3& reference,
-                           const double* referenceAttributes, const Vec3& origin, const uint8_t* inCost) {
+inline void faceOffsets(uint32_t m, const FaceFrameView& frame, const Vec3& reference,
+                        const double* referenceAttributes, const Vec3& origin, double* offsets) {
+  const Vec3 offset = origin - reference;  // the planes pass through the reference corner
+  offsets[0] = frame.normal().dot(offset);
+  for (uint32_t j = 0; j < m; ++j) offsets[1 + j] = referenceAttributes[j] + frame.gradient(j).dot(offset);
+}
+
+inline void addFaceQuadricAt(double* q, uint32_t m, const FaceFrameView& frame, const double* offsets,
+                             const uint8_t* inCost) {
   const double area = frame.area();
   const Vec3 n = frame.normal();
-  const Vec3 offset = origin - reference;  // the planes pass through the reference corner
-  const double d = n.dot(offset);
+  const double d = offsets[0];
   sparse::addOuter(q, n, n, area);
   for (int k = 0; k < 3; ++k) q[sparse::kB + k] += area * d * n[k];
   q[sparse::kC] += area * d * d;
@@ -127,7 +141,7 @@ inline void addFaceQuadric(double* q, uint32_t m, const FaceFrameView& frame, co
   double* e = q + 11 + 3 * m;
   for (uint32_t j = 0; j < m; ++j) {
     const Vec3 g = frame.gradient(j);
-    const double dj = referenceAttributes[j] + g.dot(offset);
+    const double dj = offsets[1 + j];
     for (int k = 0; k < 3; ++k) B[3 * j + k] += area * g[k];
     e[j] += area * dj;
     if (!inCost[j]) continue;

@@ -24,7 +24,8 @@ struct Random {
 
 // Squared distance to the face plane plus Σ_j (s_j(p') − s_j)², p' the projection of p onto the plane,
 // s_j(p') the face's linear interpolation at p' — the definition, computed by barycentrics.
-double definition(const Vec3 p[3], const double s[3][4], uint32_t m, const Vec3& point, const double* attributes) {
+double definition(const Vec3 p[3], const double s[3][4], uint32_t m, const Vec3& point,
+                  const double* attributes) {
   const Vec3 n = (p[1] - p[0]).cross(p[2] - p[0]).normalized();
   const double distance = n.dot(point - p[0]);
   const Vec3 projected = point - distance * n;
@@ -63,7 +64,11 @@ TEST_CASE("Q_f(v) is the squared distance to the plane plus the attribute deviat
     computeFaceFrame(p[0], p[1], p[2], s[0], s[1], s[2], m, frameData.data());
     std::vector<double> q(sparseQuadricSize(m), 0.0);
     const Vec3 origin = random.vec() * 0.1;
-    addFaceQuadric(q.data(), m, frame, p[0], s[0], origin, inCost);
+    {
+      std::vector<double> offsets(faceOffsetCount(m));
+      faceOffsets(m, frame, p[0], s[0], origin, offsets.data());
+      addFaceQuadricAt(q.data(), m, frame, offsets.data(), inCost);
+    }
     const Vec3 point = random.vec();
     double attributes[m];
     for (double& value : attributes) value = random.next();
@@ -100,7 +105,8 @@ TEST_CASE("with exact frames the quadric matches its definition to 1e-9 relative
     Vec3 b = d * n;
     double c = d * d;
     for (uint32_t j = 0; j < m; ++j) {
-      const Eigen::Vector4d solution = system.fullPivLu().solve(Eigen::Vector4d(s[0][j], s[1][j], s[2][j], 0.0));
+      const Eigen::Vector4d solution =
+          system.fullPivLu().solve(Eigen::Vector4d(s[0][j], s[1][j], s[2][j], 0.0));
       const Vec3 g = solution.head<3>();
       const double dj = solution[3];
       A += g * g.transpose();
@@ -141,7 +147,9 @@ TEST_CASE("eliminating the attributes leaves the quadric minimized over s") {
       for (double& value : corner) value = random.next();
     FaceFrameView frame{frameData.data(), m};
     computeFaceFrame(p[0], p[1], p[2], s[0], s[1], s[2], m, frameData.data());
-    addFaceQuadric(q.data(), m, frame, p[0], s[0], Vec3::Zero(), inCost);
+    std::vector<double> offsets(faceOffsetCount(m));
+    faceOffsets(m, frame, p[0], s[0], Vec3::Zero(), offsets.data());
+    addFaceQuadricAt(q.data(), m, frame, offsets.data(), inCost);
   }
   GeometricQuadric reduced;
   reduceQuadric(q.data(), m, inCost, &reduced);
@@ -175,7 +183,9 @@ TEST_CASE("on a planar face the GH98 attribute error tends to the new metric's a
     FaceFrameView frame{frameData.data(), 1};
     computeFaceFrame(p[0], p[1], p[2], s0, s1, s2, 1, frameData.data());
     std::vector<double> sparse(sparseQuadricSize(1), 0.0);
-    addFaceQuadric(sparse.data(), 1, frame, p[0], s0, Vec3::Zero(), inCost);
+    double offsets[2];
+    faceOffsets(1, frame, p[0], s0, Vec3::Zero(), offsets);
+    addFaceQuadricAt(sparse.data(), 1, frame, offsets, inCost);
     const double s[1] = {alpha * attribute};
     const double gap = std::fabs(evaluateDenseQuadric(dense.data(), 1, point, s) /
                                      evaluateQuadric(sparse.data(), 1, inCost, point, s) -
