@@ -153,8 +153,18 @@ Status decodeMeshoptView(const std::string& file, const std::string& pointer, co
   if (stride > 256 || uint64_t(count) * uint64_t(stride) > kMaxResourceBytes) {
     return gltfError(file, ext + "/count", "decoded size too large");
   }
-  if (uint64_t(count) * uint64_t(stride) > uint64_t(viewByteLength)) {
+  // The decoded data is count × byteStride bytes, and only that much is allocated: the view's own
+  // byteLength is the file's claim, checked against it in 64 bits before any narrowing (a 2^52 claim in
+  // a 24 KB file, or 2^32 + 64 where size_t has 32 bits, must not size the buffer). Up to 3 bytes more
+  // are allowed (4-byte alignment) and read as zeros.
+  const uint64_t decoded = uint64_t(count) * uint64_t(stride);
+  if (decoded > uint64_t(viewByteLength)) {
     return gltfError(file, pointer + "/byteLength", "smaller than the decoded count × byteStride");
+  }
+  if (uint64_t(viewByteLength) > decoded + 3) {
+    return gltfError(file, pointer + "/byteLength",
+                     std::to_string(viewByteLength) + " is larger than the decoded count × byteStride (" +
+                         std::to_string(decoded) + " bytes)");
   }
   std::string mode =
       extension.contains("mode") && extension["mode"].is_string() ? extension["mode"].get<std::string>() : "";

@@ -118,7 +118,7 @@ void exactOctahedral(int x0, int y0, int one, double maximum, double out[3]) {
 // A glTF whose bufferView 1 is EXT_meshopt_compression ATTRIBUTES data (count elements of `stride`
 // bytes, encoded by meshoptimizer) with the given filter, and the reader's status on it.
 lodkit::Status readFilteredView(const std::string& filter, size_t stride,
-                                const std::string& mode = "ATTRIBUTES") {
+                                const std::string& mode = "ATTRIBUTES", uint64_t viewByteLength = 0) {
   const size_t count = 16;
   std::vector<uint8_t> raw(count * stride, 0);
   std::vector<uint8_t> compressed(meshopt_encodeVertexBufferBound(count, stride));
@@ -128,7 +128,7 @@ lodkit::Status readFilteredView(const std::string& filter, size_t stride,
   builder.addView(compressed.data(), compressed.size());
   builder.bin.resize(std::max(builder.bin.size(), raw.size()), 0);
   builder.document["bufferViews"].push_back({{"buffer", 0},
-                                             {"byteLength", raw.size()},
+                                             {"byteLength", viewByteLength ? viewByteLength : raw.size()},
                                              {"extensions",
                                               {{"EXT_meshopt_compression",
                                                 {{"buffer", 0},
@@ -143,6 +143,21 @@ lodkit::Status readFilteredView(const std::string& filter, size_t stride,
 }
 
 }  // namespace
+
+TEST_CASE("a compressed view's byteLength is checked against its decoded size before anything is allocated") {
+  // Issue 15, defect 1: 2^52 aborted the reader (bad_alloc); 2^32 + 64 truncated to 64 bytes under a 32-bit
+  // size_t, and the decoder overran them. Both are refused by name; the exact size and up to 3 bytes of
+  // alignment more are read.
+  for (uint64_t claimed : {uint64_t(1) << 52, (uint64_t(1) << 32) + 64, uint64_t(16 * 8 + 4)}) {
+    CAPTURE(claimed);
+    const lodkit::Status status = readFilteredView("NONE", 8, "ATTRIBUTES", claimed);
+    CHECK(!status.ok());
+    CHECK(status.message.find("bufferViews/1/byteLength") != std::string::npos);
+    CHECK(status.message.find("larger than the decoded count") != std::string::npos);
+  }
+  CHECK(readFilteredView("NONE", 8, "ATTRIBUTES", 16 * 8).ok());
+  CHECK(readFilteredView("NONE", 8, "ATTRIBUTES", 16 * 8 + 3).ok());
+}
 
 TEST_CASE("octahedral filter: axis normals decode exactly, for 8- and 16-bit components and K = 4..16") {
   // Component 2 encodes 1.0 in K bits: 127 (K = 8), 7 (K = 4); 32767 (K = 16), 2047 (K = 12). The
