@@ -30,4 +30,6 @@ lodkit_core_library(lodkit_core $<IF:$<CONFIG:Debug>,1,0>)
 # the suite runs the code that ships, plus its invariant checks).
 if(LODKIT_BUILD_TESTS AND NOT EMSCRIPTEN)
   lodkit_core_library(lodkit_core_checked 1)
+  # libstdc++'s own checks too: an out-of-range operator[] (even &v[0] of an empty vector) aborts.
+  target_compile_definitions(lodkit_core_checked PRIVATE _GLIBCXX_ASSERTIONS)
 endif()

@@ -160,7 +160,7 @@ void groupByVertex(SimplifyContext& ctx, Refinement& r) {
   for (uint32_t w = 0; w < wedges; ++w) r.wedgeList[fill[ctx.input.wedgeVertex[w]]++] = w;
   r.scaled.assign(wedges * m, 0.0);
   for (uint32_t w = 0; w < wedges; ++w) {
-    scaledAttributes(ctx, w, m, &r.scaled[size_t(w) * m]);
+    scaledAttributes(ctx, w, m, r.scaled.data() + size_t(w) * m);  // data(): m may be 0, the vector empty
     for (uint32_t j = 0; j < m; ++j)
       if (!ctx.setup.rules.inCost[j]) r.scaled[size_t(w) * m + j] = 0.0;
   }
@@ -172,7 +172,7 @@ void groupByVertex(SimplifyContext& ctx, Refinement& r) {
 // The memory-based quadric of v's merged wedges at input vertex u's position and attributes.
 // (Attributes outside the cost are 0 in r.scaled; both evaluations ignore them: GH98 has none.)
 double quadricFit(const SimplifyContext& ctx, const Refinement& r, uint32_t u) {
-  const double* s = &r.scaled[size_t(r.wedgeList[r.wedgeStart[u]]) * ctx.setup.rules.m];
+  const double* s = r.scaled.data() + size_t(r.wedgeList[r.wedgeStart[u]]) * ctx.setup.rules.m;
   const Vec3 x = inputPosition(ctx, u);
   return ctx.setup.dense ? evaluateDenseQuadric(r.quadric.data(), ctx.setup.rules.m, x, s)
                    : evaluateQuadric(r.quadric.data(), ctx.setup.rules.quadricWidth, ctx.setup.rules.inCost.data(), x, s);
@@ -298,7 +298,7 @@ void refineVertex(SimplifyContext& ctx, Refinement& r, uint32_t v) {
   ctx.positionSource[v] = chosen;
   const uint32_t m = ctx.setup.rules.m, from = r.wedgeList[r.wedgeStart[chosen]];
   WedgeMesh& mesh = *ctx.mesh;
-  std::copy_n(&mesh.wedgeAttributes[size_t(from) * m], m, &mesh.wedgeAttributes[size_t(w) * m]);
+  std::copy_n(mesh.wedgeAttributes.data() + size_t(from) * m, m, mesh.wedgeAttributes.data() + size_t(w) * m);
   r.carried[w] = from;  // w's row of r.scaled stays the input's: w's input vertex is a point of later vertices
   mesh.wedgeSource[w] = mesh.wedgeSource[from];
   ++ctx.refinedVertices;

@@ -115,6 +115,10 @@ bool storeLevel(const Allocator& allocator, const IndexedMesh& mesh,
          level->submeshes.assign(allocator, ranges.data(), ranges.size());
 }
 
+// More samples per side than this only measure the same rms to more digits than a level's error needs,
+// at seconds per million (UINT32_MAX ran for minutes).
+constexpr uint32_t kMaxMeasureSamples = 10'000'000;
+
 lodkit_result readOptions(lodkit_context* context, const lodkit_chain_options* given,
                           lodkit_chain_options* options) {
   lodkit_chain_options_init(options);
@@ -176,6 +180,10 @@ lodkit_result readOptions(lodkit_context* context, const lodkit_chain_options* g
     return fail(context, LODKIT_ERROR_INVALID_ARGUMENT,
                 "options->measure_samples is 0 but measure_error is set");
   }
+  if (options->measure_error && options->measure_samples > kMaxMeasureSamples) {
+    return fail(context, LODKIT_ERROR_INVALID_ARGUMENT, "options->measure_samples = %u, at most %u",
+                options->measure_samples, kMaxMeasureSamples);
+  }
   if (!(options->pixel_error > 0.0) || !std::isfinite(options->pixel_error) ||
       !(options->screen_height_pixels > 0.0) || !std::isfinite(options->screen_height_pixels)) {
     return fail(context, LODKIT_ERROR_INVALID_ARGUMENT,
@@ -216,7 +224,8 @@ void applyTarget(const lodkit_chain_options& options, double target, size_t inpu
           target > 0.0 ? std::max<size_t>(1, size_t(std::llround(target * double(inputFaces)))) : 0;
       break;
     case LODKIT_TARGET_TRIANGLES:
-      core->targetFaces = size_t(target);
+      // Compared as a double first: size_t(1e300) is undefined (it gave a one-triangle level).
+      core->targetFaces = target >= double(inputFaces) ? inputFaces : size_t(target);
       break;
     case LODKIT_TARGET_ERROR:
       core->maxError = std::min(options.max_error, target);

@@ -277,6 +277,30 @@ TEST_CASE("chain: options out of range") {
   options.measure_samples = 0;
   CHECK(generateFails(&square.mesh, &options, LODKIT_ERROR_INVALID_ARGUMENT).find("measure_samples") !=
         std::string::npos);
+  options.measure_samples = UINT32_MAX;  // issue 15, defect 6: ran for minutes
+  CHECK(generateFails(&square.mesh, &options, LODKIT_ERROR_INVALID_ARGUMENT) ==
+        "options->measure_samples = 4294967295, at most 10000000");
+}
+
+TEST_CASE("chain: a triangle target beyond any size_t keeps every triangle, as any target above the count does") {
+  // Issue 15, defect 6: size_t(1e300) is undefined behaviour, and gave a one-triangle level.
+  Square square;
+  Context context;
+  for (double target : {1e300, 1e19, 3.0}) {
+    CAPTURE(target);
+    lodkit_chain_options options;
+    lodkit_chain_options_init(&options);
+    options.target_kind = LODKIT_TARGET_TRIANGLES;
+    options.targets = &target;
+    options.target_count = 1;
+    lodkit_chain* chain = nullptr;
+    REQUIRE(lodkit_generate_chain(context.get(), &square.mesh, &options, &chain) == LODKIT_OK);
+    lodkit_level_info info;
+    info.struct_size = sizeof(info);
+    REQUIRE(lodkit_chain_level_info(chain, 1, &info) == LODKIT_OK);
+    CHECK(info.triangle_count == 2);
+    lodkit_chain_destroy(chain);
+  }
 }
 
 TEST_CASE("chain getters: wrong level, short buffers, unknown streams, 16-bit overflow") {
