@@ -2,10 +2,14 @@
 //
 //   node web_demo/serve.mjs [--port 8080] [--host 127.0.0.1]     (or PORT=8080 node web_demo/serve.mjs)
 //
-// Serves the repository root, so the page can import three and meshoptimizer from /node_modules and the
-// LODkit package from /wasm, and opens at http://127.0.0.1:<port>/web_demo/. Why these choices:
-// - only GET/HEAD, only regular files whose real path (symlinks resolved) lies inside the repository, and
-//   no dot-files or dot-folders (.git), so nothing outside the checkout or private to git leaks;
+// Serves what the page loads and nothing else — web_demo/, the LODkit package (wasm/js, wasm/dist) and
+// the two npm packages it imports (three, meshoptimizer) — at the repository's paths, and opens at
+// http://127.0.0.1:<port>/web_demo/. Why these choices:
+// - only GET/HEAD, only regular files under those folders whose real path (symlinks resolved) stays
+//   there, and no dot-files or dot-folders, so nothing else of the checkout (sources, .git, tests) leaks;
+// - only requests whose Host is this machine by name (localhost, 127.0.0.1, [::1], or the --host given):
+//   a page elsewhere that rebinds its own name to 127.0.0.1 (DNS rebinding) is refused;
+// - a request the URL parser refuses gets 400, and no request can take the server down;
 // - .mjs and .wasm get their proper MIME types: browsers refuse module scripts served as text/plain and
 //   WebAssembly.instantiateStreaming needs application/wasm;
 // - COOP/COEP make the page crossOriginIsolated, which SharedArrayBuffer (wasm threads) requires;
@@ -55,8 +59,18 @@ function sendText(response, statusCode, text) {
   response.end(text + '\n');
 }
 
-// Maps a request path to a file inside root, or null when the request must be refused. The check is done
-// on the real path so a symlink cannot point outside the repository.
+// The folders served, relative to the repository root.
+const SERVED = ['web_demo', 'wasm/js', 'wasm/dist', 'node_modules/three', 'node_modules/meshoptimizer'];
+
+// Whether a Host header names this machine (or the host the server was told to bind).
+function isLocalHost(header, boundHost) {
+  if (typeof header !== 'string') return false;
+  const name = header.startsWith('[') ? header.slice(0, header.indexOf(']') + 1) : header.split(':')[0];
+  return ['localhost', '127.0.0.1', '[::1]', boundHost].includes(name.toLowerCase());
+}
+
+// Maps a request path to a file inside one of the served folders, or null when the request must be
+// refused. The check is done on the real path so a symlink cannot point outside them.
 async function resolveRequestPath(root, urlPath) {
   let decoded;
   try {
@@ -76,7 +90,8 @@ async function resolveRequestPath(root, urlPath) {
     }
     if (!info.isFile()) return null;
     const real = await realpath(candidate);
-    if (real !== root && !real.startsWith(root + path.sep)) return null;
+    const allowed = SERVED.map((folder) => path.join(root, folder) + path.sep);
+    if (!allowed.some((folder) => real.startsWith(folder))) return null;
     return { file: real, size: info.size };
   } catch {
     return null;
@@ -87,13 +102,29 @@ async function resolveRequestPath(root, urlPath) {
 // root (default the repository root). Resolves to { server, url, port } once listening.
 export async function startServer({ port = 8080, host = '127.0.0.1', root = REPO_ROOT } = {}) {
   const realRoot = await realpath(root);
-  const server = createServer(async (request, response) => {
+  const server = createServer((request, response) => {
+    handle(request, response).catch(() => {
+      if (!response.headersSent) sendText(response, 500, 'internal error');
+      else response.destroy();
+    });
+  });
+  async function handle(request, response) {
+    if (!isLocalHost(request.headers.host, host)) {
+      sendText(response, 421, 'this server answers to localhost only');
+      return;
+    }
     if (request.method !== 'GET' && request.method !== 'HEAD') {
       response.setHeader('Allow', 'GET, HEAD');
       sendText(response, 405, 'read-only server: only GET and HEAD');
       return;
     }
-    const url = new URL(request.url, 'http://localhost');
+    let url;
+    try {
+      url = new URL(request.url, 'http://localhost');
+    } catch {
+      sendText(response, 400, 'bad request: the path is not a URL');
+      return;
+    }
     if (url.pathname === '/') {
       response.writeHead(302, { ...SECURITY_HEADERS, Location: '/web_demo/' });
       response.end();
@@ -113,7 +144,7 @@ export async function startServer({ port = 8080, host = '127.0.0.1', root = REPO
     const stream = createReadStream(target.file);
     stream.on('error', () => response.destroy());
     stream.pipe(response);
-  });
+  }
   await new Promise((resolve, reject) => {
     server.once('error', reject);
     server.listen(port, host, resolve);
@@ -142,7 +173,7 @@ function parseHost(argv) {
 if (import.meta.url === pathToFileURL(process.argv[1] || '').href) {
   const argv = process.argv.slice(2);
   startServer({ port: parsePort(argv, process.env), host: parseHost(argv) }).then(
-    ({ url }) => console.log(`LODkit demo: ${url}  (serving ${REPO_ROOT} read-only; Ctrl+C to stop)`),
+    ({ url }) => console.log(`LODkit demo: ${url}  (serving ${SERVED.join(', ')} of ${REPO_ROOT} read-only; Ctrl+C to stop)`),
     (error) => {
       console.error(`serve.mjs: cannot listen: ${error.message}`);
       process.exit(1);

@@ -7,9 +7,9 @@ import { request } from 'node:http';
 import { startServer } from '../serve.mjs';
 
 // A raw HTTP request (fetch would normalize '..' in the path before sending it).
-function get(port, rawPath, method = 'GET') {
+function get(port, rawPath, method = 'GET', headers = {}) {
   return new Promise((resolve, reject) => {
-    const req = request({ host: '127.0.0.1', port, path: rawPath, method }, (response) => {
+    const req = request({ host: '127.0.0.1', port, path: rawPath, method, headers }, (response) => {
       const chunks = [];
       response.on('data', (chunk) => chunks.push(chunk));
       response.on('end', () => resolve({ status: response.statusCode, headers: response.headers, body: Buffer.concat(chunks) }));
@@ -53,5 +53,25 @@ test('static server', async (t) => {
     assert.equal((await get(port, '/web_demo/missing.html')).status, 404);
     assert.equal((await get(port, '/web_demo/index.html', 'PUT')).status, 405);
     assert.equal((await get(port, '/web_demo/index.html', 'DELETE')).status, 405);
+  });
+
+  await t.test('serves the demo, the package and its two npm imports only', async () => {
+    assert.equal((await get(port, '/wasm/js/worker-client.mjs', 'HEAD')).status, 200);
+    assert.equal((await get(port, '/node_modules/meshoptimizer/meshopt_simplifier.js', 'HEAD')).status, 200);
+    for (const other of ['/README.md', '/core/src/simplifier.cpp', '/package.json', '/tests/data/README.md',
+      '/wasm/src/wasm_api.h', '/node_modules/playwright-core/package.json', '/wasm/README.md']) {
+      assert.equal((await get(port, other, 'HEAD')).status, 404, other);
+    }
+  });
+
+  await t.test('a request the URL parser refuses gets 400, and the server keeps answering (issue 15, defect 4)', async () => {
+    assert.equal((await get(port, '//[')).status, 400);
+    assert.equal((await get(port, '/web_demo/', 'HEAD')).status, 200);
+  });
+
+  await t.test('a Host that is not this machine is refused (DNS rebinding)', async () => {
+    assert.equal((await get(port, '/web_demo/', 'GET', { Host: 'attacker.example:8080' })).status, 421);
+    assert.equal((await get(port, '/web_demo/', 'GET', { Host: `localhost:${port}` })).status, 200);
+    assert.equal((await get(port, '/web_demo/', 'GET', { Host: `[::1]:${port}` })).status, 200);
   });
 });
