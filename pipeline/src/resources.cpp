@@ -1,9 +1,13 @@
 #include "lodkit/resources.h"
 
+#include <fcntl.h>
 #include <sys/stat.h>
 #include <unistd.h>
 
+#include <cerrno>
+#include <climits>
 #include <cstdio>
+#include <cstdlib>
 #include <string>
 
 namespace lodkit {
@@ -20,6 +24,18 @@ class FolderResources final : public ResourceProvider {
     std::string problem = uriConfinementProblem(name);
     if (!problem.empty()) return fileError("refused side file '" + name + "': " + problem);
     std::string path = folder_.empty() ? name : folder_ + "/" + name;
+    // The text of the name stays inside the folder; its real path must too (a symlink out of the asset's
+    // folder is refused, so a batch or server run cannot be made to read and embed other files).
+    char real[PATH_MAX], root[PATH_MAX];
+    if (::realpath(path.c_str(), real) == nullptr)
+      return fileError("cannot open '" + path + "': no such file");
+    if (::realpath(folder_.empty() ? "." : folder_.c_str(), root) == nullptr)
+      return fileError("cannot open the asset's folder '" + folder_ + "'");
+    const std::string realPath = real, rootPath = root;
+    if (realPath.compare(0, rootPath.size(), rootPath) != 0 ||
+        (realPath.size() > rootPath.size() && rootPath != "/" && realPath[rootPath.size()] != '/'))
+      return fileError("refused side file '" + name + "': it resolves to '" + realPath +
+                       "', outside the asset's folder");
     return readWholeFile(path, maxBytes, out);
   }
 
@@ -95,20 +111,91 @@ Status readWholeFile(const std::string& path, size_t maxBytes, std::vector<uint8
   return Status::success();
 }
 
-Status writeFileAtomically(const std::string& path, const std::vector<uint8_t>& bytes) {
-  std::string temporary = path + ".tmp-" + std::to_string(static_cast<long>(getpid()));
-  FILE* file = std::fopen(temporary.c_str(), "wb");
-  if (!file) return fileError("cannot create '" + temporary + "'");
-  size_t written = bytes.empty() ? 0 : std::fwrite(bytes.data(), 1, bytes.size(), file);
-  bool flushed = std::fflush(file) == 0;
-  bool closed = std::fclose(file) == 0;
-  if (written != bytes.size() || !flushed || !closed) {
-    std::remove(temporary.c_str());
-    return fileError("cannot write '" + path + "' (disk full?)");
+namespace {
+
+bool writeAll(int fd, const std::vector<uint8_t>& bytes) {
+  size_t done = 0;
+  while (done < bytes.size()) {
+    const ssize_t n = ::write(fd, bytes.data() + done, bytes.size() - done);
+    if (n < 0 && errno == EINTR) continue;
+    if (n <= 0) return false;
+    done += size_t(n);
   }
-  if (std::rename(temporary.c_str(), path.c_str()) != 0) {
-    std::remove(temporary.c_str());
-    return fileError("cannot rename '" + temporary + "' to '" + path + "'");
+  return true;
+}
+
+std::string folderOf(const std::string& path) {
+  const size_t slash = path.find_last_of('/');
+  return slash == std::string::npos ? "." : slash == 0 ? "/" : path.substr(0, slash);
+}
+
+// A fresh name next to `path` that nothing has: "<path>.tmp-<pid>-<n>", claimed by `claim(name)` (an
+// O_EXCL create or a link, both failing with EEXIST on an existing name — a planted symlink included).
+template <class Claim>
+bool claimTemporaryName(const std::string& path, Claim&& claim, std::string* name) {
+  for (int attempt = 0; attempt < 100; ++attempt) {
+    *name = path + ".tmp-" + std::to_string(long(getpid())) + "-" + std::to_string(attempt);
+    if (claim(*name)) return true;
+    if (errno != EEXIST) return false;
+  }
+  return false;
+}
+
+}  // namespace
+
+Status writeFileAtomically(const std::string& path, const std::vector<uint8_t>& bytes) {
+  // The output keeps the mode of the file it replaces; a new one gets 0666 less the umask.
+  struct stat existing;
+  const bool replacing = ::stat(path.c_str(), &existing) == 0 && S_ISREG(existing.st_mode);
+  const mode_t mode = replacing ? (existing.st_mode & 07777) : 0666;
+  const std::string folder = folderOf(path);
+  std::string temporary;
+  int fd = -1;
+#ifdef O_TMPFILE
+  // An unnamed file in the output's folder: a run killed before the rename leaves nothing behind.
+  fd = ::open(folder.c_str(), O_TMPFILE | O_WRONLY | O_CLOEXEC, mode);
+#endif
+  const bool unnamed = fd >= 0;
+  if (!unnamed) {
+    const bool claimed = claimTemporaryName(
+        path,
+        [&](const std::string& name) {
+          fd = ::open(name.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_NOFOLLOW | O_CLOEXEC, mode);
+          return fd >= 0;
+        },
+        &temporary);
+    if (!claimed) return fileError("cannot create a temporary file next to '" + path + "'");
+  }
+  auto fail = [&](const std::string& message) {
+    if (fd >= 0) ::close(fd);
+    if (!temporary.empty()) ::unlink(temporary.c_str());
+    return fileError(message);
+  };
+  if (!writeAll(fd, bytes)) return fail("cannot write '" + path + "' (disk full?)");
+  if (replacing && ::fchmod(fd, mode) != 0) return fail("cannot set the mode of '" + path + "'");
+  if (::fsync(fd) != 0) return fail("cannot write '" + path + "' to the disk (fsync)");
+  if (unnamed) {
+    const std::string self = "/proc/self/fd/" + std::to_string(fd);
+    const bool linked = claimTemporaryName(
+        path,
+        [&](const std::string& name) {
+          return ::linkat(AT_FDCWD, self.c_str(), AT_FDCWD, name.c_str(), AT_SYMLINK_FOLLOW) == 0;
+        },
+        &temporary);
+    if (!linked) return fail("cannot name the temporary file next to '" + path + "'");
+  }
+  if (::close(fd) != 0) {
+    fd = -1;
+    return fail("cannot write '" + path + "' (close)");
+  }
+  fd = -1;
+  if (std::rename(temporary.c_str(), path.c_str()) != 0)
+    return fail("cannot rename '" + temporary + "' to '" + path + "'");
+  temporary.clear();
+  const int directory = ::open(folder.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC);
+  if (directory >= 0) {  // the rename itself made durable; best effort (some filesystems refuse)
+    ::fsync(directory);
+    ::close(directory);
   }
   return Status::success();
 }

@@ -1,6 +1,9 @@
 // glTF reader: modes, quantization, sparse accessors, side files, meshopt compression.
 #include <doctest/doctest.h>
 
+#include <cstdio>
+#include <filesystem>
+
 #include "gltf_builder.h"
 #include "lodkit/asset.h"
 #include "shared_data.h"
@@ -126,6 +129,33 @@ TEST_CASE("a .gltf's side files come from the resource provider, confined to the
     CHECK_FALSE(status.ok());
     CHECK(status.message.find("square.gltf: /buffers/0/uri: refused URI") == 0);
   }
+}
+
+TEST_CASE("a side file that is a symlink out of the asset's folder is refused, one inside it is read") {
+  // Issue 15, defect 5: the URI's text stayed inside the folder, so the file it pointed at was read and
+  // embedded.
+  const std::string root = "build/pipeline_test_output/symlinks", asset = root + "/asset";
+  std::filesystem::remove_all(root);
+  std::filesystem::create_directories(asset);
+  GltfBuilder builder;
+  int positions = builder.addPositions(kSquare);
+  builder.addMeshNode(json::array({{{"attributes", {{"POSITION", positions}}}}}));
+  const std::string outsideFile = root + "/secret.bin";
+  FILE* file = std::fopen(outsideFile.c_str(), "wb");
+  REQUIRE(file != nullptr);
+  std::fwrite(builder.bin.data(), 1, builder.bin.size(), file);
+  std::fclose(file);
+  std::filesystem::create_symlink("../secret.bin", asset + "/outside.bin");
+  std::filesystem::copy_file(outsideFile, asset + "/real.bin");
+  std::filesystem::create_symlink("real.bin", asset + "/inside.bin");
+  auto resources = lodkit::makeFolderResources(asset);
+  Asset read;
+  lodkit::Status status =
+      readAsset("square.gltf", builder.gltfWithSideFile("outside.bin"), resources.get(), &read);
+  CHECK_FALSE(status.ok());
+  CHECK(status.message.find("outside the asset's folder") != std::string::npos);
+  CHECK(readAsset("square.gltf", builder.gltfWithSideFile("inside.bin"), resources.get(), &read).ok());
+  std::filesystem::remove_all(root);
 }
 
 TEST_CASE("EXT_meshopt_compression: the shared pirate decodes to its 5010 triangles") {

@@ -2,8 +2,10 @@
 // files are written atomically.
 #include <doctest/doctest.h>
 #include <sys/stat.h>
+#include <unistd.h>
 
 #include <cstdio>
+#include <filesystem>
 
 #include "gltf_builder.h"
 #include "gltf_source.h"
@@ -163,6 +165,40 @@ TEST_CASE("files are written atomically: no partial or temporary file survives a
   struct stat info;
   CHECK(::stat((directory + "/missing").c_str(), &info) != 0);
   std::remove(target.c_str());
+}
+
+TEST_CASE(
+    "the atomic writer follows no planted symlink, keeps the replaced file's mode, leaves no temporary") {
+  // Issue 15, defect 5: "<out>.tmp-<pid>" was opened without O_EXCL | O_NOFOLLOW (a symlink planted there
+  // had its target overwritten), and the output's mode was reset.
+  namespace fs = std::filesystem;
+  const std::string directory = "build/pipeline_test_output/atomic";
+  fs::remove_all(directory);
+  fs::create_directories(directory);
+  const std::string target = directory + "/out.glb", victim = directory + "/victim.txt";
+  REQUIRE(lodkit::writeFileAtomically(victim, {'v'}).ok());
+  for (int n = 0; n < 4; ++n)  // every name the fallback would try first, and the old one
+    fs::create_symlink("victim.txt",
+                       target + ".tmp-" + std::to_string(long(getpid())) + "-" + std::to_string(n));
+  fs::create_symlink("victim.txt", target + ".tmp-" + std::to_string(long(getpid())));
+  REQUIRE(lodkit::writeFileAtomically(target, {1, 2, 3}).ok());
+  std::vector<uint8_t> back;
+  REQUIRE(lodkit::readWholeFile(victim, 16, &back).ok());
+  CHECK(back == std::vector<uint8_t>{'v'});
+  REQUIRE(lodkit::readWholeFile(target, 16, &back).ok());
+  CHECK(back == std::vector<uint8_t>{1, 2, 3});
+  CHECK(!fs::is_symlink(target));
+  ::chmod(target.c_str(), 0640);
+  REQUIRE(lodkit::writeFileAtomically(target, {4, 5}).ok());
+  struct stat info;
+  REQUIRE(::stat(target.c_str(), &info) == 0);
+  CHECK((info.st_mode & 07777) == 0640);
+  size_t temporaries = 0;
+  for (const auto& entry : fs::directory_iterator(directory))
+    if (entry.path().filename().string().find("out.glb.tmp-") == 0 && !fs::is_symlink(entry.symlink_status()))
+      ++temporaries;
+  CHECK(temporaries == 0);
+  fs::remove_all(directory);
 }
 
 TEST_CASE("meshes without a chain are written as read, never dropped") {

@@ -32,8 +32,8 @@ class ResourceProvider {
 // letter, no backslash, no scheme (file:, http:, ...). Returns "" when fine, else the reason.
 std::string uriConfinementProblem(const std::string& name);
 
-// Side files from one folder on disk; names are checked with uriConfinementProblem first, so nothing
-// outside `folder` is ever opened.
+// Side files from one folder on disk; names are checked with uriConfinementProblem first, and their real
+// paths (symlinks resolved) must lie inside the folder's, so nothing outside `folder` is ever read.
 std::unique_ptr<ResourceProvider> makeFolderResources(const std::string& folder);
 
 // Side files from memory (WASM, tests). The map is copied.
@@ -42,8 +42,11 @@ std::unique_ptr<ResourceProvider> makeMemoryResources(std::map<std::string, std:
 // Reads a whole file (at most maxBytes) into *out, with a message naming the path on failure.
 Status readWholeFile(const std::string& path, size_t maxBytes, std::vector<uint8_t>* out);
 
-// Writes bytes to `path` atomically: into "<path>.tmp-<pid>" first, then renamed over `path`, so a
-// reader never sees a partial file and a failure leaves no file behind.
+// Writes bytes to `path` atomically: into an unnamed file in its folder (O_TMPFILE; where the filesystem
+// has none, a fresh "<path>.tmp-<pid>-<n>" created with O_EXCL | O_NOFOLLOW, so a planted symlink is never
+// followed), fsynced, then renamed over `path`: a reader never sees a partial file, a failure leaves no
+// file behind, and a killed run leaves none either (a named temporary only between link and rename).
+// A replaced file keeps its mode.
 Status writeFileAtomically(const std::string& path, const std::vector<uint8_t>& bytes);
 
 }  // namespace lodkit
