@@ -71,7 +71,7 @@ function isLocalHost(header, boundHost) {
 
 // Maps a request path to a file inside one of the served folders, or null when the request must be
 // refused. The check is done on the real path so a symlink cannot point outside them.
-async function resolveRequestPath(root, urlPath) {
+async function resolveRequestPath(root, urlPath, served) {
   let decoded;
   try {
     decoded = decodeURIComponent(urlPath);
@@ -90,7 +90,7 @@ async function resolveRequestPath(root, urlPath) {
     }
     if (!info.isFile()) return null;
     const real = await realpath(candidate);
-    const allowed = SERVED.map((folder) => path.join(root, folder) + path.sep);
+    const allowed = served.map((folder) => path.join(root, folder) + path.sep);
     if (!allowed.some((folder) => real.startsWith(folder))) return null;
     return { file: real, size: info.size };
   } catch {
@@ -99,9 +99,11 @@ async function resolveRequestPath(root, urlPath) {
 }
 
 // Starts the server. options: port (0 = any free port; default 8080), host (default 127.0.0.1),
-// root (default the repository root). Resolves to { server, url, port } once listening.
-export async function startServer({ port = 8080, host = '127.0.0.1', root = REPO_ROOT } = {}) {
+// root (default the repository root), alsoServe (more folders under root, for tests' own pages).
+// Resolves to { server, url, port } once listening.
+export async function startServer({ port = 8080, host = '127.0.0.1', root = REPO_ROOT, alsoServe = [] } = {}) {
   const realRoot = await realpath(root);
+  const served = [...SERVED, ...alsoServe];
   const server = createServer((request, response) => {
     handle(request, response).catch(() => {
       if (!response.headersSent) sendText(response, 500, 'internal error');
@@ -130,7 +132,7 @@ export async function startServer({ port = 8080, host = '127.0.0.1', root = REPO
       response.end();
       return;
     }
-    const target = await resolveRequestPath(realRoot, url.pathname);
+    const target = await resolveRequestPath(realRoot, url.pathname, served);
     if (!target) {
       sendText(response, 404, `not found: ${url.pathname}`);
       return;

@@ -4,7 +4,7 @@
 // use LodkitWorker (worker-client.mjs), which runs them off the main thread with progress and
 // cancellation. Types: index.d.ts.
 
-import { LodkitError, loadInstance, withHeap, takeResult, hasExport } from './instance.mjs';
+import { LodkitError, loadInstance, loadOptionsProblem, withHeap, takeResult, hasExport } from './instance.mjs';
 import { makeLodkitSimplifier } from './meshopt_shaped.mjs';
 
 export { LodkitError };
@@ -36,6 +36,9 @@ export let ready = startLoading();
  */
 export function init(options) {
   if (options !== undefined) {
+    // Refused options are not kept: the module, and every later reload, goes on with the last good ones.
+    const problem = loadOptionsProblem(options);
+    if (problem) return Promise.reject(problem);
     loadOptions = { ...options };
     ready = startLoading();
   } else if (instance !== null && instance.dead) {

@@ -40,12 +40,20 @@ export class LodkitError extends Error {
  * Instantiates the module. maximumMemory (bytes, optional, at most 2 GB) caps its heap: the memory is
  * imported, so a smaller WebAssembly.Memory can be handed in.
  */
+/** The LodkitError that loadInstance would throw for these options, or null when they are valid. */
+export function loadOptionsProblem({ maximumMemory } = {}) {
+  if (maximumMemory === undefined) return null;
+  if (!Number.isFinite(maximumMemory) || maximumMemory < INITIAL_PAGES * PAGE_BYTES || maximumMemory > MAXIMUM_MEMORY_BYTES) {
+    return new LodkitError('InvalidArgument', `maximumMemory = ${maximumMemory} is not in [16 MB, 2 GB]`);
+  }
+  return null;
+}
+
 export async function loadInstance({ maximumMemory } = {}) {
   const moduleArguments = {};
+  const problem = loadOptionsProblem({ maximumMemory });
+  if (problem) throw problem;
   if (maximumMemory !== undefined) {
-    if (!Number.isFinite(maximumMemory) || maximumMemory < INITIAL_PAGES * PAGE_BYTES || maximumMemory > MAXIMUM_MEMORY_BYTES) {
-      throw new LodkitError('InvalidArgument', `maximumMemory = ${maximumMemory} is not in [16 MB, 2 GB]`);
-    }
     moduleArguments.wasmMemory = new WebAssembly.Memory({
       initial: INITIAL_PAGES,
       maximum: Math.floor(maximumMemory / PAGE_BYTES),

@@ -26,7 +26,7 @@ const skip = whyNot((await loadLodkit()).skip);
 test('LodkitWorker runs in a browser module Worker: progress, transfer, cancel, bad input', { skip }, async () => {
   const { chromium } = await import('playwright-core');
   const { startServer } = await import(SERVER);
-  const { server, port } = await startServer({ port: 0 });
+  const { server, port } = await startServer({ port: 0, alsoServe: ['wasm/test/browser'] });
   const browser = await chromium.launch({ executablePath: CHROMIUM, args: LAUNCH_ARGS });
   try {
     const page = await browser.newPage();

@@ -126,3 +126,22 @@ test('the direct API reloads its module after running out of memory', { skip }, 
     await lodkit.init({});
   }
 });
+
+test('a refused init keeps the module and its options: it still works, and reloads after an abort with the good ones (issue 15, defect 8)', { skip }, async () => {
+  await lodkit.init({ maximumMemory: 32 * MB });
+  try {
+    await assert.rejects(lodkit.init({ maximumMemory: 1 * MB }), { code: 'InvalidArgument' });
+    await lodkit.ready;
+    const small = grid(10);
+    assert.ok(lodkit.simplify(small.indices, small.positions, null, { ratio: 0.5 }).indices.length > 0);
+    // An abort (out of memory at 32 MB) reloads with the 32 MB of the last good init, not the refused 1 MB.
+    const big = grid(300);
+    assert.throws(() => lodkit.simplify(big.indices, big.positions, null, { ratio: 0.1 }), { code: 'OutOfMemory' });
+    await lodkit.ready;
+    assert.ok(lodkit.simplify(small.indices, small.positions, null, { ratio: 0.5 }).indices.length > 0);
+    assert.throws(() => lodkit.simplify(big.indices, big.positions, null, { ratio: 0.1 }), { message: /limited to 32 MB/ });
+    await lodkit.ready;
+  } finally {
+    await lodkit.init({});
+  }
+});
