@@ -53,6 +53,8 @@ const char* const kSimplifyOptionsHelp =
     "                              10k..50k; the report's rmsUncertainty is the rms's relative standard "
     "error)\n"
     "  --threads N                 threads (default 0: every core); the output is the same for any N\n"
+    "  --max-decoded-mb N          what a glTF's accessors may decode to, in MiB (default 64 × the file's\n"
+    "                              size, at least 64, at most 4096)\n"
     "  --force                     overwrite OUT if it exists (even the input: it is read first)\n"
     "  --json                      print a JSON report on stdout\n";
 
@@ -138,11 +140,12 @@ const char* const kChainOptions[] = {"--help",          "--output",    "--metric
                                      "--no-memoryless", "--no-volume", "--no-straight-borders",
                                      "--lock-borders",  "--placement", "--no-refine-endpoints",
                                      "--weight",        "--overdraw",  "--samples",
-                                     "--threads",       "--force",     "--json"};
+                                     "--threads",       "--force",     "--json",
+                                     "--max-decoded-mb"};
 const char* const kSimplifyOnly[] = {"--ratio", "--faces", "--error"};
 const char* const kLodsOnly[] = {"--levels", "--errors", "--layout"};
-const char* const kMeasureOptions[] = {"--help", "--samples", "--threads", "--json"};
-const char* const kInfoOptions[] = {"--help", "--json"};
+const char* const kMeasureOptions[] = {"--help", "--samples", "--threads", "--json", "--max-decoded-mb"};
+const char* const kInfoOptions[] = {"--help", "--json", "--max-decoded-mb"};
 
 template <size_t N>
 bool listed(const std::string& name, const char* const (&names)[N]) {
@@ -275,8 +278,18 @@ bool showProgress(size_t mesh, size_t meshCount, double fraction, void*) {
   return true;
 }
 
-int readInput(const std::string& path, Asset* asset) {
-  Status status = readAssetFile(path, asset);
+// Reads an input; --max-decoded-mb N bounds what its accessors may decode to (ReadLimits).
+int readInput(const Arguments& arguments, const std::string& path, Asset* asset) {
+  ReadLimits limits;
+  if (arguments.has("--max-decoded-mb")) {
+    double megabytes;
+    if (!parseNumber(arguments.value("--max-decoded-mb"), &megabytes) || !(megabytes >= 1) ||
+        megabytes > double(kMaxDecodedBytes >> 20))
+      return fail(kUsage,
+                  "--max-decoded-mb must be a number of MiB in 1.." + std::to_string(kMaxDecodedBytes >> 20));
+    limits.maxDecodedBytes = uint64_t(megabytes * 1048576.0);
+  }
+  Status status = readAssetFile(path, asset, limits);
   if (!status.ok()) return fail(kInput, status.message);
   return kOk;
 }
@@ -302,7 +315,7 @@ int runChain(const Arguments& arguments, bool lodsCommand) {
   std::string problem = parseSimplifyOptions(arguments, &options);
   if (!problem.empty()) return fail(kUsage, problem);
   Asset asset;
-  int code = readInput(input, &asset);
+  int code = readInput(arguments, input, &asset);
   if (code != kOk) return code;
   if (lodsCommand) {
     if (arguments.has("--levels") && !parseList(arguments.value("--levels"), &options.ratios)) {
@@ -425,8 +438,8 @@ int runMeasure(const Arguments& arguments) {
     options.samples = size_t(samples);
   }
   Asset a, b;
-  int code = readInput(arguments.positional[0], &a);
-  if (code == kOk) code = readInput(arguments.positional[1], &b);
+  int code = readInput(arguments, arguments.positional[0], &a);
+  if (code == kOk) code = readInput(arguments, arguments.positional[1], &b);
   if (code != kOk) return code;
   std::vector<std::string> semantics;
   MeasureResult result = measureAssets(a, b, options, &semantics);
@@ -480,7 +493,7 @@ int runMeasure(const Arguments& arguments) {
 int runInfo(const Arguments& arguments) {
   if (arguments.positional.size() != 1) return fail(kUsage, "expected one input (see lodkit info --help)");
   Asset asset;
-  int code = readInput(arguments.positional[0], &asset);
+  int code = readInput(arguments, arguments.positional[0], &asset);
   if (code != kOk) return code;
   Json meshes = Json::array();
   for (const Mesh& mesh : asset.meshes) {

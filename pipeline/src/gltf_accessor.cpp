@@ -173,6 +173,8 @@ Status readAccessor(const GltfSource& source, int64_t index, AccessorData* out) 
   out->count = size_t(count);
   if (uint64_t(count) * out->elementSize > kMaxResourceBytes)
     return gltfError(file, pointer + "/count", "too large");
+  status = chargeDecoded(source, uint64_t(count) * out->elementSize, pointer + "/count");
+  if (!status.ok()) return status;
   out->bytes.assign(out->count * out->elementSize, 0);
   if (accessor.contains("bufferView")) {
     ByteSpan view;

@@ -216,8 +216,9 @@ struct PrimitiveReader {
 }  // namespace
 
 Status readGltfAsset(const std::string& name, const std::vector<uint8_t>& bytes,
-                     const ResourceProvider* resources, Asset* asset) {
+                     const ResourceProvider* resources, const ReadLimits& limits, Asset* asset) {
   auto source = std::make_shared<GltfSource>();
+  source->decodeBudget = limits.maxDecodedBytes;
   Status status = loadGltfSource(name, bytes, resources, source.get(), &asset->warnings);
   if (!status.ok()) return status;
   const Json& document = source->document;

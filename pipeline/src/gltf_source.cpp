@@ -12,6 +12,7 @@
 #include <cmath>
 #include <cstring>
 
+#include "lodkit/asset.h"
 #include "meshopt_filters.h"
 
 namespace lodkit {
@@ -158,6 +159,8 @@ Status decodeMeshoptView(const std::string& file, const std::string& pointer, co
   // a 24 KB file, or 2^32 + 64 where size_t has 32 bits, must not size the buffer). Up to 3 bytes more
   // are allowed (4-byte alignment) and read as zeros.
   const uint64_t decoded = uint64_t(count) * uint64_t(stride);
+  status = chargeDecoded(source, decoded, ext);
+  if (!status.ok()) return status;
   if (decoded > uint64_t(viewByteLength)) {
     return gltfError(file, pointer + "/byteLength", "smaller than the decoded count × byteStride");
   }
@@ -433,6 +436,18 @@ Status parseJson(const std::string& file, const uint8_t* text, size_t size, Json
   return Status::success();
 }
 
+Status chargeDecoded(const GltfSource& source, uint64_t bytes, const std::string& pointer) {
+  if (bytes > source.decodeBudget - std::min(source.decodeBudget, source.decodedBytes)) {
+    return gltfError(source.name, pointer,
+                     "decoding " + std::to_string(bytes) + " more bytes would exceed the decode budget of " +
+                         std::to_string(source.decodeBudget) + " bytes (" +
+                         std::to_string(source.decodedBytes) +
+                         " decoded so far; ReadLimits::maxDecodedBytes, lodkit --max-decoded-mb)");
+  }
+  source.decodedBytes += bytes;
+  return Status::success();
+}
+
 Status loadGltfSource(const std::string& file, const std::vector<uint8_t>& bytes,
                       const ResourceProvider* resources, GltfSource* source,
                       std::vector<std::string>* warnings) {
@@ -491,6 +506,11 @@ Status loadGltfSource(const std::string& file, const std::vector<uint8_t>& bytes
   if (!status.ok()) return status;
   status = loadBuffers(file, binChunk, isGlb, resources, source);
   if (!status.ok()) return status;
+  if (source->decodeBudget == 0) {
+    uint64_t input = bytes.size();
+    for (const std::vector<uint8_t>& buffer : source->buffers) input += buffer.size();
+    source->decodeBudget = std::min(kMaxDecodedBytes, std::max(uint64_t(64) << 20, 64 * input));
+  }
   status = loadViews(file, source);
   if (!status.ok()) return status;
   return loadImages(file, resources, source, warnings);

@@ -33,7 +33,15 @@ struct GltfSource {
   std::vector<int64_t> viewStrides;                // byteStride of bufferView i, 0 when absent
   std::vector<std::vector<uint8_t>> imageBytes;    // encoded bytes of image i (empty: unavailable)
   std::vector<std::string> imageMimeTypes;         // "image/png", ...; "" when unknown
+  // ReadLimits::maxDecodedBytes (0 before loading: loadGltfSource sets the default), and what has been
+  // decoded so far — every accessor read and compressed view counts (chargeDecoded).
+  uint64_t decodeBudget = 0;
+  mutable uint64_t decodedBytes = 0;
 };
+
+// Counts `bytes` more decoded bytes against the source's budget; fails, naming `pointer` and the
+// budget, when they would exceed it (before anything is allocated).
+Status chargeDecoded(const GltfSource& source, uint64_t bytes, const std::string& pointer);
 
 // Component types of glTF 2.0, section 3.6.2.2.
 constexpr int kByte = 5120, kUnsignedByte = 5121, kShort = 5122, kUnsignedShort = 5123, kUnsignedInt = 5125,

@@ -331,6 +331,9 @@ Status buildLods(const Asset& asset, const LodOptions& options, std::vector<Mesh
   lods->clear();
   if (options.errors.empty() && options.ratios.empty())
     return Status::failure(StatusCode::InvalidArgument, "no levels asked for");
+  if (options.ratios.size() > kMaxLevels || options.errors.size() + 1 > kMaxLevels)
+    return Status::failure(StatusCode::InvalidArgument,
+                           "at most " + std::to_string(kMaxLevels) + " levels (--levels / --errors)");
   for (size_t i = 0; i < options.ratios.size(); ++i) {
     if (!(options.ratios[i] > 0.0 && options.ratios[i] <= 1.0) ||
         (i > 0 && options.ratios[i] > options.ratios[i - 1])) {

@@ -307,7 +307,7 @@ bool endsWith(const std::string& name, const char* suffix) {
 }  // namespace
 
 Status readGltfAsset(const std::string& name, const std::vector<uint8_t>& bytes,
-                     const ResourceProvider* resources, Asset* asset);
+                     const ResourceProvider* resources, const ReadLimits& limits, Asset* asset);
 
 const VertexStream* Primitive::findStream(const std::string& semantic) const {
   for (const VertexStream& stream : streams)
@@ -322,13 +322,13 @@ size_t Mesh::triangleCount() const {
 }
 
 Status readAsset(const std::string& name, const std::vector<uint8_t>& bytes,
-                 const ResourceProvider* resources, Asset* asset) {
+                 const ResourceProvider* resources, Asset* asset, const ReadLimits& limits) {
   *asset = Asset();
   asset->sourceName = name;
   bool glb = bytes.size() >= 4 && std::memcmp(bytes.data(), "glTF", 4) == 0;
   Status status;
   if (glb || endsWith(name, ".gltf") || endsWith(name, ".glb")) {
-    status = readGltfAsset(name, bytes, resources, asset);
+    status = readGltfAsset(name, bytes, resources, limits, asset);
   } else if (endsWith(name, ".obj")) {
     status = readObj(name, bytes, asset);
   } else if (endsWith(name, ".off")) {
@@ -344,7 +344,7 @@ Status readAsset(const std::string& name, const std::vector<uint8_t>& bytes,
   return status;
 }
 
-Status readAssetFile(const std::string& path, Asset* asset) {
+Status readAssetFile(const std::string& path, Asset* asset, const ReadLimits& limits) {
   std::vector<uint8_t> bytes;
   Status status = readWholeFile(path, kMaxResourceBytes, &bytes);
   if (!status.ok()) {
@@ -354,7 +354,7 @@ Status readAssetFile(const std::string& path, Asset* asset) {
   size_t slash = path.rfind('/');
   std::string folder = slash == std::string::npos ? "." : path.substr(0, slash);
   std::unique_ptr<ResourceProvider> resources = makeFolderResources(folder);
-  return readAsset(path, bytes, resources.get(), asset);
+  return readAsset(path, bytes, resources.get(), asset, limits);
 }
 
 }  // namespace lodkit

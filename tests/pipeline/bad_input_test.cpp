@@ -147,6 +147,50 @@ TEST_CASE("byte offsets and counts near 2^32 (and 2^53) are range errors, not wr
   }
 }
 
+TEST_CASE(
+    "decoding is bounded by a budget: an 89 M-element accessor with no bufferView, one reused 300 times") {
+  // Issue 15, defect 2: the first took 3 GB and 52 s before failing, the second 24 s.
+  {
+    GltfBuilder builder = triangleBuilder();
+    builder.document["accessors"].push_back({{"componentType", 5126}, {"count", 89000000}, {"type", "VEC3"}});
+    builder.document["meshes"][0]["primitives"][0]["attributes"]["NORMAL"] =
+        builder.document["accessors"].size() - 1;
+    const std::string error = errorOf(builder.glb());
+    CHECK(error.find("/accessors/2/count: decoding 1068000000 more bytes would exceed the decode budget of "
+                     "67108864") != std::string::npos);
+  }
+  {
+    GltfBuilder builder;
+    std::vector<float> positions;
+    for (int i = 0; i < 3 * 100000; ++i) positions.push_back(float(i % 977) * 0.01f);
+    int accessor = builder.addPositions(positions);
+    json primitives = json::array();
+    for (int p = 0; p < 300; ++p)
+      primitives.push_back({{"attributes", {{"POSITION", accessor}}}, {"mode", 0}});
+    builder.addMeshNode(primitives);
+    const std::string error = errorOf(builder.glb());
+    CHECK(error.find("would exceed the decode budget") != std::string::npos);
+  }
+  // The budget is the caller's to set: a small one refuses even the triangle, a default one reads it.
+  Asset asset;
+  lodkit::ReadLimits tight;
+  tight.maxDecodedBytes = 16;
+  CHECK(readAsset("tight.glb", triangleBuilder().glb(), nullptr, &asset, tight)
+            .message.find("decode budget of 16 bytes") != std::string::npos);
+  CHECK(readAsset("fine.glb", triangleBuilder().glb(), nullptr, &asset).ok());
+}
+
+TEST_CASE("a chain has at most 33 levels") {
+  Asset asset;
+  REQUIRE(readAsset("triangle.glb", triangleBuilder().glb(), nullptr, &asset).ok());
+  lodkit::LodOptions options;
+  options.ratios.assign(34, 1.0);
+  std::vector<lodkit::MeshLods> lods;
+  CHECK(lodkit::buildLods(asset, options, &lods).message == "at most 33 levels (--levels / --errors)");
+  options.ratios.assign(33, 1.0);
+  CHECK(lodkit::buildLods(asset, options, &lods).ok());
+}
+
 TEST_CASE("path-traversal URIs in buffers are refused; in images they cost the image, with a warning") {
   GltfBuilder builder = triangleBuilder();
   auto resources = lodkit::makeMemoryResources({{"t.bin", builder.bin}});

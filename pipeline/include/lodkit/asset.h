@@ -77,14 +77,24 @@ struct Asset {
   std::shared_ptr<const GltfSource> gltf;  // set for glTF input; the writer keeps everything else from it
 };
 
+// Bounds on what reading may cost, so a small crafted file cannot make the reader decode gigabytes
+// (an accessor of 89 M elements needs no bufferView; one primitive can be referenced 300 times).
+struct ReadLimits {
+  // Bytes all accessors and compressed views of a glTF may decode to, each decoding counted (a shared
+  // accessor as often as it is read). 0 = the default: 64 × the file's bytes (with its buffers), at least
+  // 64 MiB and at most kMaxDecodedBytes.
+  uint64_t maxDecodedBytes = 0;
+};
+constexpr uint64_t kMaxDecodedBytes = uint64_t(4) << 30;
+
 // Reads an asset from bytes. `name` is used for messages and to pick the format by extension
 // (.gltf, .glb, .obj, .off; a .gltf or .glb is also recognised by content). Side files come from
 // `resources` (may be null: then any external URI is an error). On failure *asset is left empty and the
 // status message reads "<name>: <JSON pointer or line>: <what>".
 Status readAsset(const std::string& name, const std::vector<uint8_t>& bytes,
-                 const ResourceProvider* resources, Asset* asset);
+                 const ResourceProvider* resources, Asset* asset, const ReadLimits& limits = {});
 
 // Reads an asset from a file; side files come from the file's own folder only.
-Status readAssetFile(const std::string& path, Asset* asset);
+Status readAssetFile(const std::string& path, Asset* asset, const ReadLimits& limits = {});
 
 }  // namespace lodkit

@@ -41,6 +41,10 @@ enum class LodLayout : uint8_t {
   SharedVertices,  // index-only levels over level 0's vertex buffer (Godot); needs Placement::Endpoints
 };
 
+// Levels a chain may have (the C ABI's 32 targets, each a level after the original, fit): 10,000 levels
+// of a large asset took minutes and gigabytes.
+constexpr size_t kMaxLevels = 33;
+
 struct LodOptions {
   // Face-count ratios of the original, one per level, descending; 1 = the original (optimized only).
   std::vector<double> ratios = {1.0, 0.5, 0.25, 0.125, 0.0625};
