@@ -41,6 +41,16 @@ struct PrimitiveReader {
           source.name, where,
           "has " + std::to_string(data.components) + " components, expected " + std::to_string(width));
     }
+    // glTF 2.0, section 3.7.2.1: colours and weights are floats or normalized unsigned bytes / shorts;
+    // anything else (an unsigned int COLOR_0 read as 1e9) is refused.
+    const bool colourOrWeight =
+        semantic.compare(0, 6, "COLOR_") == 0 || semantic.compare(0, 8, "WEIGHTS_") == 0;
+    if (colourOrWeight && data.componentType != kFloat &&
+        !(data.normalized && (data.componentType == kUnsignedByte || data.componentType == kUnsignedShort))) {
+      return gltfError(source.name,
+                       where + " (accessor componentType " + std::to_string(data.componentType) + ")",
+                       "must be float, or normalized unsigned byte or short");
+    }
     stream->semantic = semantic;
     stream->width = data.components;
     stream->values = accessorFloats(data);

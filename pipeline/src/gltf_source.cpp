@@ -110,6 +110,22 @@ std::string mimeFromName(const std::string& name) {
   return "";
 }
 
+// The image type an encoded image's first bytes say it is, or "" when they name none glTF embeds.
+std::string mimeFromBytes(const std::vector<uint8_t>& bytes) {
+  auto startsWith = [&](std::initializer_list<uint8_t> magic, size_t at = 0) {
+    if (bytes.size() < at + magic.size()) return false;
+    size_t k = at;
+    for (uint8_t byte : magic)
+      if (bytes[k++] != byte) return false;
+    return true;
+  };
+  if (startsWith({0x89, 'P', 'N', 'G', 0x0D, 0x0A, 0x1A, 0x0A})) return "image/png";
+  if (startsWith({0xFF, 0xD8, 0xFF})) return "image/jpeg";
+  if (startsWith({'R', 'I', 'F', 'F'}) && startsWith({'W', 'E', 'B', 'P'}, 8)) return "image/webp";
+  if (startsWith({0xAB, 'K', 'T', 'X', ' ', '2', '0', 0xBB, 0x0D, 0x0A, 0x1A, 0x0A})) return "image/ktx2";
+  return "";
+}
+
 std::string at(const std::string& array, size_t index) {
   return "/" + array + "/" + std::to_string(index);
 }
@@ -340,6 +356,9 @@ Status loadImages(const std::string& file, const ResourceProvider* resources, Gl
     } else {
       return gltfError(file, pointer, "neither uri nor bufferView");
     }
+    // The bytes decide, not a URI's extension or a declared mimeType (a JPEG named without an extension
+    // was written as image/png); bytes of no embeddable type leave the type unknown.
+    if (!source->imageBytes[i].empty()) source->imageMimeTypes[i] = mimeFromBytes(source->imageBytes[i]);
   }
   return Status::success();
 }

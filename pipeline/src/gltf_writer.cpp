@@ -247,10 +247,11 @@ struct Writer {
     for (size_t i = 0; i < document["images"].size(); ++i) {
       Json& image = document["images"][i];
       const std::vector<uint8_t>& bytes = source->imageBytes[i];
-      if (bytes.empty()) continue;  // unavailable: the reference stays as it was
+      // Unavailable, or of a type glTF cannot embed (a TGA): the reference stays as it was.
+      if (bytes.empty() || source->imageMimeTypes[i].empty()) continue;
       image.erase("uri");
       image["bufferView"] = builder.addView(bytes.data(), bytes.size(), 0, 0);
-      image["mimeType"] = source->imageMimeTypes[i].empty() ? "image/png" : source->imageMimeTypes[i];
+      image["mimeType"] = source->imageMimeTypes[i];
     }
   }
 
@@ -483,6 +484,13 @@ Status writeGltfAsset(const Asset& asset, const std::vector<MeshLods>& lods, Lod
     if (!writer.keptQuantized) removeExtension(&document, list, "KHR_mesh_quantization");
   }
   if (usedLod) addExtension(&document, "extensionsUsed", "MSFT_lod");
+  // glTF 2.0, section 3.12: every required extension is also used (the input may have listed it only once).
+  if (document.contains("extensionsRequired") && document["extensionsRequired"].is_array()) {
+    const Json required = document["extensionsRequired"];
+    for (const Json& name : required)
+      if (name.is_string()) addExtension(&document, "extensionsUsed", name.get<std::string>());
+    if (document["extensionsRequired"].empty()) document.erase("extensionsRequired");
+  }
   std::string text = document.dump(-1, ' ', false, Json::error_handler_t::replace);
   out->clear();
   if (!binary) {

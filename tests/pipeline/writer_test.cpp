@@ -4,8 +4,10 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cstdio>
 #include <filesystem>
+#include <map>
 
 #include "gltf_builder.h"
 #include "gltf_source.h"
@@ -199,6 +201,45 @@ TEST_CASE(
       ++temporaries;
   CHECK(temporaries == 0);
   fs::remove_all(directory);
+}
+
+TEST_CASE(
+    "valid inputs give valid outputs: image types from their bytes, required extensions used, no foreign "
+    "colours") {
+  // Issue 15, defect 7.
+  lodkit::test::GltfBuilder builder;
+  int positions = builder.addPositions({0, 0, 0, 1, 0, 0, 0, 1, 0, 1, 1, 0});
+  int indices = builder.addAccessor(std::vector<uint16_t>{0, 1, 2, 2, 1, 3}, 5123, "SCALAR", 1);
+  builder.addMeshNode(json::array({{{"attributes", {{"POSITION", positions}}}, {"indices", indices}}}));
+  const std::vector<uint8_t> jpeg = {0xFF, 0xD8, 0xFF, 0xE0, 0, 16, 'J', 'F', 'I', 'F', 0, 1};
+  const std::vector<uint8_t> tga = {0, 0, 2, 0, 0, 0, 0, 0, 0, 0, 0, 0, 1, 0, 1, 0, 24, 0, 0, 0, 255};
+  builder.document["images"] = json::array({{{"uri", "texture"}}, {{"uri", "old.tga"}}});
+  builder.document["extensionsRequired"] = {"KHR_materials_unlit"};
+  std::map<std::string, std::vector<uint8_t>> files = {
+      {"scene.bin", builder.bin}, {"texture", jpeg}, {"old.tga", tga}};
+  auto resources = lodkit::makeMemoryResources(files);
+  Asset asset;
+  REQUIRE(
+      lodkit::readAsset("scene.gltf", builder.gltfWithSideFile("scene.bin"), resources.get(), &asset).ok());
+  const lodkit::GltfSource written = sourceOf(simplified(asset, lodkit::OutputFormat::Glb, 1.0));
+  const json& images = written.document["images"];
+  CHECK(images[0]["mimeType"] == "image/jpeg");  // was image/png: the URI has no extension
+  CHECK(images[0].contains("bufferView"));
+  CHECK(images[1]["uri"] == "old.tga");  // a TGA cannot be embedded: the reference stays
+  CHECK(!images[1].contains("bufferView"));
+  const json& used = written.document["extensionsUsed"];
+  CHECK(std::find(used.begin(), used.end(), "KHR_materials_unlit") != used.end());
+  // COLOR_0 from unsigned ints is not glTF: refused by name (it was read as colours of 1e9).
+  lodkit::test::GltfBuilder colours;
+  int p = colours.addPositions({0, 0, 0, 1, 0, 0, 0, 1, 0});
+  int c = colours.addAccessor(std::vector<uint32_t>{1000000000, 0, 0, 0, 1, 0, 0, 0, 1, 0, 0, 0}, 5125,
+                              "VEC4", 4);
+  colours.addMeshNode(json::array({{{"attributes", {{"POSITION", p}, {"COLOR_0", c}}}}}));
+  Status status = lodkit::readAsset("colours.glb", colours.glb(), nullptr, &asset);
+  CHECK_FALSE(status.ok());
+  CHECK(status.message.find(
+            "COLOR_0 (accessor componentType 5125): must be float, or normalized unsigned byte or short") !=
+        std::string::npos);
 }
 
 TEST_CASE("meshes without a chain are written as read, never dropped") {
