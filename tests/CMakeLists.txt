@@ -1,12 +1,11 @@
-# Test suites: doctest executables registered with CTest, one folder per module. Suites that read
-# ../shared/data skip those cases with a message when it is absent.
+# Test suites: doctest executables registered with CTest, one folder per module. The real meshes and
+# assets they read are in tests/data (tests/data/README.md: origins and licences).
 find_path(DOCTEST_INCLUDE_DIR doctest/doctest.h REQUIRED)
-get_filename_component(LODKIT_SHARED_DATA ${CMAKE_SOURCE_DIR}/../shared/data ABSOLUTE)
+set(LODKIT_SHARED_DATA ${CMAKE_CURRENT_SOURCE_DIR}/data)
 
 add_library(lodkit_test_main STATIC ${CMAKE_CURRENT_SOURCE_DIR}/support/test_main.cpp)
 target_include_directories(lodkit_test_main PUBLIC ${DOCTEST_INCLUDE_DIR} ${CMAKE_CURRENT_SOURCE_DIR}/support)
-target_compile_definitions(lodkit_test_main PUBLIC LODKIT_SHARED_DATA="${LODKIT_SHARED_DATA}"
-  LODKIT_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")
+target_compile_definitions(lodkit_test_main PUBLIC LODKIT_TEST_DATA="${LODKIT_SHARED_DATA}")
 
 # lodkit_add_test(NAME sources... LIBS libs...)
 function(lodkit_add_test name)

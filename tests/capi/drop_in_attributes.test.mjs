@@ -18,7 +18,7 @@ import { MeshoptSimplifier } from 'meshoptimizer';
 
 const root = resolve(dirname(fileURLToPath(import.meta.url)), '../..');
 const tool = join(process.env.LODKIT_NATIVE_BUILD ?? join(root, 'build/native'), 'tests/capi/capi_drop_in_tool');
-const meshes = join(root, '../shared/data/meshes');
+const meshes = join(root, 'tests/data/meshes');
 const normalWeight = 1.0; // meshoptimizer's README guidance for normals, as Godot uses it
 const targetError = 1.0; // the whole extent: only the target count stops either simplifier
 

@@ -15,7 +15,7 @@ import { Document, NodeIO } from '@gltf-transform/core';
 const root = join(dirname(fileURLToPath(import.meta.url)), '..', '..');
 // LODKIT_CLI picks another build of the binary (e.g. build/<yours>/lodkit while experimenting).
 const lodkit = process.env.LODKIT_CLI ?? join(root, 'build', 'native', 'lodkit');
-const shared = join(root, '..', 'shared', 'data');
+const shared = join(root, 'tests', 'data');
 const haveBinary = existsSync(lodkit);
 const haveShared = existsSync(shared);
 const work = mkdtempSync(join(tmpdir(), 'lodkit-cli-'));
@@ -34,7 +34,7 @@ async function validate(path) {
 }
 
 const skipBinary = haveBinary ? false : `skipped: ${lodkit} is not built`;
-const skipShared = !haveBinary ? skipBinary : haveShared ? false : `skipped: ${shared} is absent`;
+const skipShared = !haveBinary ? skipBinary : haveShared ? false : `${shared} is missing`;
 
 test('every shared glTF asset and mesh gives validator-clean outputs', { skip: skipShared }, async () => {
   const inputs = [

@@ -1,5 +1,5 @@
-// Where the real test meshes live — tests/data in the repository first (tests/data/README.md says where
-// each file comes from), then ../shared/data — and how a test skips when a file is in neither.
+// Where the real test meshes and assets live: tests/data (tests/data/README.md says where each file comes
+// from). Every file the suites name is there, so a missing one is a failed check, not a skip.
 #pragma once
 
 #include <doctest/doctest.h>
@@ -11,20 +11,18 @@
 
 namespace lodkit::test {
 
-// Path of a file under tests/data or else ../shared/data, or "" (after a message) when it is in neither.
+// Path of a file under tests/data; "" after a failed check when it is not there.
 inline std::string sharedData(const std::string& relative) {
-  const std::filesystem::path kept = std::filesystem::path(LODKIT_TEST_DATA) / relative;
-  if (std::filesystem::exists(kept)) return kept.string();
-  std::filesystem::path path = std::filesystem::path(LODKIT_SHARED_DATA) / relative;
+  const std::filesystem::path path = std::filesystem::path(LODKIT_TEST_DATA) / relative;
   if (!std::filesystem::exists(path)) {
-    MESSAGE("skipped: " << path.string() << " is absent");
+    FAIL_CHECK("test data " << path.string() << " is missing from the repository");
     return {};
   }
   return path.string();
 }
 
-// Reads <data>/<relative> (OBJ by its extension, else OFF) into *mesh; false when the file is absent
-// (the test then skips), a failed check when it is there but does not parse.
+// Reads tests/data/<relative> (OBJ by its extension, else OFF) into *mesh; false (after a failed check)
+// when it is absent or does not parse.
 inline bool readSharedMesh(const std::string& relative, IndexedMesh* mesh) {
   const std::string path = sharedData(relative);
   if (path.empty()) return false;

@@ -34,7 +34,7 @@ async function validate(bytes, name) {
 for (const asset of ['2CylinderEngine.glb', 'BoxTextured.glb']) {
   test(`gltf-transform simplify with LodkitSimplifier on ${asset} validates`, { skip }, async (t) => {
     const file = sharedFile(`gltf/${asset}`);
-    if (file === null) return t.skip(`../shared/data/gltf/${asset} is absent`);
+    if (file === null) assert.fail(`tests/data/gltf/${asset} is missing`);
     await lodkit.ready;
     const io = new NodeIO();
     const document = await io.readBinary(new Uint8Array(readFileSync(file)));

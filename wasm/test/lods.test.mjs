@@ -56,7 +56,7 @@ const ASSETS = [
 for (const { file, options, todo } of ASSETS) {
   test(`generateLods equals native and validates: ${file} ${JSON.stringify(options)}`, { skip: skipParity, todo }, async (t) => {
     const found = sharedFile(file);
-    if (found === null) return t.skip(`../shared/data/${file} is absent`);
+    if (found === null) assert.fail(`tests/data/${file} is missing`);
     await lodkit.ready;
     const bytes = new Uint8Array(readFileSync(found));
     const fullOptions = { ...options, name: path.basename(file) };
@@ -75,7 +75,7 @@ for (const { file, options, todo } of ASSETS) {
 
 test('a .gltf whose .bin is not among options.resources is refused, naming the file', { skip }, async (t) => {
   const folder = sharedFile('bad/MissingBin');
-  if (folder === null) return t.skip('../shared/data/bad/MissingBin is absent');
+  if (folder === null) assert.fail('tests/data/bad/MissingBin is missing');
   await lodkit.ready;
   const gltf = new Uint8Array(readFileSync(path.join(folder, 'BoxTextured.gltf')));
   assert.throws(() => lodkit.generateLods(gltf, { name: 'BoxTextured.gltf', resources: { 'other.bin': new Uint8Array(4) } }),
@@ -87,7 +87,7 @@ const BAD_FILES = ['bad/BoxWithInfinites.glb', 'bad/NoScene.gltf', 'bad/BoxBadNo
 for (const relative of BAD_FILES) {
   test(`a bad file gets the native outcome: ${relative}`, { skip: skipParity }, async (t) => {
     const found = sharedFile(relative);
-    if (found === null) return t.skip(`../shared/data/${relative} is absent`);
+    if (found === null) assert.fail(`tests/data/${relative} is missing`);
     await lodkit.ready;
     const files = relative.endsWith('.glb') || relative.endsWith('.gltf')
       ? [found]

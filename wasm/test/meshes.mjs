@@ -1,14 +1,14 @@
-// Test and benchmark inputs: the shared meshes (../shared/data, absent on a fresh clone: callers skip
-// with a message) read into typed arrays, and small meshes built here.
+// Test and benchmark inputs: the real meshes and assets of tests/data (tests/data/README.md) read into
+// typed arrays, and small meshes built here.
 
 import { existsSync, readFileSync } from 'node:fs';
 import path from 'node:path';
 import { fileURLToPath } from 'node:url';
 
 export const REPO_ROOT = path.resolve(path.dirname(fileURLToPath(import.meta.url)), '../..');
-export const SHARED_DATA = path.resolve(REPO_ROOT, '../shared/data');
+export const SHARED_DATA = path.resolve(REPO_ROOT, 'tests/data');
 
-/** Absolute path of a file under ../shared/data, or null when it is absent. */
+/** Absolute path of a file under tests/data, or null when it is absent. */
 export function sharedFile(relative) {
   const file = path.join(SHARED_DATA, relative);
   return existsSync(file) ? file : null;

@@ -61,7 +61,7 @@ for (const { mesh: name, options } of CASES) {
     test(`simplify equals native: ${label}`, { skip, todo: NATIVE_VECTORIZES_EIGEN }, async (t) => {
       await lodkit.ready; // reloaded if an earlier case aborted the module
       const mesh = loadMesh(name);
-      if (mesh === null) return t.skip(`../shared/data/meshes/${name} is absent`);
+      if (mesh === null) assert.fail(`tests/data/meshes/${name} is missing`);
       const fullOptions = withAttributes ? { ...options, attributeLayout: mesh.attributeLayout } : options;
       const wasm = lodkit.simplify(mesh.indices, mesh.positions, withAttributes ? mesh.attributes : null, fullOptions);
       const native = nativeSimplify(mesh, fullOptions);
@@ -86,7 +86,7 @@ test('simplify equals native on a 211,250-face bumpy grid with normals and colou
 test('measure equals native on bunny00 at 10 % with normals and colours', { skip }, async (t) => {
   await lodkit.ready;
   const mesh = loadMesh('bunny00.off');
-  if (mesh === null) return t.skip('../shared/data/meshes/bunny00.off is absent');
+  if (mesh === null) assert.fail('tests/data/meshes/bunny00.off is missing');
   const simplified = lodkit.simplify(mesh.indices, mesh.positions, mesh.attributes, { ratio: 0.1, attributeLayout: mesh.attributeLayout });
   const a = { indices: mesh.indices, positions: mesh.positions, attributes: mesh.attributes, attributeLayout: mesh.attributeLayout };
   const b = { indices: simplified.indices, positions: simplified.positions, attributes: simplified.attributes, attributeLayout: mesh.attributeLayout };
@@ -154,7 +154,7 @@ for (const bad of BAD_INPUTS) {
 test('refineEndpoints moves vertices with endpoint placement only, and can be turned off', { skip }, async (t) => {
   await lodkit.ready;
   const mesh = loadMesh('cow.off');
-  if (mesh === null) return t.skip('../shared/data/meshes/cow.off is absent');
+  if (mesh === null) assert.fail('tests/data/meshes/cow.off is missing');
   const run = (options) => lodkit.simplify(mesh.indices, mesh.positions, null, { ratio: 0.02, ...options }).report.refinedVertices;
   assert.ok(run({ placement: 'endpoints' }) > 0);
   assert.equal(run({ placement: 'endpoints', refineEndpoints: false }), 0);
@@ -164,7 +164,7 @@ test('refineEndpoints moves vertices with endpoint placement only, and can be tu
 test('meshoptWeights scales the given weights and reports the α used', { skip }, async (t) => {
   await lodkit.ready;
   const mesh = loadMesh('cow.off');
-  if (mesh === null) return t.skip('../shared/data/meshes/cow.off is absent');
+  if (mesh === null) assert.fail('tests/data/meshes/cow.off is missing');
   const layout = mesh.attributeLayout;
   const run = (options) => lodkit.simplify(mesh.indices, mesh.positions, mesh.attributes, { ratio: 0.1, attributeLayout: layout, ...options }).report.attributeWeights;
   const given = layout.map(() => 1);

@@ -1,8 +1,8 @@
 // demo.test.mjs — end-to-end test of the browser demo in Debian's Chromium (headless, software WebGL),
 // driven by playwright-core. Run by tools/test.sh (node --test).
 //
-// Loads the page, drops ../shared/data/gltf/2CylinderEngine.glb (the embedded default model when
-// ../shared is absent), waits for both simplifications, checks the stats, the screenshot, the downloads
+// Loads the page, drops tests/data/gltf/2CylinderEngine.glb (the embedded default model when it is
+// absent), waits for both simplifications, checks the stats, the screenshot, the downloads
 // (gltf-validator: 0 errors), bad files, and that no main-thread long task over 100 ms overlapped a
 // simplification.
 
@@ -18,7 +18,7 @@ import { startServer } from '../serve.mjs';
 import { decodePng, luminanceVariance } from './png.mjs';
 
 const REPO_ROOT = path.resolve(path.dirname(fileURLToPath(import.meta.url)), '../..');
-const SHARED_DATA = path.resolve(REPO_ROOT, '../shared/data');
+const SHARED_DATA = path.resolve(REPO_ROOT, 'tests/data');
 const ENGINE_GLB = path.join(SHARED_DATA, 'gltf/2CylinderEngine.glb');
 const CHROMIUM = '/usr/bin/chromium';
 const WASM_MODULE = path.join(REPO_ROOT, 'wasm/dist/lodkit_wasm.mjs');
