@@ -5,7 +5,7 @@
 #   bash bench/instructions.sh [--ratio R] [--grid N] [--memory-based] [--quick]
 #
 # Cases: bunny00 (geometry), bunny00 + smooth normals, armadillo, the colour grid of N × N vertices
-# (default 301), each at ratio R (default 0.1). The shared meshes are skipped when ../shared/data is absent.
+# (default 301), each at ratio R (default 0.1); the meshes are the test copies in tests/data/meshes.
 # --quick runs bunny00 only. Needs build/native/bench/core_work.
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -20,7 +20,7 @@ while [ $# -gt 0 ]; do
   esac
 done
 tool=build/native/bench/core_work
-shared=../shared/data/meshes
+shared=tests/data/meshes
 out=$(mktemp -d)
 trap 'rm -rf "$out"' EXIT
 

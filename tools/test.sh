@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # The whole test suite, from a fresh clone on a fresh Debian 12 machine: installs, builds, then runs the
-# C++ suites (CTest) and the JavaScript suites (node's test runner: wasm package, browser demo).
+# C++ suites (CTest, Release and again under ASan + UBSan) and the JavaScript suites (node's test runner:
+# wasm package, browser demo).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash tools/setup.sh
@@ -8,6 +9,17 @@ bash tools/build.sh
 
 echo "== C++ tests (ctest)"
 ctest --test-dir build/native --output-on-failure -j "$(nproc)"
+
+# The same C++ suites under AddressSanitizer and UndefinedBehaviorSanitizer (-O2 with debug info): any
+# report fails its test (UBSan stops at its first finding). LODKIT_SKIP_SANITIZE=1 skips this locally.
+if [ "${LODKIT_SKIP_SANITIZE:-0}" != 1 ]; then
+  echo "== C++ tests under address,undefined sanitizers (ctest, build/sanitize)"
+  cmake -S . -B build/sanitize -DCMAKE_BUILD_TYPE=RelWithDebInfo -DLODKIT_SANITIZE=address,undefined \
+    -DLODKIT_BUILD_BENCH=OFF >/dev/null
+  cmake --build build/sanitize -j "$(nproc)"
+  ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1 \
+    ctest --test-dir build/sanitize --output-on-failure -j "$(nproc)"
+fi
 
 js_tests=()
 for dir in tests wasm/test web_demo/test; do

@@ -17,6 +17,7 @@ struct DyingFace {
   uint32_t face = kNone;
   uint32_t side1 = kNone, side2 = kNone;  // half-edges (v1, apex) and (v2, apex)
   uint32_t apex = kNone;
+  uint32_t corner[3] = {kNone, kNone, kNone};  // its corners at v1, v2 and the apex
 };
 
 DyingFace describeDyingFace(const SimplifyContext& ctx, uint32_t f, uint32_t v1, uint32_t v2) {
@@ -36,6 +37,9 @@ DyingFace describeDyingFace(const SimplifyContext& ctx, uint32_t f, uint32_t v1,
   dying.side1 = halfEdgeBetween(c1, c3);
   dying.side2 = halfEdgeBetween(c2, c3);
   dying.apex = ctx.mesh->cornerVertex(c3);
+  dying.corner[0] = c1;
+  dying.corner[1] = c2;
+  dying.corner[2] = c3;
   return dying;
 }
 
@@ -111,7 +115,8 @@ void rankCandidate(SimplifyContext& ctx, uint32_t halfEdge) {
 void dropVetoed(SimplifyContext& ctx, const Evaluation& candidate, Veto veto) {
   countVeto(ctx, veto);
   ctx.heap.remove(candidate.halfEdge);
-  if (veto == Veto::NonManifold || veto == Veto::Locked) return;  // permanent: no collapse lifts them
+  // Permanent: no collapse lifts them (a heavy vertex's release ranks its edges itself).
+  if (veto == Veto::NonManifold || veto == Veto::Locked || veto == Veto::Valence) return;
   for (uint32_t v : {candidate.v1, candidate.v2})
     if (v != kNone) ctx.conn.vertexFlags[v] |= kVertexVetoed;
 }
@@ -186,9 +191,13 @@ void apply(SimplifyContext& ctx, const Evaluation& cand) {
   for (const DyingFace* dying : {&dying1, &dying2})
     if (dying->face != kNone) stitchTwins(ctx, *dying);
 
-  // 3. Corners of v1 and v2 point at the representatives; v2's ring joins v1's.
-  for (uint32_t vertex : {v1, v2, dying1.apex, dying2.apex})
-    if (vertex != kNone) purgeRing(conn, vertex);
+  // 3. The dying faces' corners leave their rings; corners of v1 and v2 point at the representatives;
+  //    v2's ring joins v1's.
+  for (const DyingFace* dying : {&dying1, &dying2}) {
+    if (dying->face == kNone) continue;
+    const uint32_t owner[3] = {v1, v2, dying->apex};
+    for (int k = 0; k < 3; ++k) unlinkCorner(conn, owner[k], dying->corner[k]);
+  }
   for (uint32_t vertex : {v1, v2})
     forEachCorner(conn, vertex, [&](uint32_t c) {
       LODKIT_ASSERT(s.wedgeStamp[mesh.cornerWedge[c]] == s.stamp);
@@ -197,7 +206,9 @@ void apply(SimplifyContext& ctx, const Evaluation& cand) {
   if (conn.firstCorner[v2] != kNone) {
     if (conn.firstCorner[v1] == kNone) {
       conn.firstCorner[v1] = conn.firstCorner[v2];
+      conn.ringSize[v1] = conn.ringSize[v2];
       conn.firstCorner[v2] = kNone;
+      conn.ringSize[v2] = 0;
     } else {
       spliceRings(conn, v1, v2);
     }
@@ -218,8 +229,20 @@ void apply(SimplifyContext& ctx, const Evaluation& cand) {
   conn.vertexFlags[v2] = kVertexDead;
   if (!ctx.input.mergedInto.empty()) ctx.input.mergedInto[v2] = v1;
   refreshVertexFlags(mesh, conn, v1);
-  for (const DyingFace* dying : {&dying1, &dying2})
-    if (dying->apex != kNone) refreshVertexFlags(mesh, conn, dying->apex);
+  if (conn.ringSize[v1] > ctx.heavyRing) conn.vertexFlags[v1] |= kVertexHeavy;
+  // An apex only loses a corner: a heavy one keeps its flags (stale only towards "not smooth", "on a
+  // border": it is no candidate) until its ring is light again, then is refreshed like any neighbour.
+  s.released.clear();
+  for (const DyingFace* dying : {&dying1, &dying2}) {
+    const uint32_t apex = dying->apex;
+    if (apex == kNone) continue;
+    if (conn.vertexFlags[apex] & kVertexHeavy) {
+      if (conn.ringSize[apex] > kLightRing) continue;
+      conn.vertexFlags[apex] &= uint8_t(~kVertexHeavy);
+      s.released.push_back(apex);
+    }
+    refreshVertexFlags(mesh, conn, apex);
+  }
 
   // 5. v and its neighbours: the vertices whose faces changed. Memoryless, the frames of v's faces are
   //    computed anew and the wedge quadrics of v and its neighbours rebuilt from their faces' frames.
@@ -234,15 +257,20 @@ void apply(SimplifyContext& ctx, const Evaluation& cand) {
       }
   });
   if (!ctx.faceFrames.empty()) refreshFaceFrames(ctx, v1);
+  // A heavy vertex's volume sum and quadrics wait for its release (a released one is light again here).
+  auto light = [&](uint32_t u) { return !(conn.vertexFlags[u] & kVertexHeavy); };
   if (!ctx.vertexVolume.empty()) {
     forEachCorner(conn, v1, [&](uint32_t c) { refreshFaceVolume(ctx, faceOf(c)); });
-    for (uint32_t u : s.neighbours) refreshVertexVolume(ctx, u);
+    for (uint32_t u : s.neighbours)
+      if (light(u)) refreshVertexVolume(ctx, u);
   }
   if (options.memoryless && cand.keptEndpoint != kNone) {
-    refreshWedgeQuadrics(ctx, v1);
-    for (uint32_t u : s.changedNeighbours) refreshWedgeQuadrics(ctx, u);
+    if (light(v1)) refreshWedgeQuadrics(ctx, v1);
+    for (uint32_t u : s.changedNeighbours)
+      if (light(u)) refreshWedgeQuadrics(ctx, u);
   } else if (options.memoryless) {
-    for (uint32_t u : s.neighbours) refreshWedgeQuadrics(ctx, u);
+    for (uint32_t u : s.neighbours)
+      if (light(u)) refreshWedgeQuadrics(ctx, u);
   }
 
   ++ctx.collapses;
@@ -265,7 +293,9 @@ void apply(SimplifyContext& ctx, const Evaluation& cand) {
   s.edgesToRank.clear();
   collectEdges(v1, options.memoryless);
   for (size_t i = 1; i < s.neighbours.size(); ++i)
-    if (conn.vertexFlags[s.neighbours[i]] & kVertexVetoed) collectEdges(s.neighbours[i], false);
+    if ((conn.vertexFlags[s.neighbours[i]] & (kVertexVetoed | kVertexHeavy)) == kVertexVetoed)
+      collectEdges(s.neighbours[i], false);
+  for (uint32_t u : s.released) collectEdges(u, true);
   // Each edge once (it is met from both its faces); the order does not matter, ranking changes no state
   // but the heap, whose order is (cost, id).
   std::sort(s.edgesToRank.begin(), s.edgesToRank.end());
@@ -275,6 +305,31 @@ void apply(SimplifyContext& ctx, const Evaluation& cand) {
 }
 
 }  // namespace
+
+bool releaseHeavyVertices(SimplifyContext& ctx) {
+  Connectivity& conn = ctx.conn;
+  std::vector<uint32_t>& edges = ctx.work.edgesToRank;
+  ctx.heavyRing = 0xffffffffu;
+  edges.clear();
+  for (uint32_t v = 0; v < ctx.mesh->vertexCount(); ++v) {
+    if (!(conn.vertexFlags[v] & kVertexHeavy)) continue;
+    conn.vertexFlags[v] &= uint8_t(~kVertexHeavy);
+    refreshVertexFlags(*ctx.mesh, conn, v);
+    if (!ctx.vertexVolume.empty()) refreshVertexVolume(ctx, v);
+    if (ctx.setup.options.memoryless) refreshWedgeQuadrics(ctx, v);
+    forEachCorner(conn, v, [&](uint32_t c) {
+      for (uint32_t h : {c, prevCorner(c)}) {
+        const uint32_t canonical = canonicalHalfEdge(conn, h);
+        if (canonical != kNone && !ctx.heap.contains(canonical)) edges.push_back(canonical);
+      }
+    });
+  }
+  if (edges.empty()) return false;
+  std::sort(edges.begin(), edges.end());
+  edges.erase(std::unique(edges.begin(), edges.end()), edges.end());
+  for (uint32_t edge : edges) rankCandidate(ctx, edge);
+  return true;
+}
 
 void applyCollapse(SimplifyContext& ctx, const Evaluation& candidate) {
   withMetric(ctx.setup, [&](auto metric) { apply<decltype(metric)>(ctx, candidate); });
@@ -308,6 +363,9 @@ void countVeto(SimplifyContext& ctx, Veto veto) {
       break;
     case Veto::Seam:
       ++r.seam;
+      break;
+    case Veto::Valence:
+      ++r.highValence;
       break;
   }
 }

@@ -18,6 +18,16 @@
 // evaluations. Memoryless costs move both ways and a stale key misorders collapses (cow at 2 %: +60 %
 // rms), so there the edges around the new vertex are re-evaluated at once.
 //
+// High valence: a collapse touches the rings of its endpoints, the apexes of its dying faces and its
+// neighbours, so a vertex of valence n (a 20,000-face TRIANGLE_FAN's centre, an n-gon triangulated from
+// one corner) made every collapse near it cost O(n) and the run O(n²). A vertex of more than kHeavyRing
+// faces is heavy (connectivity.h): no edge at it is a candidate (Veto::Valence), and collapses next to it
+// skip what only its own edges would read — its flags beyond the ring itself, volume sum and memoryless
+// wedge quadrics — so each costs O(1) there. Collapses around it shrink its ring; at kLightRing faces it is
+// released: refreshed, and its edges ranked. When nothing else can collapse and the target is not met,
+// every heavy vertex is released for good (releaseHeavyVertices), so no target the topology allows is
+// given up; a vertex never becomes heavy again in that run.
+//
 // The metric is a compile-time policy (quadric_metric.h): the hot functions are templates instantiated
 // once for the sparse quadric (Hoppe 1999, GH97) and once for the dense one (GH98).
 #pragma once
@@ -93,7 +103,8 @@ enum class Veto : uint8_t {
   ComponentRemoval,
   Locked,
   NonManifold,
-  Seam
+  Seam,
+  Valence  // an endpoint is heavy (high valence, above)
 };
 
 // Scratch arrays, sized once per run and reused: no allocation per collapse, no meaning between calls.
@@ -110,6 +121,7 @@ struct Workspace {
   std::vector<uint32_t> changedNeighbours;  // memoryless, kept endpoint: the dropped one's neighbours
   std::vector<uint32_t> groupRepresentative;
   std::vector<uint32_t> edgesToRank;
+  std::vector<uint32_t> released;  // heavy vertices a collapse made light again
   struct FanFace {
     uint32_t a, b;  // the face's vertices other than the collapsing one
     Vec3 normal;    // unit normal after the collapse
@@ -141,6 +153,7 @@ struct SimplifyContext {
   std::vector<double> faceVolume, vertexVolume;
   IndexedHeap heap;
   size_t liveFaces = 0;
+  uint32_t heavyRing = kHeavyRing;  // a vertex with more faces becomes heavy; none once all are released
 
   // Endpoints placement: what refineEndpoints needs of the input (empty otherwise).
   struct Input {
@@ -234,6 +247,10 @@ void rankCandidate(SimplifyContext& ctx, uint32_t halfEdge);
 // Takes a vetoed candidate out of the heap; a veto that a nearby collapse may lift marks its endpoints
 // so the next collapse next to them ranks it again.
 void dropVetoed(SimplifyContext& ctx, const Evaluation& candidate, Veto veto);
+
+// Releases every heavy vertex (refreshes it and ranks its edges) and lets none become heavy again: the
+// fallback when nothing else can collapse. Returns whether it ranked an edge.
+bool releaseHeavyVertices(SimplifyContext& ctx);
 
 // Adds one to the rejection counter of a veto.
 void countVeto(SimplifyContext& ctx, Veto veto);

@@ -326,6 +326,7 @@ Veto evaluate(const SimplifyContext& ctx, uint32_t halfEdge, Evaluation* e) {
   e->f2 = isTwin(twin) ? faceOf(twin) : kNone;
   const uint8_t flags1 = conn.vertexFlags[e->v1], flags2 = conn.vertexFlags[e->v2];
   if ((flags1 | flags2) & kVertexComplex) return Veto::NonManifold;
+  if ((flags1 | flags2) & kVertexHeavy) return Veto::Valence;
   const bool locked1 = flags1 & kVertexLocked, locked2 = flags2 & kVertexLocked;
   if ((locked1 && locked2) || ((flags1 | flags2) & kVertexFrozen)) return Veto::Locked;
 

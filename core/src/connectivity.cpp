@@ -61,7 +61,8 @@ bool isSingleFan(const Connectivity& conn, uint32_t first, size_t ringSize) {
 
 }  // namespace
 
-void buildConnectivity(const WedgeMesh& mesh, bool lockBorders, const uint8_t* frozen, Connectivity* conn) {
+void buildConnectivity(const WedgeMesh& mesh, bool lockBorders, const uint8_t* frozen, Connectivity* conn,
+                       uint32_t heavyRing) {
   const uint32_t corners = uint32_t(mesh.cornerWedge.size());
   const size_t vertices = mesh.vertexCount();
   linkTwins(mesh, conn);
@@ -69,19 +70,25 @@ void buildConnectivity(const WedgeMesh& mesh, bool lockBorders, const uint8_t* f
   conn->faceAlive.assign(mesh.faceCount(), 1);
   conn->firstCorner.assign(vertices, kNone);
   conn->nextAroundVertex.assign(corners, kNone);
+  conn->prevAroundVertex.assign(corners, kNone);
+  conn->ringSize.assign(vertices, 0);
   std::vector<uint32_t> lastCorner(vertices, kNone);
-  std::vector<uint32_t> ringSize(vertices, 0);
   for (uint32_t c = 0; c < corners; ++c) {
     const uint32_t v = mesh.cornerVertex(c);
-    if (conn->firstCorner[v] == kNone)
+    if (conn->firstCorner[v] == kNone) {
       conn->firstCorner[v] = c;
-    else
+    } else {
       conn->nextAroundVertex[lastCorner[v]] = c;
+      conn->prevAroundVertex[c] = lastCorner[v];
+    }
     lastCorner[v] = c;
-    ++ringSize[v];
+    ++conn->ringSize[v];
   }
   for (size_t v = 0; v < vertices; ++v)
-    if (lastCorner[v] != kNone) conn->nextAroundVertex[lastCorner[v]] = conn->firstCorner[v];
+    if (lastCorner[v] != kNone) {
+      conn->nextAroundVertex[lastCorner[v]] = conn->firstCorner[v];
+      conn->prevAroundVertex[conn->firstCorner[v]] = lastCorner[v];
+    }
 
   conn->vertexFlags.assign(vertices, 0);
   for (uint32_t c = 0; c < corners; ++c) {
@@ -98,8 +105,9 @@ void buildConnectivity(const WedgeMesh& mesh, bool lockBorders, const uint8_t* f
     uint8_t& flags = conn->vertexFlags[v];
     if (conn->firstCorner[v] == kNone)
       flags |= kVertexDead;
-    else if (!(flags & kVertexComplex) && !isSingleFan(*conn, conn->firstCorner[v], ringSize[v]))
+    else if (!(flags & kVertexComplex) && !isSingleFan(*conn, conn->firstCorner[v], conn->ringSize[v]))
       flags |= kVertexComplex;
+    if (conn->ringSize[v] > heavyRing) flags |= kVertexHeavy;
     if (mesh.vertexLocked[v] || (lockBorders && (flags & kVertexBoundary))) flags |= kVertexLocked;
     if (frozen && frozen[v]) flags |= kVertexFrozen | kVertexLocked;
     if (!(flags & (kVertexDead | kVertexComplex))) refreshVertexFlags(mesh, *conn, uint32_t(v));
@@ -128,28 +136,28 @@ void refreshVertexFlags(const WedgeMesh& mesh, Connectivity& conn, uint32_t vert
     flags |= kVertexSmooth;
 }
 
-void purgeRing(Connectivity& conn, uint32_t vertex) {
-  const uint32_t first = conn.firstCorner[vertex];
-  if (first == kNone) return;
-  uint32_t prev = first;
-  for (uint32_t c = conn.nextAroundVertex[first]; c != first; c = conn.nextAroundVertex[c]) {
-    if (conn.faceAlive[faceOf(c)])
-      prev = c;
-    else
-      conn.nextAroundVertex[prev] = conn.nextAroundVertex[c];
-  }
-  if (conn.faceAlive[faceOf(first)]) return;
-  if (prev == first) {
+void unlinkCorner(Connectivity& conn, uint32_t vertex, uint32_t c) {
+  const uint32_t next = conn.nextAroundVertex[c], prev = conn.prevAroundVertex[c];
+  --conn.ringSize[vertex];
+  if (next == c) {
     conn.firstCorner[vertex] = kNone;
     return;
   }
-  conn.nextAroundVertex[prev] = conn.nextAroundVertex[first];
-  conn.firstCorner[vertex] = conn.nextAroundVertex[first];
+  conn.nextAroundVertex[prev] = next;
+  conn.prevAroundVertex[next] = prev;
+  if (conn.firstCorner[vertex] == c) conn.firstCorner[vertex] = next;
 }
 
 void spliceRings(Connectivity& conn, uint32_t into, uint32_t from) {
+  // a → a' and b → b' become a → b' … b → a': b's ring after a.
   const uint32_t a = conn.firstCorner[into], b = conn.firstCorner[from];
-  std::swap(conn.nextAroundVertex[a], conn.nextAroundVertex[b]);
+  const uint32_t aNext = conn.nextAroundVertex[a], bNext = conn.nextAroundVertex[b];
+  conn.nextAroundVertex[a] = bNext;
+  conn.prevAroundVertex[bNext] = a;
+  conn.nextAroundVertex[b] = aNext;
+  conn.prevAroundVertex[aNext] = b;
+  conn.ringSize[into] += conn.ringSize[from];
+  conn.ringSize[from] = 0;
   conn.firstCorner[from] = kNone;
 }
 

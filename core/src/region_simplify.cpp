@@ -123,8 +123,8 @@ void buildRegion(const WedgeMesh& mesh, const Partition& partition, size_t r, We
   for (uint32_t w : *wedgeOf) {
     sub->wedgeVertex.push_back(local(*vertexOf, mesh.wedgeVertex[w]));
     sub->wedgeSource.push_back(mesh.wedgeSource[w]);
-    sub->wedgeAttributes.insert(sub->wedgeAttributes.end(), &mesh.wedgeAttributes[size_t(w) * m],
-                                &mesh.wedgeAttributes[size_t(w) * m] + m);
+    sub->wedgeAttributes.insert(sub->wedgeAttributes.end(), mesh.wedgeAttributes.data() + size_t(w) * m,
+                                mesh.wedgeAttributes.data() + size_t(w) * m + m);
   }
   for (size_t i = partition.start[r]; i < partition.start[r + 1]; ++i) {
     const uint32_t f = partition.faces[i];
@@ -164,8 +164,8 @@ void extractRegion(const SimplifyContext& ctx, const Partition& partition,
         out->wedgeKey.push_back(border ? wedgeOf[w] : kNone);
         out->wedgeVertex.push_back(vertexId[v]);
         out->wedgeSource.push_back(sub.wedgeSource[w]);
-        out->wedgeAttributes.insert(out->wedgeAttributes.end(), &sub.wedgeAttributes[size_t(w) * m],
-                                    &sub.wedgeAttributes[size_t(w) * m] + m);
+        out->wedgeAttributes.insert(out->wedgeAttributes.end(), sub.wedgeAttributes.data() + size_t(w) * m,
+                                    sub.wedgeAttributes.data() + size_t(w) * m + m);
       }
       out->cornerWedge.push_back(wedgeId[w]);
     }
@@ -198,8 +198,8 @@ void stitch(const WedgeMesh& mesh, const std::vector<RegionResult>& results, Wed
         if (r.wedgeKey[w] != kNone) sharedWedge[r.wedgeKey[w]] = wedgeId[w];
         out->wedgeVertex.push_back(vertexId[v]);
         out->wedgeSource.push_back(r.wedgeSource[w]);
-        out->wedgeAttributes.insert(out->wedgeAttributes.end(), &r.wedgeAttributes[size_t(w) * m],
-                                    &r.wedgeAttributes[size_t(w) * m] + m);
+        out->wedgeAttributes.insert(out->wedgeAttributes.end(), r.wedgeAttributes.data() + size_t(w) * m,
+                                    r.wedgeAttributes.data() + size_t(w) * m + m);
       }
       out->cornerWedge.push_back(wedgeId[w]);
     }
@@ -242,6 +242,7 @@ void addCounts(const SimplifyResult& from, SimplifyResult* into) {
   r.locked += s.locked;
   r.nonManifold += s.nonManifold;
   r.seam += s.seam;
+  r.highValence += s.highValence;
 }
 
 }  // namespace

@@ -199,7 +199,9 @@ StopReason collapseUntilTarget(SimplifyContext& ctx, size_t target, double maxCo
   bool overErrorBound = false;
   Evaluation cand;
   const SimplifyOptions& options = ctx.setup.options;
-  while (ctx.liveFaces > target && !ctx.heap.empty()) {
+  // When the heap runs dry, heavy vertices are the fallback (collapse_engine.h, "High valence").
+  while (ctx.liveFaces > target && (!ctx.heap.empty() || releaseHeavyVertices(ctx))) {
+    if (ctx.heap.empty()) continue;
     const uint32_t h = ctx.heap.topId();
     const double key = ctx.heap.topCost();
     if (key > maxCost) return StopReason::ErrorBound;

@@ -73,6 +73,8 @@ std::string checkRings(const SimplifyContext& ctx) {
     do {
       if (c >= corners) return at("vertex", v) + "'s ring leaves the corner range";
       if (!conn.faceAlive[faceOf(c)]) return at("vertex", v) + "'s ring holds dead " + at("corner", c);
+      if (conn.prevAroundVertex[conn.nextAroundVertex[c]] != c)
+        return at("vertex", v) + "'s ring is not linked back at " + at("corner", c);
       if (mesh.cornerVertex(c) != v)
         return at("vertex", v) + "'s ring holds " + at("corner", c) + " of another vertex";
       boundary |= conn.opposite[c] == kBoundary || conn.opposite[prevCorner(c)] == kBoundary;
@@ -80,6 +82,12 @@ std::string checkRings(const SimplifyContext& ctx) {
       c = conn.nextAroundVertex[c];
     } while (c != first);
     if (count != liveCorners[v]) return at("vertex", v) + "'s ring misses some of its live corners";
+    if (count != conn.ringSize[v]) return at("vertex", v) + "'s ring size is stale";
+    // A heavy vertex's flags wait for its release (collapse_engine.h, "High valence").
+    if (conn.vertexFlags[v] & kVertexHeavy) {
+      if (count <= kLightRing) return at("vertex", v) + " is heavy with a light ring";
+      continue;
+    }
     if (boundary != bool(conn.vertexFlags[v] & kVertexBoundary))
       return at("vertex", v) + "'s boundary flag is stale";
   }
@@ -119,7 +127,7 @@ std::string checkQuadrics(SimplifyContext& ctx) {
     });
     for (double value : stored)
       if (!std::isfinite(value)) return at("vertex", v) + " has a non-finite wedge quadric";
-    if (!ctx.setup.options.memoryless) continue;
+    if (!ctx.setup.options.memoryless || (ctx.conn.vertexFlags[v] & kVertexHeavy)) continue;
     refreshWedgeQuadrics(ctx, v);
     size_t offset = 0;
     bool equal = true;

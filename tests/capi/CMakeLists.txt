@@ -28,9 +28,13 @@ target_link_libraries(capi_drop_in_tool PRIVATE capi_parity_support)
 add_test(NAME capi_exported_symbols
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/check_exported_symbols.sh $<TARGET_FILE:lodkit_shared>)
 
-add_test(NAME capi_install_consumer
-  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/run_consumer.sh ${CMAKE_BINARY_DIR} ${CMAKE_CURRENT_SOURCE_DIR}/consumer
-          ${CMAKE_CURRENT_BINARY_DIR}/consumer_work ${CMAKE_C_COMPILER})
+# Packaging: a plain C program against the installed library. Not in sanitized builds, whose library
+# would need the sanitizer runtimes on the consumer's link line too; the Release build runs it.
+if(NOT LODKIT_SANITIZE)
+  add_test(NAME capi_install_consumer
+    COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/run_consumer.sh ${CMAKE_BINARY_DIR} ${CMAKE_CURRENT_SOURCE_DIR}/consumer
+            ${CMAKE_CURRENT_BINARY_DIR}/consumer_work ${CMAKE_C_COMPILER})
+endif()
 
 # The samples, on the shared data when it is there (exit code 77: skipped).
 if(TARGET lodkit_import_hook)

@@ -3,7 +3,8 @@
 // claims to leave the output unchanged proves it here; one that means to change it re-blesses the table
 // (LODKIT_BLESS=1 build/native/tests/core/core_tests -tc='golden*' prints the new rows) and says in its
 // commit message which rows changed and why. Along the way the whole structure is validated
-// (validation.h) every collapse on small meshes, every faces/400 collapses on larger ones.
+// (validation.h) every collapse on small meshes, every faces/400 collapses on larger ones. The bits are
+// the Release build's (tests/core/CMakeLists.txt): other builds (sanitizers) run the validation only.
 #include <doctest/doctest.h>
 
 #include <algorithm>
@@ -156,9 +157,11 @@ void checkGolden(const std::string& name, const WedgeMesh& input, const Simplify
   }
   const Golden* golden = expected(name);
   REQUIRE(golden != nullptr);
+#ifdef LODKIT_GOLDEN_BITS
   CHECK(result.collapses == golden->collapses);
   CHECK(trace.value == golden->trace);
   CHECK(output.value == golden->output);
+#endif
 }
 
 WedgeMesh build(const test::OwnedMesh& owned) {

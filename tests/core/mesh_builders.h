@@ -78,4 +78,21 @@ inline OwnedMesh makeSphere(int stacks, int slices, float r, bool withNormals) {
   return mesh;
 }
 
+// A fan of `faces` triangles around vertex 0 (a TRIANGLE_FAN, or an n-gon triangulated from one corner):
+// its rim vertices 1 … faces + 1 on 0.9 of the unit circle, rippled in z; closed, the rim goes all the way
+// round (faces rim vertices) and vertex 0 is interior.
+inline OwnedMesh makeFan(uint32_t faces, bool closed) {
+  OwnedMesh mesh;
+  const double pi = 3.14159265358979323846;
+  const uint32_t rim = closed ? faces : faces + 1;
+  mesh.positions.insert(mesh.positions.end(), {0.0f, 0.0f, 0.0f});
+  for (uint32_t i = 0; i < rim; ++i) {
+    const double a = closed ? 2 * pi * i / rim : 1.8 * pi * i / (rim - 1);
+    mesh.positions.insert(mesh.positions.end(),
+                          {float(std::cos(a)), float(std::sin(a)), float(0.05 * std::sin(9 * a))});
+  }
+  for (uint32_t i = 0; i < faces; ++i) mesh.indices.insert(mesh.indices.end(), {0u, 1 + i, 1 + (i + 1) % rim});
+  return mesh;
+}
+
 }  // namespace lodkit::test

@@ -126,3 +126,20 @@ TEST_CASE("the region path reports progress in order and stops when asked, leavi
   CHECK(topology.boundaryEdges == 0);
   CHECK(topology.nonManifoldEdges == 0);
 }
+
+TEST_CASE("the region path on geometry alone (no attributes: empty attribute arrays) reaches its target") {
+  // Built with the checked core (_GLIBCXX_ASSERTIONS), this caught &attributes[w * m] on an empty vector.
+  const test::OwnedMesh sphere = test::makeSphere(320, 340, 1.0f, false);
+  WedgeMesh mesh;
+  REQUIRE(buildWedgeMesh(sphere.view(), {}, &mesh, nullptr).ok());
+  REQUIRE(mesh.attributeWidth() == 0);
+  SimplifyOptions options;
+  options.targetRatio = 0.01;
+  REQUIRE(detail::usesRegions(mesh, options));
+  const size_t input = mesh.faceCount();
+  const SimplifyResult result = simplify(&mesh, options);
+  REQUIRE(result.status.ok());
+  CHECK(result.stopReason == StopReason::TargetReached);
+  CHECK(mesh.faceCount() <= size_t(std::llround(0.01 * double(input))));
+  CHECK(test::topologyOf(mesh).boundaryEdges == 0);
+}

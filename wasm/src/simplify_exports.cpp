@@ -30,7 +30,8 @@ json rejectionsToJson(const RejectionCounts& rejected) {
   return {{"linkCondition", rejected.linkCondition}, {"foldOver", rejected.foldOver},
           {"degenerateFace", rejected.degenerateFace}, {"tetrahedron", rejected.tetrahedron},
           {"componentRemoval", rejected.componentRemoval}, {"locked", rejected.locked},
-          {"nonManifold", rejected.nonManifold}, {"seam", rejected.seam}};
+          {"nonManifold", rejected.nonManifold}, {"seam", rejected.seam},
+          {"highValence", rejected.highValence}};
 }
 
 const char* stopReasonName(StopReason reason) {
