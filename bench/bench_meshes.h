@@ -38,6 +38,22 @@ inline Mesh colourGrid(int n) {  // n × n vertices
   return mesh;
 }
 
+// A TRIANGLE_FAN of `faces` triangles (an n-gon triangulated from one corner): vertex 0 has valence
+// `faces`, the rim lies on 0.9 of the unit circle, rippled in z.
+inline Mesh fan(int faces) {
+  Mesh mesh;
+  mesh.name = "fan of " + std::to_string(faces);
+  const double pi = 3.14159265358979323846;
+  mesh.positions = {0.0f, 0.0f, 0.0f};
+  for (int i = 0; i <= faces; ++i) {
+    const double a = 1.8 * pi * i / faces;
+    mesh.positions.insert(mesh.positions.end(),
+                          {float(std::cos(a)), float(std::sin(a)), float(0.05 * std::sin(9 * a))});
+  }
+  for (int i = 0; i < faces; ++i) mesh.indices.insert(mesh.indices.end(), {0u, uint32_t(1 + i), uint32_t(2 + i)});
+  return mesh;
+}
+
 inline Mesh bumpySphere(int stacks, int slices) {
   Mesh mesh;
   mesh.name = "closed bumpy sphere";

@@ -2,11 +2,11 @@
 // callgrind and collects only inside runLodkit / runMeshopt). A program, not a test.
 //
 //   build/native/bench/core_work [--ratio R] [--normals] [--memory-based] [--meshopt] (--grid N |
-//   FILE.off|.obj)
+//   --fan N | FILE.off|.obj)
 //
 // runLodkit is what a caller of the core pays: buildWedgeMesh + simplify + toIndexedMesh. --normals
 // replaces the mesh's attributes by smooth vertex normals; --grid N is simplify_bench's colour grid of
-// N × N vertices; --threads N is SimplifyOptions::threads (default 1: instruction counts are per core).
+// N × N vertices, --fan N a fan of N faces around one vertex (bench/valence_scaling.sh); --threads N is SimplifyOptions::threads (default 1: instruction counts are per core).
 // Prints the faces reached and the counters the figures are divided by.
 #include <meshoptimizer.h>
 
@@ -54,7 +54,7 @@ __attribute__((noinline)) Outcome runMeshopt(const bench::Mesh& mesh, double rat
 int main(int argc, char** argv) {
   double ratio = 0.1;
   bool normals = false, memoryless = true, meshopt = false;
-  int grid = 0;
+  int grid = 0, fan = 0;
   unsigned threads = 1;
   std::string path;
   for (int i = 1; i < argc; ++i) {
@@ -63,6 +63,8 @@ int main(int argc, char** argv) {
       ratio = std::atof(argv[++i]);
     else if (arg == "--grid" && i + 1 < argc)
       grid = std::atoi(argv[++i]);
+    else if (arg == "--fan" && i + 1 < argc)
+      fan = std::atoi(argv[++i]);
     else if (arg == "--normals")
       normals = true;
     else if (arg == "--threads" && i + 1 < argc)
@@ -81,8 +83,10 @@ int main(int argc, char** argv) {
   bench::Mesh mesh;
   if (grid >= 3)
     mesh = bench::colourGrid(grid);
+  else if (fan >= 1)
+    mesh = bench::fan(fan);
   else if (path.empty() || !bench::readMeshFile(path, &mesh)) {
-    std::fprintf(stderr, "core_work: give --grid N (N >= 3) or a readable mesh file\n");
+    std::fprintf(stderr, "core_work: give --grid N (N >= 3), --fan N (N >= 1) or a readable mesh file\n");
     return 1;
   }
   if (normals) bench::addSmoothNormals(&mesh);

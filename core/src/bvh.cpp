@@ -352,6 +352,7 @@ void testSlot(const TriangleBvh& bvh, const double query[3], uint32_t slot, Clos
   }
   double point[3], barycentric[3], offset[3];
   closestPointOnTriangle(query, a, b, c, point, barycentric);
+  ++best->tests;
   subtract(query, point, offset);
   const double distance = dot(offset, offset);
   if (distance < best->squaredDistance) {

@@ -42,6 +42,7 @@ struct ClosestPoint {
   double squaredDistance = 0.0;
   uint32_t face = 0;
   uint32_t slot = 0;  // leaf-order slot of the face; a good hint for a nearby query
+  uint32_t tests = 0; // triangles the query tested: its cost
 };
 
 // The closest point to `query` on any triangle of the hierarchy. `hintSlot` names a triangle tested

@@ -32,6 +32,19 @@ constexpr size_t kBlockSamples = size_t{1} << 16;
 // (any value with well-mixed bits would do; it only has to make the two starting states differ) and
 // passed through one splitmix64 draw, so nearby seeds do not give overlapping streams.
 constexpr uint64_t kReverseStreamKey = 0xD1B54A32D192ED03ull;
+// Closest-point queries cost a few tens of triangle tests on ordinary meshes, but the AABB tree cannot
+// separate slivers that share a vertex: on a 100,000-face TRIANGLE_FAN a query near the centre's
+// diagonal tests about a quarter of the fan, and the measure went quadratic. A direction whose pilot
+// queries (kPilotSamples, drawn from their own stream, in random order so dearer than the measure's
+// Morton-ordered ones) average more than kMaxTestsPerSample tests each is measured with proportionally
+// fewer samples — its time then stays at about kMaxTestsPerSample tests per asked-for sample — and says
+// so in its sample count and the rms uncertainty. Pilot averages measured on every level of the default
+// chains (lodkit lods): bunny00 5.4, armadillo at most 6.5, fandisk 11.6, pirate 11.3, 2CylinderEngine's
+// meshes 18.4; a 20,000-face fan 1,564 against the fan and 166 against its 10 % level, a 100,000-face
+// one 7,512 and 793.
+constexpr size_t kPilotSamples = 64;
+constexpr double kMaxTestsPerSample = 128.0;
+constexpr uint64_t kPilotStreamKey = 0x9E3779B97F4A7C15ull;
 
 std::string describeGroup(const AttributeGroup& group) {
   return std::string(attributeKindName(group.kind)) + "×" + std::to_string(group.width);
@@ -267,6 +280,36 @@ void measureDirection(const MeasuredMesh& from, const MeasuredMesh& to, size_t c
   sums->samples += count;
 }
 
+// The samples a direction from `from` to `to` can afford out of `requested` (see kMaxTestsPerSample).
+size_t affordableSamples(const MeasuredMesh& from, const MeasuredMesh& to, size_t requested, uint64_t seed,
+                         BlockBuffers* buffers) {
+  if (requested <= kPilotSamples) return requested;
+  SplitMix64 pilot{seed ^ kPilotStreamKey};
+  detail::drawSurfaceSamples(from.mesh->positions.data(), from.mesh->indices.data(), from.cumulativeArea, &pilot,
+                             kPilotSamples, buffers->samples.data(), &buffers->pending);
+  uint64_t tests = 0;
+  uint32_t hintSlot = 0;
+  for (size_t i = 0; i < kPilotSamples; ++i) {
+    const ClosestPoint closest = detail::findClosestPoint(to.bvh, buffers->samples[i].point, hintSlot);
+    hintSlot = closest.slot;
+    tests += closest.tests;
+  }
+  const double perQuery = static_cast<double>(tests) / static_cast<double>(kPilotSamples);
+  if (perQuery <= kMaxTestsPerSample) return requested;
+  const double affordable = static_cast<double>(requested) * kMaxTestsPerSample / perQuery;
+  return std::max(kPilotSamples, static_cast<size_t>(affordable));
+}
+
+// Multiplies a direction's sums (not its maxima) by `scale`.
+void scaleSums(double scale, DirectionSums* sums) {
+  sums->squaredDistance *= scale;
+  sums->fourthPowerDistance *= scale;
+  for (GroupSums& group : sums->groups) {
+    group.squaredDeviation *= scale;
+    group.angleDegrees *= scale;
+  }
+}
+
 bool hasArea(const MeasuredMesh& mesh) {
   return mesh.cumulativeArea.back() > 0.0;
 }
@@ -366,18 +409,29 @@ MeasureResult measureAgainst(const MeasuredMesh& measuredOriginal, const Indexed
     buffers.order.resize(blockSize);
     buffers.fromValues.resize(schema.totalWidth());
     buffers.toValues.resize(schema.totalWidth());
-    SplitMix64 stream{direction == 0 ? options.seed : backwardSeed};
-    if (direction == 0)
-      measureDirection(measuredOriginal, measuredSimplified, options.samples, &stream, &buffers, &forward);
-    else
-      measureDirection(measuredSimplified, measuredOriginal, options.samples, &stream, &buffers, &backward);
+    const uint64_t seed = direction == 0 ? options.seed : backwardSeed;
+    const MeasuredMesh& from = direction == 0 ? measuredOriginal : measuredSimplified;
+    const MeasuredMesh& to = direction == 0 ? measuredSimplified : measuredOriginal;
+    buffers.samples.resize(std::max(blockSize, kPilotSamples));
+    const size_t samples = affordableSamples(from, to, options.samples, seed, &buffers);
+    SplitMix64 stream{seed};
+    measureDirection(from, to, samples, &stream, &buffers, direction == 0 ? &forward : &backward);
   });
 
-  const double total = static_cast<double>(forward.samples + backward.samples);
   result.originalToSimplified = {forward.samples, std::sqrt(forward.squaredDistance / forward.samples),
                                  forward.maxDistance};
   result.simplifiedToOriginal = {backward.samples, std::sqrt(backward.squaredDistance / backward.samples),
                                  backward.maxDistance};
+  // Both directions combined, each weighing half whatever its sample count (one may afford fewer:
+  // affordableSamples); with equal counts the scales are exactly 1. The standard error then counts
+  // twice the smaller direction's samples (conservative).
+  const bool equal = forward.samples == backward.samples;
+  const double total = equal ? static_cast<double>(forward.samples + backward.samples)
+                             : 2.0 * static_cast<double>(std::min(forward.samples, backward.samples));
+  if (!equal) {
+    scaleSums(total / (2.0 * static_cast<double>(forward.samples)), &forward);
+    scaleSums(total / (2.0 * static_cast<double>(backward.samples)), &backward);
+  }
   result.rmsDistance = std::sqrt((forward.squaredDistance + backward.squaredDistance) / total);
   // rms = √m with m the mean of d²; its standard error is about se(m) / (2m), se(m)² = (mean d⁴ − m²) / n.
   const double meanSquare = (forward.squaredDistance + backward.squaredDistance) / total;

@@ -2,15 +2,35 @@
 
 #include <meshoptimizer.h>
 
+#include <algorithm>
+
 namespace lodkit {
 namespace {
 
 // meshopt_optimizeOverdraw may trade this much ACMR for less overdraw (its documented usual value).
 constexpr float kOverdrawThreshold = 1.05f;
 
+// meshopt_optimizeVertexCache rescores the triangles of every vertex in its cache after each triangle it
+// emits, so a vertex of valence n that stays cached (a TRIANGLE_FAN's centre) costs O(n) per triangle
+// and the pass O(n²): 1.06 G instructions for a 20,000-face fan. Above this valence the FIFO optimizer
+// (Tipsify: each vertex's fan emitted once, linear in the index count) takes over.
+constexpr uint32_t kForsythMaxValence = 256;
+constexpr unsigned kFifoCacheSize = 16;
+
+uint32_t maxValence(const std::vector<uint32_t>& indices, size_t vertexCount) {
+  std::vector<uint32_t> valence(vertexCount, 0);
+  uint32_t most = 0;
+  for (uint32_t i : indices) most = std::max(most, ++valence[i]);
+  return most;
+}
+
 void reorderForCache(std::vector<uint32_t>* indices, const Primitive& primitive, bool overdraw) {
   if (indices->empty()) return;
-  meshopt_optimizeVertexCache(indices->data(), indices->data(), indices->size(), primitive.vertexCount());
+  if (maxValence(*indices, primitive.vertexCount()) > kForsythMaxValence)
+    meshopt_optimizeVertexCacheFifo(indices->data(), indices->data(), indices->size(), primitive.vertexCount(),
+                                    kFifoCacheSize);
+  else
+    meshopt_optimizeVertexCache(indices->data(), indices->data(), indices->size(), primitive.vertexCount());
   if (overdraw) {
     meshopt_optimizeOverdraw(indices->data(), indices->data(), indices->size(), primitive.positions.data(),
                              primitive.vertexCount(), sizeof(float) * 3, kOverdrawThreshold);

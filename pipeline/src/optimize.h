@@ -11,7 +11,8 @@ namespace lodkit {
 // FIFO as meshopt_analyzeVertexCache models it; 0 for no triangles.
 double averageCacheMissRatio(const std::vector<uint32_t>& indices, size_t vertexCount);
 
-// Reorders triangles for the vertex cache (meshopt_optimizeVertexCache), optionally for overdraw
+// Reorders triangles for the vertex cache (meshopt_optimizeVertexCache; above valence 256,
+// meshopt_optimizeVertexCacheFifo, linear where the former is quadratic in valence), optionally for overdraw
 // (meshopt_optimizeOverdraw, threshold 1.05: at most 5 % worse ACMR), then vertices in first-use order
 // (meshopt_optimizeVertexFetchRemap) with every stream, joint set and morph delta remapped alike;
 // vertices no triangle uses are dropped.

@@ -29,6 +29,10 @@ struct MeasureOptions {
   // meshoptimizer LODs of 1 % and 10 % of its faces, seeds 1–3: at 1 M samples the rms agreed to
   // 0.03 % and the max to 1.5 %; at 10 K samples to 0.7 % and 15 %. The max is the noisier figure
   // because it depends on whether a sample lands near the worst spot.
+  // At most: a direction whose closest-point queries would cost more than about 128 triangle tests each
+  // (slivers sharing a vertex, which no bounding box separates: a TRIANGLE_FAN of 100,000 faces costs
+  // 7,500) is sampled proportionally less, so the measure's time stays linear in `samples`; the
+  // result's per-direction sample counts and rmsRelativeStandardError say what it used.
   size_t samples = 1'000'000;
   // Seeds the sampling of both directions (the direction from the simplified mesh back to the original
   // uses a stream derived from it). Equal seeds give equal samples.
