@@ -46,13 +46,17 @@ bool hasFaceWith(const SimplifyContext& ctx, uint32_t vertex, uint32_t a, uint32
 }
 
 // Fold-over: every face that survives around v1 or v2 keeps its orientation within the threshold, and
-// keeps an area (checkMovedFace). Two surviving faces that will share an edge (v, x) must not end up
-// folded onto each other either (normals more than ~154° apart), which per-face rotation limits alone do
-// not exclude.
+// keeps an area (checkMovedFace). Two surviving faces that will share an edge must not end up folded
+// onto each other either, which per-face rotation limits alone do not exclude: two moved faces across a
+// new edge (v, x) not beyond ~154°, and a moved face and its unmoved neighbour across its outer edge
+// (a, b) not flat onto each other (beyond ~172°) unless they already were (a thin sheet's two sides).
+// The outer bound is looser on purpose: at the fan pairs' ~154° it made cow at 1/50 54 % worse (thin
+// parts pass through folds that a later collapse undoes); at ~172° bench/quality's table is unchanged.
 Veto checkSurvivingFaces(const SimplifyContext& ctx, const Evaluation& cand) {
   const Vec3 target = cand.origin + cand.offset;
   const double cosLimit = ctx.setup.foldOverCos;
   constexpr double kFoldedCos = -0.9;
+  constexpr double kFlatFoldedCos = -0.99;  // across an outer edge: folded flat (over ~172°)
   auto& fan = ctx.work.fan;
   fan.clear();
   Veto veto = Veto::None;
@@ -62,10 +66,21 @@ Veto checkSurvivingFaces(const SimplifyContext& ctx, const Evaluation& cand) {
       const uint32_t f = faceOf(c);
       if (f == cand.f1 || f == cand.f2) return;
       const uint32_t ia = ctx.mesh->cornerVertex(nextCorner(c)), ib = ctx.mesh->cornerVertex(prevCorner(c));
+      const Vec3 a = positionOf(ctx, ia), b = positionOf(ctx, ib), from = positionOf(ctx, vertex);
       Vec3 normal;
-      veto = checkMovedFace(positionOf(ctx, ia), positionOf(ctx, ib), positionOf(ctx, vertex), target,
-                            cosLimit, &normal);
-      if (veto == Veto::None) fan.push_back({ia, ib, normal});
+      veto = checkMovedFace(a, b, from, target, cosLimit, &normal);
+      if (veto != Veto::None) return;
+      fan.push_back({ia, ib, normal});
+      // The neighbour across (a, b): the twin of this face's half-edge a → b, at corner next(c).
+      const uint32_t twin = ctx.conn.opposite[nextCorner(c)];
+      if (!isTwin(twin)) return;
+      const uint32_t apex = ctx.mesh->cornerVertex(prevCorner(twin));
+      if (apex == cand.v1 || apex == cand.v2) return;  // it moves too: a pair the fan check sees
+      const Vec3 across = (a - b).cross(positionOf(ctx, apex) - b), before = (a - from).cross(b - from);
+      const double acrossNorm = across.norm();
+      if (!(acrossNorm > 0.0)) return;
+      const bool foldedBefore = before.dot(across) < kFlatFoldedCos * before.norm() * acrossNorm;
+      if (!foldedBefore && normal.dot(across) < kFlatFoldedCos * acrossNorm) veto = Veto::FoldOver;
     });
   }
   if (veto != Veto::None) return veto;

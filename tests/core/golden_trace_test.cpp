@@ -109,7 +109,7 @@ const Golden kGolden[] = {
     {"meshes/mesh_with_border.off endpoints memory-based", 0x7341cac4eeb0ed85ull, 0xe4dc457d80ed7572ull, 486},
     {"meshes/mesh_with_border.off locked borders", 0x2b3d62045088c7e0ull, 0xb216632646ed17daull, 457},
     {"meshes/cow.off default", 0xabcf34ce8ae27a4aull, 0x74eac7f7827a5e5bull, 2612},
-    {"meshes/cow.off memory-based", 0x49a4725249bd71edull, 0xa2c4b9a3e1137274ull, 2612},
+    {"meshes/cow.off memory-based", 0x7157ba246db9acefull, 0x267a8f2e15a7bed7ull, 2612},
     {"meshes/cow.off no volume", 0x2bdb1292d365ff16ull, 0x4b9fdafaae47789eull, 2612},
     {"meshes/cow.off gh97", 0xabcf34ce8ae27a4aull, 0x74eac7f7827a5e5bull, 2612},
     {"meshes/cow.off endpoints", 0xebe4d7cdde4fe2b2ull, 0x6b8cb4c6a51a72dbull, 2612},

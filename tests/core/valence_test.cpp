@@ -40,12 +40,12 @@ void observeFan(const SimplifyContext& constCtx, const Evaluation& applied, void
   if (!o.problem.empty()) o.problem += " (after collapse " + std::to_string(o.collapses) + ")";
 }
 
-// Two fans of `faces` triangles joined along their rim: apexes 0 (z = 0.3) and 1 (z = −0.3), the rim
-// vertices 2 … faces + 1 on the unit circle. Closed and manifold; the apexes have valence `faces`.
-test::OwnedMesh makeBipyramid(uint32_t faces) {
+// Two fans of `faces` triangles joined along their rim: apexes 0 (z = height) and 1 (z = −height), the
+// rim vertices 2 … faces + 1 on the unit circle. Closed and manifold; the apexes have valence `faces`.
+test::OwnedMesh makeBipyramid(uint32_t faces, float height) {
   test::OwnedMesh mesh;
   const double pi = 3.14159265358979323846;
-  mesh.positions = {0.0f, 0.0f, 0.3f, 0.0f, 0.0f, -0.3f};
+  mesh.positions = {0.0f, 0.0f, height, 0.0f, 0.0f, -height};
   for (uint32_t i = 0; i < faces; ++i)
     mesh.positions.insert(mesh.positions.end(),
                           {float(std::cos(2 * pi * i / faces)), float(std::sin(2 * pi * i / faces)), 0.0f});
@@ -98,7 +98,7 @@ TEST_CASE("a closed bipyramid of two 600-face fans reaches 1 %, its apexes relea
   options.targetRatio = 0.01;
   FanObserver observer{2};
   WedgeMesh mesh;
-  const SimplifyResult result = simplifyFan(makeBipyramid(600), options, &observer, &mesh);
+  const SimplifyResult result = simplifyFan(makeBipyramid(600, 0.3f), options, &observer, &mesh);
   REQUIRE(result.status.ok());
   CHECK_MESSAGE(observer.problem.empty(), observer.problem);
   CHECK(result.stopReason == StopReason::TargetReached);
@@ -109,8 +109,10 @@ TEST_CASE("a closed bipyramid of two 600-face fans reaches 1 %, its apexes relea
 
 TEST_CASE("heavy vertices are the fallback when nothing else can collapse") {
   // The rim locked: rim edges join two locked vertices, so the only collapses are the apexes' onto rim
-  // vertices, made once the heap is empty and both apexes are released; then every edge is locked.
-  test::OwnedMesh bipyramid = makeBipyramid(500);
+  // vertices, made once the heap is empty and both apexes are released. Apexes at ±1, so a flattened
+  // cone turns its faces by 45° and does not fold onto the other (at ±0.3 it would: 163° apart); the
+  // second apex would then fold its cone flat onto the first one's (a fold-over), so one collapse is all.
+  test::OwnedMesh bipyramid = makeBipyramid(500, 1.0f);
   bipyramid.locked.assign(bipyramid.positions.size() / 3, 1);
   bipyramid.locked[0] = bipyramid.locked[1] = 0;
   SimplifyOptions options;
@@ -121,8 +123,8 @@ TEST_CASE("heavy vertices are the fallback when nothing else can collapse") {
   REQUIRE(result.status.ok());
   CHECK_MESSAGE(observer.problem.empty(), observer.problem);
   CHECK(result.stopReason == StopReason::NoValidCollapse);
-  CHECK(result.collapses == 2);
-  CHECK(mesh.faceCount() == 996);  // each collapse removes the two faces on its spoke
+  CHECK(result.collapses == 1);
+  CHECK(mesh.faceCount() == 998);  // the collapse removes the two faces on its spoke
   CHECK(result.rejected.highValence == 1000);  // both apexes' spokes, once each, before the fallback
   CHECK(observer.apexCollapsed);
 }
