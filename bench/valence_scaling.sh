@@ -28,7 +28,7 @@ for n in "${sizes[@]}"; do
     flag=""; [ "$fn" = runMeshopt ] && flag="--meshopt"
     valgrind --tool=callgrind --callgrind-out-file="$out/$fn.cg" --toggle-collect="*$fn*" "$tool" --fan "$n" \
       --ratio "$ratio" $flag >/dev/null 2>&1
-    total=$(callgrind_annotate "$out/$fn.cg" 2>/dev/null | awk '/PROGRAM TOTALS/ {gsub(",", "", $1); print $1; exit}')
+    total=$(callgrind_annotate "$out/$fn.cg" 2>/dev/null | awk '/PROGRAM TOTALS/ && !done {gsub(",", "", $1); print $1; done = 1}')
     row="$row $(awk -v t="$total" -v n="$n" 'BEGIN { printf "%.0f", t / n }') |"
   done
   echo "$row"
