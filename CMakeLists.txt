@@ -20,10 +20,13 @@ endif()
 option(LODKIT_BUILD_TESTS "Build the doctest suites" ON)
 option(LODKIT_BUILD_BENCH "Build the benchmark programs" ON)
 # Sanitizers for every target, e.g. -DLODKIT_SANITIZE=address,undefined (tools/test.sh runs the C++ suites
-# under both; a report fails the test: UBSan halts on its first finding).
+# under both; a report fails the test: UBSan halts on its first finding), with LODKIT_ASSERT and libstdc++'s
+# assertions on in every library.
 set(LODKIT_SANITIZE "" CACHE STRING "Comma-separated -fsanitize= list (empty: none)")
 if(LODKIT_SANITIZE AND NOT EMSCRIPTEN)
+  # libstdc++'s checks too (an out-of-range operator[], even &v[0] of an empty vector, aborts).
   add_compile_options(-fsanitize=${LODKIT_SANITIZE} -fno-omit-frame-pointer -fno-sanitize-recover=all)
+  add_compile_definitions(_GLIBCXX_ASSERTIONS)
   add_link_options(-fsanitize=${LODKIT_SANITIZE})
 endif()
 

@@ -23,8 +23,13 @@ function(lodkit_core_library name asserts)
     LODKIT_ASSERTS=${asserts})
 endfunction()
 
-# The product's library: assertions in Debug only.
-lodkit_core_library(lodkit_core $<IF:$<CONFIG:Debug>,1,0>)
+# The product's library: assertions in Debug and in sanitized builds (-DLODKIT_SANITIZE=…), where every
+# suite that links it (pipeline, C ABI, measure, fuzz corpora) then checks the invariants too.
+if(LODKIT_SANITIZE)
+  lodkit_core_library(lodkit_core 1)
+else()
+  lodkit_core_library(lodkit_core $<IF:$<CONFIG:Debug>,1,0>)
+endif()
 
 # The same sources with every LODKIT_ASSERT on, for the core's test suite (optimized like the product, so
 # the suite runs the code that ships, plus its invariant checks).

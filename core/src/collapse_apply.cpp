@@ -116,7 +116,8 @@ void dropVetoed(SimplifyContext& ctx, const Evaluation& candidate, Veto veto) {
   countVeto(ctx, veto);
   ctx.heap.remove(candidate.halfEdge);
   // Permanent: no collapse lifts them (a heavy vertex's release ranks its edges itself).
-  if (veto == Veto::NonManifold || veto == Veto::Locked || veto == Veto::Valence) return;
+  if (veto == Veto::NonManifold || veto == Veto::Locked || veto == Veto::Valence || veto == Veto::NonFinite)
+    return;
   for (uint32_t v : {candidate.v1, candidate.v2})
     if (v != kNone) ctx.conn.vertexFlags[v] |= kVertexVetoed;
 }
@@ -366,6 +367,9 @@ void countVeto(SimplifyContext& ctx, Veto veto) {
       break;
     case Veto::Valence:
       ++r.highValence;
+      break;
+    case Veto::NonFinite:
+      ++r.nonFinite;
       break;
   }
 }

@@ -104,7 +104,8 @@ enum class Veto : uint8_t {
   Locked,
   NonManifold,
   Seam,
-  Valence  // an endpoint is heavy (high valence, above)
+  Valence,   // an endpoint is heavy (high valence, above)
+  NonFinite  // the cost overflowed (attribute or coordinate values near the float range's end)
 };
 
 // Scratch arrays, sized once per run and reused: no allocation per collapse, no meaning between calls.

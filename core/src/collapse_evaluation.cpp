@@ -370,6 +370,9 @@ Veto evaluate(const SimplifyContext& ctx, uint32_t halfEdge, Evaluation* e) {
   }
   const double area = groupArea<Metric>(ctx, *e);
   e->error = area > 0.0 ? std::sqrt(e->cost / area) : 0.0;
+  // Values near the end of the float range (3e38 colours) overflow the quadrics: inf − inf is NaN, and a
+  // NaN key would break the heap's order. Such a collapse is refused, the mesh around it kept.
+  if (!std::isfinite(e->cost) || !std::isfinite(e->error) || !e->offset.allFinite()) return Veto::NonFinite;
   return Veto::None;
 }
 

@@ -243,6 +243,7 @@ void addCounts(const SimplifyResult& from, SimplifyResult* into) {
   r.nonManifold += s.nonManifold;
   r.seam += s.seam;
   r.highValence += s.highValence;
+  r.nonFinite += s.nonFinite;
 }
 
 }  // namespace

@@ -176,8 +176,8 @@ void unpackMesh(const Mesh& input, const std::vector<VertexOrigin>& origins, con
     }
     const std::vector<uint32_t>& vertices = members[p];
     for (uint32_t v : vertices)
-      out.positions.insert(out.positions.end(), &simplified.positions[3 * v],
-                           &simplified.positions[3 * v + 3]);
+      out.positions.insert(out.positions.end(), simplified.positions.data() + 3 * size_t(v),
+                           simplified.positions.data() + 3 * size_t(v) + 3);
     for (size_t f = 0; f < simplified.faceMaterials.size(); ++f) {
       if (simplified.faceMaterials[f] != p) continue;
       for (int c = 0; c < 3; ++c) out.indices.push_back(localIndex[simplified.indices[3 * f + c]]);
@@ -226,11 +226,11 @@ void unpackMesh(const Mesh& input, const std::vector<VertexOrigin>& origins, con
         const JointStream* fromJoints = findJoints(lender, joints.semantic);
         const VertexStream* fromWeights = lender.findStream(weightsName);
         if (origin.primitive == p && fromJoints && (fromWeights || !ownWeights)) {
-          jointStream.values.insert(jointStream.values.end(), &fromJoints->values[4 * origin.vertex],
-                                    &fromJoints->values[4 * origin.vertex + 4]);
+          jointStream.values.insert(jointStream.values.end(), fromJoints->values.data() + 4 * origin.vertex,
+                                    fromJoints->values.data() + 4 * origin.vertex + 4);
           if (ownWeights)
-            weightStream.values.insert(weightStream.values.end(), &fromWeights->values[4 * origin.vertex],
-                                       &fromWeights->values[4 * origin.vertex + 4]);
+            weightStream.values.insert(weightStream.values.end(), fromWeights->values.data() + 4 * origin.vertex,
+                                       fromWeights->values.data() + 4 * origin.vertex + 4);
           continue;
         }
         const float* packedJoints =

@@ -79,7 +79,7 @@ Status mapToOriginal(const IndexedMesh& original, const std::vector<VertexOrigin
   uint32_t width = original.schema.totalWidth();
   auto keyOf = [width](const IndexedMesh& mesh, uint32_t primitive, size_t v) {
     std::vector<float> key = {float(primitive)};
-    key.insert(key.end(), &mesh.positions[3 * v], &mesh.positions[3 * v + 3]);
+    key.insert(key.end(), mesh.positions.data() + 3 * v, mesh.positions.data() + 3 * v + 3);
     key.insert(key.end(), mesh.attributes.begin() + long(v * width),
                mesh.attributes.begin() + long((v + 1) * width));
     return key;

@@ -84,7 +84,7 @@ export interface SimplifyReport {
   scale: number;
   /** Placement 'endpoints': vertices the endpoint refinement moved. */
   refinedVertices: number;
-  rejected: Record<'linkCondition' | 'foldOver' | 'degenerateFace' | 'tetrahedron' | 'componentRemoval' | 'locked' | 'nonManifold' | 'seam' | 'highValence', number>;
+  rejected: Record<'linkCondition' | 'foldOver' | 'degenerateFace' | 'tetrahedron' | 'componentRemoval' | 'locked' | 'nonManifold' | 'seam' | 'highValence' | 'nonFinite', number>;
 }
 
 export interface SimplifyResult {

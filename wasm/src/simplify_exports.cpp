@@ -31,7 +31,7 @@ json rejectionsToJson(const RejectionCounts& rejected) {
           {"degenerateFace", rejected.degenerateFace}, {"tetrahedron", rejected.tetrahedron},
           {"componentRemoval", rejected.componentRemoval}, {"locked", rejected.locked},
           {"nonManifold", rejected.nonManifold}, {"seam", rejected.seam},
-          {"highValence", rejected.highValence}};
+          {"highValence", rejected.highValence}, {"nonFinite", rejected.nonFinite}};
 }
 
 const char* stopReasonName(StopReason reason) {

@@ -93,9 +93,10 @@ struct RejectionCounts {
   size_t nonManifold = 0;       // touches a non-manifold edge or vertex of the input
   size_t seam = 0;              // Endpoints placement: a wedge would need a position no input vertex has
   size_t highValence = 0;       // an endpoint has more than 128 faces: waits until its ring shrinks to 64
+  size_t nonFinite = 0;         // the cost overflowed (values near the end of the float range)
   size_t total() const {
     return linkCondition + foldOver + degenerateFace + tetrahedron + componentRemoval + locked +
-           nonManifold + seam + highValence;
+           nonManifold + seam + highValence + nonFinite;
   }
 };
 
