@@ -28,6 +28,7 @@
 #include <vector>
 
 #include "bench_meshes.h"
+#include "jitter.h"
 #include "lodkit/measure.h"
 #include "lodkit/simplify.h"
 
@@ -50,30 +51,10 @@ IndexedMesh indexedOf(const bench::Mesh& mesh) {
   return out;
 }
 
-// The mesh with every position moved by up to 1e-6 of its largest extent, pseudo-randomly from the seed
-// and the position's own bits, so vertices that share a position (seams) still share it.
+// The mesh with every position moved by up to 1e-6 of its largest extent (jitter.h).
 bench::Mesh jittered(const bench::Mesh& mesh, uint64_t seed) {
   bench::Mesh out = mesh;
-  float lo[3] = {INFINITY, INFINITY, INFINITY}, hi[3] = {-INFINITY, -INFINITY, -INFINITY};
-  for (size_t i = 0; i < mesh.positions.size(); ++i) {
-    lo[i % 3] = std::min(lo[i % 3], mesh.positions[i]);
-    hi[i % 3] = std::max(hi[i % 3], mesh.positions[i]);
-  }
-  const double extent = std::max({hi[0] - lo[0], hi[1] - lo[1], hi[2] - lo[2]});
-  for (size_t v = 0; 3 * v < mesh.positions.size(); ++v) {
-    uint64_t state = seed * 0x9E3779B97F4A7C15ull;
-    for (int k = 0; k < 3; ++k) {
-      uint32_t bits;
-      std::memcpy(&bits, &mesh.positions[3 * v + k], sizeof bits);
-      state = (state ^ bits) * 0xff51afd7ed558ccdull;
-      state ^= state >> 33;
-    }
-    for (int k = 0; k < 3; ++k) {
-      state = state * 6364136223846793005ull + 1442695040888963407ull;
-      const double unit = double(state >> 11) / double(1ull << 53) * 2.0 - 1.0;
-      out.positions[3 * v + k] = float(mesh.positions[3 * v + k] + unit * 1e-6 * extent);
-    }
-  }
+  test::jitterPositions(&out.positions, seed);
   return out;
 }
 

@@ -87,7 +87,7 @@ void chooseRepresentatives(const Evaluation& e, std::vector<uint32_t>* represent
 template <class Metric>
 void inheritVanishingQuadrics(SimplifyContext& ctx, const Evaluation& e,
                               const std::vector<uint32_t>& representative) {
-  const uint32_t size = ctx.setup.quadricSize;
+  const uint32_t size = Metric::size(ctx.setup);
   uint32_t heir = kNone;
   for (uint32_t g = 0; g < e.groupCount && heir == kNone; ++g)
     if (e.groupSurvives[g]) heir = representative[g];
@@ -130,7 +130,7 @@ void apply(SimplifyContext& ctx, const Evaluation& cand) {
   Connectivity& conn = ctx.conn;
   Workspace& s = ctx.work;
   const SimplifyOptions& options = ctx.setup.options;
-  const uint32_t m = ctx.setup.rules.m, size = ctx.setup.quadricSize;
+  const uint32_t m = ctx.setup.rules.m, size = Metric::size(ctx.setup);
   const uint32_t v1 = cand.v1, v2 = cand.v2;
   LODKIT_ASSERT(v1 != v2 && v1 != kNone && v2 != kNone);
   LODKIT_ASSERT(!(conn.vertexFlags[v1] & kVertexDead) && !(conn.vertexFlags[v2] & kVertexDead));
@@ -167,9 +167,7 @@ void apply(SimplifyContext& ctx, const Evaluation& cand) {
     s.wedgeLocal[w] = uint32_t(i);
     mesh.wedgeVertex[w] = v1;
     if (w != rep && !options.memoryless) {
-      double* into = &ctx.wedgeQuadrics[size_t(rep) * size];
-      const double* from = &ctx.wedgeQuadrics[size_t(w) * size];
-      for (uint32_t k = 0; k < size; ++k) into[k] += from[k];
+      addCoefficients(&ctx.wedgeQuadrics[size_t(rep) * size], &ctx.wedgeQuadrics[size_t(w) * size], size);
     }
   }
   if (!options.memoryless) inheritVanishingQuadrics<Metric>(ctx, cand, representative);
@@ -245,8 +243,8 @@ void apply(SimplifyContext& ctx, const Evaluation& cand) {
     refreshVertexFlags(mesh, conn, apex);
   }
 
-  // 5. v and its neighbours: the vertices whose faces changed. Memoryless, the frames of v's faces are
-  //    computed anew and the wedge quadrics of v and its neighbours rebuilt from their faces' frames.
+  // 5. v and its neighbours: the vertices whose faces changed. Memoryless, the quadrics of v's faces are
+  //    computed anew and the wedge quadrics of v and its neighbours rebuilt from their faces' quadrics.
   const uint32_t mark = ++s.vertexMark;
   s.neighbours.assign(1, v1);
   s.vertexStamp[v1] = mark;
@@ -257,7 +255,7 @@ void apply(SimplifyContext& ctx, const Evaluation& cand) {
         s.neighbours.push_back(u);
       }
   });
-  if (!ctx.faceFrames.empty()) refreshFaceFrames(ctx, v1);
+  if (!ctx.faceQuadrics.empty()) refreshFaceQuadrics(ctx, v1);
   // A heavy vertex's volume sum and quadrics wait for its release (a released one is light again here).
   auto light = [&](uint32_t u) { return !(conn.vertexFlags[u] & kVertexHeavy); };
   if (!ctx.vertexVolume.empty()) {

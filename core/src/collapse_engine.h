@@ -66,7 +66,7 @@ struct Setup {
   AttributeRules rules;
   bool dense = false;          // GH98
   uint32_t quadricSize = 0;    // doubles per wedge/group quadric
-  uint32_t frameSize = 0;      // floats per cached face frame (sparse metrics, memoryless), else 0
+  uint32_t frameSize = 0;      // floats per face frame (sparse metrics), else 0
   double foldOverCos = 0.5;    // cos(maxNormalRotationDeg)
   Vec3 center = Vec3::Zero();  // normalized = (p − center) / scale
   double scale = 1.0;
@@ -118,6 +118,8 @@ struct Workspace {
   std::vector<uint8_t> groupHasKept;     // per group: has a wedge of the kept endpoint
   std::vector<uint32_t> parent;          // union-find over local wedges
   std::vector<double> cornerAttributes;  // 3 × m, scaled
+  std::vector<float> faceFrame;          // frameSize: one face's frame (sparse_quadric.h)
+  std::vector<double> faceOffsets;       // faceOffsetCount: its planes' values at the origin
   std::vector<uint32_t> neighbours;
   std::vector<uint32_t> changedNeighbours;  // memoryless, kept endpoint: the dropped one's neighbours
   std::vector<uint32_t> groupRepresentative;
@@ -143,11 +145,10 @@ struct SimplifyContext {
   // accumulated by collapses. Memoryless: rebuilt from the current faces around every vertex whose faces
   // a collapse changed (v and its neighbours), so an evaluation only sums the wedges of its two rings.
   std::vector<double> wedgeQuadrics;
-  // Memoryless, sparse metrics: per face, its frame (area, normal, attribute gradients; sparse_quadric.h)
-  // as of the face's last change — a wedge quadric is rebuilt from its faces' frames, and a collapse
-  // computes frames only for the faces it changed (those around the new vertex).
-  std::vector<float> faceFrames;
-  std::vector<double> faceOffsets;  // per face: its planes' values at the origin (sparse_quadric.h)
+  // Memoryless, sparse metrics: per face, its area·Q_f (quadricSize doubles, origin at zero) as of the
+  // face's last change — a wedge quadric is the sum of its faces' (and its sharp edges'), and a collapse
+  // recomputes only the faces it changed (those around the new vertex).
+  std::vector<double> faceQuadrics;
   // With preserveVolume and optimal placement (volume_constraint.cpp): per face N_f = (area/3)·n, per
   // vertex S_v, their sum over its current faces — refreshed for the faces around the new vertex, and
   // for it and its neighbours, after every collapse.
@@ -193,14 +194,27 @@ bool isSharpBetween(const SimplifyContext& ctx, uint32_t c, uint32_t from, uint3
 GeometricQuadric edgeQuadric(const SimplifyContext& ctx, uint32_t c, const Vec3& origin);
 
 // The first `count` scaled attributes of a wedge (m for all; rules.quadricWidth for what quadrics read).
-void scaledAttributes(const SimplifyContext& ctx, uint32_t wedge, uint32_t count, double* out);
+inline void scaledAttributes(const SimplifyContext& ctx, uint32_t wedge, uint32_t count, double* out) {
+  const AttributeRules& rules = ctx.setup.rules;
+  const float* raw = ctx.mesh->wedgeAttributes.data() + size_t(wedge) * rules.m;
+  for (uint32_t j = 0; j < count; ++j) out[j] = double(raw[j]) * rules.scale[j];
+}
+
+// into[k] += from[k] and into[k] = 0 for k < n: the quadrics' coefficient loops (the arrays never overlap,
+// which lets the compiler vectorize them).
+inline void addCoefficients(double* __restrict into, const double* __restrict from, uint32_t n) {
+  for (uint32_t k = 0; k < n; ++k) into[k] += from[k];
+}
+inline void setCoefficients(double* __restrict into, const double* __restrict from, uint32_t n) {
+  for (uint32_t k = 0; k < n; ++k) into[k] = from[k];
+}
 
 // Stage "fill quadrics": every wedge's quadric from the faces around its vertex — per corner, area·Q_f
 // of its face plus the edge quadrics of the face's sharp or boundary half-edges at that corner.
 void fillWedgeQuadrics(SimplifyContext& ctx);
 
 // The same for the wedges of one vertex, from the mesh as it is now (memoryless: after a collapse, for v
-// and each of its neighbours). With cached face frames, from the frames as they are.
+// and each of its neighbours). Sparse metrics sum the cached face quadrics as they are.
 void refreshWedgeQuadrics(SimplifyContext& ctx, uint32_t vertex);
 
 // g_VOL and d_VOL of section 6.2 for a candidate, from the per-vertex volume sums (volume_constraint.cpp).
@@ -209,8 +223,8 @@ VolumeConstraint volumeConstraint(const SimplifyContext& ctx, const Evaluation& 
 void refreshFaceVolume(SimplifyContext& ctx, uint32_t face);
 void refreshVertexVolume(SimplifyContext& ctx, uint32_t vertex);
 
-// Memoryless, sparse metrics: recomputes the cached frames of the faces around `vertex`.
-void refreshFaceFrames(SimplifyContext& ctx, uint32_t vertex);
+// Memoryless, sparse metrics: recomputes the cached quadrics of the faces around `vertex`.
+void refreshFaceQuadrics(SimplifyContext& ctx, uint32_t vertex);
 
 // Evaluates the collapse of a canonical half-edge: unifies wedges (Figure 5), assembles the variable-size
 // vertex quadric (equation 4), places the vertex (placement.h) and its wedges' attributes, into *out.
@@ -227,9 +241,10 @@ Veto evaluateCandidate(const SimplifyContext& ctx, uint32_t halfEdge, Evaluation
 // One surviving face (a, b, moving corner) when its corner moves from `from` to `to`: DegenerateFace when
 // twice its area falls below 1e-12 of its longest edge squared (far below any sliver a renderer would
 // still draw, but above roundoff), FoldOver when its normal turns by more than acos(cosLimit), else None
-// with its unit normal after the move in *normal. Pure.
+// with its unit normal after the move in *normal. Always writes twice its area vector before the move,
+// (a − from) × (b − from), to *before. Pure.
 Veto checkMovedFace(const Vec3& a, const Vec3& b, const Vec3& from, const Vec3& to, double cosLimit,
-                    Vec3* normal);
+                    Vec3* normal, Vec3* before);
 
 // cos(maxNormalRotationDeg): the fold-over limit of checkMovedFace.
 inline double foldOverCosine(const SimplifyOptions& options) {

@@ -128,12 +128,12 @@ void unifyWedges(const SimplifyContext& ctx, Evaluation& e) {
 // so far — a face counts once per corner it has at v1 or v2, equations 3 and 4), moved to the local frame.
 template <class Metric>
 void assembleGroupQuadrics(const SimplifyContext& ctx, Evaluation& e) {
-  const uint32_t size = ctx.setup.quadricSize;
+  const uint32_t size = Metric::size(ctx.setup);
   e.groupQuadrics.resize(size_t(e.groupCount) * size);
   if (e.groupCount == 1 && e.wedges.size() == 2) {  // a smooth pair
     const double* a = &ctx.wedgeQuadrics[size_t(e.wedges[0]) * size];
     const double* b = &ctx.wedgeQuadrics[size_t(e.wedges[1]) * size];
-    double* group = e.groupQuadrics.data();
+    double* __restrict group = e.groupQuadrics.data();
     for (uint32_t k = 0; k < size; ++k) group[k] = a[k] + b[k];
     Metric::translate(ctx.setup, group, e.origin);
     return;
@@ -145,9 +145,9 @@ void assembleGroupQuadrics(const SimplifyContext& ctx, Evaluation& e) {
     const uint32_t g = e.wedgeGroup[i];
     double* group = &e.groupQuadrics[size_t(g) * size];
     if (!started[g])
-      std::copy_n(stored, size, group);
+      setCoefficients(group, stored, size);
     else
-      for (uint32_t k = 0; k < size; ++k) group[k] += stored[k];
+      addCoefficients(group, stored, size);
     started[g] = 1;
   }
   for (uint32_t g = 0; g < e.groupCount; ++g)
@@ -179,14 +179,15 @@ void constrainAttributes(const SimplifyContext& ctx, double* scaled) {
   for (uint32_t j = 0; j < rules.m; ++j) scaled[j] *= rules.scale[j];
 }
 
-// Attributes of every surviving unified wedge at offset x, and the total cost there. With a kept
+// Attributes of every surviving unified wedge at offset x, and the total cost there (`vanished`: the
+// reduced quadric of the wedges whose faces all die, null when there are none). With a kept
 // endpoint, a group takes the attributes of its member wedge at that endpoint; a group without one (a
 // wedge that would need a position no input vertex has) makes the choice infeasible (returns < 0).
 template <class Metric>
 double placeAttributesAndCost(const SimplifyContext& ctx, Evaluation& e, const Vec3& x, uint32_t kept,
-                              const GeometricQuadric& vanished) {
+                              const GeometricQuadric* vanished) {
   const Setup& setup = ctx.setup;
-  const uint32_t m = setup.rules.m, size = setup.quadricSize;
+  const uint32_t m = setup.rules.m, size = Metric::size(setup);
   e.groupAttributes.resize(size_t(e.groupCount) * m);  // every surviving group's is written below
   if (kept != kNone) {
     std::vector<uint8_t>& hasKept = ctx.work.groupHasKept;
@@ -201,7 +202,7 @@ double placeAttributesAndCost(const SimplifyContext& ctx, Evaluation& e, const V
     for (uint32_t g = 0; g < e.groupCount; ++g)
       if (e.groupSurvives[g] && !hasKept[g]) return -1.0;
   }
-  double cost = vanished.evaluate(x);
+  double cost = vanished ? vanished->evaluate(x) : 0.0;
   for (uint32_t g = 0; g < e.groupCount; ++g) {
     if (!e.groupSurvives[g]) continue;
     const double* q = &e.groupQuadrics[size_t(g) * size];
@@ -215,7 +216,7 @@ double placeAttributesAndCost(const SimplifyContext& ctx, Evaluation& e, const V
             break;
           }
       }
-      constrainAttributes(ctx, attributes);
+      if (m > 0) constrainAttributes(ctx, attributes);
     }
     cost += Metric::evaluate(setup, q, x, attributes);
   }
@@ -227,7 +228,7 @@ double groupArea(const SimplifyContext& ctx, const Evaluation& e) {
   double area = 0.0;
   for (uint32_t g = 0; g < e.groupCount; ++g)
     if (e.groupSurvives[g])
-      area += Metric::area(ctx.setup, &e.groupQuadrics[size_t(g) * ctx.setup.quadricSize]);
+      area += Metric::area(ctx.setup, &e.groupQuadrics[size_t(g) * Metric::size(ctx.setup)]);
   return area;
 }
 
@@ -336,9 +337,13 @@ Veto evaluate(const SimplifyContext& ctx, uint32_t halfEdge, Evaluation* e) {
   unifyWedges(ctx, *e);
   assembleGroupQuadrics<Metric>(ctx, *e);
   GeometricQuadric vanished;  // the wedges whose faces all die, with their attributes free
+  bool anyVanished = false;
   for (uint32_t g = 0; g < e->groupCount; ++g)
-    if (!e->groupSurvives[g])
-      Metric::reduce(setup, &e->groupQuadrics[size_t(g) * setup.quadricSize], &vanished);
+    if (!e->groupSurvives[g]) {
+      Metric::reduce(setup, &e->groupQuadrics[size_t(g) * Metric::size(setup)], &vanished);
+      anyVanished = true;
+    }
+  const GeometricQuadric* vanishedOrNull = anyVanished ? &vanished : nullptr;
 
   const Vec3 x1 = p1 - e->origin, x2 = p2 - e->origin;
   const bool endpoints = setup.options.placement == Placement::Endpoints;
@@ -348,7 +353,7 @@ Veto evaluate(const SimplifyContext& ctx, uint32_t halfEdge, Evaluation* e) {
     for (uint32_t keep : {e->v1, e->v2}) {
       if ((locked1 && keep != e->v1) || (locked2 && keep != e->v2)) continue;
       const Vec3 x = keep == e->v1 ? x1 : x2;
-      const double cost = placeAttributesAndCost<Metric>(ctx, *e, x, keep, vanished);
+      const double cost = placeAttributesAndCost<Metric>(ctx, *e, x, keep, vanishedOrNull);
       if (cost >= 0.0 && (best < 0.0 || cost < best)) {
         best = cost;
         e->keptEndpoint = keep;
@@ -357,16 +362,16 @@ Veto evaluate(const SimplifyContext& ctx, uint32_t halfEdge, Evaluation* e) {
     if (best < 0.0) return locked1 || locked2 ? Veto::Locked : Veto::Seam;
     e->offset = e->keptEndpoint == e->v1 ? x1 : x2;
     // Re-run for the chosen endpoint so the evaluation holds its attributes.
-    e->cost = placeAttributesAndCost<Metric>(ctx, *e, e->offset, e->keptEndpoint, vanished);
+    e->cost = placeAttributesAndCost<Metric>(ctx, *e, e->offset, e->keptEndpoint, vanishedOrNull);
   } else {
     GeometricQuadric reduced = vanished;  // every wedge with its attributes free: the position's quadric
     for (uint32_t g = 0; g < e->groupCount; ++g)
       if (e->groupSurvives[g])
-        Metric::reduce(setup, &e->groupQuadrics[size_t(g) * setup.quadricSize], &reduced);
+        Metric::reduce(setup, &e->groupQuadrics[size_t(g) * Metric::size(setup)], &reduced);
     VolumeConstraint volume;
     if (setup.options.preserveVolume) volume = volumeConstraint(ctx, *e);
     e->offset = placePosition(reduced, volume, borderConstraint(ctx, *e), &e->path);
-    e->cost = placeAttributesAndCost<Metric>(ctx, *e, e->offset, kNone, vanished);
+    e->cost = placeAttributesAndCost<Metric>(ctx, *e, e->offset, kNone, vanishedOrNull);
   }
   const double area = groupArea<Metric>(ctx, *e);
   e->error = area > 0.0 ? std::sqrt(e->cost / area) : 0.0;

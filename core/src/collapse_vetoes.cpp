@@ -67,8 +67,8 @@ Veto checkSurvivingFaces(const SimplifyContext& ctx, const Evaluation& cand) {
       if (f == cand.f1 || f == cand.f2) return;
       const uint32_t ia = ctx.mesh->cornerVertex(nextCorner(c)), ib = ctx.mesh->cornerVertex(prevCorner(c));
       const Vec3 a = positionOf(ctx, ia), b = positionOf(ctx, ib), from = positionOf(ctx, vertex);
-      Vec3 normal;
-      veto = checkMovedFace(a, b, from, target, cosLimit, &normal);
+      Vec3 normal, before;
+      veto = checkMovedFace(a, b, from, target, cosLimit, &normal, &before);
       if (veto != Veto::None) return;
       fan.push_back({ia, ib, normal});
       // The neighbour across (a, b): the twin of this face's half-edge a → b, at corner next(c).
@@ -76,7 +76,7 @@ Veto checkSurvivingFaces(const SimplifyContext& ctx, const Evaluation& cand) {
       if (!isTwin(twin)) return;
       const uint32_t apex = ctx.mesh->cornerVertex(prevCorner(twin));
       if (apex == cand.v1 || apex == cand.v2) return;  // it moves too: a pair the fan check sees
-      const Vec3 across = (a - b).cross(positionOf(ctx, apex) - b), before = (a - from).cross(b - from);
+      const Vec3 across = (a - b).cross(positionOf(ctx, apex) - b);
       const double acrossNorm = across.norm();
       if (!(acrossNorm > 0.0)) return;
       const bool foldedBefore = before.dot(across) < kFlatFoldedCos * before.norm() * acrossNorm;
@@ -100,12 +100,13 @@ Veto checkSurvivingFaces(const SimplifyContext& ctx, const Evaluation& cand) {
 }  // namespace
 
 Veto checkMovedFace(const Vec3& a, const Vec3& b, const Vec3& from, const Vec3& to, double cosLimit,
-                    Vec3* normal) {
-  const Vec3 before = (a - from).cross(b - from), after = (a - to).cross(b - to);
+                    Vec3* normal, Vec3* before) {
+  *before = (a - from).cross(b - from);
+  const Vec3 after = (a - to).cross(b - to);
   const double longest = std::max({(a - to).squaredNorm(), (b - to).squaredNorm(), (a - b).squaredNorm()});
   const double afterNorm = after.norm();
   if (!(afterNorm > 1e-12 * longest)) return Veto::DegenerateFace;
-  if (before.dot(after) < cosLimit * before.norm() * afterNorm) return Veto::FoldOver;
+  if (before->dot(after) < cosLimit * before->norm() * afterNorm) return Veto::FoldOver;
   *normal = after / afterNorm;
   return Veto::None;
 }
@@ -119,11 +120,10 @@ Veto checkVetoes(const SimplifyContext& ctx, const Evaluation& cand) {
   if (apex2 != kNone && hasFaceWith(ctx, cand.v1, apex1, apex2) && hasFaceWith(ctx, cand.v2, apex1, apex2))
     return Veto::Tetrahedron;
   if (!ctx.setup.options.allowComponentRemoval) {
-    bool keepsAFace = false;
-    for (uint32_t vertex : {cand.v1, cand.v2})
-      forEachCorner(ctx.conn, vertex,
-                    [&](uint32_t c) { keepsAFace |= faceOf(c) != cand.f1 && faceOf(c) != cand.f2; });
-    if (!keepsAFace) return Veto::ComponentRemoval;
+    // Both rings hold f1 (and f2), each once: a face survives when either ring holds more.
+    const uint32_t dying = cand.f2 != kNone ? 2 : 1;
+    if (ctx.conn.ringSize[cand.v1] <= dying && ctx.conn.ringSize[cand.v2] <= dying)
+      return Veto::ComponentRemoval;
   }
   return checkSurvivingFaces(ctx, cand);
 }

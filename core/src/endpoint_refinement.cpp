@@ -134,10 +134,10 @@ bool moveKeepsFaces(const SimplifyContext& ctx, uint32_t vertex, const Vec3& tar
   const Vec3 old = positionOf(ctx, vertex);
   bool ok = true;
   forEachCorner(ctx.conn, vertex, [&](uint32_t c) {
-    Vec3 normal;
+    Vec3 normal, before;
     ok = ok && checkMovedFace(positionOf(ctx, ctx.mesh->cornerVertex(nextCorner(c))),
                               positionOf(ctx, ctx.mesh->cornerVertex(prevCorner(c))), old, target, cosLimit,
-                              &normal) == Veto::None;
+                              &normal, &before) == Veto::None;
   });
   return ok;
 }

@@ -1,6 +1,7 @@
-// Quadrics of the current mesh: face frames, edge quadrics, and the memory-based wedge quadrics.
+// Quadrics of the current mesh: cached face quadrics, edge quadrics, and the memory-based wedge quadrics.
 #include <algorithm>
 #include <cmath>
+#include <type_traits>
 
 #include "assert.h"
 #include "collapse_engine.h"
@@ -39,52 +40,55 @@ GeometricQuadric edgeQuadric(const SimplifyContext& ctx, uint32_t c, const Vec3&
   return planeQuadric(unit, unit.dot(origin - a), weight * edge.squaredNorm());
 }
 
-void scaledAttributes(const SimplifyContext& ctx, uint32_t wedge, uint32_t count, double* out) {
-  const AttributeRules& rules = ctx.setup.rules;
-  const float* raw = ctx.mesh->wedgeAttributes.data() + size_t(wedge) * rules.m;
-  for (uint32_t j = 0; j < count; ++j) out[j] = double(raw[j]) * rules.scale[j];
-}
-
 namespace {
 
-// Positions and scaled attributes (the quadrics' width, stride m) of face f's corners.
-void gatherCorners(const SimplifyContext& ctx, uint32_t f, Vec3 p[3], double* attributes) {
+// Positions and the first `width` scaled attributes (stride m) of face f's corners.
+inline void gatherCorners(const SimplifyContext& ctx, uint32_t f, uint32_t width, Vec3 p[3], double* attributes) {
   const uint32_t m = ctx.setup.rules.m;
   for (uint32_t k = 0; k < 3; ++k) {
     p[k] = positionOf(ctx, ctx.mesh->cornerVertex(3 * f + k));
-    scaledAttributes(ctx, ctx.mesh->cornerWedge[3 * f + k], ctx.setup.rules.quadricWidth, attributes + k * m);
+    scaledAttributes(ctx, ctx.mesh->cornerWedge[3 * f + k], width, attributes + k * m);
   }
 }
 
-// Face f's frame and its planes' offsets at the origin, anchored at its first corner (so the three
-// corners' wedges get the very same planes).
-void computeFrameOf(const SimplifyContext& ctx, uint32_t f, float* frame, double* offsets) {
-  Vec3 p[3];
-  double* attributes = ctx.work.cornerAttributes.data();
-  const uint32_t m = ctx.setup.rules.m, width = ctx.setup.rules.quadricWidth;
-  gatherCorners(ctx, f, p, attributes);
-  computeFaceFrame(p[0], p[1], p[2], attributes, attributes + m, attributes + 2 * m, width, frame);
-  faceOffsets(width, FaceFrameView{frame, width}, p[0], attributes, Vec3::Zero(), offsets);
-}
-
-// Recomputes face f's cached frame and offsets.
+// Face f's area·Q_f (equations 1 and 3, origin at zero) into face's cache entry: its frame first (rounded
+// to float like the frames it replaces), anchored at its first corner so the three corners' wedges get
+// the very same planes, then the quadric expanded once — a wedge rebuild only sums these.
+template <class Metric>
 void refreshFace(SimplifyContext& ctx, uint32_t f) {
   const Setup& setup = ctx.setup;
-  computeFrameOf(ctx, f, &ctx.faceFrames[size_t(f) * setup.frameSize],
-                 &ctx.faceOffsets[size_t(f) * faceOffsetCount(setup.rules.quadricWidth)]);
+  Workspace& work = ctx.work;
+  Vec3 p[3];
+  double* attributes = work.cornerAttributes.data();
+  const uint32_t m = setup.rules.m, width = Metric::width(setup), size = Metric::size(setup);
+  gatherCorners(ctx, f, width, p, attributes);
+  float* frame = work.faceFrame.data();
+  double* offsets = work.faceOffsets.data();
+  computeFaceFrame(p[0], p[1], p[2], attributes, attributes + m, attributes + 2 * m, width, frame);
+  faceOffsets(width, FaceFrameView{frame, width}, p[0], attributes, Vec3::Zero(), offsets);
+  double* q = &ctx.faceQuadrics[size_t(f) * size];
+  for (uint32_t k = 0; k < size; ++k) q[k] = 0.0;
+  addFaceQuadricAt(q, width, FaceFrameView{frame, width}, offsets, setup.rules.inCost.data());
 }
 
 // Section 5: a sharp or boundary half-edge's edge quadric goes to the corners at both its ends — here,
 // the half-edges of corner c's face that start (c) and end (prev(c)) at `vertex`.
+// The test (three flags) is inline, the rare sharp case is not.
 template <class Metric>
-void addEdgeQuadricsAt(const SimplifyContext& ctx, uint32_t vertex, uint32_t c, double* q) {
-  const uint32_t next = ctx.mesh->cornerVertex(nextCorner(c)), prev = ctx.mesh->cornerVertex(prevCorner(c));
-  const uint8_t* flags = ctx.conn.vertexFlags.data();
-  if (flags[vertex] & flags[next] & flags[prev] & kVertexSmooth) return;  // no sharp edge between smooth ends
+void addSharpEdgeQuadricsAt(const SimplifyContext& ctx, uint32_t vertex, uint32_t c, uint32_t next, uint32_t prev,
+                            double* q) {
   if (isSharpBetween(ctx, c, vertex, next))
     Metric::addGeometric(ctx.setup, q, edgeQuadric(ctx, c, Vec3::Zero()));
   if (isSharpBetween(ctx, prevCorner(c), prev, vertex))
     Metric::addGeometric(ctx.setup, q, edgeQuadric(ctx, prevCorner(c), Vec3::Zero()));
+}
+
+template <class Metric>
+inline void addEdgeQuadricsAt(const SimplifyContext& ctx, uint32_t vertex, uint32_t c, double* q) {
+  const uint32_t next = ctx.mesh->cornerVertex(nextCorner(c)), prev = ctx.mesh->cornerVertex(prevCorner(c));
+  const uint8_t* flags = ctx.conn.vertexFlags.data();
+  if (flags[vertex] & flags[next] & flags[prev] & kVertexSmooth) return;  // no sharp edge between smooth ends
+  addSharpEdgeQuadricsAt<Metric>(ctx, vertex, c, next, prev, q);
 }
 
 // Zeroes the quadric of every wedge of `vertex`, each once.
@@ -105,19 +109,30 @@ void zeroWedgeQuadrics(SimplifyContext& ctx, uint32_t vertex) {
   });
 }
 
-// Sparse: area·Q_f of each face around the vertex from its cached frame and offsets (equations 1 and 3).
-void refreshWedgeQuadricsOf(SimplifyContext& ctx, SparseMetric, uint32_t vertex) {
-  const Setup& setup = ctx.setup;
-  const uint32_t size = setup.quadricSize, width = setup.rules.quadricWidth,
-                 offsetCount = faceOffsetCount(width);
-  LODKIT_ASSERT(ctx.faceFrames.size() == ctx.mesh->faceCount() * size_t(setup.frameSize));
+// Sparse: the cached area·Q_f of each face around the vertex, plus its sharp edges' quadrics.
+template <uint32_t W>
+void refreshWedgeQuadricsOf(SimplifyContext& ctx, SparseMetricOf<W> metric, uint32_t vertex) {
+  using Metric = decltype(metric);
+  const uint32_t size = Metric::size(ctx.setup);
+  LODKIT_ASSERT(ctx.faceQuadrics.size() == ctx.mesh->faceCount() * size_t(size));
+  const double* faceQuadrics = ctx.faceQuadrics.data();
+  const Connectivity& conn = ctx.conn;
+  if (conn.vertexFlags[vertex] & kVertexSmooth) {  // one wedge: its quadric starts as the first face's
+    const uint32_t first = conn.firstCorner[vertex];
+    double* q = &ctx.wedgeQuadrics[size_t(ctx.mesh->cornerWedge[first]) * size];
+    setCoefficients(q, faceQuadrics + size_t(faceOf(first)) * size, size);
+    addEdgeQuadricsAt<Metric>(ctx, vertex, first, q);
+    for (uint32_t c = conn.nextAroundVertex[first]; c != first; c = conn.nextAroundVertex[c]) {
+      addCoefficients(q, faceQuadrics + size_t(faceOf(c)) * size, size);
+      addEdgeQuadricsAt<Metric>(ctx, vertex, c, q);
+    }
+    return;
+  }
   zeroWedgeQuadrics(ctx, vertex);
-  forEachCorner(ctx.conn, vertex, [&](uint32_t c) {
-    const uint32_t f = faceOf(c);
+  forEachCorner(conn, vertex, [&](uint32_t c) {
     double* q = &ctx.wedgeQuadrics[size_t(ctx.mesh->cornerWedge[c]) * size];
-    const FaceFrameView frame{&ctx.faceFrames[size_t(f) * setup.frameSize], width};
-    addFaceQuadricAt(q, width, frame, &ctx.faceOffsets[size_t(f) * offsetCount], setup.rules.inCost.data());
-    addEdgeQuadricsAt<SparseMetric>(ctx, vertex, c, q);
+    addCoefficients(q, faceQuadrics + size_t(faceOf(c)) * size, size);
+    addEdgeQuadricsAt<Metric>(ctx, vertex, c, q);
   });
 }
 
@@ -129,7 +144,7 @@ void refreshWedgeQuadricsOf(SimplifyContext& ctx, DenseMetric, uint32_t vertex) 
   forEachCorner(ctx.conn, vertex, [&](uint32_t c) {
     double* q = &ctx.wedgeQuadrics[size_t(ctx.mesh->cornerWedge[c]) * size];
     Vec3 p[3];
-    gatherCorners(ctx, faceOf(c), p, attributes);
+    gatherCorners(ctx, faceOf(c), ctx.setup.rules.quadricWidth, p, attributes);
     addDenseFaceQuadric(q, m, p[0], p[1], p[2], attributes, attributes + m, attributes + 2 * m, Vec3::Zero());
     addEdgeQuadricsAt<DenseMetric>(ctx, vertex, c, q);
   });
@@ -141,24 +156,27 @@ void refreshWedgeQuadrics(SimplifyContext& ctx, uint32_t vertex) {
   withMetric(ctx.setup, [&](auto metric) { refreshWedgeQuadricsOf(ctx, metric, vertex); });
 }
 
-void refreshFaceFrames(SimplifyContext& ctx, uint32_t vertex) {
-  forEachCorner(ctx.conn, vertex, [&](uint32_t c) { refreshFace(ctx, faceOf(c)); });
+void refreshFaceQuadrics(SimplifyContext& ctx, uint32_t vertex) {
+  withMetric(ctx.setup, [&](auto metric) {
+    if constexpr (!std::is_same_v<decltype(metric), DenseMetric>)
+      forEachCorner(ctx.conn, vertex, [&](uint32_t c) { refreshFace<decltype(metric)>(ctx, faceOf(c)); });
+  });
 }
 
 void fillWedgeQuadrics(SimplifyContext& ctx) {
   const Setup& setup = ctx.setup;
   ctx.wedgeQuadrics.assign(ctx.mesh->wedgeCount() * size_t(setup.quadricSize), 0.0);
-  // Frames once per face (a face has three corners); kept for the run when memoryless rebuilds need them.
-  if (setup.frameSize > 0) {
-    ctx.faceFrames.resize(ctx.mesh->faceCount() * size_t(setup.frameSize));
-    ctx.faceOffsets.resize(ctx.mesh->faceCount() * size_t(faceOffsetCount(setup.rules.quadricWidth)));
-    for (uint32_t f = 0; f < ctx.mesh->faceCount(); ++f) refreshFace(ctx, f);
+  // Face quadrics once per face (a face has three corners); kept for the run when memoryless rebuilds
+  // need them.
+  if (!setup.dense) {
+    ctx.faceQuadrics.resize(ctx.mesh->faceCount() * size_t(setup.quadricSize));
+    withMetric(setup, [&](auto metric) {
+      if constexpr (!std::is_same_v<decltype(metric), DenseMetric>)
+        for (uint32_t f = 0; f < ctx.mesh->faceCount(); ++f) refreshFace<decltype(metric)>(ctx, f);
+    });
   }
   for (uint32_t v = 0; v < ctx.mesh->vertexCount(); ++v) refreshWedgeQuadrics(ctx, v);
-  if (!setup.options.memoryless) {
-    std::vector<float>().swap(ctx.faceFrames);
-    std::vector<double>().swap(ctx.faceOffsets);
-  }
+  if (!setup.options.memoryless) std::vector<double>().swap(ctx.faceQuadrics);
 }
 
 }  // namespace lodkit::detail

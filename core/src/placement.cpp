@@ -5,7 +5,7 @@
 
 namespace lodkit::detail {
 
-bool invertWellConditioned(const Mat3& a, Mat3* inverse) {
+bool invertWellConditioned(const Mat3& a, SymmetricInverse* inverse) {
   // Â is symmetric (every quadric stores one triangle), so is its adjugate: six cofactors. Positive
   // semidefinite, so det ≤ 0 means singular.
   const double c00 = a(1, 1) * a(2, 2) - a(1, 2) * a(1, 2), c01 = a(1, 2) * a(0, 2) - a(0, 1) * a(2, 2),
@@ -15,7 +15,7 @@ bool invertWellConditioned(const Mat3& a, Mat3* inverse) {
   if (!(det > 0.0) || !std::isfinite(det)) return false;
   const double i00 = c00 / det, i01 = c01 / det, i02 = c02 / det, i11 = c11 / det, i12 = c12 / det,
                i22 = c22 / det;
-  *inverse << i00, i01, i02, i01, i11, i12, i02, i12, i22;
+  *inverse = {i00, i01, i02, i11, i12, i22};
   // ‖Â‖_F²·‖Â⁻¹‖_F² ≤ kMaxConditionNumber², without the square roots.
   const double normA = a(0, 0) * a(0, 0) + a(1, 1) * a(1, 1) + a(2, 2) * a(2, 2) +
                        2.0 * (a(0, 1) * a(0, 1) + a(0, 2) * a(0, 2) + a(1, 2) * a(1, 2));
@@ -41,15 +41,15 @@ Vec3 placePosition(const GeometricQuadric& reduced, const VolumeConstraint& volu
   }
   const double gg = volume.gradient.squaredNorm();
   const bool constrain = volume.active && gg > 0.0;
-  Mat3 inverse;
+  SymmetricInverse inverse;
   if (invertWellConditioned(reduced.A, &inverse)) {
-    const Vec3 unconstrained = -(inverse * reduced.b);
+    const Vec3 unconstrained = -inverse.times(reduced.b);
     if (!constrain) {
       *path = PlacementPath::Optimal;
       return unconstrained;
     }
     // x = x0 − λ y with y = Â⁻¹g and λ chosen so that gᵀx + d = 0.
-    const Vec3 y = inverse * volume.gradient;
+    const Vec3 y = inverse.times(volume.gradient);
     const double gy = volume.gradient.dot(y);
     if (gy > 0.0) {
       const double lambda = (volume.gradient.dot(unconstrained) + volume.offset) / gy;

@@ -46,8 +46,18 @@ struct BorderConstraint {
 Vec3 placePosition(const GeometricQuadric& reduced, const VolumeConstraint& volume,
                    const BorderConstraint& border, PlacementPath* path);
 
+// The inverse of a symmetric 3×3 matrix, its upper triangle by rows.
+struct SymmetricInverse {
+  double xx, xy, xz, yy, yz, zz;
+  // The product with v, each row summed as a0 + (a1 + a2).
+  Vec3 times(const Vec3& v) const {
+    return {xx * v.x() + (xy * v.y() + xz * v.z()), xy * v.x() + (yy * v.y() + yz * v.z()),
+            xz * v.x() + (yz * v.y() + zz * v.z())};
+  }
+};
+
 // Inverts a symmetric 3×3 matrix (only its upper triangle is read) when it is well-conditioned (Frobenius
 // condition number at most kMaxConditionNumber, determinant > 0); returns false otherwise.
-bool invertWellConditioned(const Mat3& a, Mat3* inverse);
+bool invertWellConditioned(const Mat3& a, SymmetricInverse* inverse);
 
 }  // namespace lodkit::detail

@@ -5,7 +5,9 @@
 //                  attributes stay out of the cost (rules.inCost) and follow by projection.
 //   DenseMetric  — Garland–Heckbert 1998's dense (3+m)-dimensional quadric (dense_quadric.h).
 //
-// Each offers the same operations on a flat quadric of setup.quadricSize doubles.
+// Each offers the same operations on a flat quadric of size(setup) doubles. The sparse policy also fixes
+// the attribute width at compile time for the common widths — 0 (geometry) and 3 (normals, or colours) —
+// so the 11 + 4w coefficient loops unroll; other widths use SparseMetricOf<kAnyWidth>.
 #pragma once
 
 #include "collapse_engine.h"
@@ -14,21 +16,30 @@
 
 namespace lodkit::detail {
 
-struct SparseMetric {
+constexpr uint32_t kAnyWidth = 0xffffffffu;
+
+template <uint32_t W>
+struct SparseMetricOf {
   // Attribute floats a quadric carries (and solveAttributes writes).
-  static uint32_t width(const Setup& s) { return s.rules.quadricWidth; }
+  static uint32_t width(const Setup& s) {
+    if constexpr (W == kAnyWidth)
+      return s.rules.quadricWidth;
+    else
+      return W;
+  }
+  static uint32_t size(const Setup& s) { return sparseQuadricSize(width(s)); }
   // Re-expresses q, in place, about a new origin.
   static void translate(const Setup& s, double* q, const Vec3& origin) {
-    translateQuadricInPlace(q, s.rules.quadricWidth, origin);
+    translateQuadricInPlace(q, width(s), origin);
   }
   static void reduce(const Setup& s, const double* q, GeometricQuadric* reduced) {
-    reduceQuadric(q, s.rules.quadricWidth, s.rules.inCost.data(), reduced);
+    reduceQuadric(q, width(s), s.rules.inCost.data(), reduced);
   }
   static bool solveAttributes(const Setup& s, const double* q, const Vec3& x, double* attributes) {
-    return lodkit::detail::solveAttributes(q, s.rules.quadricWidth, x, attributes);
+    return lodkit::detail::solveAttributes(q, width(s), x, attributes);
   }
   static double evaluate(const Setup& s, const double* q, const Vec3& x, const double* attributes) {
-    return evaluateQuadric(q, s.rules.quadricWidth, s.rules.inCost.data(), x, attributes);
+    return evaluateQuadric(q, width(s), s.rules.inCost.data(), x, attributes);
   }
   static double area(const Setup&, const double* q) { return quadricArea(q); }
   static void addGeometric(const Setup&, double* q, const GeometricQuadric& g) {
@@ -38,6 +49,7 @@ struct SparseMetric {
 
 struct DenseMetric {
   static uint32_t width(const Setup& s) { return s.rules.m; }
+  static uint32_t size(const Setup& s) { return s.quadricSize; }
   static void translate(const Setup& s, double* q, const Vec3& origin) {
     translateDenseQuadricInPlace(q, s.rules.m, origin);
   }
@@ -56,10 +68,18 @@ struct DenseMetric {
   }
 };
 
-// Calls f(SparseMetric{}) or f(DenseMetric{}) as the run's metric is.
+// Calls f with the run's metric policy: DenseMetric{} or a SparseMetricOf<width>{}.
 template <class F>
 decltype(auto) withMetric(const Setup& setup, F&& f) {
-  return setup.dense ? f(DenseMetric{}) : f(SparseMetric{});
+  if (setup.dense) return f(DenseMetric{});
+  switch (setup.rules.quadricWidth) {
+    case 0:
+      return f(SparseMetricOf<0>{});
+    case 3:
+      return f(SparseMetricOf<3>{});
+    default:
+      return f(SparseMetricOf<kAnyWidth>{});
+  }
 }
 
 }  // namespace lodkit::detail

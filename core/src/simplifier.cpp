@@ -157,8 +157,8 @@ void deriveAttributeRules(const WedgeMesh& mesh, Setup* setup) {
   if (!setup->dense && setup->options.placement == Placement::Endpoints)
     while (rules.quadricWidth > 0 && !rules.inCost[rules.quadricWidth - 1]) --rules.quadricWidth;
   setup->quadricSize = setup->dense ? denseQuadricSize(rules.m) : sparseQuadricSize(rules.quadricWidth);
-  // Face frames are cached for the sparse metrics (computed once per face when filling, kept for the
-  // memoryless rebuilds); the dense form is rebuilt from the corners.
+  // The sparse metrics expand each face's frame into a cached face quadric (computed once per face when
+  // filling, kept for the memoryless rebuilds); the dense form is rebuilt from the corners.
   setup->frameSize = setup->dense ? 0 : faceFrameSize(rules.quadricWidth);
   setup->foldOverCos = foldOverCosine(setup->options);
 }
@@ -170,6 +170,8 @@ void allocateWorkspace(SimplifyContext& ctx) {
   s.wedgeLocal.assign(mesh.wedgeCount(), 0);
   s.vertexStamp.assign(mesh.vertexCount(), 0);
   s.cornerAttributes.assign(3 * size_t(ctx.setup.rules.m) + 3, 0.0);
+  s.faceFrame.assign(ctx.setup.frameSize, 0.0f);
+  s.faceOffsets.assign(faceOffsetCount(ctx.setup.rules.quadricWidth), 0.0);
   for (auto* v : {&s.parent, &s.neighbours, &s.groupRepresentative, &s.edgesToRank}) v->reserve(64);
 }
 

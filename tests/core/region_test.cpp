@@ -8,6 +8,7 @@
 #include "collapse_engine.h"
 #include "lodkit/measure.h"
 #include "lodkit/simplify.h"
+#include "jitter.h"
 #include "mesh_builders.h"
 #include "mesh_checks.h"
 #include "region_simplify.h"
@@ -16,9 +17,11 @@ using namespace lodkit;
 
 namespace {
 
-// A closed sphere with normals, 2 × 320 × 340 ≈ 217,000 faces: above kRegionMinFaces.
-WedgeMesh largeSphere(IndexedMesh* original) {
-  const test::OwnedMesh sphere = test::makeSphere(320, 340, 1.0f, true);
+// A closed sphere with normals, 2 × 320 × 340 ≈ 217,000 faces: above kRegionMinFaces; with a seed, its
+// positions jittered (jitter.h).
+WedgeMesh largeSphere(IndexedMesh* original, uint64_t seed = 0) {
+  test::OwnedMesh sphere = test::makeSphere(320, 340, 1.0f, true);
+  if (seed) test::jitterPositions(&sphere.positions, seed);
   original->schema = sphere.schema;
   original->positions = sphere.positions;
   original->attributes = sphere.attributes;
@@ -76,30 +79,39 @@ TEST_CASE("the region path keeps a closed manifold closed and manifold, with no 
   }
 }
 
-TEST_CASE("the region path's error is within 2 % of one whole-mesh run's (geometry and normals, 1/100)") {
-  IndexedMesh original;
-  const WedgeMesh input = largeSphere(&original);
-  SimplifyOptions options;
-  options.targetRatio = 0.01;
-  WedgeMesh regions = input, whole = input;
-  REQUIRE(simplify(&regions, options).status.ok());
-  detail::SimplifyContext ctx;  // the whole-mesh path, by the stages runSimplification would run
-  REQUIRE(detail::prepareSimplification(&whole, options, &ctx).ok());
-  detail::collapseUntilTarget(ctx, detail::targetFaceCount(options, input.faceCount()));
-  detail::finishSimplification(&ctx);
-  REQUIRE(whole.faceCount() == regions.faceCount());
-  MeasureOptions measure;
-  measure.samples = 200000;
-  IndexedMesh a, b;
-  toIndexedMesh(regions, &a);
-  toIndexedMesh(whole, &b);
-  const MeasureResult byRegions = measureDeviation(original, a, measure),
-                      byWhole = measureDeviation(original, b, measure);
-  MESSAGE("rms: regions " << byRegions.relativeRmsDistance << ", whole " << byWhole.relativeRmsDistance
-                          << "; normals " << byRegions.attributes[0].rms << ", "
-                          << byWhole.attributes[0].rms);
-  CHECK(byRegions.relativeRmsDistance <= 1.02 * byWhole.relativeRmsDistance);
-  CHECK(byRegions.attributes[0].rms <= 1.02 * byWhole.attributes[0].rms);
+TEST_CASE("the region path's error is within 2 % of the whole-mesh path's (geometry and normals, 1/100)") {
+  // Means over three jittered copies (jitter.h): on this symmetric sphere one run's normal error moves by
+  // several per cent with roundoff alone (a change of summation order once moved it 6 %).
+  double regionsGeometry = 0.0, wholeGeometry = 0.0, regionsNormals = 0.0, wholeNormals = 0.0;
+  for (uint64_t seed : {1u, 2u, 3u}) {
+    CAPTURE(seed);
+    IndexedMesh original;
+    const WedgeMesh input = largeSphere(&original, seed);
+    SimplifyOptions options;
+    options.targetRatio = 0.01;
+    WedgeMesh regions = input, whole = input;
+    REQUIRE(simplify(&regions, options).status.ok());
+    detail::SimplifyContext ctx;  // the whole-mesh path, by the stages runSimplification would run
+    REQUIRE(detail::prepareSimplification(&whole, options, &ctx).ok());
+    detail::collapseUntilTarget(ctx, detail::targetFaceCount(options, input.faceCount()));
+    detail::finishSimplification(&ctx);
+    REQUIRE(whole.faceCount() == regions.faceCount());
+    MeasureOptions measure;
+    measure.samples = 200000;
+    IndexedMesh a, b;
+    toIndexedMesh(regions, &a);
+    toIndexedMesh(whole, &b);
+    const MeasureResult byRegions = measureDeviation(original, a, measure),
+                        byWhole = measureDeviation(original, b, measure);
+    regionsGeometry += byRegions.relativeRmsDistance / 3;
+    wholeGeometry += byWhole.relativeRmsDistance / 3;
+    regionsNormals += byRegions.attributes[0].rms / 3;
+    wholeNormals += byWhole.attributes[0].rms / 3;
+  }
+  MESSAGE("mean rms: regions " << regionsGeometry << ", whole " << wholeGeometry << "; normals "
+                               << regionsNormals << ", " << wholeNormals);
+  CHECK(regionsGeometry <= 1.02 * wholeGeometry);
+  CHECK(regionsNormals <= 1.02 * wholeNormals);
 }
 
 TEST_CASE("the region path reports progress in order and stops when asked, leaving a valid mesh") {
