@@ -35,32 +35,39 @@ uint32_t cornerAcross(const SimplifyContext& ctx, uint32_t cornerOfVertex, uint3
   return isTwin(twin) ? twin : kNone;
 }
 
+// Whether a face of smooth `vertex`'s ring other than f1 and f2 remains: at most two of its first three
+// corners are theirs (a manifold ring holds each face once).
+bool smoothRingSurvives(const Connectivity& conn, uint32_t vertex, uint32_t f1, uint32_t f2) {
+  const uint32_t first = conn.firstCorner[vertex];
+  uint32_t c = first;
+  for (int k = 0; k < 3; ++k, c = conn.nextAroundVertex[c]) {
+    if (k > 0 && c == first) return false;
+    if (faceOf(c) != f1 && faceOf(c) != f2) return true;
+  }
+  return false;
+}
+
 // Stage 1: the distinct wedges around v1 and v2, whether each keeps a face after the collapse. Two
 // smooth vertices (interior, manifold, one wedge each) need no ring walk: their wedges are v1's and v2's,
 // and a wedge survives unless all its vertex's faces are f1 and f2 (at most two of any ring's first three
 // corners are).
 void gatherWedges(const SimplifyContext& ctx, Evaluation& e) {
   Workspace& work = ctx.work;
-  ++work.stamp;
+  const Connectivity& conn = ctx.conn;
   e.wedges.clear();
   e.wedgeAtV1.clear();
   work.wedgeSurvives.clear();
-  const uint8_t smooth = ctx.conn.vertexFlags[e.v1] & ctx.conn.vertexFlags[e.v2] & kVertexSmooth;
-  for (uint32_t vertex : {e.v1, e.v2}) {
-    if (smooth) {
-      const uint32_t first = ctx.conn.firstCorner[vertex];
-      uint32_t c = first;
-      bool survives = false;
-      for (int k = 0; k < 3 && !survives; ++k, c = ctx.conn.nextAroundVertex[c]) {
-        survives = faceOf(c) != e.f1 && faceOf(c) != e.f2;
-        if (k > 0 && c == first) break;
-      }
-      e.wedges.push_back(ctx.mesh->cornerWedge[first]);  // unifyWedges needs no local index for these
+  if (conn.vertexFlags[e.v1] & conn.vertexFlags[e.v2] & kVertexSmooth) {
+    for (uint32_t vertex : {e.v1, e.v2}) {  // unifyWedges needs no local index for these
+      e.wedges.push_back(ctx.mesh->cornerWedge[conn.firstCorner[vertex]]);
       e.wedgeAtV1.push_back(vertex == e.v1);
-      work.wedgeSurvives.push_back(survives);
-      continue;
+      work.wedgeSurvives.push_back(smoothRingSurvives(conn, vertex, e.f1, e.f2));
     }
-    forEachCorner(ctx.conn, vertex, [&](uint32_t c) {
+    return;
+  }
+  ++work.stamp;
+  for (uint32_t vertex : {e.v1, e.v2}) {
+    forEachCorner(conn, vertex, [&](uint32_t c) {
       const uint32_t w = ctx.mesh->cornerWedge[c];
       if (work.wedgeStamp[w] != work.stamp) {
         work.wedgeStamp[w] = work.stamp;

@@ -6,8 +6,9 @@
 //   DenseMetric  — Garland–Heckbert 1998's dense (3+m)-dimensional quadric (dense_quadric.h).
 //
 // Each offers the same operations on a flat quadric of size(setup) doubles. The sparse policy also fixes
-// the attribute width at compile time for the common widths — 0 (geometry) and 3 (normals, or colours) —
-// so the 11 + 4w coefficient loops unroll; other widths use SparseMetricOf<kAnyWidth>.
+// the attribute width at compile time for the common widths — 0 (geometry), 3 (normals, or colours),
+// 5 (normals and UVs) and 6 (normals and colours) — so the 11 + 4w coefficient loops unroll; other widths
+// use SparseMetricOf<kAnyWidth>.
 #pragma once
 
 #include "collapse_engine.h"
@@ -77,6 +78,10 @@ decltype(auto) withMetric(const Setup& setup, F&& f) {
       return f(SparseMetricOf<0>{});
     case 3:
       return f(SparseMetricOf<3>{});
+    case 5:
+      return f(SparseMetricOf<5>{});
+    case 6:
+      return f(SparseMetricOf<6>{});
     default:
       return f(SparseMetricOf<kAnyWidth>{});
   }
