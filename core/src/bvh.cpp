@@ -277,7 +277,9 @@ void buildTriangleBvh(const float* positions, const uint32_t* indices, size_t fa
     }
   }
 
-  bvh->nodes.reserve(2 * faceCount);
+  // Leaves hold two or more triangles unless a split leaves one, so about faceCount nodes suffice; the
+  // worst case (single-triangle leaves, 2·faceCount − 1 nodes) grows the vector once.
+  bvh->nodes.reserve(faceCount);
   bvh->nodes.emplace_back();
   std::vector<BuildTask> tasks;
   tasks.push_back({0, 0, static_cast<uint32_t>(faceCount), 0});
@@ -328,11 +330,13 @@ void buildTriangleBvh(const float* positions, const uint32_t* indices, size_t fa
     tasks.push_back({firstChild, task.begin, middle, task.depth + 1});
   }
 
-  bvh->slotCorners.resize(9 * faceCount);
+  // The build records go before the corners come: the two never coexist (peak memory).
   bvh->slotFace.resize(faceCount);
+  for (size_t slot = 0; slot < faceCount; ++slot) bvh->slotFace[slot] = primitives[slot].face;
+  std::vector<BuildPrimitive>().swap(primitives);
+  bvh->slotCorners.resize(9 * faceCount);
   for (size_t slot = 0; slot < faceCount; ++slot) {
-    const uint32_t face = primitives[slot].face;
-    bvh->slotFace[slot] = face;
+    const uint32_t face = bvh->slotFace[slot];
     for (int corner = 0; corner < 3; ++corner)
       for (int axis = 0; axis < 3; ++axis)
         bvh->slotCorners[9 * slot + 3 * corner + axis] =

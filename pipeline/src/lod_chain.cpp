@@ -8,6 +8,7 @@
 // The renderer picks the coarsest good-enough level, so level i is shown for coverages in (a_{i+1}, a_i]:
 // its MSFT_screencoverage threshold is a_{i+1} (clamped to [0, 1]; errors are made non-decreasing along
 // the chain first, so thresholds decrease). The last level's threshold is 0: never culled.
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <condition_variable>
@@ -240,7 +241,13 @@ Status buildMeshLods(const Mesh& original, int meshIndex, const LodOptions& opti
       }
       return;
     }
-    std::shared_ptr<const MeasureReference> reference;  // the original's BVH, built once for the chain
+    // The original's BVH, built once for the chain, and at once when a level will be simplified: on two
+    // threads it is built while the first level is (it was the whole process's last serial second on a
+    // 2M-triangle mesh), on one it comes first.
+    std::shared_ptr<const MeasureReference> reference;
+    const bool simplifies =
+        byError || std::any_of(options.ratios.begin(), options.ratios.end(), [](double r) { return r < 1.0; });
+    if (simplifies) measureStatus = prepareMeasureReference(originalPacked, &reference);
     for (size_t level = 0; level < levelCount; ++level) {
       {
         std::unique_lock<std::mutex> lock(mutex);
@@ -248,7 +255,7 @@ Status buildMeshLods(const Mesh& original, int meshIndex, const LodOptions& opti
         if (!makeStatus.ok()) return;
       }
       if (packedLevels[level].indices.empty()) continue;
-      if (!reference) measureStatus = prepareMeasureReference(originalPacked, &reference);
+      if (!reference && measureStatus.ok()) measureStatus = prepareMeasureReference(originalPacked, &reference);
       if (measureStatus.ok())
         measureStatus =
             measureLevel(*reference, options, originalFaces, packedLevels[level], &lods->reports[level]);
