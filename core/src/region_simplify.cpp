@@ -232,18 +232,7 @@ void addCounts(const SimplifyResult& from, SimplifyResult* into) {
   into->collapses += from.collapses;
   into->evaluations += from.evaluations;
   into->maxError = std::max(into->maxError, from.maxError);
-  RejectionCounts& r = into->rejected;
-  const RejectionCounts& s = from.rejected;
-  r.linkCondition += s.linkCondition;
-  r.foldOver += s.foldOver;
-  r.degenerateFace += s.degenerateFace;
-  r.tetrahedron += s.tetrahedron;
-  r.componentRemoval += s.componentRemoval;
-  r.locked += s.locked;
-  r.nonManifold += s.nonManifold;
-  r.seam += s.seam;
-  r.highValence += s.highValence;
-  r.nonFinite += s.nonFinite;
+  into->rejected.add(from.rejected);
 }
 
 }  // namespace
@@ -353,6 +342,7 @@ SimplifyResult simplifyInRegions(WedgeMesh* mesh, const SimplifyOptions& options
   result.status = makeSetup(*mesh, options, &setup);
   if (!result.status.ok()) return result;
   const size_t target = targetFaceCount(options, mesh->faceCount());
+  result.targetFaces = target;
   SharedProgress progress;
   progress.user = &options.progress;
   progress.planned = double(std::max<size_t>(1, mesh->faceCount() - target));

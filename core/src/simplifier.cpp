@@ -330,6 +330,7 @@ SimplifyResult runSimplification(WedgeMesh* mesh, const SimplifyOptions& options
   }
   result.initialFaces = result.finalFaces = mesh->faceCount();
   const size_t target = targetFaceCount(options, mesh->faceCount());
+  result.targetFaces = target;
   if (target >= mesh->faceCount()) {  // nothing to collapse: skip building quadrics and ranking
     result.status = checkOptions(*mesh, options);
     return result;

@@ -390,11 +390,20 @@ int runChain(const Arguments& arguments, bool lodsCommand) {
       after += report.acmrAfter * double(report.triangles);
       total.seconds += report.seconds;
       total.targetRatio = report.targetRatio;
+      total.targetTriangles += report.targetTriangles;
+      if (total.stopReason == StopReason::TargetReached) total.stopReason = report.stopReason;
+      total.rejected.add(report.rejected);
     }
     total.relativeRmsError = relativeRms;
     total.acmrBefore = total.triangles ? before / double(total.triangles) : 0;
     total.acmrAfter = total.triangles ? after / double(total.triangles) : 0;
     levels.push_back(levelReportJson(total, level));
+  }
+  // A level that missed its target says why (lodkit/simplify.h, describeStop), on stderr and in --json.
+  std::vector<std::string> warnings = asset.warnings;
+  for (const std::string& warning : levelWarnings(asset, lods)) {
+    std::fprintf(stderr, "lodkit: warning: %s\n", warning.c_str());
+    warnings.push_back(warning);
   }
   for (const MeshLods& chain : lods) {
     Json reports = Json::array();
@@ -407,20 +416,24 @@ int runChain(const Arguments& arguments, bool lodsCommand) {
   }
   if (arguments.has("--json")) {
     Json report = {{"input", input},     {"output", output},           {"outputBytes", bytes.size()},
-                   {"seconds", seconds}, {"warnings", asset.warnings}, {"levels", levels},
+                   {"seconds", seconds}, {"warnings", warnings},       {"levels", levels},
                    {"meshes", meshes}};
     std::printf("%s\n", report.dump(2, ' ', false, Json::error_handler_t::replace).c_str());
     return kOk;
   }
   std::printf("%s -> %s (%zu bytes, %.2f s)\n", input.c_str(), output.c_str(), bytes.size(), seconds);
   std::printf(
-      "level  triangles   vertices  max error    rms error  rel. rms   ACMR before  after    time s\n");
+      "level  triangles     target   vertices  max error    rms error  rel. rms   ACMR before  after    time s"
+      "  stopped\n");
   for (const Json& level : levels) {
-    std::printf("%5d %10zu %10zu %10.4g %12.4g %9.3g %12.3f %6.3f %9.3f\n", level["level"].get<int>(),
-                level["triangles"].get<size_t>(), level["vertices"].get<size_t>(),
-                level["maxError"].get<double>(), level["rmsError"].get<double>(),
-                level["relativeRmsError"].get<double>(), level["acmrBefore"].get<double>(),
-                level["acmrAfter"].get<double>(), level["seconds"].get<double>());
+    const size_t target = level["targetTriangles"].get<size_t>();
+    const std::string stop = level["stopReason"].get<std::string>();
+    std::printf("%5d %10zu %10s %10zu %10.4g %12.4g %9.3g %12.3f %6.3f %9.3f  %s\n", level["level"].get<int>(),
+                level["triangles"].get<size_t>(), target ? std::to_string(target).c_str() : "-",
+                level["vertices"].get<size_t>(), level["maxError"].get<double>(),
+                level["rmsError"].get<double>(), level["relativeRmsError"].get<double>(),
+                level["acmrBefore"].get<double>(), level["acmrAfter"].get<double>(),
+                level["seconds"].get<double>(), stop == "targetReached" ? "" : stop.c_str());
   }
   return kOk;
 }

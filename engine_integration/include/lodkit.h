@@ -47,7 +47,7 @@ extern "C" {
  * the version it was compiled against. */
 #define LODKIT_VERSION_MAJOR 0
 #define LODKIT_VERSION_MINOR 1
-#define LODKIT_VERSION_PATCH 3
+#define LODKIT_VERSION_PATCH 4
 #define LODKIT_VERSION (LODKIT_VERSION_MAJOR * 10000 + LODKIT_VERSION_MINOR * 100 + LODKIT_VERSION_PATCH)
 
 LODKIT_API uint32_t lodkit_version(void);
@@ -248,6 +248,28 @@ LODKIT_API void lodkit_chain_destroy(lodkit_chain* chain);
 /* Levels including level 0; 0 for a NULL chain. */
 LODKIT_API uint32_t lodkit_chain_level_count(const lodkit_chain* chain);
 
+/* Why the simplifier stopped making a level. */
+typedef enum lodkit_stop_reason {
+  LODKIT_STOP_TARGET_REACHED = 0,     /* the triangle target was met (level 0, too) */
+  LODKIT_STOP_ERROR_BOUND = 1,        /* every remaining collapse would exceed the level's error bound */
+  LODKIT_STOP_NO_VALID_COLLAPSE = 2   /* every remaining collapse was vetoed (topology, locks, seams) */
+} lodkit_stop_reason;
+
+/* Collapses the simplifier refused while making a level, by reason (a candidate counts each time it
+ * reached the front of the queue and was refused). */
+typedef struct lodkit_rejection_counts {
+  size_t link_condition;    /* would pinch the surface into a non-manifold one */
+  size_t fold_over;         /* a surviving triangle would turn by more than max_normal_rotation_deg */
+  size_t degenerate_face;   /* a surviving triangle would lose its area */
+  size_t tetrahedron;       /* would collapse a tetrahedron into duplicate triangles */
+  size_t component_removal; /* would delete a component's last triangles */
+  size_t locked;            /* both ends locked (lock_borders, locked vertices) */
+  size_t non_manifold;      /* touches a non-manifold edge or vertex of the input */
+  size_t seam;              /* endpoint placement: a seam's other side has no vertex to keep */
+  size_t high_valence;      /* an end has more than 128 triangles (waits until it has 64) */
+  size_t non_finite;        /* the cost overflowed (values near the end of the float range) */
+} lodkit_rejection_counts;
+
 typedef struct lodkit_level_info {
   size_t struct_size; /* set by the caller; the library fills the fields that fit */
   size_t vertex_count;
@@ -264,6 +286,12 @@ typedef struct lodkit_level_info {
    * bounding-sphere radius, half the input's bounding-box diagonal), the level's error stays under
    * pixel_error p while s <= 2Rp / (eH). Clamped to [0, 1], 1 for level 0, non-increasing along the chain. */
   double screen_size;
+  /* Since 0.1.4 (filled when struct_size covers them). The triangle target the level was given (0 for
+   * level 0 and ERROR targets), why its simplification stopped, and what it refused on the way: a level
+   * more than 5 % above its target says here why. */
+  size_t target_triangle_count;
+  lodkit_stop_reason stop_reason;
+  lodkit_rejection_counts rejected;
 } lodkit_level_info;
 
 LODKIT_API lodkit_result lodkit_chain_level_info(const lodkit_chain* chain, uint32_t level,

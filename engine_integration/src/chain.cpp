@@ -19,7 +19,8 @@ namespace {
 constexpr uint32_t kMaxTargets = 32;
 // lodkit_chain_options as first published (version 0.1.0, before keep_straight_borders).
 constexpr size_t kChainOptionsFirstSize = offsetof(lodkit_chain_options, keep_straight_borders);
-constexpr size_t kLevelInfoFirstSize = sizeof(lodkit_level_info);
+// lodkit_level_info as first published (before 0.1.4's stop reason).
+constexpr size_t kLevelInfoFirstSize = offsetof(lodkit_level_info, target_triangle_count);
 const double kDefaultRatios[] = {0.5, 0.25, 0.125, 0.0625};
 
 struct ChainLevel {
@@ -32,6 +33,9 @@ struct ChainLevel {
   double errorAbsolute = 0.0;
   double errorRelative = 0.0;
   double screenSize = 1.0;
+  size_t targetTriangles = 0;
+  StopReason stopReason = StopReason::TargetReached;
+  RejectionCounts rejected;
 };
 
 }  // namespace
@@ -301,6 +305,9 @@ lodkit_result generate(lodkit_context* context, const lodkit_mesh_desc* mesh,
     }
     toIndexedMesh(wedges, &simplified);
     ChainLevel& level = chain->levels[k + 1];
+    level.targetTriangles = simplification.targetFaces;
+    level.stopReason = simplification.stopReason;
+    level.rejected = simplification.rejected;
     summedBound += simplification.maxError * simplification.scale;
     if (simplified.indices.empty()) {
       // Nothing is left to measure against: every point of the input is gone, as far as its diagonal.
@@ -399,6 +406,14 @@ lodkit_result lodkit_chain_level_info(const lodkit_chain* chain, uint32_t level,
   filled.error_absolute = stored->errorAbsolute;
   filled.error_relative = stored->errorRelative;
   filled.screen_size = stored->screenSize;
+  filled.target_triangle_count = stored->targetTriangles;
+  using lodkit::StopReason;
+  filled.stop_reason = stored->stopReason == StopReason::ErrorBound        ? LODKIT_STOP_ERROR_BOUND
+                       : stored->stopReason == StopReason::NoValidCollapse ? LODKIT_STOP_NO_VALID_COLLAPSE
+                                                                           : LODKIT_STOP_TARGET_REACHED;
+  const lodkit::RejectionCounts& r = stored->rejected;
+  filled.rejected = {r.linkCondition, r.foldOver, r.degenerateFace, r.tetrahedron, r.componentRemoval,
+                     r.locked, r.nonManifold, r.seam, r.highValence, r.nonFinite};
   std::memcpy(static_cast<void*>(info), &filled, std::min(info->struct_size, sizeof(filled)));
   return succeed(chain->context);
 }

@@ -157,6 +157,12 @@ Status makeLevel(const Mesh& original, const IndexedMesh& originalPacked,
       result = simplify(wedges, simplifyOptions);
     if (!result.status.ok()) return result.status;
     report.simplifierError = result.maxError;
+    if (!byError) report.targetTriangles = simplifyOptions.targetFaces;
+    if (result.initialFaces > 0) {  // simplify() ran
+      report.stopReason = result.stopReason;
+      report.rejected = result.rejected;
+      report.stopNote = describeStop(result);
+    }
     toIndexedMesh(*wedges, packed);
     unpackMesh(original, origins, layout, *packed, &current);
     if (options.layout == LodLayout::SharedVertices) {

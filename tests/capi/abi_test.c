@@ -608,12 +608,72 @@ static void testThreads(void) {
   lodkit_context_destroy(context);
 }
 
+/* Since 0.1.4 each level says why its simplification stopped. A tetrahedron cannot go below its four
+ * triangles: asked for one, it stops there with every collapse vetoed; the grid reaches half its
+ * triangles. A caller built against 0.1.3 (struct_size ending before the new fields) gets the old
+ * fields and nothing beyond. */
+static void testStopReason(void) {
+  static const float corners[4][3] = {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {0, 0, 1}};
+  static const uint32_t faces[12] = {0, 2, 1, 0, 1, 3, 0, 3, 2, 1, 2, 3};
+  lodkit_vertex_stream position = {LODKIT_SEMANTIC_POSITION, 0, LODKIT_COMPONENT_FLOAT32, 3, corners,
+                                   3 * sizeof(float), 0.0f, 0};
+  lodkit_mesh_desc mesh;
+  lodkit_chain_options options;
+  lodkit_context* context = NULL;
+  lodkit_chain* chain = NULL;
+  lodkit_level_info info;
+  double quarter = 0.25, half = 0.5;
+  static Grid grid;
+  size_t vetoes;
+  CHECK(lodkit_context_create(NULL, &context) == LODKIT_OK);
+  lodkit_mesh_desc_init(&mesh);
+  mesh.vertex_count = 4;
+  mesh.streams = &position;
+  mesh.stream_count = 1;
+  mesh.indices = faces;
+  mesh.index_count = 12;
+  mesh.index_type = LODKIT_INDEX_UINT32;
+  lodkit_chain_options_init(&options);
+  options.targets = &quarter;
+  options.target_count = 1;
+  CHECK(lodkit_generate_chain(context, &mesh, &options, &chain) == LODKIT_OK);
+  info.struct_size = sizeof(info);
+  CHECK(lodkit_chain_level_info(chain, 0, &info) == LODKIT_OK);
+  CHECK(info.target_triangle_count == 0 && info.stop_reason == LODKIT_STOP_TARGET_REACHED);
+  CHECK(lodkit_chain_level_info(chain, 1, &info) == LODKIT_OK);
+  CHECK(info.triangle_count == 4 && info.target_triangle_count == 1);
+  CHECK(info.stop_reason == LODKIT_STOP_NO_VALID_COLLAPSE);
+  /* each of the six edges reached the front once and was refused: it would leave duplicate triangles */
+  CHECK(info.rejected.tetrahedron == 6);
+  vetoes = info.rejected.link_condition + info.rejected.fold_over + info.rejected.degenerate_face +
+           info.rejected.component_removal + info.rejected.locked + info.rejected.non_manifold +
+           info.rejected.seam + info.rejected.high_valence + info.rejected.non_finite;
+  CHECK(vetoes == 0);
+  /* the 0.1.3 layout: the new fields stay as the caller left them */
+  memset(&info, 0xab, sizeof(info));
+  info.struct_size = offsetof(lodkit_level_info, target_triangle_count);
+  CHECK(lodkit_chain_level_info(chain, 1, &info) == LODKIT_OK);
+  CHECK(info.triangle_count == 4 && info.target_triangle_count == (size_t)0xabababababababab);
+  lodkit_chain_destroy(chain);
+
+  buildGrid(&grid);
+  describe(&grid, &mesh);
+  options.targets = &half;
+  CHECK(lodkit_generate_chain(context, &mesh, &options, &chain) == LODKIT_OK);
+  info.struct_size = sizeof(info);
+  CHECK(lodkit_chain_level_info(chain, 1, &info) == LODKIT_OK);
+  CHECK(info.target_triangle_count == TRIANGLES / 2 && info.stop_reason == LODKIT_STOP_TARGET_REACHED);
+  lodkit_chain_destroy(chain);
+  lodkit_context_destroy(context);
+}
+
 int main(void) {
   testVersion();
   testChain();
   testTargetKinds();
   testCancellation();
   testStructSize();
+  testStopReason();
   testRefineEndpoints();
   testThreads();
   testDropIn();

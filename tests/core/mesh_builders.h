@@ -50,6 +50,19 @@ OwnedMesh makeGrid(int n, uint32_t width, Field field) {
 }
 
 // A UV sphere of radius r (closed, manifold) with outward normals as attributes when withNormals.
+//        3
+//       /|\          a closed tetrahedron: 4 vertices, 4 faces, outward orientation
+//      / | \
+//     0--|--2
+//      \ | /
+//        1
+inline OwnedMesh makeTetrahedron() {
+  OwnedMesh mesh;
+  mesh.positions = {0, 0, 0, 1, 0, 0, 0, 1, 0, 0, 0, 1};
+  mesh.indices = {0, 2, 1, 0, 1, 3, 1, 2, 3, 2, 0, 3};
+  return mesh;
+}
+
 inline OwnedMesh makeSphere(int stacks, int slices, float r, bool withNormals) {
   OwnedMesh mesh;
   const double pi = 3.14159265358979323846;

@@ -18,19 +18,6 @@ WedgeMesh build(const test::OwnedMesh& input) {
   return mesh;
 }
 
-//        3
-//       /|\          a closed tetrahedron: 4 vertices, 4 faces, outward orientation
-//      / | \
-//     0--|--2
-//      \ | /
-//        1
-test::OwnedMesh tetrahedron() {
-  test::OwnedMesh mesh;
-  mesh.positions = {0, 0, 0, 1, 0, 0, 0, 1, 0, 0, 0, 1};
-  mesh.indices = {0, 2, 1, 0, 1, 3, 1, 2, 3, 2, 0, 3};
-  return mesh;
-}
-
 //   3 ─── 4 ─── 5      top ring      an open triangular tube (a prism without caps): every vertex is on a
 //   │ ╲   │ ╲   │ ╲                  boundary loop, so collapsing a side edge would join two boundaries and
 //   0 ─── 1 ─── 2 ─(0) bottom ring   collapsing a ring edge would pinch (the third ring vertex is shared).
@@ -51,7 +38,7 @@ test::OwnedMesh openTube() {
 }  // namespace
 
 TEST_CASE("the link condition keeps a tetrahedron a tetrahedron") {
-  WedgeMesh mesh = build(tetrahedron());
+  WedgeMesh mesh = build(test::makeTetrahedron());
   SimplifyOptions options;
   options.targetFaces = 1;
   const SimplifyResult result = simplify(&mesh, options);

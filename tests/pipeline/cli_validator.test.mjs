@@ -304,3 +304,38 @@ test('--faces and --errors drive the targets', { skip: skipShared }, () => {
     assert.ok(levels[i].simplifierError <= [0.0005, 0.002, 0.01][i - 1]);
   }
 });
+
+test('every level says why it stopped; one that misses its target by more than 5 % warns', { skip: skipShared }, () => {
+  // pirate.obj at 1/100: its non-manifold vertices never collapse, so it stops at 200 of 50 faces.
+  const pirate = run('lods', join(shared, 'meshes', 'pirate.obj'), '-o', join(work, 'pirate.stop.glb'),
+    '--levels', '1,0.1,0.01', '--json', '--samples', '2000');
+  assert.equal(pirate.code, 0, pirate.stderr);
+  const report = JSON.parse(pirate.stdout);
+  const [level0, level1, level2] = report.meshes[0].levels;
+  assert.equal(level0.targetTriangles, 0);
+  assert.equal(level0.stopReason, 'targetReached');
+  assert.equal(level1.targetTriangles, 501);
+  assert.equal(level1.stopReason, 'targetReached');
+  assert.equal(level1.stopNote, '');
+  assert.equal(level2.targetTriangles, 50);
+  assert.equal(level2.stopReason, 'noValidCollapse');
+  assert.ok(level2.triangles > 1.05 * 50);
+  assert.ok(level2.rejected.nonManifold > 0, JSON.stringify(level2.rejected));
+  assert.match(level2.stopNote, /^stopped at [\d,]+ faces for a target of 50: every remaining collapse was vetoed \(.*non-manifold input/);
+  const warning = `mesh 0 'mesh' level 2: ${level2.stopNote}`;
+  assert.deepEqual(report.warnings, [warning]);
+  assert.ok(pirate.stderr.includes(`lodkit: warning: ${warning}`), pirate.stderr);
+  assert.equal(report.levels[2].stopReason, 'noValidCollapse');
+  assert.equal(report.levels[2].targetTriangles, 50);
+  // The table shows the target and the reason.
+  const table = run('lods', join(shared, 'meshes', 'pirate.obj'), '-o', join(work, 'pirate.stop.glb'),
+    '--levels', '1,0.1,0.01', '--samples', '2000', '--force');
+  assert.match(table.stdout, /^\s+2\s+\d+\s+50\s.*noValidCollapse$/m);
+
+  const cow = run('lods', join(shared, 'meshes', 'cow.off'), '-o', join(work, 'cow.stop.glb'), '--json', '--samples', '2000');
+  assert.equal(cow.code, 0, cow.stderr);
+  const chain = JSON.parse(cow.stdout);
+  assert.deepEqual(chain.warnings, []);
+  for (const level of chain.meshes[0].levels) assert.equal(level.stopReason, 'targetReached');
+  assert.equal(cow.stderr, '');
+});

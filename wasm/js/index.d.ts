@@ -72,8 +72,12 @@ export interface SimplifyReport {
   attributeWeights: number[];
   build: { inputVertices: number; vertices: number; wedges: number; faces: number; degenerateFaces: number };
   /** Why simplification stopped. */
-  stopReason: 'targetReached' | 'errorBound' | 'noValidCollapse' | 'cancelled';
+  stopReason: StopReason;
+  /** Why it stopped more than 5 % above its target, in one sentence; '' when it did not. */
+  stopNote: string;
   initialFaces: number;
+  /** The face target the options gave (0: none, an error bound or vetoes stop). */
+  targetFaces: number;
   finalFaces: number;
   collapses: number;
   /** Error of the last collapse (relative). */
@@ -84,8 +88,12 @@ export interface SimplifyReport {
   scale: number;
   /** Placement 'endpoints': vertices the endpoint refinement moved. */
   refinedVertices: number;
-  rejected: Record<'linkCondition' | 'foldOver' | 'degenerateFace' | 'tetrahedron' | 'componentRemoval' | 'locked' | 'nonManifold' | 'seam' | 'highValence' | 'nonFinite', number>;
+  rejected: Rejections;
 }
+
+export type StopReason = 'targetReached' | 'errorBound' | 'noValidCollapse' | 'cancelled';
+/** Collapses refused, by veto (a candidate counts each time it reached the front and was refused). */
+export type Rejections = Record<'linkCondition' | 'foldOver' | 'degenerateFace' | 'tetrahedron' | 'componentRemoval' | 'locked' | 'nonManifold' | 'seam' | 'highValence' | 'nonFinite', number>;
 
 export interface SimplifyResult {
   /** 3 per face, into the output vertices. */
@@ -167,9 +175,39 @@ export interface GenerateLodsOptions {
   onProgress?: (fraction: number) => boolean | void;
 }
 
+/** One level of one mesh's chain (the pipeline's LevelReport; the CLI's --json has the same keys). */
+export interface LevelReport {
+  level: number;
+  triangles: number;
+  vertices: number;
+  targetRatio: number;
+  errorBound: number;
+  simplifierError: number;
+  rmsError: number;
+  maxError: number;
+  relativeRmsError: number;
+  rmsUncertainty: number;
+  acmrBefore: number;
+  acmrAfter: number;
+  seconds: number;
+  screenCoverage: number;
+  /** The triangle target the level was given (0 for level 0 and error-bound levels). */
+  targetTriangles: number;
+  stopReason: StopReason;
+  /** Why the level stopped more than 5 % above its target; '' when it did not. */
+  stopNote: string;
+  rejected: Rejections;
+}
+
+export interface GenerateLodsReport {
+  meshes: { mesh: number; name: string; boundingRadius: number; diagonal: number; levels: LevelReport[] }[];
+  /** The input's warnings, then one per level that missed its target ("mesh 0 'hull' level 3: stopped at …"). */
+  warnings: string[];
+}
+
 export interface GenerateLodsResult {
   glb: Uint8Array;
-  report: unknown;
+  report: GenerateLodsReport;
 }
 
 /** Resolves when the module is loaded; replaced by a new promise while it reloads after an abort. */

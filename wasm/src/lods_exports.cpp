@@ -129,7 +129,9 @@ json lodsToJson(const Asset& asset, const std::vector<MeshLods>& lods) {
                       {"diagonal", chain.diagonal},
                       {"levels", std::move(levels)}});
   }
-  return {{"meshes", std::move(meshes)}, {"warnings", asset.warnings}};
+  std::vector<std::string> warnings = asset.warnings;
+  for (std::string& warning : levelWarnings(asset, lods)) warnings.push_back(std::move(warning));
+  return {{"meshes", std::move(meshes)}, {"warnings", std::move(warnings)}};
 }
 
 // The pipeline reports (mesh, mesh count, fraction of that mesh); the host wants one fraction.

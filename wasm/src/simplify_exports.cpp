@@ -27,21 +27,9 @@ using nlohmann::json;
 constexpr uint32_t kMaxKeptVertices = 1u << 24;
 
 json rejectionsToJson(const RejectionCounts& rejected) {
-  return {{"linkCondition", rejected.linkCondition}, {"foldOver", rejected.foldOver},
-          {"degenerateFace", rejected.degenerateFace}, {"tetrahedron", rejected.tetrahedron},
-          {"componentRemoval", rejected.componentRemoval}, {"locked", rejected.locked},
-          {"nonManifold", rejected.nonManifold}, {"seam", rejected.seam},
-          {"highValence", rejected.highValence}, {"nonFinite", rejected.nonFinite}};
-}
-
-const char* stopReasonName(StopReason reason) {
-  switch (reason) {
-    case StopReason::TargetReached: return "targetReached";
-    case StopReason::ErrorBound: return "errorBound";
-    case StopReason::NoValidCollapse: return "noValidCollapse";
-    case StopReason::Cancelled: return "cancelled";
-  }
-  return "unknown";
+  json counts = json::object();
+  for (const NamedCount& count : namedRejections(rejected)) counts[count.name] = count.count;
+  return counts;
 }
 
 json reportToJson(const BuildReport& build, const SimplifyResult& simplified, const std::vector<float>& weights) {
@@ -50,7 +38,9 @@ json reportToJson(const BuildReport& build, const SimplifyResult& simplified, co
            {{"inputVertices", build.inputVertices}, {"vertices", build.vertices}, {"wedges", build.wedges},
             {"faces", build.faces}, {"degenerateFaces", build.degenerateFaces}}},
           {"stopReason", stopReasonName(simplified.stopReason)},
+          {"stopNote", describeStop(simplified)},
           {"initialFaces", simplified.initialFaces},
+          {"targetFaces", simplified.targetFaces},
           {"finalFaces", simplified.finalFaces},
           {"collapses", simplified.collapses},
           {"finalError", simplified.finalError},

@@ -6,10 +6,12 @@
 // Default = the paper's full scheme: the new quadric, memoryless, volume preserving.
 #pragma once
 
+#include <array>
 #include <cstddef>
 #include <cstdint>
 #include <functional>
 #include <limits>
+#include <string>
 #include <vector>
 
 #include "lodkit/status.h"
@@ -98,6 +100,18 @@ struct RejectionCounts {
     return linkCondition + foldOver + degenerateFace + tetrahedron + componentRemoval + locked +
            nonManifold + seam + highValence + nonFinite;
   }
+  void add(const RejectionCounts& o) {
+    linkCondition += o.linkCondition;
+    foldOver += o.foldOver;
+    degenerateFace += o.degenerateFace;
+    tetrahedron += o.tetrahedron;
+    componentRemoval += o.componentRemoval;
+    locked += o.locked;
+    nonManifold += o.nonManifold;
+    seam += o.seam;
+    highValence += o.highValence;
+    nonFinite += o.nonFinite;
+  }
 };
 
 enum class StopReason : uint8_t {
@@ -111,6 +125,7 @@ struct SimplifyResult {
   Status status;
   StopReason stopReason = StopReason::TargetReached;
   size_t initialFaces = 0;
+  size_t targetFaces = 0;  // what the options asked for on this mesh (0: none, an error bound or vetoes stop)
   size_t finalFaces = 0;
   size_t collapses = 0;
   size_t evaluations = 0;   // candidate collapses evaluated (the main cost: about evaluations / collapses per collapse)
@@ -121,6 +136,24 @@ struct SimplifyResult {
   double attributeWeightScale = 1.0;  // the factor meshoptWeights applied to attributeWeights, else 1
   RejectionCounts rejected;
 };
+
+// The names reports use: "targetReached", "errorBound", "noValidCollapse", "cancelled".
+const char* stopReasonName(StopReason reason);
+
+// One veto's count under its report name ("linkCondition", "foldOver", …: RejectionCounts' field names).
+struct NamedCount {
+  const char* name;
+  size_t count;
+};
+constexpr size_t kVetoKinds = 10;
+std::array<NamedCount, kVetoKinds> namedRejections(const RejectionCounts& rejected);
+
+// Whether a run stopped more than 5 % above a face target it was given (the pipeline warns then).
+bool missedTarget(const SimplifyResult& result);
+
+// Why a run that missed its target stopped, in one sentence, e.g. "stopped at 2,942 faces for a target of
+// 1,545: every remaining collapse was vetoed (1,210 at seams, 88 fold-overs)"; empty when it did not miss.
+std::string describeStop(const SimplifyResult& result);
 
 // Simplifies *mesh in place. On success the mesh is compacted (no unused vertices or wedges, vertex and
 // wedge order follows first use by faces). On cancellation the mesh is valid and as simplified as it

@@ -80,6 +80,12 @@ struct LevelReport {
   double acmrBefore = 0.0;        // meshopt_analyzeVertexCache, cache 16, before optimization
   double acmrAfter = 0.0;
   double seconds = 0.0;  // simplification + optimization + measurement of this level
+  // Why the simplifier stopped (simplify.h; level 0 and levels already at their target: TargetReached),
+  // the face target it was given (0 for level 0 and error-bound levels) and its vetoes on the way.
+  StopReason stopReason = StopReason::TargetReached;
+  size_t targetTriangles = 0;
+  RejectionCounts rejected;
+  std::string stopNote;  // describeStop: why the level missed its target by more than 5 %, else empty
   // MSFT_screencoverage value below which the next level takes over (see lod_chain.cpp).
   double screenCoverage = 0.0;
 };

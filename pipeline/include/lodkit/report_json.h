@@ -1,20 +1,34 @@
-// lodkit/report_json.h — the JSON form of a level's report, shared by the `lodkit` CLI's --json output
-// and the WASM module's report so both describe a chain with the same keys.
+// lodkit/report_json.h — the JSON form of a level's report and the chain's warnings, shared by the
+// `lodkit` CLI's --json output and the WASM module's report so both describe a chain with the same keys.
 #pragma once
 
 #include <cstddef>
+#include <string>
+#include <vector>
 #include <nlohmann/json.hpp>
 
 #include "lodkit/pipeline.h"
 
 namespace lodkit {
 
+// The vetoes by kind: {"linkCondition": n, "foldOver": n, …} (namedRejections, simplify.h).
+inline nlohmann::json rejectionsJson(const RejectionCounts& rejected) {
+  nlohmann::json counts = nlohmann::json::object();
+  for (const NamedCount& count : namedRejections(rejected)) counts[count.name] = count.count;
+  return counts;
+}
+
 // {"level", "triangles", "vertices", "targetRatio", "errorBound", "simplifierError", "rmsError",
 //  "maxError", "relativeRmsError", "rmsUncertainty", "acmrBefore", "acmrAfter", "seconds",
-//  "screenCoverage"}: the fields of
-// LevelReport (lodkit/pipeline.h) under their own names, plus the level's number.
+//  "screenCoverage", "targetTriangles", "stopReason", "stopNote", "rejected"}: the fields of
+// LevelReport (lodkit/pipeline.h) under their own names (the stop reason by stopReasonName), plus the
+// level's number.
 inline nlohmann::json levelReportJson(const LevelReport& report, size_t level) {
   return {{"level", level},
+          {"targetTriangles", report.targetTriangles},
+          {"stopReason", stopReasonName(report.stopReason)},
+          {"stopNote", report.stopNote},
+          {"rejected", rejectionsJson(report.rejected)},
           {"triangles", report.triangles},
           {"vertices", report.vertices},
           {"targetRatio", report.targetRatio},
@@ -28,6 +42,21 @@ inline nlohmann::json levelReportJson(const LevelReport& report, size_t level) {
           {"acmrAfter", report.acmrAfter},
           {"seconds", report.seconds},
           {"screenCoverage", report.screenCoverage}};
+}
+
+// One warning per level that missed its target by more than 5 %, naming mesh, level and why
+// ("mesh 0 'hull' level 3: stopped at 2,942 faces for a target of 1,545: …"), in mesh then level order.
+inline std::vector<std::string> levelWarnings(const Asset& asset, const std::vector<MeshLods>& lods) {
+  std::vector<std::string> warnings;
+  for (const MeshLods& chain : lods)
+    for (size_t level = 0; level < chain.reports.size(); ++level) {
+      if (chain.reports[level].stopNote.empty()) continue;
+      const std::string name =
+          chain.mesh >= 0 && size_t(chain.mesh) < asset.meshes.size() ? asset.meshes[size_t(chain.mesh)].name : "";
+      warnings.push_back("mesh " + std::to_string(chain.mesh) + (name.empty() ? "" : " '" + name + "'") +
+                         " level " + std::to_string(level) + ": " + chain.reports[level].stopNote);
+    }
+  return warnings;
 }
 
 }  // namespace lodkit
