@@ -86,6 +86,7 @@ struct RegionResult {
   std::vector<double> positions;    // per used vertex, input units
   std::vector<uint8_t> vertexLocked;
   std::vector<uint32_t> faceMaterial;
+  std::vector<uint8_t> faceFlipped;  // empty when the mesh has none
   SimplifyResult stats;
 };
 
@@ -131,6 +132,7 @@ void buildRegion(const WedgeMesh& mesh, const Partition& partition, size_t r, We
     for (uint32_t c = 3 * f; c < 3 * f + 3; ++c)
       sub->cornerWedge.push_back(local(*wedgeOf, mesh.cornerWedge[c]));
     sub->faceMaterial.push_back(mesh.faceMaterial[f]);
+    if (!mesh.faceFlipped.empty()) sub->faceFlipped.push_back(mesh.faceFlipped[f]);
   }
 }
 
@@ -145,6 +147,7 @@ void extractRegion(const SimplifyContext& ctx, const Partition& partition,
   for (uint32_t f = 0; f < sub.faceCount(); ++f) {
     if (!ctx.conn.faceAlive[f]) continue;
     out->faceMaterial.push_back(sub.faceMaterial[f]);
+    if (!sub.faceFlipped.empty()) out->faceFlipped.push_back(sub.faceFlipped[f]);
     for (uint32_t c = 3 * f; c < 3 * f + 3; ++c) {
       const uint32_t w = sub.cornerWedge[c];
       if (wedgeId[w] == kNone) {
@@ -204,6 +207,7 @@ void stitch(const WedgeMesh& mesh, const std::vector<RegionResult>& results, Wed
       out->cornerWedge.push_back(wedgeId[w]);
     }
     out->faceMaterial.insert(out->faceMaterial.end(), r.faceMaterial.begin(), r.faceMaterial.end());
+    out->faceFlipped.insert(out->faceFlipped.end(), r.faceFlipped.begin(), r.faceFlipped.end());
   }
 }
 

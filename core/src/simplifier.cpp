@@ -46,6 +46,7 @@ Status checkOptions(const WedgeMesh& mesh, const SimplifyOptions& options) {
     return Status::failure(StatusCode::InvalidArgument, "boundaryWeight and sharpEdgeWeight must be >= 0");
   const size_t corners = mesh.cornerWedge.size();
   if (corners != 3 * mesh.faceCount() || mesh.wedgeVertex.size() != mesh.wedgeSource.size() ||
+      (!mesh.faceFlipped.empty() && mesh.faceFlipped.size() != mesh.faceCount()) ||
       mesh.wedgeAttributes.size() != mesh.wedgeCount() * mesh.attributeWidth() ||
       mesh.positions.size() != 3 * mesh.vertexCount())
     return Status::failure(StatusCode::SizeMismatch, "the wedge mesh's arrays disagree in size");
@@ -252,6 +253,7 @@ void compact(SimplifyContext& ctx) {
   for (uint32_t f = 0; f < mesh.faceCount(); ++f) {
     if (!ctx.conn.faceAlive[f]) continue;
     out.faceMaterial.push_back(mesh.faceMaterial[f]);
+    if (!mesh.faceFlipped.empty()) out.faceFlipped.push_back(mesh.faceFlipped[f]);
     for (uint32_t c = 3 * f; c < 3 * f + 3; ++c) {
       const uint32_t w = mesh.cornerWedge[c];
       if (wedgeId[w] == kNone) {

@@ -1,7 +1,7 @@
 // Building the wedge mesh from an indexed triangle list, and converting back.
 //
 // Stages: validate → weld positions into vertices → merge identical corners into wedges → drop
-// degenerate faces → number vertices and wedges by first use. Every grouping step sorts keys (radix sort,
+// degenerate faces → number vertices and wedges by first use → orient consistently (orientation.h). Every grouping step sorts keys (radix sort,
 // linear whatever the input) rather than hashing them, so the numbering never depends on addresses or
 // hash seeds (determinism, issue 2 item 8) and no crafted input makes it quadratic.
 #include "lodkit/wedge_mesh.h"
@@ -12,6 +12,7 @@
 #include <numeric>
 #include <string>
 
+#include "orientation.h"
 #include "radix_sort.h"
 
 namespace lodkit {
@@ -255,7 +256,10 @@ Status buildWedgeMesh(const IndexedMeshView& in, const WeldOptions& weld, WedgeM
       if (in.vertexLocked[v] && vertexId[welded[v]] != kUnused) mesh->vertexLocked[vertexId[welded[v]]] = 1;
   }
 
+  const size_t flipped = detail::orientConsistently(mesh);
+
   if (report) {
+    report->flippedFaces = flipped;
     report->inputVertices = in.vertexCount;
     report->vertices = mesh->vertexCount();
     report->wedges = mesh->wedgeCount();
@@ -283,7 +287,11 @@ void toIndexedMesh(const WedgeMesh& mesh, IndexedMesh* out) {
   out->schema = mesh.schema;
   std::vector<uint32_t> outputVertex(mesh.wedgeCount(), kUnused);
   out->indices.reserve(mesh.cornerWedge.size());
-  for (uint32_t wedge : mesh.cornerWedge) {
+  for (size_t corner = 0; corner < mesh.cornerWedge.size(); ++corner) {
+    // A flipped face's last two corners go back to the input's order.
+    const size_t k = corner % 3, face = corner / 3;
+    const bool flipped = !mesh.faceFlipped.empty() && mesh.faceFlipped[face] && k > 0;
+    const uint32_t wedge = mesh.cornerWedge[flipped ? 3 * face + 3 - k : corner];
     if (outputVertex[wedge] == kUnused) {
       outputVertex[wedge] = uint32_t(out->sourceVertex.size());
       const uint32_t v = mesh.wedgeVertex[wedge];

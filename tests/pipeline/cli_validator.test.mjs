@@ -306,7 +306,8 @@ test('--faces and --errors drive the targets', { skip: skipShared }, () => {
 });
 
 test('every level says why it stopped; one that misses its target by more than 5 % warns', { skip: skipShared }, () => {
-  // pirate.obj at 1/100: its non-manifold vertices never collapse, so it stops at 200 of 50 faces.
+  // pirate.obj at 1/100 stops at about twice its 50 faces: the last collapses fold faces over or would
+  // pinch the surface.
   const pirate = run('lods', join(shared, 'meshes', 'pirate.obj'), '-o', join(work, 'pirate.stop.glb'),
     '--levels', '1,0.1,0.01', '--json', '--samples', '2000');
   assert.equal(pirate.code, 0, pirate.stderr);
@@ -320,8 +321,8 @@ test('every level says why it stopped; one that misses its target by more than 5
   assert.equal(level2.targetTriangles, 50);
   assert.equal(level2.stopReason, 'noValidCollapse');
   assert.ok(level2.triangles > 1.05 * 50);
-  assert.ok(level2.rejected.nonManifold > 0, JSON.stringify(level2.rejected));
-  assert.match(level2.stopNote, /^stopped at [\d,]+ faces for a target of 50: every remaining collapse was vetoed \(.*non-manifold input/);
+  assert.ok(level2.rejected.foldOver > 0 && level2.rejected.linkCondition > 0, JSON.stringify(level2.rejected));
+  assert.match(level2.stopNote, /^stopped at [\d,]+ faces for a target of 50: every remaining collapse was vetoed \(.*link condition.*fold-over/);
   const warning = `mesh 0 'mesh' level 2: ${level2.stopNote}`;
   assert.deepEqual(report.warnings, [warning]);
   assert.ok(pirate.stderr.includes(`lodkit: warning: ${warning}`), pirate.stderr);
