@@ -29,7 +29,7 @@ count() {
   local name="$1" fn="$2"; shift 2
   valgrind --tool=callgrind --callgrind-out-file="$out/$name.cg" --toggle-collect="$fn" "$tool" "$@" \
     >"$out/$name.txt" 2>"$out/$name.err"
-  callgrind_annotate "$out/$name.cg" 2>/dev/null | awk '/PROGRAM TOTALS/ {gsub(",", "", $1); print $1; exit}'
+  callgrind_annotate "$out/$name.cg" 2>/dev/null | awk '/PROGRAM TOTALS/ && !done {gsub(",", "", $1); print $1; done = 1}'
 }
 
 row() {

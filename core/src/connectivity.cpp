@@ -20,6 +20,7 @@ void linkTwins(const WedgeMesh& mesh, Connectivity* conn) {
   }
   radixSort(order, 2, [&](uint32_t c, uint32_t k) { return k == 0 ? low[c] : high[c]; });
   conn->opposite.assign(corners, kBoundary);
+  conn->sameDirectionEdges = 0;
   auto samePair = [&](uint32_t x, uint32_t y) { return low[x] == low[y] && high[x] == high[y]; };
   for (size_t i = 0; i < order.size();) {
     size_t j = i + 1;
@@ -29,6 +30,7 @@ void linkTwins(const WedgeMesh& mesh, Connectivity* conn) {
       const bool opposed = mesh.cornerVertex(c0) == mesh.cornerVertex(nextCorner(c1));
       conn->opposite[c0] = opposed ? c1 : kNonManifold;
       conn->opposite[c1] = opposed ? c0 : kNonManifold;
+      conn->sameDirectionEdges += !opposed;
     } else if (j - i > 2) {
       for (size_t k = i; k < j; ++k) conn->opposite[order[k]] = kNonManifold;
     }

@@ -49,6 +49,7 @@ struct Connectivity {
   std::vector<uint32_t> ringSize;          // per vertex: the corners in its ring
   std::vector<uint8_t> faceAlive;          // per face
   std::vector<uint8_t> vertexFlags;        // per vertex
+  size_t sameDirectionEdges = 0;           // edges whose two faces run them the same way (orientation.h)
 };
 
 // Builds rings, twins and vertex flags (boundary, complex, locked from mesh.vertexLocked; with

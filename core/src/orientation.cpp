@@ -68,9 +68,12 @@ size_t orientConsistently(WedgeMesh* mesh) {
       }
   }
   if (flipped == 0) return 0;
-  mesh->faceFlipped = std::move(flip);
-  for (uint32_t f = 0; f < faces; ++f)
-    if (mesh->faceFlipped[f]) std::swap(mesh->cornerWedge[3 * f + 1], mesh->cornerWedge[3 * f + 2]);
+  if (mesh->faceFlipped.empty()) mesh->faceFlipped.assign(faces, 0);
+  for (uint32_t f = 0; f < faces; ++f) {
+    if (!flip[f]) continue;
+    std::swap(mesh->cornerWedge[3 * f + 1], mesh->cornerWedge[3 * f + 2]);
+    mesh->faceFlipped[f] ^= 1;  // a face turned before (another pass, another region) turns back
+  }
   return flipped;
 }
 

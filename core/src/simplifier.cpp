@@ -1,6 +1,7 @@
 // simplify(): the pipeline of named stages sharing one SimplifyContext.
 //
 //   checkOptions → chooseNormalization → deriveAttributeRules → normalizePositions → buildConnectivity
+//   (→ orientConsistently, when two faces run an edge the same way)
 //   → fillWedgeQuadrics → rankAllCollapses → collapseUntilTarget → refineEndpoints (Endpoints placement) →
 //   compact (restoring scale)
 #include <algorithm>
@@ -9,6 +10,7 @@
 
 #include "collapse_engine.h"
 #include "dense_quadric.h"
+#include "orientation.h"
 #include "lodkit/simplify.h"
 #include "region_simplify.h"
 #include "sparse_quadric.h"
@@ -305,6 +307,9 @@ Status prepareSimplification(WedgeMesh* mesh, const SimplifyOptions& options, Si
   ctx->mesh = mesh;
   normalizePositions(*ctx);
   buildConnectivity(*mesh, options.lockBorders, frozen, &ctx->conn);
+  // Faces wound against their neighbours are turned (orientation.h) and the connectivity built again.
+  if (ctx->conn.sameDirectionEdges > 0 && orientConsistently(mesh) > 0)
+    buildConnectivity(*mesh, options.lockBorders, frozen, &ctx->conn);
   allocateWorkspace(*ctx);
   fillWedgeQuadrics(*ctx);
   if (options.preserveVolume && options.placement == Placement::Optimal) {

@@ -1,7 +1,7 @@
 // Building the wedge mesh from an indexed triangle list, and converting back.
 //
 // Stages: validate → weld positions into vertices → merge identical corners into wedges → drop
-// degenerate faces → number vertices and wedges by first use → orient consistently (orientation.h). Every grouping step sorts keys (radix sort,
+// degenerate faces → number vertices and wedges by first use. Every grouping step sorts keys (radix sort,
 // linear whatever the input) rather than hashing them, so the numbering never depends on addresses or
 // hash seeds (determinism, issue 2 item 8) and no crafted input makes it quadratic.
 #include "lodkit/wedge_mesh.h"
@@ -12,7 +12,6 @@
 #include <numeric>
 #include <string>
 
-#include "orientation.h"
 #include "radix_sort.h"
 
 namespace lodkit {
@@ -256,10 +255,7 @@ Status buildWedgeMesh(const IndexedMeshView& in, const WeldOptions& weld, WedgeM
       if (in.vertexLocked[v] && vertexId[welded[v]] != kUnused) mesh->vertexLocked[vertexId[welded[v]]] = 1;
   }
 
-  const size_t flipped = detail::orientConsistently(mesh);
-
   if (report) {
-    report->flippedFaces = flipped;
     report->inputVertices = in.vertexCount;
     report->vertices = mesh->vertexCount();
     report->wedges = mesh->wedgeCount();

@@ -1,11 +1,11 @@
-// Consistent orientation at build time (core/src/orientation.h): faces wound against their neighbours
-// are turned for the engine and written back with their own winding.
+// Consistent orientation (core/src/orientation.h): faces wound against their neighbours are turned for the
+// engine and written back with their own winding.
 #include <doctest/doctest.h>
 
 #include <algorithm>
 #include <vector>
 
-#include "connectivity.h"
+#include "collapse_engine.h"
 #include "lodkit/simplify.h"
 #include "mesh_builders.h"
 
@@ -19,10 +19,20 @@ test::OwnedMesh withFlipped(test::OwnedMesh mesh, std::initializer_list<size_t> 
   return mesh;
 }
 
-size_t nonManifoldEdges(const WedgeMesh& mesh) {
+size_t nonManifoldHalfEdges(const WedgeMesh& mesh) {
   detail::Connectivity conn;
   detail::buildConnectivity(mesh, false, nullptr, &conn);
   return size_t(std::count(conn.opposite.begin(), conn.opposite.end(), detail::kNonManifold));
+}
+
+// The wedge mesh of `input` as the engine prepares it (orientation included), with nothing collapsed.
+WedgeMesh prepared(const test::OwnedMesh& input) {
+  WedgeMesh mesh;
+  REQUIRE(buildWedgeMesh(input.view(), {}, &mesh, nullptr).ok());
+  detail::SimplifyContext ctx;
+  REQUIRE(detail::prepareSimplification(&mesh, SimplifyOptions{}, &ctx).ok());
+  detail::finishSimplification(&ctx);
+  return mesh;
 }
 
 // Each output face's positions, starting at its smallest, in its own cyclic order.
@@ -46,41 +56,33 @@ std::vector<std::vector<float>> windings(const std::vector<float>& positions, co
 
 TEST_CASE("a face wound against its neighbours is turned for the engine and written back as it was") {
   const test::OwnedMesh input = withFlipped(test::makeTetrahedron(), {2});
-  WedgeMesh mesh;
-  BuildReport report;
-  REQUIRE(buildWedgeMesh(input.view(), {}, &mesh, &report).ok());
-  CHECK(report.flippedFaces == 1);
+  WedgeMesh built;
+  REQUIRE(buildWedgeMesh(input.view(), {}, &built, nullptr).ok());
+  CHECK(nonManifoldHalfEdges(built) == 6);  // the flipped face's three edges, two halves each
+  const WedgeMesh mesh = prepared(input);
   CHECK(mesh.faceFlipped == std::vector<uint8_t>{0, 0, 1, 0});
-  CHECK(nonManifoldEdges(mesh) == 0);
+  CHECK(nonManifoldHalfEdges(mesh) == 0);
   IndexedMesh out;
   toIndexedMesh(mesh, &out);
   CHECK(windings(out.positions, out.indices) == windings(input.positions, input.indices));
 }
 
 TEST_CASE("the minority is turned; a consistently wound part, even inside out, is left alone") {
-  WedgeMesh mesh;
-  BuildReport report;
-  REQUIRE(buildWedgeMesh(withFlipped(test::makeTetrahedron(), {0, 1, 3}).view(), {}, &mesh, &report).ok());
-  CHECK(report.flippedFaces == 1);
-  CHECK(mesh.faceFlipped == std::vector<uint8_t>{0, 0, 1, 0});
-  REQUIRE(buildWedgeMesh(withFlipped(test::makeTetrahedron(), {0, 1, 2, 3}).view(), {}, &mesh, &report).ok());
-  CHECK(report.flippedFaces == 0);
-  CHECK(mesh.faceFlipped.empty());
-  REQUIRE(buildWedgeMesh(test::makeTetrahedron().view(), {}, &mesh, &report).ok());
-  CHECK(report.flippedFaces == 0);
+  CHECK(prepared(withFlipped(test::makeTetrahedron(), {0, 1, 3})).faceFlipped == std::vector<uint8_t>{0, 0, 1, 0});
+  CHECK(prepared(withFlipped(test::makeTetrahedron(), {0, 1, 2, 3})).faceFlipped.empty());
+  CHECK(prepared(test::makeTetrahedron()).faceFlipped.empty());
 }
 
 TEST_CASE("a sphere with flipped faces simplifies like a consistent one and keeps their winding") {
   test::OwnedMesh sphere = test::makeSphere(24, 32, 1.0f, false);
   const size_t faces = sphere.indices.size() / 3;
-  const test::OwnedMesh flipped = withFlipped(sphere, {7, 300, 301, faces - 5});
+  test::OwnedMesh flipped = sphere;
+  for (size_t f = 7; f < faces; f += 50) std::swap(flipped.indices[3 * f + 1], flipped.indices[3 * f + 2]);
   WedgeMesh a, b;
-  BuildReport report;
   REQUIRE(buildWedgeMesh(sphere.view(), {}, &a, nullptr).ok());
-  REQUIRE(buildWedgeMesh(flipped.view(), {}, &b, &report).ok());
-  CHECK(report.flippedFaces == 4);
+  REQUIRE(buildWedgeMesh(flipped.view(), {}, &b, nullptr).ok());
   SimplifyOptions options;
-  options.targetRatio = 0.1;
+  options.targetRatio = 0.5;
   const SimplifyResult ra = simplify(&a, options), rb = simplify(&b, options);
   REQUIRE(ra.status.ok());
   REQUIRE(rb.status.ok());
@@ -88,10 +90,11 @@ TEST_CASE("a sphere with flipped faces simplifies like a consistent one and keep
   CHECK(rb.collapses == ra.collapses);
   CHECK(rb.finalFaces == ra.finalFaces);
   CHECK(b.positions == a.positions);
-  CHECK(nonManifoldEdges(b) == 0);
+  CHECK(nonManifoldHalfEdges(b) == 0);
   // Faces that came from flipped input faces (by their flag) are written reversed against the rest.
   size_t reversed = 0;
   for (uint8_t f : b.faceFlipped) reversed += f;
+  CHECK(reversed > 0);
   IndexedMesh outA, outB;
   toIndexedMesh(a, &outA);
   toIndexedMesh(b, &outB);

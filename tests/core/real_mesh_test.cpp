@@ -36,7 +36,12 @@ void checkMesh(const std::string& relative) {
     // non-manifold vertices, which are never collapsed, so 1 % (50 faces) is beyond reach.
     if (result.stopReason == StopReason::TargetReached) CHECK(result.finalFaces <= target);
     else CHECK((relative == "meshes/pirate.obj" && ratio < 0.05 && result.stopReason == StopReason::NoValidCollapse));
-    const Topology after = topologyOf(mesh);
+    // In the input's own winding (toIndexedMesh writes back faces the engine turned, orientation.h).
+    IndexedMesh output;
+    toIndexedMesh(mesh, &output);
+    WedgeMesh written;
+    REQUIRE(buildWedgeMesh(viewOf(output), {}, &written, nullptr).ok());
+    const Topology after = topologyOf(written);
     CHECK(after.nonManifoldEdges <= before.nonManifoldEdges);
     if (before.nonManifoldEdges == 0) CHECK(after.nonManifoldEdges == 0);
     CHECK(after.foldedPairs <= before.foldedPairs);

@@ -42,7 +42,6 @@ struct BuildReport {
   size_t wedges = 0;            // after merging identical (vertex, attributes, material) corners
   size_t faces = 0;             // kept
   size_t degenerateFaces = 0;   // dropped: two corners on one vertex, or zero area
-  size_t flippedFaces = 0;      // wound against their neighbours: simplified turned, written as given
 };
 
 struct WedgeMesh {
@@ -55,7 +54,7 @@ struct WedgeMesh {
   std::vector<uint32_t> cornerWedge;    // faceCount × 3: face f's corners are 3f, 3f+1, 3f+2
   std::vector<uint32_t> faceMaterial;   // faceCount
   // faceCount, or empty for none: 1 where the face's last two corners are stored swapped against the
-  // input's winding — buildWedgeMesh orients every connected part consistently (core/src/orientation.h)
+  // input's winding — simplify() turns faces wound against their neighbours (core/src/orientation.h)
   // and toIndexedMesh writes the input's own winding back.
   std::vector<uint8_t> faceFlipped;
 
