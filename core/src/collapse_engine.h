@@ -120,6 +120,7 @@ struct Workspace {
   std::vector<double> cornerAttributes;  // 3 × m, scaled
   std::vector<float> faceFrame;          // frameSize: one face's frame (sparse_quadric.h)
   std::vector<double> faceOffsets;       // faceOffsetCount: its planes' values at the origin
+  std::vector<double> faceQuadric;       // quadricSize: one face's area·Q_f, when there is no cache
   std::vector<uint32_t> neighbours;
   std::vector<uint32_t> changedNeighbours;  // memoryless, kept endpoint: the dropped one's neighbours
   std::vector<uint32_t> groupRepresentative;

@@ -55,7 +55,7 @@ inline void gatherCorners(const SimplifyContext& ctx, uint32_t f, uint32_t width
 // to float like the frames it replaces), anchored at its first corner so the three corners' wedges get
 // the very same planes, then the quadric expanded once — a wedge rebuild only sums these.
 template <class Metric>
-void refreshFace(SimplifyContext& ctx, uint32_t f) {
+void computeFaceQuadric(const SimplifyContext& ctx, uint32_t f, double* q) {
   const Setup& setup = ctx.setup;
   Workspace& work = ctx.work;
   Vec3 p[3];
@@ -66,9 +66,14 @@ void refreshFace(SimplifyContext& ctx, uint32_t f) {
   double* offsets = work.faceOffsets.data();
   computeFaceFrame(p[0], p[1], p[2], attributes, attributes + m, attributes + 2 * m, width, frame);
   faceOffsets(width, FaceFrameView{frame, width}, p[0], attributes, Vec3::Zero(), offsets);
-  double* q = &ctx.faceQuadrics[size_t(f) * size];
   for (uint32_t k = 0; k < size; ++k) q[k] = 0.0;
   addFaceQuadricAt(q, width, FaceFrameView{frame, width}, offsets, setup.rules.inCost.data());
+}
+
+// Memoryless: face f's entry of the cache.
+template <class Metric>
+void refreshFace(SimplifyContext& ctx, uint32_t f) {
+  computeFaceQuadric<Metric>(ctx, f, &ctx.faceQuadrics[size_t(f) * Metric::size(ctx.setup)]);
 }
 
 // Section 5: a sharp or boundary half-edge's edge quadric goes to the corners at both its ends — here,
@@ -109,21 +114,29 @@ void zeroWedgeQuadrics(SimplifyContext& ctx, uint32_t vertex) {
   });
 }
 
-// Sparse: the cached area·Q_f of each face around the vertex, plus its sharp edges' quadrics.
+// Sparse: area·Q_f of each face around the vertex — cached (memoryless), else computed here (the
+// memory-based fill, which needs each face three times but keeps no cache: 11 + 4m doubles a face would
+// more than double its peak) — plus its sharp edges' quadrics.
 template <uint32_t W>
 void refreshWedgeQuadricsOf(SimplifyContext& ctx, SparseMetricOf<W> metric, uint32_t vertex) {
   using Metric = decltype(metric);
   const uint32_t size = Metric::size(ctx.setup);
-  LODKIT_ASSERT(ctx.faceQuadrics.size() == ctx.mesh->faceCount() * size_t(size));
-  const double* faceQuadrics = ctx.faceQuadrics.data();
+  const bool cached = !ctx.faceQuadrics.empty();
+  LODKIT_ASSERT(!cached || ctx.faceQuadrics.size() == ctx.mesh->faceCount() * size_t(size));
+  double* scratch = ctx.work.faceQuadric.data();
+  auto faceQuadric = [&](uint32_t f) -> const double* {
+    if (cached) return ctx.faceQuadrics.data() + size_t(f) * size;
+    computeFaceQuadric<Metric>(ctx, f, scratch);
+    return scratch;
+  };
   const Connectivity& conn = ctx.conn;
   if (conn.vertexFlags[vertex] & kVertexSmooth) {  // one wedge: its quadric starts as the first face's
     const uint32_t first = conn.firstCorner[vertex];
     double* q = &ctx.wedgeQuadrics[size_t(ctx.mesh->cornerWedge[first]) * size];
-    setCoefficients(q, faceQuadrics + size_t(faceOf(first)) * size, size);
+    setCoefficients(q, faceQuadric(faceOf(first)), size);
     addEdgeQuadricsAt<Metric>(ctx, vertex, first, q);
     for (uint32_t c = conn.nextAroundVertex[first]; c != first; c = conn.nextAroundVertex[c]) {
-      addCoefficients(q, faceQuadrics + size_t(faceOf(c)) * size, size);
+      addCoefficients(q, faceQuadric(faceOf(c)), size);
       addEdgeQuadricsAt<Metric>(ctx, vertex, c, q);
     }
     return;
@@ -131,7 +144,7 @@ void refreshWedgeQuadricsOf(SimplifyContext& ctx, SparseMetricOf<W> metric, uint
   zeroWedgeQuadrics(ctx, vertex);
   forEachCorner(conn, vertex, [&](uint32_t c) {
     double* q = &ctx.wedgeQuadrics[size_t(ctx.mesh->cornerWedge[c]) * size];
-    addCoefficients(q, faceQuadrics + size_t(faceOf(c)) * size, size);
+    addCoefficients(q, faceQuadric(faceOf(c)), size);
     addEdgeQuadricsAt<Metric>(ctx, vertex, c, q);
   });
 }
@@ -166,9 +179,8 @@ void refreshFaceQuadrics(SimplifyContext& ctx, uint32_t vertex) {
 void fillWedgeQuadrics(SimplifyContext& ctx) {
   const Setup& setup = ctx.setup;
   ctx.wedgeQuadrics.assign(ctx.mesh->wedgeCount() * size_t(setup.quadricSize), 0.0);
-  // Face quadrics once per face (a face has three corners); kept for the run when memoryless rebuilds
-  // need them.
-  if (!setup.dense) {
+  // Memoryless: face quadrics once per face (a face has three corners), kept for the rebuilds.
+  if (!setup.dense && setup.options.memoryless) {
     ctx.faceQuadrics.resize(ctx.mesh->faceCount() * size_t(setup.quadricSize));
     withMetric(setup, [&](auto metric) {
       if constexpr (!std::is_same_v<decltype(metric), DenseMetric>)
@@ -176,7 +188,6 @@ void fillWedgeQuadrics(SimplifyContext& ctx) {
     });
   }
   for (uint32_t v = 0; v < ctx.mesh->vertexCount(); ++v) refreshWedgeQuadrics(ctx, v);
-  if (!setup.options.memoryless) std::vector<double>().swap(ctx.faceQuadrics);
 }
 
 }  // namespace lodkit::detail
