@@ -66,7 +66,7 @@ struct Setup {
   AttributeRules rules;
   bool dense = false;          // GH98
   uint32_t quadricSize = 0;    // doubles per wedge/group quadric
-  uint32_t frameSize = 0;      // floats per face frame (sparse metrics), else 0
+  uint32_t frameSize = 0;      // doubles per face frame (sparse metrics), else 0
   double foldOverCos = 0.5;    // cos(maxNormalRotationDeg)
   Vec3 center = Vec3::Zero();  // normalized = (p − center) / scale
   double scale = 1.0;
@@ -118,7 +118,7 @@ struct Workspace {
   std::vector<uint8_t> groupHasKept;     // per group: has a wedge of the kept endpoint
   std::vector<uint32_t> parent;          // union-find over local wedges
   std::vector<double> cornerAttributes;  // 3 × m, scaled
-  std::vector<float> faceFrame;          // frameSize: one face's frame (sparse_quadric.h)
+  std::vector<double> faceFrame;         // frameSize: one face's frame (sparse_quadric.h)
   std::vector<double> faceOffsets;       // faceOffsetCount: its planes' values at the origin
   std::vector<double> faceQuadric;       // quadricSize: one face's area·Q_f, when there is no cache
   std::vector<uint32_t> neighbours;

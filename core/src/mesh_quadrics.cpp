@@ -51,9 +51,9 @@ inline void gatherCorners(const SimplifyContext& ctx, uint32_t f, uint32_t width
   }
 }
 
-// Face f's area·Q_f (equations 1 and 3, origin at zero) into face's cache entry: its frame first (rounded
-// to float like the frames it replaces), anchored at its first corner so the three corners' wedges get
-// the very same planes, then the quadric expanded once — a wedge rebuild only sums these.
+// Face f's area·Q_f (equations 1 and 3, origin at zero) into q: its frame first, anchored at its first
+// corner so the three corners' wedges get the very same planes, then the quadric expanded once — a
+// wedge rebuild only sums these.
 template <class Metric>
 void computeFaceQuadric(const SimplifyContext& ctx, uint32_t f, double* q) {
   const Setup& setup = ctx.setup;
@@ -62,7 +62,7 @@ void computeFaceQuadric(const SimplifyContext& ctx, uint32_t f, double* q) {
   double* attributes = work.cornerAttributes.data();
   const uint32_t m = setup.rules.m, width = Metric::width(setup), size = Metric::size(setup);
   gatherCorners(ctx, f, width, p, attributes);
-  float* frame = work.faceFrame.data();
+  double* frame = work.faceFrame.data();
   double* offsets = work.faceOffsets.data();
   computeFaceFrame(p[0], p[1], p[2], attributes, attributes + m, attributes + 2 * m, width, frame);
   faceOffsets(width, FaceFrameView{frame, width}, p[0], attributes, Vec3::Zero(), offsets);

@@ -173,7 +173,7 @@ void allocateWorkspace(SimplifyContext& ctx) {
   s.wedgeLocal.assign(mesh.wedgeCount(), 0);
   s.vertexStamp.assign(mesh.vertexCount(), 0);
   s.cornerAttributes.assign(3 * size_t(ctx.setup.rules.m) + 3, 0.0);
-  s.faceFrame.assign(ctx.setup.frameSize, 0.0f);
+  s.faceFrame.assign(ctx.setup.frameSize, 0.0);
   s.faceOffsets.assign(faceOffsetCount(ctx.setup.rules.quadricWidth), 0.0);
   s.faceQuadric.assign(ctx.setup.quadricSize, 0.0);
   for (auto* v : {&s.parent, &s.neighbours, &s.groupRepresentative, &s.edgesToRank}) v->reserve(64);

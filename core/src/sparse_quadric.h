@@ -38,12 +38,12 @@ inline double quadricArea(const double* q) {
 }
 
 // The geometry and attribute gradients of one face, which is all its quadric needs besides the values at
-// its reference corner: section 6.1's "cached area·Q_f" in factored form (4 + 3m floats). The engine
+// its reference corner: section 6.1's "cached area·Q_f" in factored form (4 + 3m doubles). The engine
 // expands it once per face change into the face's cached quadric (mesh_quadrics.cpp).
 struct FaceFrameView {
-  const float* data;  // [0] area, [1..3] unit normal, [4 .. 4+3m) gradient g_j of each scaled attribute
+  const double* data;  // [0] area, [1..3] unit normal, [4 .. 4+3m) gradient g_j of each scaled attribute
   uint32_t m;
-  float area() const { return data[0]; }
+  double area() const { return data[0]; }
   Vec3 normal() const { return {data[1], data[2], data[3]}; }
   Vec3 gradient(uint32_t j) const { return {data[4 + 3 * j], data[5 + 3 * j], data[6 + 3 * j]}; }
 };
@@ -55,9 +55,11 @@ inline uint32_t faceFrameSize(uint32_t m) {
 // solves the section-4 4×4 system in closed form: with e1 = p2 − p1, e2 = p3 − p1 and the dual basis
 // u1 = (e2 × n)/(e1·(e2 × n)), u2 = (n × e1)/(e1·(e2 × n)), the field g = Δs_2 u1 + Δs_3 u2 satisfies
 // g·e1 = Δs_2, g·e2 = Δs_3 and g·n = 0.
-// Writes faceFrameSize(m) floats to `frame`.
+// Writes faceFrameSize(m) doubles to `frame`. (The frames were floats while every face's was cached; as a
+// temporary a float buys nothing, and GCC 12 -O3 forwarded the unrounded doubles past the float stores in
+// some inlining contexts, so the same source gave different bits in different builds.)
 inline void computeFaceFrame(const Vec3& p1, const Vec3& p2, const Vec3& p3, const double* s1, const double* s2,
-                             const double* s3, uint32_t m, float* frame);
+                             const double* s3, uint32_t m, double* frame);
 
 // area·Q_f in local coordinates x = p − origin, in two steps so the planes' offsets can be kept with the
 // frame: faceOffsets writes the plane's value at `origin`, d = nᵀ(origin − reference), to offsets[0] and
@@ -122,19 +124,19 @@ inline Vec3 times(const double* q, const Vec3& x) {
 }  // namespace sparse
 
 inline void computeFaceFrame(const Vec3& p1, const Vec3& p2, const Vec3& p3, const double* s1, const double* s2,
-                             const double* s3, uint32_t m, float* frame) {
+                             const double* s3, uint32_t m, double* frame) {
   const Vec3 e1 = p2 - p1, e2 = p3 - p1;
   const Vec3 cross = e1.cross(e2);
   const double twiceArea = cross.norm();
-  frame[0] = float(0.5 * twiceArea);
+  frame[0] = 0.5 * twiceArea;
   const Vec3 n = twiceArea > 0.0 ? Vec3(cross / twiceArea) : Vec3::Zero();
-  for (int k = 0; k < 3; ++k) frame[1 + k] = float(n[k]);
+  for (int k = 0; k < 3; ++k) frame[1 + k] = n[k];
   // e1·(e2 × n) = (e1 × e2)·n = |e1 × e2|.
   const Vec3 u1 = twiceArea > 0.0 ? Vec3(e2.cross(n) / twiceArea) : Vec3::Zero();
   const Vec3 u2 = twiceArea > 0.0 ? Vec3(n.cross(e1) / twiceArea) : Vec3::Zero();
   for (uint32_t j = 0; j < m; ++j) {
     const Vec3 g = (s2[j] - s1[j]) * u1 + (s3[j] - s1[j]) * u2;
-    for (int k = 0; k < 3; ++k) frame[4 + 3 * j + k] = float(g[k]);
+    for (int k = 0; k < 3; ++k) frame[4 + 3 * j + k] = g[k];
   }
 }
 

@@ -59,7 +59,7 @@ TEST_CASE("Q_f(v) is the squared distance to the plane plus the attribute deviat
     double s[3][4];
     for (auto& corner : s)
       for (double& value : corner) value = random.next();
-    std::vector<float> frameData(faceFrameSize(m));
+    std::vector<double> frameData(faceFrameSize(m));
     FaceFrameView frame{frameData.data(), m};
     computeFaceFrame(p[0], p[1], p[2], s[0], s[1], s[2], m, frameData.data());
     std::vector<double> q(sparseQuadricSize(m), 0.0);
@@ -139,7 +139,7 @@ TEST_CASE("eliminating the attributes leaves the quadric minimized over s") {
   const uint32_t m = 2;
   const uint8_t inCost[m] = {1, 1};
   std::vector<double> q(sparseQuadricSize(m), 0.0);
-  std::vector<float> frameData(faceFrameSize(m));
+  std::vector<double> frameData(faceFrameSize(m));
   for (int face = 0; face < 5; ++face) {
     Vec3 p[3] = {random.vec(), random.vec(), random.vec()};
     double s[3][2];
@@ -179,7 +179,7 @@ TEST_CASE("on a planar face the GH98 attribute error tends to the new metric's a
     const double s0[1] = {alpha * raw[0]}, s1[1] = {alpha * raw[1]}, s2[1] = {alpha * raw[2]};
     std::vector<double> dense(denseQuadricSize(1), 0.0);
     addDenseFaceQuadric(dense.data(), 1, p[0], p[1], p[2], s0, s1, s2, Vec3::Zero());
-    std::vector<float> frameData(faceFrameSize(1));
+    std::vector<double> frameData(faceFrameSize(1));
     FaceFrameView frame{frameData.data(), 1};
     computeFaceFrame(p[0], p[1], p[2], s0, s1, s2, 1, frameData.data());
     std::vector<double> sparse(sparseQuadricSize(1), 0.0);
