@@ -8,3 +8,12 @@ target_link_libraries(core_tests PRIVATE lodkit_eigen)
 if(CMAKE_BUILD_TYPE STREQUAL "Release" AND NOT LODKIT_SANITIZE)
   target_compile_definitions(core_tests PRIVATE LODKIT_GOLDEN_BITS=1)
 endif()
+# The golden traces once more against the shipped library (lodkit_core, assertions off): the checked
+# build's code generation can differ from it in the last bits — it once did, when -O3 elided float
+# roundings in one of them — and the bits that matter are the product's.
+if(CMAKE_BUILD_TYPE STREQUAL "Release" AND NOT LODKIT_SANITIZE)
+  lodkit_add_test(core_golden_shipped SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/golden_trace_test.cpp LIBS lodkit_core)
+  target_include_directories(core_golden_shipped PRIVATE ${CMAKE_SOURCE_DIR}/core/src)
+  target_link_libraries(core_golden_shipped PRIVATE lodkit_eigen)
+  target_compile_definitions(core_golden_shipped PRIVATE LODKIT_GOLDEN_BITS=1)
+endif()

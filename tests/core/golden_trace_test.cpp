@@ -4,7 +4,9 @@
 // (LODKIT_BLESS=1 build/native/tests/core/core_tests -tc='golden*' prints the new rows) and says in its
 // commit message which rows changed and why. Along the way the whole structure is validated
 // (validation.h) every collapse on small meshes, every faces/400 collapses on larger ones. The bits are
-// the Release build's (tests/core/CMakeLists.txt): other builds (sanitizers) run the validation only.
+// the Release build's (tests/core/CMakeLists.txt): other builds (sanitizers) run the validation only. The
+// traces run twice there: against lodkit_core_checked (core_tests) and against the shipped lodkit_core
+// (core_golden_shipped), whose code generation must give the same bits.
 #include <doctest/doctest.h>
 
 #include <algorithm>
