@@ -7,34 +7,16 @@
 namespace lodkit::detail {
 namespace {
 
-// Twins by sorting half-edges on their unordered vertex pair: a pair seen once is a boundary; twice with
-// opposite directions, twins; anything else is non-manifold.
+// Twins from the edge partners: a partner running the other way is the twin, one running the same way
+// (a face wound against its neighbour) or a third face makes the edge non-manifold.
 void linkTwins(const WedgeMesh& mesh, Connectivity* conn) {
-  const uint32_t corners = uint32_t(mesh.cornerWedge.size());
-  std::vector<uint32_t> low(corners), high(corners), order(corners);
-  for (uint32_t c = 0; c < corners; ++c) {
-    const uint32_t a = mesh.cornerVertex(c), b = mesh.cornerVertex(nextCorner(c));
-    low[c] = std::min(a, b);
-    high[c] = std::max(a, b);
-    order[c] = c;
-  }
-  radixSort(order, 2, [&](uint32_t c, uint32_t k) { return k == 0 ? low[c] : high[c]; });
-  conn->opposite.assign(corners, kBoundary);
+  conn->opposite = edgePartners(mesh);
   conn->sameDirectionEdges = 0;
-  auto samePair = [&](uint32_t x, uint32_t y) { return low[x] == low[y] && high[x] == high[y]; };
-  for (size_t i = 0; i < order.size();) {
-    size_t j = i + 1;
-    while (j < order.size() && samePair(order[j], order[i])) ++j;
-    if (j - i == 2) {
-      const uint32_t c0 = order[i], c1 = order[i + 1];
-      const bool opposed = mesh.cornerVertex(c0) == mesh.cornerVertex(nextCorner(c1));
-      conn->opposite[c0] = opposed ? c1 : kNonManifold;
-      conn->opposite[c1] = opposed ? c0 : kNonManifold;
-      conn->sameDirectionEdges += !opposed;
-    } else if (j - i > 2) {
-      for (size_t k = i; k < j; ++k) conn->opposite[order[k]] = kNonManifold;
-    }
-    i = j;
+  for (uint32_t c = 0; c < conn->opposite.size(); ++c) {
+    const uint32_t partner = conn->opposite[c];
+    if (!isTwin(partner) || mesh.cornerVertex(c) != mesh.cornerVertex(partner)) continue;
+    conn->opposite[c] = kNonManifold;  // both halves run from the same vertex (each is met once)
+    conn->sameDirectionEdges += c < partner;
   }
 }
 
@@ -62,6 +44,32 @@ bool isSingleFan(const Connectivity& conn, uint32_t first, size_t ringSize) {
 }
 
 }  // namespace
+
+std::vector<uint32_t> edgePartners(const WedgeMesh& mesh) {
+  const uint32_t corners = uint32_t(mesh.cornerWedge.size());
+  std::vector<uint32_t> low(corners), high(corners), order(corners);
+  for (uint32_t c = 0; c < corners; ++c) {
+    const uint32_t a = mesh.cornerVertex(c), b = mesh.cornerVertex(nextCorner(c));
+    low[c] = std::min(a, b);
+    high[c] = std::max(a, b);
+    order[c] = c;
+  }
+  radixSort(order, 2, [&](uint32_t c, uint32_t k) { return k == 0 ? low[c] : high[c]; });
+  std::vector<uint32_t> partner(corners, kBoundary);
+  auto samePair = [&](uint32_t x, uint32_t y) { return low[x] == low[y] && high[x] == high[y]; };
+  for (size_t i = 0; i < order.size();) {
+    size_t j = i + 1;
+    while (j < order.size() && samePair(order[j], order[i])) ++j;
+    if (j - i == 2) {
+      partner[order[i]] = order[i + 1];
+      partner[order[i + 1]] = order[i];
+    } else if (j - i > 2) {
+      for (size_t k = i; k < j; ++k) partner[order[k]] = kNonManifold;
+    }
+    i = j;
+  }
+  return partner;
+}
 
 void buildConnectivity(const WedgeMesh& mesh, bool lockBorders, const uint8_t* frozen, Connectivity* conn,
                        uint32_t heavyRing) {

@@ -52,6 +52,11 @@ struct Connectivity {
   size_t sameDirectionEdges = 0;           // edges whose two faces run them the same way (orientation.h)
 };
 
+// Per corner, the other half-edge of its edge when exactly two faces share the edge (in either direction),
+// kBoundary when it is the only one, kNonManifold when three or more do. Radix-sorted on the unordered
+// vertex pair: O(corners), whatever the input.
+std::vector<uint32_t> edgePartners(const WedgeMesh& mesh);
+
 // Builds rings, twins and vertex flags (boundary, complex, locked from mesh.vertexLocked; with
 // lockBorders, boundary vertices are locked too; frozen from `frozen`, per vertex, when given; heavy
 // beyond kHeavyRing faces unless `heavyRing` says otherwise). O(F).
