@@ -113,7 +113,7 @@ void rankCandidate(SimplifyContext& ctx, uint32_t halfEdge) {
 }
 
 void dropVetoed(SimplifyContext& ctx, const Evaluation& candidate, Veto veto) {
-  countVeto(ctx, veto);
+  countVeto(&ctx.rejected, veto);
   ctx.heap.remove(candidate.halfEdge);
   // Permanent: no collapse lifts them (a heavy vertex's release ranks its edges itself).
   if (veto == Veto::NonManifold || veto == Veto::Locked || veto == Veto::Valence || veto == Veto::NonFinite)
@@ -171,13 +171,11 @@ void apply(SimplifyContext& ctx, const Evaluation& cand) {
     }
   }
   if (!options.memoryless) inheritVanishingQuadrics<Metric>(ctx, cand, representative);
-  if (cand.keptEndpoint == kNone) {
-    for (uint32_t g = 0; g < cand.groupCount; ++g) {
-      if (!cand.groupSurvives[g]) continue;
-      float* raw = mesh.wedgeAttributes.data() + size_t(representative[g]) * m;
-      const double* scaled = cand.groupAttributes.data() + size_t(g) * m;
-      for (uint32_t j = 0; j < m; ++j) raw[j] = float(scaled[j] / ctx.setup.rules.scale[j]);
-    }
+  for (uint32_t g = 0; g < cand.groupCount; ++g) {
+    if (!cand.groupSurvives[g] || !cand.groupPlaced[g]) continue;
+    float* raw = mesh.wedgeAttributes.data() + size_t(representative[g]) * m;
+    const double* scaled = cand.groupAttributes.data() + size_t(g) * m;
+    for (uint32_t j = 0; j < m; ++j) raw[j] = float(scaled[j] / ctx.setup.rules.scale[j]);
   }
 
   // 2. The two faces on the edge die; their outer neighbours become twins.
@@ -334,8 +332,8 @@ void applyCollapse(SimplifyContext& ctx, const Evaluation& candidate) {
   withMetric(ctx.setup, [&](auto metric) { apply<decltype(metric)>(ctx, candidate); });
 }
 
-void countVeto(SimplifyContext& ctx, Veto veto) {
-  RejectionCounts& r = ctx.rejected;
+void countVeto(RejectionCounts* counts, Veto veto) {
+  RejectionCounts& r = *counts;
   switch (veto) {
     case Veto::None:
       break;

@@ -54,6 +54,10 @@ struct AttributeRules {
   // up to the last one in the cost — attributes outside the cost enter a quadric only through B and e, to
   // be placed by projection, and kept endpoints place nothing (the drop-in's hidden vertex index).
   uint32_t quadricWidth = 0;
+  // Endpoints placement with every attribute in the cost: a wedge with no counterpart at the kept
+  // endpoint may take a kept wedge's attributes (placeAttributesAndCost) — the cost sees what that does.
+  // With an attribute outside the cost (the drop-in's hidden vertex index, a weight-0 group) it may not.
+  bool adoptKeptWedges = false;
   double weightScale = 1.0;     // SimplifyOptions::meshoptWeights: the factor applied to the weights
   std::vector<uint8_t> inCost;  // per float
   std::vector<float> lower, upper;
@@ -87,11 +91,14 @@ struct Evaluation {
   // Figure 5's unification: the distinct wedges around v1, then v2, and the unified wedge of each.
   std::vector<uint32_t> wedges;
   std::vector<uint8_t> wedgeAtV1;
+  std::vector<uint32_t> wedgeMaterial;  // per wedge, its faces' material (empty for a smooth pair)
   std::vector<uint32_t> wedgeGroup;
   uint32_t groupCount = 0;
   std::vector<uint8_t> groupSurvives;   // per unified wedge: keeps a face after the collapse
   std::vector<double> groupQuadrics;    // groupCount × quadricSize, in the local frame
   std::vector<double> groupAttributes;  // groupCount × m, scaled, as placed
+  std::vector<uint8_t> groupPlaced;     // per unified wedge: attributes solved here, not a kept wedge's
+  std::vector<uint32_t> groupAdopts;    // while placing: the kept wedge's group it joins, or kNone
 };
 
 enum class Veto : uint8_t {
@@ -124,6 +131,8 @@ struct Workspace {
   std::vector<uint32_t> neighbours;
   std::vector<uint32_t> changedNeighbours;  // memoryless, kept endpoint: the dropped one's neighbours
   std::vector<uint32_t> groupRepresentative;
+  std::vector<uint32_t> groupRenumber;  // mergeAdoptedGroups
+  std::vector<uint32_t> groupMaterial;  // placeAttributesAndCost, adopting kept wedges
   std::vector<uint32_t> edgesToRank;
   std::vector<uint32_t> released;  // heavy vertices a collapse made light again
   struct FanFace {
@@ -167,11 +176,13 @@ struct SimplifyContext {
     std::vector<double> positions;      // normalized
   } input;
   size_t refinedVertices = 0;
+  size_t splitVertices = 0;  // added by splitNonManifoldVertices
 
   size_t collapses = 0;
   size_t evaluations = 0;
   double lastError = 0.0, worstError = 0.0;
   RejectionCounts rejected;
+  RejectionCounts blocking;  // collapseUntilTarget, when vetoes stopped it (SimplifyResult::blocking)
 
   mutable Workspace work;
 
@@ -269,8 +280,8 @@ void dropVetoed(SimplifyContext& ctx, const Evaluation& candidate, Veto veto);
 // fallback when nothing else can collapse. Returns whether it ranked an edge.
 bool releaseHeavyVertices(SimplifyContext& ctx);
 
-// Adds one to the rejection counter of a veto.
-void countVeto(SimplifyContext& ctx, Veto veto);
+// Adds one to the counter of a veto in *counts.
+void countVeto(RejectionCounts* counts, Veto veto);
 
 // The canonical half-edge of corner c's edge, or kNone for a non-manifold edge.
 inline uint32_t canonicalHalfEdge(const Connectivity& conn, uint32_t c) {

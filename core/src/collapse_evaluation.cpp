@@ -56,6 +56,7 @@ void gatherWedges(const SimplifyContext& ctx, Evaluation& e) {
   const Connectivity& conn = ctx.conn;
   e.wedges.clear();
   e.wedgeAtV1.clear();
+  e.wedgeMaterial.clear();
   work.wedgeSurvives.clear();
   if (conn.vertexFlags[e.v1] & conn.vertexFlags[e.v2] & kVertexSmooth) {
     for (uint32_t vertex : {e.v1, e.v2}) {  // unifyWedges needs no local index for these
@@ -69,14 +70,15 @@ void gatherWedges(const SimplifyContext& ctx, Evaluation& e) {
   for (uint32_t vertex : {e.v1, e.v2}) {
     forEachCorner(conn, vertex, [&](uint32_t c) {
       const uint32_t w = ctx.mesh->cornerWedge[c];
+      const uint32_t f = faceOf(c);
       if (work.wedgeStamp[w] != work.stamp) {
         work.wedgeStamp[w] = work.stamp;
         work.wedgeLocal[w] = uint32_t(e.wedges.size());
         e.wedges.push_back(w);
         e.wedgeAtV1.push_back(vertex == e.v1);
+        e.wedgeMaterial.push_back(ctx.mesh->faceMaterial[f]);
         work.wedgeSurvives.push_back(0);
       }
-      const uint32_t f = faceOf(c);
       if (f != e.f1 && f != e.f2) work.wedgeSurvives[work.wedgeLocal[w]] = 1;
     });
   }
@@ -187,34 +189,43 @@ void constrainAttributes(const SimplifyContext& ctx, double* scaled) {
 }
 
 // Attributes of every surviving unified wedge at offset x, and the total cost there (`vanished`: the
-// reduced quadric of the wedges whose faces all die, null when there are none). With a kept
-// endpoint, a group takes the attributes of its member wedge at that endpoint; a group without one (a
-// wedge that would need a position no input vertex has) makes the choice infeasible (returns < 0).
+// reduced quadric of the wedges whose faces all die, null when there are none). With a kept endpoint, a
+// group takes the attributes of its member wedge at that endpoint. A group without one (a wedge of the
+// dropped endpoint whose faces all survive: a seam's far side, a flat-shaded face) is placed as without a
+// kept endpoint when positions are merely locked — a new attribute vector at a kept position — and under
+// Endpoints placement, where every output vertex must be an input vertex, it adopts the kept wedge whose
+// attributes cost it least (e.groupAdopts; mergeAdoptedGroups joins them), as meshoptimizer moves a
+// complex vertex's wedges onto the target's — when the cost sees every attribute (adoptKeptWedges).
+// Returns < 0 when the choice is infeasible: two wedges of the kept endpoint would merge, or a group can
+// adopt nothing.
 template <class Metric>
 double placeAttributesAndCost(const SimplifyContext& ctx, Evaluation& e, const Vec3& x, uint32_t kept,
                               const GeometricQuadric* vanished) {
   const Setup& setup = ctx.setup;
   const uint32_t m = setup.rules.m, size = Metric::size(setup);
   e.groupAttributes.resize(size_t(e.groupCount) * m);  // every surviving group's is written below
+  e.groupPlaced.assign(e.groupCount, 1);
+  e.groupAdopts.assign(e.groupCount, kNone);
+  const bool endpoints = kept != kNone && setup.options.placement == Placement::Endpoints;
   if (kept != kNone) {
-    std::vector<uint8_t>& hasKept = ctx.work.groupHasKept;
-    hasKept.assign(e.groupCount, 0);
     for (size_t i = 0; i < e.wedges.size(); ++i) {
       if ((kept == e.v1) != bool(e.wedgeAtV1[i])) continue;
       const uint32_t g = e.wedgeGroup[i];
-      if (hasKept[g]) return -1.0;  // two wedges of the kept vertex would merge
+      if (!e.groupPlaced[g]) return -1.0;  // two wedges of the kept vertex would merge
       scaledAttributes(ctx, e.wedges[i], setup.rules.quadricWidth, e.groupAttributes.data() + size_t(g) * m);
-      hasKept[g] = 1;
+      e.groupPlaced[g] = 0;
     }
-    for (uint32_t g = 0; g < e.groupCount; ++g)
-      if (e.groupSurvives[g] && !hasKept[g]) return -1.0;
   }
   double cost = vanished ? vanished->evaluate(x) : 0.0;
   for (uint32_t g = 0; g < e.groupCount; ++g) {
     if (!e.groupSurvives[g]) continue;
+    if (endpoints && e.groupPlaced[g]) {
+      if (!setup.rules.adoptKeptWedges) return -1.0;  // it would need a position no input vertex has
+      continue;
+    }
     const double* q = &e.groupQuadrics[size_t(g) * size];
     double* attributes = e.groupAttributes.data() + size_t(g) * m;
-    if (kept == kNone) {
+    if (e.groupPlaced[g]) {
       if (!Metric::solveAttributes(setup, q, x,
                                    attributes)) {  // no area behind this wedge: keep its first member's
         for (size_t i = 0; i < e.wedges.size(); ++i)
@@ -227,7 +238,68 @@ double placeAttributesAndCost(const SimplifyContext& ctx, Evaluation& e, const V
     }
     cost += Metric::evaluate(setup, q, x, attributes);
   }
+  if (!endpoints) return std::max(cost, 0.0);
+  // A wedge has its faces' one material (wedge_mesh.h), so a group adopts only a wedge of its own. (A
+  // smooth pair, whose wedges carry no material here, is one group: it never adopts.)
+  std::vector<uint32_t>& material = ctx.work.groupMaterial;
+  material.clear();
+  for (uint32_t g = 0; g < e.groupCount; ++g) {
+    if (!e.groupSurvives[g] || !e.groupPlaced[g]) continue;
+    if (material.empty()) {
+      material.resize(e.groupCount);
+      for (size_t i = 0; i < e.wedges.size(); ++i) material[e.wedgeGroup[i]] = e.wedgeMaterial[i];
+    }
+    const double* q = &e.groupQuadrics[size_t(g) * size];
+    double best = -1.0;
+    for (uint32_t h = 0; h < e.groupCount; ++h) {
+      if (e.groupPlaced[h] || material[h] != material[g]) continue;  // not a kept wedge of g's material
+      const double c = Metric::evaluate(setup, q, x, e.groupAttributes.data() + size_t(h) * m);
+      if (best < 0.0 || c < best) {
+        best = c;
+        e.groupAdopts[g] = h;
+      }
+    }
+    if (best < 0.0) return -1.0;
+    std::copy_n(e.groupAttributes.data() + size_t(e.groupAdopts[g]) * m, m,
+                e.groupAttributes.data() + size_t(g) * m);
+    e.groupPlaced[g] = 0;
+    cost += best;
+  }
   return std::max(cost, 0.0);
+}
+
+// Joins every group that adopted a kept wedge (placeAttributesAndCost) to that wedge's group: members,
+// quadric and all, so applyCollapse points its corners at the kept wedge. Groups keep their order.
+template <class Metric>
+void mergeAdoptedGroups(const SimplifyContext& ctx, Evaluation& e) {
+  const uint32_t size = Metric::size(ctx.setup), m = ctx.setup.rules.m;
+  bool any = false;
+  for (uint32_t g = 0; g < e.groupCount; ++g) any |= e.groupAdopts[g] != kNone;
+  if (!any) return;
+  std::vector<uint32_t>& renumber = ctx.work.groupRenumber;
+  renumber.assign(e.groupCount, kNone);
+  uint32_t groups = 0;
+  for (uint32_t g = 0; g < e.groupCount; ++g)
+    if (e.groupAdopts[g] == kNone) renumber[g] = groups++;
+  for (uint32_t g = 0; g < e.groupCount; ++g)
+    if (e.groupAdopts[g] != kNone) {
+      addCoefficients(&e.groupQuadrics[size_t(e.groupAdopts[g]) * size], &e.groupQuadrics[size_t(g) * size],
+                      size);
+      renumber[g] = renumber[e.groupAdopts[g]];
+    }
+  for (uint32_t& g : e.wedgeGroup) g = renumber[g];
+  for (uint32_t g = 0; g < e.groupCount; ++g) {
+    const uint32_t to = renumber[g];
+    if (e.groupAdopts[g] != kNone || to == g) continue;
+    std::copy_n(&e.groupQuadrics[size_t(g) * size], size, &e.groupQuadrics[size_t(to) * size]);
+    std::copy_n(e.groupAttributes.data() + size_t(g) * m, m, e.groupAttributes.data() + size_t(to) * m);
+    e.groupSurvives[to] = e.groupSurvives[g];
+    e.groupPlaced[to] = e.groupPlaced[g];
+  }
+  e.groupCount = groups;
+  e.groupSurvives.resize(groups);
+  e.groupPlaced.resize(groups);
+  e.groupAdopts.assign(groups, kNone);
 }
 
 template <class Metric>
@@ -370,6 +442,7 @@ Veto evaluate(const SimplifyContext& ctx, uint32_t halfEdge, Evaluation* e) {
     e->offset = e->keptEndpoint == e->v1 ? x1 : x2;
     // Re-run for the chosen endpoint so the evaluation holds its attributes.
     e->cost = placeAttributesAndCost<Metric>(ctx, *e, e->offset, e->keptEndpoint, vanishedOrNull);
+    mergeAdoptedGroups<Metric>(ctx, *e);
   } else {
     GeometricQuadric reduced = vanished;  // every wedge with its attributes free: the position's quadric
     for (uint32_t g = 0; g < e->groupCount; ++g)

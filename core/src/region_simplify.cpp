@@ -7,6 +7,7 @@
 #include <numeric>
 
 #include "lodkit/parallel.h"
+#include "manifold_split.h"
 #include "radix_sort.h"
 
 namespace lodkit::detail {
@@ -345,6 +346,8 @@ SimplifyResult simplifyInRegions(WedgeMesh* mesh, const SimplifyOptions& options
   Setup setup;
   result.status = makeSetup(*mesh, options, &setup);
   if (!result.status.ok()) return result;
+  // Regions never split a vertex (prepareSimplification): the whole mesh is split into fans here, once.
+  result.splitVertices = splitNonManifoldVertices(mesh, edgePartners(*mesh), nullptr);
   const size_t target = targetFaceCount(options, mesh->faceCount());
   result.targetFaces = target;
   SharedProgress progress;
@@ -382,6 +385,7 @@ SimplifyResult simplifyInRegions(WedgeMesh* mesh, const SimplifyOptions& options
     counts.maxError = ctx.worstError;
     counts.rejected = ctx.rejected;
     addCounts(counts, &result);
+    result.blocking = ctx.blocking;
     if (ctx.collapses > 0) result.finalError = ctx.lastError;
     finishSimplification(&ctx);
   }

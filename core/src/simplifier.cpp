@@ -1,7 +1,8 @@
 // simplify(): the pipeline of named stages sharing one SimplifyContext.
 //
 //   checkOptions → chooseNormalization → deriveAttributeRules → normalizePositions → buildConnectivity
-//   (→ orientConsistently, when two faces run an edge the same way)
+//   (→ orientConsistently, when two faces run an edge the same way; → splitNonManifoldVertices, when a
+//   vertex is complex)
 //   → fillWedgeQuadrics → rankAllCollapses → collapseUntilTarget → refineEndpoints (Endpoints placement) →
 //   compact (restoring scale)
 #include <algorithm>
@@ -12,6 +13,7 @@
 #include "dense_quadric.h"
 #include "orientation.h"
 #include "lodkit/simplify.h"
+#include "manifold_split.h"
 #include "region_simplify.h"
 #include "sparse_quadric.h"
 
@@ -75,6 +77,12 @@ void chooseNormalization(const WedgeMesh& mesh, Setup* setup) {
   setup->center = mesh.vertexCount() ? Vec3(0.5 * (lo + hi)) : Vec3::Zero();
   const double extent = mesh.vertexCount() ? (hi - lo).maxCoeff() : 0.0;
   setup->scale = extent > 0.0 ? extent : 1.0;
+}
+
+bool hasComplexVertex(const Connectivity& conn) {
+  for (uint8_t flags : conn.vertexFlags)
+    if (flags & kVertexComplex) return true;
+  return false;
 }
 
 void normalizePositions(SimplifyContext& ctx) {
@@ -156,6 +164,8 @@ void deriveAttributeRules(const WedgeMesh& mesh, Setup* setup) {
     }
   }
   setup->dense = setup->options.metric == Metric::GH98;
+  rules.adoptKeptWedges = setup->options.placement == Placement::Endpoints &&
+                          std::all_of(rules.inCost.begin(), rules.inCost.end(), [](uint8_t in) { return in; });
   rules.quadricWidth = rules.m;
   if (!setup->dense && setup->options.placement == Placement::Endpoints)
     while (rules.quadricWidth > 0 && !rules.inCost[rules.quadricWidth - 1]) --rules.quadricWidth;
@@ -191,6 +201,20 @@ void rankAllCollapses(SimplifyContext& ctx) {
       ctx.heap.set(c, candidate.cost);
     else
       dropVetoed(ctx, candidate, veto);
+  }
+}
+
+// When vetoes alone stopped a run: what vetoes each remaining edge, into ctx.blocking — one evaluation per
+// live edge, paid only by a run that misses its target.
+void countBlockingVetoes(SimplifyContext& ctx) {
+  Evaluation& candidate = ctx.work.ranking;
+  for (uint32_t c = 0; c < ctx.conn.opposite.size(); ++c) {
+    if (!ctx.conn.faceAlive[faceOf(c)]) continue;
+    const uint32_t h = canonicalHalfEdge(ctx.conn, c);
+    if (h != c && h != kNone) continue;
+    Veto veto = evaluateCandidate(ctx, c, &candidate);
+    if (veto == Veto::None) veto = checkVetoes(ctx, candidate);
+    countVeto(&ctx.blocking, veto);
   }
 }
 
@@ -240,7 +264,12 @@ StopReason collapseUntilTarget(SimplifyContext& ctx, size_t target, double maxCo
     }
   }
   if (ctx.liveFaces <= target) return StopReason::TargetReached;
-  return overErrorBound ? StopReason::ErrorBound : StopReason::NoValidCollapse;
+  if (overErrorBound) return StopReason::ErrorBound;
+  countBlockingVetoes(ctx);
+  const RejectionCounts& b = ctx.blocking;
+  return b.total() > 0 && b.linkCondition + b.tetrahedron + b.componentRemoval == b.total()
+             ? StopReason::TopologyLimit
+             : StopReason::NoValidCollapse;
 }
 
 namespace {
@@ -311,6 +340,15 @@ Status prepareSimplification(WedgeMesh* mesh, const SimplifyOptions& options, Si
   // Faces wound against their neighbours are turned (orientation.h) and the connectivity built again.
   if (ctx->conn.sameDirectionEdges > 0 && orientConsistently(mesh) > 0)
     buildConnectivity(*mesh, options.lockBorders, frozen, &ctx->conn);
+  // Non-manifold vertices are split into fans (manifold_split.h); a region's pass never splits (the
+  // region path split the whole mesh first, and new vertices would not map back to it).
+  if (!frozen && hasComplexVertex(ctx->conn)) {
+    ctx->splitVertices = splitNonManifoldVertices(mesh, edgePartners(*mesh), nullptr);
+    if (ctx->splitVertices > 0) {
+      normalizePositions(*ctx);
+      buildConnectivity(*mesh, options.lockBorders, nullptr, &ctx->conn);
+    }
+  }
   allocateWorkspace(*ctx);
   fillWedgeQuadrics(*ctx);
   if (options.preserveVolume && options.placement == Placement::Optimal) {
@@ -356,7 +394,9 @@ SimplifyResult runSimplification(WedgeMesh* mesh, const SimplifyOptions& options
   result.maxError = ctx->worstError;
   result.scale = ctx->setup.scale;
   result.rejected = ctx->rejected;
+  result.blocking = ctx->blocking;
   result.refinedVertices = ctx->refinedVertices;
+  result.splitVertices = ctx->splitVertices;
   result.attributeWeightScale = ctx->setup.rules.weightScale;
   if (result.stopReason == StopReason::Cancelled)
     result.status = Status::failure(StatusCode::Cancelled, "cancelled by the progress callback");

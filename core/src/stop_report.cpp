@@ -29,6 +29,7 @@ const char* stopReasonName(StopReason reason) {
     case StopReason::ErrorBound: return "errorBound";
     case StopReason::NoValidCollapse: return "noValidCollapse";
     case StopReason::Cancelled: return "cancelled";
+    case StopReason::TopologyLimit: return "topologyLimit";
   }
   return "unknown";
 }
@@ -59,8 +60,10 @@ std::string describeStop(const SimplifyResult& result) {
     case StopReason::Cancelled: text += "cancelled"; break;
     case StopReason::TargetReached:  // a region pass gave up early; the last pass's vetoes tell why
     case StopReason::NoValidCollapse: text += "every remaining collapse was vetoed"; break;
+    case StopReason::TopologyLimit: text += "every remaining collapse would change the surface's topology"; break;
   }
-  const std::array<NamedCount, kVetoKinds> counts = namedRejections(result.rejected);
+  const RejectionCounts& vetoes = result.blocking.total() > 0 ? result.blocking : result.rejected;
+  const std::array<NamedCount, kVetoKinds> counts = namedRejections(vetoes);
   std::string list;
   for (size_t k = 0; k < kVetoKinds; ++k) {
     if (counts[k].count == 0) continue;

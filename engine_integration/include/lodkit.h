@@ -252,7 +252,9 @@ LODKIT_API uint32_t lodkit_chain_level_count(const lodkit_chain* chain);
 typedef enum lodkit_stop_reason {
   LODKIT_STOP_TARGET_REACHED = 0,     /* the triangle target was met (level 0, too) */
   LODKIT_STOP_ERROR_BOUND = 1,        /* every remaining collapse would exceed the level's error bound */
-  LODKIT_STOP_NO_VALID_COLLAPSE = 2   /* every remaining collapse was vetoed (topology, locks, seams) */
+  LODKIT_STOP_NO_VALID_COLLAPSE = 2,  /* every remaining collapse was vetoed (fold-overs, locks, seams) */
+  LODKIT_STOP_TOPOLOGY_LIMIT = 3      /* every remaining collapse would change the topology: each part is
+                                         as small as edge collapses get it (a closed box: 4 triangles) */
 } lodkit_stop_reason;
 
 /* Collapses the simplifier refused while making a level, by reason (a candidate counts each time it

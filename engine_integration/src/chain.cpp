@@ -410,6 +410,7 @@ lodkit_result lodkit_chain_level_info(const lodkit_chain* chain, uint32_t level,
   using lodkit::StopReason;
   filled.stop_reason = stored->stopReason == StopReason::ErrorBound        ? LODKIT_STOP_ERROR_BOUND
                        : stored->stopReason == StopReason::NoValidCollapse ? LODKIT_STOP_NO_VALID_COLLAPSE
+                       : stored->stopReason == StopReason::TopologyLimit   ? LODKIT_STOP_TOPOLOGY_LIMIT
                                                                            : LODKIT_STOP_TARGET_REACHED;
   const lodkit::RejectionCounts& r = stored->rejected;
   filled.rejected = {r.linkCondition, r.foldOver, r.degenerateFace, r.tetrahedron, r.componentRemoval,

@@ -642,7 +642,7 @@ static void testStopReason(void) {
   CHECK(info.target_triangle_count == 0 && info.stop_reason == LODKIT_STOP_TARGET_REACHED);
   CHECK(lodkit_chain_level_info(chain, 1, &info) == LODKIT_OK);
   CHECK(info.triangle_count == 4 && info.target_triangle_count == 1);
-  CHECK(info.stop_reason == LODKIT_STOP_NO_VALID_COLLAPSE);
+  CHECK(info.stop_reason == LODKIT_STOP_TOPOLOGY_LIMIT);
   /* each of the six edges reached the front once and was refused: it would leave duplicate triangles */
   CHECK(info.rejected.tetrahedron == 6);
   vetoes = info.rejected.link_condition + info.rejected.fold_over + info.rejected.degenerate_face +

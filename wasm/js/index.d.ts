@@ -91,7 +91,7 @@ export interface SimplifyReport {
   rejected: Rejections;
 }
 
-export type StopReason = 'targetReached' | 'errorBound' | 'noValidCollapse' | 'cancelled';
+export type StopReason = 'targetReached' | 'errorBound' | 'noValidCollapse' | 'topologyLimit' | 'cancelled';
 /** Collapses refused, by veto (a candidate counts each time it reached the front and was refused). */
 export type Rejections = Record<'linkCondition' | 'foldOver' | 'degenerateFace' | 'tetrahedron' | 'componentRemoval' | 'locked' | 'nonManifold' | 'seam' | 'highValence' | 'nonFinite', number>;
 

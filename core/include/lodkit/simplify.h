@@ -117,8 +117,10 @@ struct RejectionCounts {
 enum class StopReason : uint8_t {
   TargetReached,    // the face target was met
   ErrorBound,       // every remaining collapse would exceed maxError
-  NoValidCollapse,  // every remaining collapse was vetoed (topology, locks, non-manifold input)
+  NoValidCollapse,  // every remaining collapse was vetoed (fold-overs, locks, seams, ...)
   Cancelled,        // the progress callback asked to stop
+  TopologyLimit,    // every remaining collapse would change the surface's topology (link condition,
+                    // tetrahedron, a component's last faces): each part is as small as edge collapses get it
 };
 
 struct SimplifyResult {
@@ -134,10 +136,14 @@ struct SimplifyResult {
   double scale = 1.0;       // the mesh's largest bounding-box extent: relative × scale = absolute
   size_t refinedVertices = 0;  // Endpoints placement: vertices refineEndpoints moved
   double attributeWeightScale = 1.0;  // the factor meshoptWeights applied to attributeWeights, else 1
-  RejectionCounts rejected;
+  size_t splitVertices = 0;  // vertices added splitting non-manifold vertices into fans (locked, welded)
+  RejectionCounts rejected;  // every veto met on the way (an edge vetoed again later counts again)
+  // When the run stopped with vetoes alone left (NoValidCollapse, TopologyLimit): what vetoes each
+  // remaining edge, one count per edge.
+  RejectionCounts blocking;
 };
 
-// The names reports use: "targetReached", "errorBound", "noValidCollapse", "cancelled".
+// The names reports use: "targetReached", "errorBound", "noValidCollapse", "cancelled", "topologyLimit".
 const char* stopReasonName(StopReason reason);
 
 // One veto's count under its report name ("linkCondition", "foldOver", …: RejectionCounts' field names).
