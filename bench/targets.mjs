@@ -7,7 +7,8 @@
 // The assets: the generated cases of tests/support/target_cases.mjs (a flat-shaded sphere, a voxel hill
 // of unit cubes, a UV-atlased sphere, a checkerboard of bow-tie vertices) and the repository's test
 // assets (tests/data). A level "misses" when it ends more than 5 % above its target (missedTarget in
-// lodkit/simplify.h); its stop note says why.
+// lodkit/simplify.h); "why" is its stop reason (over every mesh of the asset: the first that is not
+// targetReached), and the CLI's warnings on stderr name each mesh and its vetoes.
 import { execFileSync } from 'node:child_process';
 import { existsSync, mkdtempSync, rmSync } from 'node:fs';
 import { tmpdir } from 'node:os';
@@ -50,7 +51,7 @@ try {
   }
   for (const file of sharedAssets)
     if (existsSync(join(data, file))) assets.push([file.split('/').pop(), join(data, file)]);
-  console.log('| asset | layout | faces | targets (level 1–4) | reached | missed | stop notes |');
+  console.log('| asset | layout | faces | targets (level 1–4) | reached | missed | why |');
   console.log('|---|---|---|---|---|---|---|');
   let misses = 0;
   for (const [name, path] of assets) {
@@ -60,7 +61,7 @@ try {
       const missed = levels.filter((level) => level.triangles > 1.05 * level.targetTriangles);
       misses += missed.length;
       const faces = Math.round(levels[0].targetTriangles / levels[0].targetRatio);
-      const notes = [...new Set(missed.map((level) => level.stopNote.replace(/^stopped at [^:]*: /, '')))];
+      const notes = missed.map((level) => `level ${level.level}: ${level.stopReason}`);
       console.log(`| ${name} | ${layout} | ${faces} | ${levels.map((l) => l.targetTriangles).join(' / ')} | ` +
         `${levels.map((l) => l.triangles).join(' / ')} | ${missed.length} | ${notes.join('; ')} |`);
     }

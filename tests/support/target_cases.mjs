@@ -36,6 +36,7 @@ function unitCross(a, b) {
 }
 
 function spherePoint(i, j, segments, rings) {
+  if (j === 0 || j === rings) return [0, 0, j === 0 ? 1 : -1];  // one pole vertex (sin π is not 0)
   const theta = (Math.PI * j) / rings, phi = (2 * Math.PI * (i % segments)) / segments;
   return [Math.sin(theta) * Math.cos(phi), Math.sin(theta) * Math.sin(phi), Math.cos(theta)].map(Math.fround);
 }
