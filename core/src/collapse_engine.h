@@ -56,7 +56,8 @@ struct AttributeRules {
   uint32_t quadricWidth = 0;
   // Endpoints placement with every attribute in the cost: a wedge with no counterpart at the kept
   // endpoint may take a kept wedge's attributes (placeAttributesAndCost) — the cost sees what that does.
-  // With an attribute outside the cost (the drop-in's hidden vertex index, a weight-0 group) it may not.
+  // With an attribute outside the cost (the drop-in's hidden vertex index, a weight-0 group) it may not,
+  // unless SimplifyOptions::permissive.
   bool adoptKeptWedges = false;
   double weightScale = 1.0;     // SimplifyOptions::meshoptWeights: the factor applied to the weights
   std::vector<uint8_t> inCost;  // per float

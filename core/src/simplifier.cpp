@@ -165,7 +165,8 @@ void deriveAttributeRules(const WedgeMesh& mesh, Setup* setup) {
   }
   setup->dense = setup->options.metric == Metric::GH98;
   rules.adoptKeptWedges = setup->options.placement == Placement::Endpoints &&
-                          std::all_of(rules.inCost.begin(), rules.inCost.end(), [](uint8_t in) { return in; });
+                          (setup->options.permissive ||
+                           std::all_of(rules.inCost.begin(), rules.inCost.end(), [](uint8_t in) { return in; }));
   rules.quadricWidth = rules.m;
   if (!setup->dense && setup->options.placement == Placement::Endpoints)
     while (rules.quadricWidth > 0 && !rules.inCost[rules.quadricWidth - 1]) --rules.quadricWidth;

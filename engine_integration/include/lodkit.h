@@ -387,7 +387,9 @@ enum {
   lodkit_SimplifyErrorAbsolute = 1 << 2,   /* target_error and result_error in input units */
   lodkit_SimplifyPrune = 1 << 3,           /* disconnected parts may disappear */
   lodkit_SimplifyRegularize = 1 << 4,      /* accepted, no effect */
-  lodkit_SimplifyPermissive = 1 << 5,      /* accepted, no effect: seams are always kept */
+  lodkit_SimplifyPermissive = 1 << 5,      /* a vertex may collapse across its attribute seams onto
+                                              another's wedges (faceted, voxel meshes); without it only
+                                              where every attribute is in the cost — here, never */
   lodkit_SimplifyRegularizeLight = 1 << 6, /* accepted, no effect */
   lodkit_SimplifyPreserveFolds = 1 << 7,   /* accepted, no effect */
   lodkit_SimplifyErrorClamped = 1 << 8     /* accepted, no effect */

@@ -252,6 +252,7 @@ size_t simplifyDropIn(const DropInCall& call) {
   options.maxError = coreExtent > 0.0 ? targetAbsolute / coreExtent : 0.0;
   options.lockBorders = (call.options & kLockBorder) != 0;
   options.allowComponentRemoval = (call.options & kPrune) != 0;
+  options.permissive = (call.options & lodkit_SimplifyPermissive) != 0;
   SimplifyResult result = simplify(&mesh, options);
   if (!result.status.ok()) return failDropIn(call.resultError, "%s", result.status.message.c_str());
 

@@ -15,6 +15,8 @@ import { tmpdir } from 'node:os';
 import { join, dirname, resolve } from 'node:path';
 import { fileURLToPath } from 'node:url';
 import { MeshoptSimplifier } from 'meshoptimizer';
+import { NodeIO } from '@gltf-transform/core';
+import { targetCases } from '../support/target_cases.mjs';
 
 const root = resolve(dirname(fileURLToPath(import.meta.url)), '../..');
 const tool = join(process.env.LODKIT_NATIVE_BUILD ?? join(root, 'build/native'), 'tests/capi/capi_drop_in_tool');
@@ -95,6 +97,50 @@ for (const name of ['cow.off', 'fandisk.off', 'bunny00.off', 'armadillo.off', 'm
           assert.ok(call.indices < indices.length, `${name}: nothing simplified at target_error ${targetError}`);
         }
       });
+    } finally {
+      rmSync(dir, { recursive: true, force: true });
+    }
+  });
+}
+
+// The generated hard cases (tests/support/target_cases.mjs) at 1/10, normals at weight 1. Without flags a
+// faceted or voxel mesh (every vertex a corner of seams) does not simplify, as with meshoptimizer; with
+// meshopt_SimplifyPermissive it reaches the target with every index valid. The smooth ones reach it either
+// way. Both sides' rms are printed (not asserted: on these spheres the drop-in's normals come out 4–10 %
+// better than meshoptimizer's with the same flag and its distance 30–40 % worse — issue 14's notes).
+const kPermissive = 1 << 5;
+for (const [name, make] of Object.entries(targetCases)) {
+  test(`drop-in at 1/10 on the generated ${name}`, async (t) => {
+    if (!existsSync(tool)) return t.skip(`${tool} is absent (build the C++ tests first)`);
+    await MeshoptSimplifier.ready;
+    const dir = mkdtempSync(join(tmpdir(), 'lodkit-dropin-'));
+    try {
+      const file = join(dir, `${name}.glb`);
+      await new NodeIO().write(file, make());
+      runTool('export', file, dir);
+      const positions = readArray(join(dir, 'positions.f32'), Float32Array);
+      const normals = readArray(join(dir, 'normals.f32'), Float32Array);
+      const indices = readArray(join(dir, 'indices.u32'), Uint32Array);
+      const target = Math.floor((indices.length / 3) * 0.1) * 3;
+      const faceted = name === 'flatSphere' || name === 'voxelHill';
+      const plain = JSON.parse(runTool('simplify', file, String(target), String(targetError), '1', join(dir, 'o.u32')));
+      const [theirs] = MeshoptSimplifier.simplifyWithAttributes(indices, positions, 3, normals, 3, [1, 1, 1], null,
+        target, targetError, ['Permissive']);
+      const call = JSON.parse(runTool('simplify', file, String(target), String(targetError), '1', join(dir, 'o.u32'),
+        String(kPermissive)));
+      t.diagnostic(`${name}: target ${target / 3}; lodkit ${plain.indices / 3} without flags, ${call.indices / 3} ` +
+        `Permissive; meshopt Permissive ${theirs.length / 3}`);
+      if (faceted) assert.equal(plain.indices, indices.length);
+      else assert.ok(plain.indices <= 1.05 * target);
+      assert.ok(call.indices <= 1.05 * target, `${call.indices / 3} triangles for ${target / 3}`);
+      const ours = JSON.parse(runTool('measure', file, join(dir, 'o.u32'), '100000'));
+      assert.ok(ours.valid);
+      if (theirs.length <= 1.05 * target) {
+        writeFileSync(join(dir, 'meshopt.u32'), Buffer.from(theirs.buffer, theirs.byteOffset, theirs.byteLength));
+        const reference = JSON.parse(runTool('measure', file, join(dir, 'meshopt.u32'), '100000'));
+        t.diagnostic(`${name}: distance rms ${ours.rmsDistance.toExponential(3)} vs meshopt ` +
+          `${reference.rmsDistance.toExponential(3)}, normal rms ${ours.normalRms.toFixed(4)} vs ${reference.normalRms.toFixed(4)}`);
+      }
     } finally {
       rmSync(dir, { recursive: true, force: true });
     }

@@ -2,9 +2,10 @@
 // lodkit_simplifyWithAttributes with npm meshoptimizer 1.x's simplifyWithAttributes (Debian's 0.18 has
 // none). Node cannot call liblodkit directly, so it runs this program:
 //   capi_drop_in_tool export <mesh> <dir>     writes dir/positions.f32, normals.f32, indices.u32
-//   capi_drop_in_tool simplify <mesh> <target index count> <target error> <normal weight> <out.u32>
-//                                             runs lodkit_simplifyWithAttributes with the normals, writes
-//                                             the indices, prints {"indices": n, "resultError": e}
+//   capi_drop_in_tool simplify <mesh> <target index count> <target error> <normal weight> <out.u32> [options]
+//                                             runs lodkit_simplifyWithAttributes with the normals (and the
+//                                             option bits, default 0), writes the indices, prints
+//                                             {"indices": n, "resultError": e}
 //   capi_drop_in_tool measure <mesh> <indices.u32> [samples]
 //                                             prints the deviation of that index buffer over the mesh's
 //                                             vertices from the mesh, as JSON
@@ -58,7 +59,8 @@ int main(int argc, char** argv) {
               writeArray(dir + "/indices.u32", mesh.indices);
     return ok ? 0 : fail("cannot write into " + dir);
   }
-  if (command == "simplify" && argc == 7) {
+  if (command == "simplify" && (argc == 7 || argc == 8)) {
+    const unsigned options = argc == 8 ? unsigned(std::strtoul(argv[7], nullptr, 10)) : 0u;
     size_t target = std::strtoul(argv[3], nullptr, 10);
     float targetError = std::strtof(argv[4], nullptr);
     float weight = std::strtof(argv[5], nullptr);
@@ -68,7 +70,7 @@ int main(int argc, char** argv) {
     size_t count =
         lodkit_simplifyWithAttributes(destination.data(), mesh.indices.data(), mesh.indices.size(),
                                       mesh.positions.data(), mesh.vertexCount(), 12, mesh.normals.data(), 12,
-                                      weights, 3, nullptr, target, targetError, 0, &resultError);
+                                      weights, 3, nullptr, target, targetError, options, &resultError);
     if (count == 0 && std::strlen(lodkit_simplify_last_error()) > 0)
       return fail(lodkit_simplify_last_error());
     destination.resize(count);

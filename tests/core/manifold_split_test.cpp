@@ -175,4 +175,10 @@ TEST_CASE("Endpoints placement collapses a flat-shaded mesh onto input vertices,
   CHECK(result.finalFaces == faces);
   CHECK(result.stopReason == StopReason::NoValidCollapse);
   CHECK(result.blocking.seam > 0);
+  // Permissive (meshopt_SimplifyPermissive) allows it anyway: the unseen normals change unmeasured.
+  options.permissive = true;
+  result = simplify(&unweighted, options);
+  REQUIRE(result.status.ok());
+  CHECK(result.finalFaces <= size_t(1.05 * double(result.targetFaces)));
+  CHECK(everyCornerIsAnInputVertex(input, unweighted));
 }

@@ -61,6 +61,9 @@ export interface SimplifyOptions {
   maxNormalRotationDeg?: number;
   /** Allow collapses that delete the last faces around a vertex. Default false. */
   allowComponentRemoval?: boolean;
+  /** Endpoints placement: let a vertex collapse across its attribute seams onto another's wedges even when
+   *  an attribute is outside the cost (meshoptimizer's 'Permissive'). Default false. */
+  permissive?: boolean;
   /** Corners of different input vertices never share a wedge (kept apart even when equal). Default false. */
   keepInputVertices?: boolean;
   /** Called now and then with the fraction done; return false to stop (the call then throws Cancelled). */
@@ -235,8 +238,9 @@ export type SimplifierFlags =
 
 /**
  * Shaped like meshoptimizer's MeshoptSimplifier: output indices refer to the input vertices, strides in
- * floats, errors relative to the mesh extent unless 'ErrorAbsolute'. 'LockBorder', 'Prune' and
- * 'ErrorAbsolute' have meshoptimizer's meaning; the other flags are accepted and have no effect.
+ * floats, errors relative to the mesh extent unless 'ErrorAbsolute'. 'LockBorder', 'Prune',
+ * 'ErrorAbsolute' and 'Permissive' have meshoptimizer's meaning; the other flags are accepted and have no
+ * effect.
  * attribute_weights are in meshoptimizer's units (SimplifyOptions.meshoptWeights).
  */
 export const LodkitSimplifier: {

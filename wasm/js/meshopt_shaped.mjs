@@ -11,9 +11,9 @@
 //   attribute_weights[i] weighs float i of each vertex's attributes as one 'generic' group of width 1,
 //   with meshoptimizer's meaning (meshoptWeights: its attribute quadric grows with the area merged into
 //   a vertex, Hoppe's α does not; the core scales the weights to the same balance).
-//   Flags: 'LockBorder' → lockBorder; 'Prune' → allowComponentRemoval; 'ErrorAbsolute' as above;
-//   'Sparse', 'Regularize', 'RegularizeLight', 'Permissive', 'PreserveFolds' and 'ErrorClamped' are
-//   accepted and have no effect (they tune meshoptimizer's own algorithm).
+//   Flags: 'LockBorder' → lockBorder; 'Prune' → allowComponentRemoval; 'Permissive' → permissive;
+//   'ErrorAbsolute' as above; 'Sparse', 'Regularize', 'RegularizeLight', 'PreserveFolds' and
+//   'ErrorClamped' are accepted and have no effect (they tune meshoptimizer's own algorithm).
 
 import { LodkitError } from './instance.mjs';
 
@@ -107,6 +107,7 @@ export function makeLodkitSimplifier({ ready, simplify }) {
         keepInputVertices: true,
         lockBorder: flagSet.has('LockBorder'),
         allowComponentRemoval: flagSet.has('Prune'),
+        permissive: flagSet.has('Permissive'),
         attributeLayout: Array.from({ length: attributeCount }, () => ({ kind: 'generic', width: 1 })),
         weights: attributeCount > 0 ? Array.from(weights) : undefined,
         meshoptWeights: true,

@@ -73,6 +73,11 @@ struct SimplifyOptions {
   // E_dist, with attributes) and the merged faces' quadric. Lowers the section-7 rms by up to ~20 % at
   // 1/50 (bench/README); costs up to about half again the time.
   bool refineEndpoints = true;
+  // Endpoints placement: a wedge with no counterpart at the kept endpoint (a seam's far side, a faceted
+  // face) may take a kept wedge's attributes even when some attribute is outside the cost — one the cost
+  // cannot see then changes unmeasured (meshoptimizer's meshopt_SimplifyPermissive). Without it that is
+  // allowed only when every attribute is in the cost.
+  bool permissive = false;
   double maxNormalRotationDeg = 60.0; // veto a collapse that turns a surviving face's normal by more
   bool allowComponentRemoval = false; // allow collapses that delete the last faces around a vertex
 
