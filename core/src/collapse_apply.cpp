@@ -172,7 +172,7 @@ void apply(SimplifyContext& ctx, const Evaluation& cand) {
   }
   if (!options.memoryless) inheritVanishingQuadrics<Metric>(ctx, cand, representative);
   for (uint32_t g = 0; g < cand.groupCount; ++g) {
-    if (!cand.groupSurvives[g] || !cand.groupPlaced[g]) continue;
+    if (!cand.groupSurvives[g] || (cand.keptEndpoint != kNone && !cand.groupPlaced[g])) continue;
     float* raw = mesh.wedgeAttributes.data() + size_t(representative[g]) * m;
     const double* scaled = cand.groupAttributes.data() + size_t(g) * m;
     for (uint32_t j = 0; j < m; ++j) raw[j] = float(scaled[j] / ctx.setup.rules.scale[j]);

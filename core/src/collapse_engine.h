@@ -92,14 +92,16 @@ struct Evaluation {
   // Figure 5's unification: the distinct wedges around v1, then v2, and the unified wedge of each.
   std::vector<uint32_t> wedges;
   std::vector<uint8_t> wedgeAtV1;
-  std::vector<uint32_t> wedgeMaterial;  // per wedge, its faces' material (empty for a smooth pair)
+  std::vector<uint32_t> wedgeMaterial;  // per wedge, its faces' material, when adoptKeptWedges (not for a smooth pair)
   std::vector<uint32_t> wedgeGroup;
   uint32_t groupCount = 0;
   std::vector<uint8_t> groupSurvives;   // per unified wedge: keeps a face after the collapse
   std::vector<double> groupQuadrics;    // groupCount × quadricSize, in the local frame
   std::vector<double> groupAttributes;  // groupCount × m, scaled, as placed
-  std::vector<uint8_t> groupPlaced;     // per unified wedge: attributes solved here, not a kept wedge's
-  std::vector<uint32_t> groupAdopts;    // while placing: the kept wedge's group it joins, or kNone
+  // With a kept endpoint (keptEndpoint != kNone), per unified wedge: its attributes were solved here, not
+  // taken from a kept wedge. Without one every group's are.
+  std::vector<uint8_t> groupPlaced;
+  std::vector<uint32_t> groupAdopts;  // Endpoints, while placing: the kept wedge's group it joins, or kNone
 };
 
 enum class Veto : uint8_t {

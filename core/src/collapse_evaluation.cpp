@@ -76,7 +76,7 @@ void gatherWedges(const SimplifyContext& ctx, Evaluation& e) {
         work.wedgeLocal[w] = uint32_t(e.wedges.size());
         e.wedges.push_back(w);
         e.wedgeAtV1.push_back(vertex == e.v1);
-        e.wedgeMaterial.push_back(ctx.mesh->faceMaterial[f]);
+        if (ctx.setup.rules.adoptKeptWedges) e.wedgeMaterial.push_back(ctx.mesh->faceMaterial[f]);
         work.wedgeSurvives.push_back(0);
       }
       if (f != e.f1 && f != e.f2) work.wedgeSurvives[work.wedgeLocal[w]] = 1;
@@ -204,10 +204,10 @@ double placeAttributesAndCost(const SimplifyContext& ctx, Evaluation& e, const V
   const Setup& setup = ctx.setup;
   const uint32_t m = setup.rules.m, size = Metric::size(setup);
   e.groupAttributes.resize(size_t(e.groupCount) * m);  // every surviving group's is written below
-  e.groupPlaced.assign(e.groupCount, 1);
-  e.groupAdopts.assign(e.groupCount, kNone);
   const bool endpoints = kept != kNone && setup.options.placement == Placement::Endpoints;
+  if (endpoints) e.groupAdopts.assign(e.groupCount, kNone);
   if (kept != kNone) {
+    e.groupPlaced.assign(e.groupCount, 1);
     for (size_t i = 0; i < e.wedges.size(); ++i) {
       if ((kept == e.v1) != bool(e.wedgeAtV1[i])) continue;
       const uint32_t g = e.wedgeGroup[i];
@@ -219,13 +219,14 @@ double placeAttributesAndCost(const SimplifyContext& ctx, Evaluation& e, const V
   double cost = vanished ? vanished->evaluate(x) : 0.0;
   for (uint32_t g = 0; g < e.groupCount; ++g) {
     if (!e.groupSurvives[g]) continue;
-    if (endpoints && e.groupPlaced[g]) {
+    const bool placed = kept == kNone || e.groupPlaced[g];
+    if (endpoints && placed) {
       if (!setup.rules.adoptKeptWedges) return -1.0;  // it would need a position no input vertex has
       continue;
     }
     const double* q = &e.groupQuadrics[size_t(g) * size];
     double* attributes = e.groupAttributes.data() + size_t(g) * m;
-    if (e.groupPlaced[g]) {
+    if (placed) {
       if (!Metric::solveAttributes(setup, q, x,
                                    attributes)) {  // no area behind this wedge: keep its first member's
         for (size_t i = 0; i < e.wedges.size(); ++i)
@@ -442,7 +443,7 @@ Veto evaluate(const SimplifyContext& ctx, uint32_t halfEdge, Evaluation* e) {
     e->offset = e->keptEndpoint == e->v1 ? x1 : x2;
     // Re-run for the chosen endpoint so the evaluation holds its attributes.
     e->cost = placeAttributesAndCost<Metric>(ctx, *e, e->offset, e->keptEndpoint, vanishedOrNull);
-    mergeAdoptedGroups<Metric>(ctx, *e);
+    if (endpoints) mergeAdoptedGroups<Metric>(ctx, *e);
   } else {
     GeometricQuadric reduced = vanished;  // every wedge with its attributes free: the position's quadric
     for (uint32_t g = 0; g < e->groupCount; ++g)
