@@ -1,5 +1,8 @@
 #include "lodkit/attributes.h"
 
+#include <algorithm>
+#include <cmath>
+
 namespace lodkit {
 
 uint32_t AttributeSchema::totalWidth() const {
@@ -12,6 +15,25 @@ uint32_t AttributeSchema::offsetOf(size_t group) const {
   uint32_t offset = 0;
   for (size_t i = 0; i < group && i < groups.size(); ++i) offset += groups[i].width;
   return offset;
+}
+
+void constrainAttributeValues(const std::vector<AttributeGroup>& groups, double* values) {
+  for (const AttributeGroup& group : groups) {
+    for (uint32_t k = 0; k < group.width; ++k)
+      values[k] = std::clamp(values[k], double(group.lowerBound), double(group.upperBound));
+    if ((group.kind == AttributeKind::Normal || group.kind == AttributeKind::Tangent) && group.width >= 3) {
+      const double length = std::sqrt(values[0] * values[0] + values[1] * values[1] + values[2] * values[2]);
+      if (length > 0.0)
+        for (int k = 0; k < 3; ++k) values[k] /= length;
+      if (group.kind == AttributeKind::Tangent && group.width == 4) values[3] = values[3] < 0.0 ? -1.0 : 1.0;
+    } else if (group.kind == AttributeKind::Weight) {
+      double sum = 0.0;
+      for (uint32_t k = 0; k < group.width; ++k) sum += values[k];
+      if (sum > 0.0)
+        for (uint32_t k = 0; k < group.width; ++k) values[k] /= sum;
+    }
+    values += group.width;
+  }
 }
 
 AttributeGroup makeAttributeGroup(AttributeKind kind, uint32_t width) {

@@ -223,6 +223,14 @@ void apply(SimplifyContext& ctx, const Evaluation& cand) {
   }
   conn.vertexFlags[v1] |= conn.vertexFlags[v2] & kVertexLocked;
   mesh.vertexLocked[v1] |= mesh.vertexLocked[v2];
+  if (!ctx.weldPeer.empty() && ctx.weldPeer[v2] != v2) {  // v1 takes the place of copy v2 among its peers
+    std::vector<uint32_t>& peer = ctx.weldPeer;
+    uint32_t before = v2;
+    while (peer[before] != v2) before = peer[before];
+    peer[before] = v1;
+    peer[v1] = peer[v2];
+    peer[v2] = v2;
+  }
   conn.vertexFlags[v2] = kVertexDead;
   if (!ctx.input.mergedInto.empty()) ctx.input.mergedInto[v2] = v1;
   refreshVertexFlags(mesh, conn, v1);

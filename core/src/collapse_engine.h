@@ -61,7 +61,6 @@ struct AttributeRules {
   bool adoptKeptWedges = false;
   double weightScale = 1.0;     // SimplifyOptions::meshoptWeights: the factor applied to the weights
   std::vector<uint8_t> inCost;  // per float
-  std::vector<float> lower, upper;
   std::vector<AttributeGroup> groups;
 };
 
@@ -118,6 +117,12 @@ enum class Veto : uint8_t {
   NonFinite  // the cost overflowed (attribute or coordinate values near the float range's end)
 };
 
+// A vertex and its copies (SimplifyContext::weldPeer), named by the lowest-numbered, around another
+// vertex: the faces there that touch it.
+struct WeldedNeighbour {
+  uint32_t weld, faces;
+};
+
 // Scratch arrays, sized once per run and reused: no allocation per collapse, no meaning between calls.
 struct Workspace {
   std::vector<uint32_t> wedgeStamp, wedgeLocal;  // per wedge: a local index, valid while the stamp matches
@@ -136,6 +141,7 @@ struct Workspace {
   std::vector<uint32_t> groupRepresentative;
   std::vector<uint32_t> groupRenumber;  // mergeAdoptedGroups
   std::vector<uint32_t> groupMaterial;  // placeAttributesAndCost, adopting kept wedges
+  std::vector<WeldedNeighbour> weldRing1, weldRing2;  // weldedLinkConditionHolds
   std::vector<uint32_t> edgesToRank;
   std::vector<uint32_t> released;  // heavy vertices a collapse made light again
   struct FanFace {
@@ -153,6 +159,10 @@ struct SimplifyContext {
   WedgeMesh* mesh = nullptr;
   std::vector<double> positions;         // normalized: (p − center) / scale
   std::vector<uint32_t> positionSource;  // per vertex: the input vertex whose exact position it still has
+  // The copies of split non-manifold vertices (manifold_split.h, weldedCopies): per vertex the next of its
+  // copies in a cycle, itself when it has none; empty when there are none. The link condition treats a
+  // vertex and its copies as one.
+  std::vector<uint32_t> weldPeer;
   Connectivity conn;
   // quadricSize per wedge, normalized coordinates. Memory-based: summed over the original faces and
   // accumulated by collapses. Memoryless: rebuilt from the current faces around every vertex whose faces

@@ -167,24 +167,8 @@ void assembleGroupQuadrics(const SimplifyContext& ctx, Evaluation& e) {
 // tangent handedness snaps back to ±1 and skin weights are renormalized to sum 1.
 void constrainAttributes(const SimplifyContext& ctx, double* scaled) {
   const AttributeRules& rules = ctx.setup.rules;
-  for (uint32_t j = 0; j < rules.m; ++j)
-    scaled[j] = std::clamp(scaled[j] / rules.scale[j], double(rules.lower[j]), double(rules.upper[j]));
-  uint32_t offset = 0;
-  for (const AttributeGroup& group : rules.groups) {
-    double* values = scaled + offset;
-    if ((group.kind == AttributeKind::Normal || group.kind == AttributeKind::Tangent) && group.width >= 3) {
-      const double length = std::sqrt(values[0] * values[0] + values[1] * values[1] + values[2] * values[2]);
-      if (length > 0.0)
-        for (int k = 0; k < 3; ++k) values[k] /= length;
-      if (group.kind == AttributeKind::Tangent && group.width == 4) values[3] = values[3] < 0.0 ? -1.0 : 1.0;
-    } else if (group.kind == AttributeKind::Weight) {
-      double sum = 0.0;
-      for (uint32_t k = 0; k < group.width; ++k) sum += values[k];
-      if (sum > 0.0)
-        for (uint32_t k = 0; k < group.width; ++k) values[k] /= sum;
-    }
-    offset += group.width;
-  }
+  for (uint32_t j = 0; j < rules.m; ++j) scaled[j] /= rules.scale[j];
+  constrainAttributeValues(rules.groups, scaled);
   for (uint32_t j = 0; j < rules.m; ++j) scaled[j] *= rules.scale[j];
 }
 

@@ -1,5 +1,6 @@
 // The veto predicates: each can only refuse a collapse, never change its cost. Checked when a candidate
 // reaches the top of the heap, against the mesh as it is then.
+#include <algorithm>
 #include <cmath>
 
 #include "collapse_engine.h"
@@ -15,6 +16,57 @@ uint32_t thirdVertex(const SimplifyContext& ctx, uint32_t f, uint32_t a, uint32_
   return kNone;
 }
 
+// The link condition on the welded surface, where a split vertex and its copies (weldPeer) are one
+// vertex — named here by its lowest-numbered copy. The classes around v1 (around all its copies) and v2
+// are counted: v2 may not touch a copy of v1; a class next to both ends must be an apex's; the new edge
+// to an apex's class keeps at most two faces. So two fans that touched at a point never come to share an
+// edge. Rings are short here (heavy vertices never collapse): small lists, searched linearly.
+bool weldedLinkConditionHolds(const SimplifyContext& ctx, const Evaluation& cand, uint32_t apex1, uint32_t apex2) {
+  const std::vector<uint32_t>& peer = ctx.weldPeer;
+  auto weldOf = [&](uint32_t v) {
+    uint32_t lowest = v;
+    for (uint32_t u = peer[v]; u != v; u = peer[u]) lowest = std::min(lowest, u);
+    return lowest;
+  };
+  // The classes around `vertex` and its copies with their face counts; false when one is `other`'s
+  // class but not `other` itself.
+  auto ringClasses = [&](uint32_t vertex, uint32_t other, std::vector<WeldedNeighbour>* out) {
+    out->clear();
+    bool apart = true;
+    const uint32_t otherClass = weldOf(other);
+    uint32_t copy = vertex;
+    do {
+      forEachCorner(ctx.conn, copy, [&](uint32_t c) {
+        for (uint32_t u : {ctx.mesh->cornerVertex(nextCorner(c)), ctx.mesh->cornerVertex(prevCorner(c))}) {
+          const uint32_t k = weldOf(u);
+          apart &= u == other || k != otherClass;
+          auto found = std::find_if(out->begin(), out->end(), [&](const WeldedNeighbour& n) { return n.weld == k; });
+          if (found == out->end())
+            out->push_back({k, 1});
+          else
+            ++found->faces;
+        }
+      });
+      copy = peer[copy];
+    } while (copy != vertex);
+    return apart;
+  };
+  std::vector<WeldedNeighbour>& around1 = ctx.work.weldRing1;
+  std::vector<WeldedNeighbour>& around2 = ctx.work.weldRing2;
+  if (!ringClasses(cand.v1, cand.v2, &around1) || !ringClasses(cand.v2, cand.v1, &around2)) return false;
+  const uint32_t w1 = weldOf(cand.v1);
+  const uint32_t a1 = apex1 != kNone ? weldOf(apex1) : kNone, a2 = apex2 != kNone ? weldOf(apex2) : kNone;
+  for (const WeldedNeighbour& k : around2) {
+    if (k.weld == w1) continue;
+    auto common = std::find_if(around1.begin(), around1.end(), [&](const WeldedNeighbour& j) { return j.weld == k.weld; });
+    if (common == around1.end()) continue;
+    if (k.weld != a1 && k.weld != a2) return false;
+    const uint32_t dying = (k.weld == a1) + (k.weld == a2);
+    if (common->faces + k.faces - 2 * dying > 2) return false;
+  }
+  return true;
+}
+
 // Link condition (Dey et al.; Hoppe 1993): the vertices adjacent to both v1 and v2 must be exactly the
 // apexes of the faces on the edge, otherwise the collapse pinches the surface into a non-manifold one.
 // An interior edge whose two ends both lie on a boundary would join two boundary stretches: refused too.
@@ -24,6 +76,7 @@ bool linkConditionHolds(const SimplifyContext& ctx, const Evaluation& cand, uint
   if (cand.f2 != kNone && (ctx.conn.vertexFlags[cand.v1] & kVertexBoundary) &&
       (ctx.conn.vertexFlags[cand.v2] & kVertexBoundary))
     return false;
+  if (!ctx.weldPeer.empty()) return weldedLinkConditionHolds(ctx, cand, apex1, apex2);
   forEachCorner(ctx.conn, cand.v1, [&](uint32_t c) {
     s.vertexStamp[ctx.mesh->cornerVertex(nextCorner(c))] = mark;
     s.vertexStamp[ctx.mesh->cornerVertex(prevCorner(c))] = mark;
@@ -119,6 +172,12 @@ Veto checkVetoes(const SimplifyContext& ctx, const Evaluation& cand) {
   // both v1 and v2 already form a face with them (a tetrahedron, or a valence-3 apex).
   if (apex2 != kNone && hasFaceWith(ctx, cand.v1, apex1, apex2) && hasFaceWith(ctx, cand.v2, apex1, apex2))
     return Veto::Tetrahedron;
+  // A copy of a split vertex keeps a face: were its last one to die, the fans it joined would come apart.
+  if (!ctx.weldPeer.empty())
+    for (uint32_t apex : {apex1, apex2})
+      if (apex != kNone && ctx.weldPeer[apex] != apex &&
+          ctx.conn.ringSize[apex] <= uint32_t(apex == apex1) + uint32_t(apex == apex2))
+        return Veto::ComponentRemoval;
   if (!ctx.setup.options.allowComponentRemoval) {
     // Both rings hold f1 (and f2), each once: a face survives when either ring holds more.
     const uint32_t dying = cand.f2 != kNone ? 2 : 1;

@@ -1,5 +1,9 @@
 #include "manifold_split.h"
 
+#include <algorithm>
+#include <array>
+#include <utility>
+
 #include "connectivity.h"
 
 namespace lodkit::detail {
@@ -91,6 +95,27 @@ size_t splitNonManifoldVertices(WedgeMesh* mesh, const std::vector<uint32_t>& pa
     for (uint32_t root : roots) fanOf[root] = kNone;
   }
   return added;
+}
+
+std::vector<uint32_t> weldedCopies(const WedgeMesh& mesh) {
+  std::vector<uint32_t> locked;
+  for (uint32_t v = 0; v < mesh.vertexCount(); ++v)
+    if (mesh.vertexLocked[v]) locked.push_back(v);
+  auto at = [&](uint32_t v) {
+    return std::array<double, 3>{mesh.positions[3 * size_t(v)], mesh.positions[3 * size_t(v) + 1],
+                                 mesh.positions[3 * size_t(v) + 2]};
+  };
+  std::sort(locked.begin(), locked.end(), [&](uint32_t a, uint32_t b) { return std::make_pair(at(a), a) < std::make_pair(at(b), b); });
+  std::vector<uint32_t> next;
+  for (size_t i = 1; i < locked.size(); ++i) {
+    if (at(locked[i]) != at(locked[i - 1])) continue;
+    if (next.empty()) {
+      next.resize(mesh.vertexCount());
+      for (uint32_t v = 0; v < next.size(); ++v) next[v] = v;
+    }
+    std::swap(next[locked[i]], next[locked[i - 1]]);  // splice locked[i] into its predecessor's cycle
+  }
+  return next;
 }
 
 }  // namespace lodkit::detail

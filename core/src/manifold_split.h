@@ -27,4 +27,10 @@ namespace lodkit::detail {
 // O(corners), deterministic: new vertices and wedges are appended in vertex order, then fan order.
 size_t splitNonManifoldVertices(WedgeMesh* mesh, const std::vector<uint32_t>& partner, const uint8_t* frozen);
 
+// The copies of split vertices, from this run or an earlier one (a chain's previous level, a region's
+// whole mesh): locked vertices at bitwise the same position. Per vertex, the next vertex of its copies in
+// a cycle (itself when it has none); empty when no two locked vertices share a position. O(L log L) for
+// L locked vertices.
+std::vector<uint32_t> weldedCopies(const WedgeMesh& mesh);
+
 }  // namespace lodkit::detail

@@ -4,7 +4,7 @@
 //   (→ orientConsistently, when two faces run an edge the same way; → splitNonManifoldVertices, when a
 //   vertex is complex)
 //   → fillWedgeQuadrics → rankAllCollapses → collapseUntilTarget → refineEndpoints (Endpoints placement) →
-//   compact (restoring scale)
+//   compact (restoring scale) (→ clusterToTarget, with allowSloppy, when the target was missed)
 #include <algorithm>
 #include <cmath>
 #include <string>
@@ -15,6 +15,7 @@
 #include "lodkit/simplify.h"
 #include "manifold_split.h"
 #include "region_simplify.h"
+#include "vertex_clustering.h"
 #include "sparse_quadric.h"
 
 namespace lodkit::detail {
@@ -159,8 +160,6 @@ void deriveAttributeRules(const WedgeMesh& mesh, Setup* setup) {
     for (uint32_t k = 0; k < group.width; ++k) {
       rules.scale.push_back(weight > 0.0f ? double(weight) : 1.0);
       rules.inCost.push_back(weight > 0.0f && setup->options.metric != Metric::GH97);
-      rules.lower.push_back(group.lowerBound);
-      rules.upper.push_back(group.upperBound);
     }
   }
   setup->dense = setup->options.metric == Metric::GH98;
@@ -350,6 +349,7 @@ Status prepareSimplification(WedgeMesh* mesh, const SimplifyOptions& options, Si
       buildConnectivity(*mesh, options.lockBorders, nullptr, &ctx->conn);
     }
   }
+  ctx->weldPeer = weldedCopies(*mesh);
   allocateWorkspace(*ctx);
   fillWedgeQuadrics(*ctx);
   if (options.preserveVolume && options.placement == Placement::Optimal) {
@@ -409,8 +409,18 @@ SimplifyResult runSimplification(WedgeMesh* mesh, const SimplifyOptions& options
 namespace lodkit {
 
 SimplifyResult simplify(WedgeMesh* mesh, const SimplifyOptions& options) {
-  detail::SimplifyContext ctx;
-  return detail::runSimplification(mesh, options, &ctx);
+  SimplifyResult result;
+  {
+    detail::SimplifyContext ctx;
+    result = detail::runSimplification(mesh, options, &ctx);
+  }
+  if (result.status.ok() && options.allowSloppy && options.placement == Placement::Optimal &&
+      missedTarget(result)) {
+    result.greedyFaces = result.finalFaces;
+    result.clustered = detail::clusterToTarget(mesh, result.targetFaces);
+    result.finalFaces = mesh->faceCount();
+  }
+  return result;
 }
 
 }  // namespace lodkit

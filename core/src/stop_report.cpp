@@ -52,9 +52,11 @@ bool missedTarget(const SimplifyResult& result) {
 }
 
 std::string describeStop(const SimplifyResult& result) {
-  if (!missedTarget(result)) return {};
-  std::string text = "stopped at " + grouped(result.finalFaces) + " faces for a target of " +
-                     grouped(result.targetFaces) + ": ";
+  SimplifyResult greedy = result;
+  if (result.clustered) greedy.finalFaces = result.greedyFaces;
+  if (!missedTarget(greedy)) return {};
+  std::string text = std::string(result.clustered ? "collapses stopped at " : "stopped at ") +
+                     grouped(greedy.finalFaces) + " faces for a target of " + grouped(result.targetFaces) + ": ";
   switch (result.stopReason) {
     case StopReason::ErrorBound: text += "every remaining collapse would exceed the error bound"; break;
     case StopReason::Cancelled: text += "cancelled"; break;
@@ -70,6 +72,7 @@ std::string describeStop(const SimplifyResult& result) {
     list += (list.empty() ? "" : ", ") + grouped(counts[k].count) + " " + kVetoPhrases[k];
   }
   if (!list.empty()) text += " (" + list + ")";
+  if (result.clustered) text += "; vertex clustering finished at " + grouped(result.finalFaces);
   return text;
 }
 

@@ -47,6 +47,8 @@ const char* const kSimplifyOptionsHelp =
     "  --no-refine-endpoints       endpoints: keep each collapse's endpoint (no final move to a "
     "better-fitting\n"
     "                              merged input vertex)\n"
+    "  --allow-sloppy              a level left > 5 % above its target is finished by vertex clustering\n"
+    "                              (optimal placement; the report says which levels)\n"
     "  --weight K=V,...            attribute weights α, K in normal, color, uv, tangent, weight, morph\n"
     "  --overdraw                  also optimize for overdraw (meshopt_optimizeOverdraw)\n"
     "  --samples N                 error-measure samples per level and direction (default 1 per 4 faces,\n"
@@ -109,6 +111,7 @@ bool isFlag(const std::string& name) {
                                        "--no-straight-borders",
                                        "--lock-borders",
                                        "--no-refine-endpoints",
+                                       "--allow-sloppy",
                                        "--overdraw",
                                        "--force",
                                        "--json"};
@@ -141,7 +144,7 @@ const char* const kChainOptions[] = {"--help",          "--output",    "--metric
                                      "--lock-borders",  "--placement", "--no-refine-endpoints",
                                      "--weight",        "--overdraw",  "--samples",
                                      "--threads",       "--force",     "--json",
-                                     "--max-decoded-mb"};
+                                     "--max-decoded-mb", "--allow-sloppy"};
 const char* const kSimplifyOnly[] = {"--ratio", "--faces", "--error"};
 const char* const kLodsOnly[] = {"--levels", "--errors", "--layout"};
 const char* const kMeasureOptions[] = {"--help", "--samples", "--threads", "--json", "--max-decoded-mb"};
@@ -217,6 +220,7 @@ std::string parseSimplifyOptions(const Arguments& arguments, LodOptions* options
   options->simplify.keepStraightBorders = !arguments.has("--no-straight-borders");
   options->simplify.lockBorders = arguments.has("--lock-borders");
   options->simplify.refineEndpoints = !arguments.has("--no-refine-endpoints");
+  options->simplify.allowSloppy = arguments.has("--allow-sloppy");
   std::string placement = arguments.value("--placement", "optimal");
   if (placement == "optimal")
     options->simplify.placement = Placement::Optimal;
@@ -393,6 +397,7 @@ int runChain(const Arguments& arguments, bool lodsCommand) {
       total.targetTriangles += report.targetTriangles;
       if (total.stopReason == StopReason::TargetReached) total.stopReason = report.stopReason;
       total.rejected.add(report.rejected);
+      total.clustered = total.clustered || report.clustered;
     }
     total.relativeRmsError = relativeRms;
     total.acmrBefore = total.triangles ? before / double(total.triangles) : 0;
@@ -428,12 +433,14 @@ int runChain(const Arguments& arguments, bool lodsCommand) {
   for (const Json& level : levels) {
     const size_t target = level["targetTriangles"].get<size_t>();
     const std::string stop = level["stopReason"].get<std::string>();
+    const std::string stopped =
+        (stop == "targetReached" ? "" : stop) + (level["clustered"].get<bool>() ? " +clustered" : "");
     std::printf("%5d %10zu %10s %10zu %10.4g %12.4g %9.3g %12.3f %6.3f %9.3f  %s\n", level["level"].get<int>(),
                 level["triangles"].get<size_t>(), target ? std::to_string(target).c_str() : "-",
                 level["vertices"].get<size_t>(), level["maxError"].get<double>(),
                 level["rmsError"].get<double>(), level["relativeRmsError"].get<double>(),
                 level["acmrBefore"].get<double>(), level["acmrAfter"].get<double>(),
-                level["seconds"].get<double>(), stop == "targetReached" ? "" : stop.c_str());
+                level["seconds"].get<double>(), stopped.c_str());
   }
   return kOk;
 }

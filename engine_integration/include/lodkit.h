@@ -47,7 +47,7 @@ extern "C" {
  * the version it was compiled against. */
 #define LODKIT_VERSION_MAJOR 0
 #define LODKIT_VERSION_MINOR 1
-#define LODKIT_VERSION_PATCH 4
+#define LODKIT_VERSION_PATCH 5
 #define LODKIT_VERSION (LODKIT_VERSION_MAJOR * 10000 + LODKIT_VERSION_MINOR * 100 + LODKIT_VERSION_PATCH)
 
 LODKIT_API uint32_t lodkit_version(void);
@@ -227,6 +227,10 @@ typedef struct lodkit_chain_options {
    * is the same for every value (meshes of 200,000 triangles and more are simplified in regions fixed by the
    * mesh alone; a level's measurement runs beside the next level's simplification). */
   uint32_t threads;
+  /* Since 0.1.5. A level that simplification leaves more than 5 % above its target is finished by
+   * attribute-aware vertex clustering (SimplifyOptions::allowSloppy; PLACEMENT_OPTIMAL only);
+   * lodkit_level_info.clustered says which; default 0. */
+  int allow_sloppy;
 } lodkit_chain_options;
 
 /* Sets struct_size and every default above. */
@@ -294,6 +298,8 @@ typedef struct lodkit_level_info {
   size_t target_triangle_count;
   lodkit_stop_reason stop_reason;
   lodkit_rejection_counts rejected;
+  /* Since 0.1.5: 1 when vertex clustering finished the level (lodkit_chain_options.allow_sloppy). */
+  int clustered;
 } lodkit_level_info;
 
 LODKIT_API lodkit_result lodkit_chain_level_info(const lodkit_chain* chain, uint32_t level,

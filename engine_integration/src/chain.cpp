@@ -36,6 +36,7 @@ struct ChainLevel {
   size_t targetTriangles = 0;
   StopReason stopReason = StopReason::TargetReached;
   RejectionCounts rejected;
+  bool clustered = false;
 };
 
 }  // namespace
@@ -211,6 +212,7 @@ SimplifyOptions coreOptions(const lodkit_chain_options& options, const MeshInput
   core.keepStraightBorders = options.keep_straight_borders != 0;
   core.refineEndpoints = options.refine_endpoints != 0;
   core.threads = options.threads;
+  core.allowSloppy = options.allow_sloppy != 0;
   core.maxNormalRotationDeg = options.max_normal_rotation_degrees;
   return core;
 }
@@ -308,6 +310,7 @@ lodkit_result generate(lodkit_context* context, const lodkit_mesh_desc* mesh,
     level.targetTriangles = simplification.targetFaces;
     level.stopReason = simplification.stopReason;
     level.rejected = simplification.rejected;
+    level.clustered = simplification.clustered;
     summedBound += simplification.maxError * simplification.scale;
     if (simplified.indices.empty()) {
       // Nothing is left to measure against: every point of the input is gone, as far as its diagonal.
@@ -415,6 +418,7 @@ lodkit_result lodkit_chain_level_info(const lodkit_chain* chain, uint32_t level,
   const lodkit::RejectionCounts& r = stored->rejected;
   filled.rejected = {r.linkCondition, r.foldOver, r.degenerateFace, r.tetrahedron, r.componentRemoval,
                      r.locked, r.nonManifold, r.seam, r.highValence, r.nonFinite};
+  filled.clustered = stored->clustered ? 1 : 0;
   std::memcpy(static_cast<void*>(info), &filled, std::min(info->struct_size, sizeof(filled)));
   return succeed(chain->context);
 }

@@ -164,6 +164,7 @@ void lodkit_chain_options_init(lodkit_chain_options* options) {
   options->keep_straight_borders = 1;
   options->refine_endpoints = 1;
   options->threads = 0;
+  options->allow_sloppy = 0;
 }
 
 }  // extern "C"

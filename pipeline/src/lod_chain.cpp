@@ -162,6 +162,7 @@ Status makeLevel(const Mesh& original, const IndexedMesh& originalPacked,
       report.stopReason = result.stopReason;
       report.rejected = result.rejected;
       report.stopNote = describeStop(result);
+      report.clustered = result.clustered;
     }
     toIndexedMesh(*wedges, packed);
     unpackMesh(original, origins, layout, *packed, &current);

@@ -663,6 +663,42 @@ static void testStopReason(void) {
   info.struct_size = sizeof(info);
   CHECK(lodkit_chain_level_info(chain, 1, &info) == LODKIT_OK);
   CHECK(info.target_triangle_count == TRIANGLES / 2 && info.stop_reason == LODKIT_STOP_TARGET_REACHED);
+  CHECK(info.clustered == 0);
+  lodkit_chain_destroy(chain);
+  lodkit_context_destroy(context);
+}
+
+/* Since 0.1.5 allow_sloppy finishes a level that collapses leave short by vertex clustering: the grid with
+ * its borders locked keeps its whole border ring under collapses alone, far above 1/20. */
+static void testAllowSloppy(void) {
+  lodkit_mesh_desc mesh;
+  lodkit_chain_options options;
+  lodkit_context* context = NULL;
+  lodkit_chain* chain = NULL;
+  lodkit_level_info info;
+  double twentieth = 0.05;
+  size_t greedy;
+  static Grid grid;
+  CHECK(lodkit_context_create(NULL, &context) == LODKIT_OK);
+  buildGrid(&grid);
+  describe(&grid, &mesh);
+  lodkit_chain_options_init(&options);
+  CHECK(options.allow_sloppy == 0);
+  options.targets = &twentieth;
+  options.target_count = 1;
+  options.lock_borders = 1;
+  info.struct_size = sizeof(info);
+  CHECK(lodkit_generate_chain(context, &mesh, &options, &chain) == LODKIT_OK);
+  CHECK(lodkit_chain_level_info(chain, 1, &info) == LODKIT_OK);
+  CHECK(info.clustered == 0 && info.stop_reason == LODKIT_STOP_NO_VALID_COLLAPSE);
+  greedy = info.triangle_count;
+  CHECK(greedy > info.target_triangle_count + info.target_triangle_count / 20);
+  lodkit_chain_destroy(chain);
+  options.allow_sloppy = 1;
+  CHECK(lodkit_generate_chain(context, &mesh, &options, &chain) == LODKIT_OK);
+  CHECK(lodkit_chain_level_info(chain, 1, &info) == LODKIT_OK);
+  CHECK(info.clustered == 1 && info.stop_reason == LODKIT_STOP_NO_VALID_COLLAPSE);
+  CHECK(info.triangle_count < greedy && info.triangle_count > 0);
   lodkit_chain_destroy(chain);
   lodkit_context_destroy(context);
 }
@@ -674,6 +710,7 @@ int main(void) {
   testCancellation();
   testStructSize();
   testStopReason();
+  testAllowSloppy();
   testRefineEndpoints();
   testThreads();
   testDropIn();

@@ -32,8 +32,8 @@ void checkMesh(const std::string& relative) {
     const SimplifyResult result = simplify(&mesh, options);
     REQUIRE(result.status.ok());
     const size_t target = size_t(std::llround(ratio * double(result.initialFaces)));
-    // The target is reached, or every remaining collapse was vetoed: pirate.obj has 35 components and
-    // non-manifold vertices, which are never collapsed, so 1 % (50 faces) is beyond reach.
+    // The target is reached, or every remaining collapse was vetoed: pirate.obj has 35 components (its
+    // non-manifold vertices split into locked fans, manifold_split.h), so 1 % (50 faces) is beyond reach.
     if (result.stopReason == StopReason::TargetReached) CHECK(result.finalFaces <= target);
     else CHECK((relative == "meshes/pirate.obj" && ratio < 0.05 && result.stopReason == StopReason::NoValidCollapse));
     // In the input's own winding (toIndexedMesh writes back faces the engine turned, orientation.h).
@@ -94,3 +94,7 @@ TEST_CASE("fandisk (creases) stays manifold and reaches its targets") { checkMes
 TEST_CASE("armadillo stays manifold and reaches its targets") { checkMesh("meshes/armadillo.off"); }
 TEST_CASE("pirate.obj keeps its UV and normal seams closed") { checkMesh("meshes/pirate.obj"); }
 TEST_CASE("mesh_with_border keeps its boundary") { checkMesh("meshes/mesh_with_border.off"); }
+// cow.off has a bow-tie vertex: split into fans that stay welded, which never come to share an edge (the
+// welded link condition, collapse_vetoes.cpp) — before it, level 2 of cow's default chain had an edge
+// of four faces (tests/pipeline/corpus_invariants.test.mjs).
+TEST_CASE("cow (a bow-tie vertex) stays manifold once welded") { checkMesh("meshes/cow.off"); }

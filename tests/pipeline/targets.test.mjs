@@ -6,7 +6,7 @@
 import { after, test } from 'node:test';
 import assert from 'node:assert/strict';
 import { spawnSync } from 'node:child_process';
-import { existsSync, mkdtempSync, rmSync } from 'node:fs';
+import { existsSync, mkdtempSync, readFileSync, rmSync } from 'node:fs';
 import { tmpdir } from 'node:os';
 import { dirname, join } from 'node:path';
 import { fileURLToPath } from 'node:url';
@@ -64,3 +64,31 @@ for (const [name, make] of Object.entries(targetCases)) {
     });
   }
 }
+
+// The opt-in last resort: 2CylinderEngine's small CAD parts stop short at 1/16 on fold-overs and link
+// conditions (levels 3–4, noValidCollapse); with --allow-sloppy vertex clustering finishes them, the table
+// and --json say which levels, and the output stays valid glTF.
+const engine = join(root, 'tests', 'data', 'gltf', '2CylinderEngine.glb');
+test('--allow-sloppy: 2CylinderEngine reaches every level, clustered levels reported', {
+  skip: skip || (existsSync(engine) ? false : `${engine} is missing`),
+}, async () => {
+  const output = join(work, 'engine.sloppy.glb');
+  const args = ['lods', engine, '-o', output, '--force', '--samples', '2000'];
+  const plain = JSON.parse(spawnSync(lodkit, [...args, '--json'], { encoding: 'utf8' }).stdout);
+  assert.ok(plain.levels[4].triangles > 1.05 * plain.levels[4].targetTriangles, 'no longer a hard case');
+  assert.ok(plain.levels.every((level) => level.clustered === false));
+  const result = spawnSync(lodkit, [...args, '--json', '--allow-sloppy'], { encoding: 'utf8' });
+  assert.equal(result.status, 0, result.stderr);
+  const report = JSON.parse(result.stdout);
+  for (const level of report.levels.slice(1))
+    assert.ok(level.triangles <= 1.05 * level.targetTriangles, JSON.stringify(level));
+  assert.equal(report.levels[4].clustered, true);
+  assert.equal(report.levels[1].clustered, false);
+  assert.ok(report.warnings.some((w) => /level 4: collapses stopped at [\d,]+ faces .*; vertex clustering finished at/.test(w)),
+    report.warnings.join('\n'));
+  const table = spawnSync(lodkit, [...args, '--allow-sloppy'], { encoding: 'utf8' });
+  assert.match(table.stdout, /^\s+4\s.*\+clustered$/m);
+  const { validateBytes } = await import('gltf-validator');
+  const validation = await validateBytes(new Uint8Array(readFileSync(output)), { uri: output, maxIssues: 20 });
+  assert.equal(validation.issues.numErrors, 0, JSON.stringify(validation.issues.messages.slice(0, 5)));
+});

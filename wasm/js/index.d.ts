@@ -41,6 +41,9 @@ export interface SimplifyOptions {
   keepStraightBorders?: boolean;
   /** With placement 'endpoints': after the last collapse a vertex may move to an input vertex merged into it that fits the input better. Default true. */
   refineEndpoints?: boolean;
+  /** A run left more than 5 % above its face target is finished by vertex clustering (placement 'optimal'
+   *  only; the report's `clustered` says when). Default false. */
+  allowSloppy?: boolean;
   /** 'optimal' (default): positions and attributes solved; 'endpoints': output vertices are input vertices. */
   placement?: 'optimal' | 'endpoints';
   /** Layout of the attributes array; absent or [] = no attributes. */
@@ -91,6 +94,10 @@ export interface SimplifyReport {
   scale: number;
   /** Placement 'endpoints': vertices the endpoint refinement moved. */
   refinedVertices: number;
+  /** Vertices added splitting non-manifold vertices into fans (each fan's copy kept in place). */
+  splitVertices: number;
+  /** allowSloppy: vertex clustering finished the run (stopReason says why collapsing stopped). */
+  clustered: boolean;
   rejected: Rejections;
 }
 
@@ -170,6 +177,8 @@ export interface GenerateLodsOptions {
   keepStraightBorders?: boolean;
   /** See SimplifyOptions.refineEndpoints (placement 'endpoints' only). Default true. */
   refineEndpoints?: boolean;
+  /** See SimplifyOptions.allowSloppy: per level. Default false. */
+  allowSloppy?: boolean;
   weights?: Partial<Record<'normal' | 'color' | 'texcoord' | 'tangent' | 'weight' | 'morph', number>>;
   /** Side files of a .gltf (buffers, images), by URI. */
   resources?: Record<string, Uint8Array>;
@@ -200,6 +209,8 @@ export interface LevelReport {
   /** Why the level stopped more than 5 % above its target; '' when it did not. */
   stopNote: string;
   rejected: Rejections;
+  /** allowSloppy: vertex clustering finished the level. */
+  clustered: boolean;
 }
 
 export interface GenerateLodsReport {

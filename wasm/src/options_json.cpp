@@ -182,6 +182,7 @@ Status readSimplifyRequest(const json& object, SimplifyRequest* request) {
   if (!(status = readBoolean(object, "meshoptWeights", &options.meshoptWeights)).ok()) return status;
   if (!(status = readBoolean(object, "allowComponentRemoval", &options.allowComponentRemoval)).ok()) return status;
   if (!(status = readBoolean(object, "permissive", &options.permissive)).ok()) return status;
+  if (!(status = readBoolean(object, "allowSloppy", &options.allowSloppy)).ok()) return status;
   if (!(status = readNumber(object, "boundaryWeight", 0.0, unbounded, &options.boundaryWeight)).ok()) return status;
   if (!(status = readNumber(object, "sharpEdgeWeight", 0.0, unbounded, &options.sharpEdgeWeight)).ok()) return status;
   if (!(status = readNumber(object, "maxNormalRotationDeg", 0.0, 180.0, &options.maxNormalRotationDeg)).ok()) {

@@ -47,6 +47,8 @@ json reportToJson(const BuildReport& build, const SimplifyResult& simplified, co
           {"maxError", simplified.maxError},
           {"scale", simplified.scale},
           {"refinedVertices", simplified.refinedVertices},
+          {"splitVertices", simplified.splitVertices},
+          {"clustered", simplified.clustered},
           {"rejected", rejectionsToJson(simplified.rejected)}};
 }
 

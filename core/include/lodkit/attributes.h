@@ -37,6 +37,11 @@ struct AttributeSchema {
   uint32_t offsetOf(size_t group) const;  // first float of a group within the attribute vector
 };
 
+// Section 4's constraints on one attribute vector of `groups` (unscaled values, in place): every float
+// clamped to its group's bounds; normals and tangent xyz renormalized (a tangent's w back to ±1); skin
+// weights renormalized to sum 1.
+void constrainAttributeValues(const std::vector<AttributeGroup>& groups, double* values);
+
 // A group of the given kind and width with that kind's default bounds (colour and weight [0, 1]).
 AttributeGroup makeAttributeGroup(AttributeKind kind, uint32_t width);
 

@@ -78,6 +78,11 @@ struct SimplifyOptions {
   // cannot see then changes unmeasured (meshoptimizer's meshopt_SimplifyPermissive). Without it that is
   // allowed only when every attribute is in the cost.
   bool permissive = false;
+  // The last resort (issue 14, item 4; core/src/vertex_clustering.h): a run that stops more than 5 % above
+  // its face target is finished by attribute-aware vertex clustering, which merges what no edge collapse
+  // may (nearby parts, fold-prone CAD faces) and moves vertices off the surface more than collapses do.
+  // Optimal placement only; SimplifyResult::clustered says when it ran.
+  bool allowSloppy = false;
   double maxNormalRotationDeg = 60.0; // veto a collapse that turns a surviving face's normal by more
   bool allowComponentRemoval = false; // allow collapses that delete the last faces around a vertex
 
@@ -146,6 +151,10 @@ struct SimplifyResult {
   // When the run stopped with vetoes alone left (NoValidCollapse, TopologyLimit): what vetoes each
   // remaining edge, one count per edge.
   RejectionCounts blocking;
+  // allowSloppy: vertex clustering finished the run, from greedyFaces (the faces collapsing stopped at;
+  // stopReason still says why it stopped there).
+  bool clustered = false;
+  size_t greedyFaces = 0;
 };
 
 // The names reports use: "targetReached", "errorBound", "noValidCollapse", "cancelled", "topologyLimit".
@@ -163,7 +172,9 @@ std::array<NamedCount, kVetoKinds> namedRejections(const RejectionCounts& reject
 bool missedTarget(const SimplifyResult& result);
 
 // Why a run that missed its target stopped, in one sentence, e.g. "stopped at 2,942 faces for a target of
-// 1,545: every remaining collapse was vetoed (1,210 at seams, 88 fold-overs)"; empty when it did not miss.
+// 1,545: every remaining collapse was vetoed (1,210 at seams, 88 fold-overs)"; when vertex clustering
+// finished it, that too ("collapses stopped at 6,795 faces for a target of 4,735: …; vertex clustering
+// finished at 4,702"); empty otherwise.
 std::string describeStop(const SimplifyResult& result);
 
 // Simplifies *mesh in place. On success the mesh is compacted (no unused vertices or wedges, vertex and

@@ -86,6 +86,7 @@ struct LevelReport {
   size_t targetTriangles = 0;
   RejectionCounts rejected;
   std::string stopNote;  // describeStop: why the level missed its target by more than 5 %, else empty
+  bool clustered = false;  // SimplifyOptions::allowSloppy: vertex clustering finished the level
   // MSFT_screencoverage value below which the next level takes over (see lod_chain.cpp).
   double screenCoverage = 0.0;
 };

@@ -20,7 +20,7 @@ inline nlohmann::json rejectionsJson(const RejectionCounts& rejected) {
 
 // {"level", "triangles", "vertices", "targetRatio", "errorBound", "simplifierError", "rmsError",
 //  "maxError", "relativeRmsError", "rmsUncertainty", "acmrBefore", "acmrAfter", "seconds",
-//  "screenCoverage", "targetTriangles", "stopReason", "stopNote", "rejected"}: the fields of
+//  "screenCoverage", "targetTriangles", "stopReason", "stopNote", "rejected", "clustered"}: the fields of
 // LevelReport (lodkit/pipeline.h) under their own names (the stop reason by stopReasonName), plus the
 // level's number.
 inline nlohmann::json levelReportJson(const LevelReport& report, size_t level) {
@@ -29,6 +29,7 @@ inline nlohmann::json levelReportJson(const LevelReport& report, size_t level) {
           {"stopReason", stopReasonName(report.stopReason)},
           {"stopNote", report.stopNote},
           {"rejected", rejectionsJson(report.rejected)},
+          {"clustered", report.clustered},
           {"triangles", report.triangles},
           {"vertices", report.vertices},
           {"targetRatio", report.targetRatio},
