@@ -73,8 +73,12 @@ size_t survivingFaces(const WedgeMesh& mesh, const Grid& grid) {
   return faces;
 }
 
-// The largest resolution whose clustering leaves at most `target` faces; when even the coarsest grid
-// that leaves any face leaves more, that one.
+// The resolution whose clustering leaves the most faces not above `target`: a binary search (the count
+// grows with the resolution, though not strictly — a grid shifts against the mesh), then the next
+// kRefineSteps resolutions, the best of them kept (on a 32-face CAD part the search alone stopped at 6
+// faces for a target of 14). When even the coarsest grid that leaves any face leaves more, that one.
+constexpr uint32_t kRefineSteps = 16;
+
 uint32_t chooseResolution(const WedgeMesh& mesh, Grid grid, size_t target) {
   uint32_t lo = 1, hi = kMaxResolution;  // invariant: survivingFaces(lo) <= target (one cell: none)
   while (lo < hi) {
@@ -85,7 +89,16 @@ uint32_t chooseResolution(const WedgeMesh& mesh, Grid grid, size_t target) {
       hi = grid.resolution - 1;
   }
   grid.resolution = lo;
-  if (survivingFaces(mesh, grid) > 0 || lo == kMaxResolution) return lo;
+  size_t best = survivingFaces(mesh, grid);
+  for (uint32_t r = lo + 1; r <= lo + kRefineSteps && r <= kMaxResolution; ++r) {
+    grid.resolution = r;
+    const size_t faces = survivingFaces(mesh, grid);
+    if (faces <= target && faces > best) {
+      best = faces;
+      lo = r;
+    }
+  }
+  if (best > 0 || lo == kMaxResolution) return lo;
   uint32_t low = lo + 1, high = kMaxResolution;  // the smallest resolution that keeps a face
   while (low < high) {
     grid.resolution = low + (high - low) / 2;
