@@ -69,6 +69,9 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   options.keepStraightBorders = flags & 64;
   options.allowComponentRemoval = flags & 128;
   options.maxNormalRotationDeg = 1.0 + double(in.byte());
+  const uint8_t more = in.byte();  // read last: older corpus inputs keep their meaning
+  options.permissive = more & 1;
+  options.allowSloppy = more & 2;
   options.threads = 1;
   const size_t inputFaces = mesh.faceCount();
   const SimplifyResult result = simplify(&mesh, options);
