@@ -340,3 +340,24 @@ test('every level says why it stopped; one that misses its target by more than 5
   for (const level of chain.meshes[0].levels) assert.equal(level.stopReason, 'targetReached');
   assert.equal(cow.stderr, '');
 });
+
+test('a closed box stops at a topology limit; levels that repeat the last one written say so', { skip: skipShared }, async () => {
+  // BoxTextured: 12 triangles, default chain 6 / 3 / 2 / 1: a closed surface keeps at least 4.
+  const output = join(work, 'box.repeats.glb');
+  const box = run('lods', join(shared, 'gltf', 'BoxTextured.glb'), '-o', output, '--json', '--samples', '2000');
+  assert.equal(box.code, 0, box.stderr);
+  const report = JSON.parse(box.stdout);
+  const levels = report.meshes[0].levels;
+  assert.deepEqual(levels.map((level) => level.triangles), [12, 6, 4, 4, 4]);
+  assert.deepEqual(levels.slice(2).map((level) => level.stopReason), ['topologyLimit', 'topologyLimit', 'topologyLimit']);
+  const name = report.meshes[0].name;
+  assert.deepEqual(report.warnings, [
+    `mesh 0 '${name}' level 2: stopped at 4 faces for a target of 3: every remaining collapse would change the surface's topology (6 tetrahedron)`,
+    `mesh 0 '${name}' level 3: stopped at 4 faces for a target of 2: every remaining collapse would change the surface's topology (6 tetrahedron); repeats level 2 (4 triangles), not written as a level of its own`,
+    `mesh 0 '${name}' level 4: stopped at 4 faces for a target of 1: every remaining collapse would change the surface's topology (6 tetrahedron); repeats level 2 (4 triangles), not written as a level of its own`,
+  ]);
+  // The file has the three distinct levels: the node's MSFT_lod names two more.
+  const json = JSON.parse(readFileSync(output).subarray(20, 20 + readFileSync(output).readUInt32LE(12)).toString('utf8'));
+  const lodNode = json.nodes.find((node) => node.extensions?.MSFT_lod);
+  assert.equal(lodNode.extensions.MSFT_lod.ids.length, 2);
+});

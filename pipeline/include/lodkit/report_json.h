@@ -47,16 +47,28 @@ inline nlohmann::json levelReportJson(const LevelReport& report, size_t level) {
 
 // One warning per level that missed its target by more than 5 %, naming mesh, level and why
 // ("mesh 0 'hull' level 3: stopped at 2,942 faces for a target of 1,545: …"), in mesh then level order.
+// A level with as many triangles as the last one written repeats it: the writer leaves it out
+// (gltf_writer.cpp), and its warning says so ("…: repeats level 2 (4 triangles), not written as a level
+// of its own").
 inline std::vector<std::string> levelWarnings(const Asset& asset, const std::vector<MeshLods>& lods) {
   std::vector<std::string> warnings;
-  for (const MeshLods& chain : lods)
+  for (const MeshLods& chain : lods) {
+    size_t written = 0;
     for (size_t level = 0; level < chain.reports.size(); ++level) {
-      if (chain.reports[level].stopNote.empty()) continue;
+      std::string text = chain.reports[level].stopNote;
+      if (level > 0 && chain.reports[level].triangles == chain.reports[written].triangles) {
+        text += (text.empty() ? "" : "; ") + std::string("repeats level ") + std::to_string(written) + " (" +
+                std::to_string(chain.reports[level].triangles) + " triangles), not written as a level of its own";
+      } else {
+        written = level;
+      }
+      if (text.empty()) continue;
       const std::string name =
           chain.mesh >= 0 && size_t(chain.mesh) < asset.meshes.size() ? asset.meshes[size_t(chain.mesh)].name : "";
       warnings.push_back("mesh " + std::to_string(chain.mesh) + (name.empty() ? "" : " '" + name + "'") +
-                         " level " + std::to_string(level) + ": " + chain.reports[level].stopNote);
+                         " level " + std::to_string(level) + ": " + text);
     }
+  }
   return warnings;
 }
 
