@@ -9,13 +9,6 @@
 namespace lodkit::detail {
 namespace {
 
-uint32_t findRoot(std::vector<uint32_t>& parent, uint32_t i) {
-  while (parent[i] != i) {
-    parent[i] = parent[parent[i]];
-    i = parent[i];
-  }
-  return i;
-}
 
 void unite(std::vector<uint32_t>& parent, uint32_t a, uint32_t b) {
   a = findRoot(parent, a);

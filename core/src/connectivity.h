@@ -24,6 +24,17 @@ inline uint32_t prevCorner(uint32_t c) { return c % 3 == 0 ? c + 2 : c - 1; }
 inline uint32_t faceOf(uint32_t c) { return c / 3; }
 inline bool isTwin(uint32_t opposite) { return opposite < kNonManifold; }
 
+// The corner at vertex v of the face of partner half-edge p, which runs v → u or u → v.
+inline uint32_t cornerAt(const WedgeMesh& mesh, uint32_t p, uint32_t v) {
+  return mesh.cornerVertex(p) == v ? p : nextCorner(p);
+}
+
+// Union-find: the root of x, halving the path on the way.
+inline uint32_t findRoot(std::vector<uint32_t>& parent, uint32_t x) {
+  while (parent[x] != x) x = parent[x] = parent[parent[x]];
+  return x;
+}
+
 enum VertexFlag : uint8_t {
   kVertexBoundary = 1,  // on an open boundary
   kVertexComplex = 2,   // non-manifold (several fans, or on a non-manifold edge): never collapsed

@@ -7,19 +7,6 @@
 #include "connectivity.h"
 
 namespace lodkit::detail {
-namespace {
-
-uint32_t findRoot(std::vector<uint32_t>& parent, uint32_t c) {
-  while (parent[c] != c) c = parent[c] = parent[parent[c]];
-  return c;
-}
-
-// The corner of partner half-edge p's face at vertex v (p runs v → u or u → v).
-uint32_t cornerAt(const WedgeMesh& mesh, uint32_t p, uint32_t v) {
-  return mesh.cornerVertex(p) == v ? p : nextCorner(p);
-}
-
-}  // namespace
 
 size_t splitNonManifoldVertices(WedgeMesh* mesh, const std::vector<uint32_t>& partner, const uint8_t* frozen) {
   const uint32_t corners = uint32_t(mesh->cornerWedge.size());

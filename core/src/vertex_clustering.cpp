@@ -110,16 +110,6 @@ uint32_t chooseResolution(const WedgeMesh& mesh, Grid grid, size_t target) {
   return low;
 }
 
-uint32_t findRoot(std::vector<uint32_t>& parent, uint32_t x) {
-  while (parent[x] != x) x = parent[x] = parent[parent[x]];
-  return x;
-}
-
-// The corner of partner half-edge p's face at vertex v (p runs v → u or u → v).
-uint32_t cornerAt(const WedgeMesh& mesh, uint32_t p, uint32_t v) {
-  return mesh.cornerVertex(p) == v ? p : nextCorner(p);
-}
-
 // Figure 5 over every edge a cell swallows: its wedges at both ends unify unless the edge is a
 // discontinuity (the face across it has other wedges there) or non-manifold. Returns per wedge its root.
 std::vector<uint32_t> unifyCellWedges(const WedgeMesh& mesh, const std::vector<uint32_t>& cluster) {
