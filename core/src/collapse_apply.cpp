@@ -104,7 +104,7 @@ void inheritVanishingQuadrics(SimplifyContext& ctx, const Evaluation& e,
 void rankCandidate(SimplifyContext& ctx, uint32_t halfEdge) {
   Evaluation& candidate = ctx.work.ranking;
   ++ctx.evaluations;
-  const Veto veto = evaluateCandidate(ctx, halfEdge, &candidate);
+  const Veto veto = evaluateCost(ctx, halfEdge, &candidate);
   if (veto != Veto::None) {
     dropVetoed(ctx, candidate, veto);
     return;

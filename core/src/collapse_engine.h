@@ -136,6 +136,8 @@ struct Workspace {
   std::vector<double> faceFrame;         // frameSize: one face's frame (sparse_quadric.h)
   std::vector<double> faceOffsets;       // faceOffsetCount: its planes' values at the origin
   std::vector<double> faceQuadric;       // quadricSize: one face's area·Q_f, when there is no cache
+  std::vector<double> pairQuadric;       // quadricSize: a smooth pair's unified quadric, ranking only
+  std::vector<double> pairAttributes;    // m: its placed attributes, ranking only
   std::vector<uint32_t> neighbours;
   std::vector<uint32_t> changedNeighbours;  // memoryless, kept endpoint: the dropped one's neighbours
   std::vector<uint32_t> groupRepresentative;
@@ -225,13 +227,17 @@ inline void scaledAttributes(const SimplifyContext& ctx, uint32_t wedge, uint32_
   for (uint32_t j = 0; j < count; ++j) out[j] = double(raw[j]) * rules.scale[j];
 }
 
-// into[k] += from[k] and into[k] = 0 for k < n: the quadrics' coefficient loops (the arrays never overlap,
-// which lets the compiler vectorize them).
+// into[k] += from[k], into[k] = from[k] and into[k] = a[k] + b[k] for k < n: the quadrics' coefficient
+// loops (the arrays never overlap, which lets the compiler vectorize them).
 inline void addCoefficients(double* __restrict into, const double* __restrict from, uint32_t n) {
   for (uint32_t k = 0; k < n; ++k) into[k] += from[k];
 }
 inline void setCoefficients(double* __restrict into, const double* __restrict from, uint32_t n) {
   for (uint32_t k = 0; k < n; ++k) into[k] = from[k];
+}
+inline void sumCoefficients(double* __restrict into, const double* __restrict a, const double* __restrict b,
+                            uint32_t n) {
+  for (uint32_t k = 0; k < n; ++k) into[k] = a[k] + b[k];
 }
 
 // Stage "fill quadrics": every wedge's quadric from the faces around its vertex — per corner, area·Q_f
@@ -262,6 +268,10 @@ void refreshFaceQuadrics(SimplifyContext& ctx, uint32_t vertex);
 // its reduced quadric also passes to a surviving wedge (applyCollapse). Dropping it let border vertices
 // wander inwards at no cost (mesh_with_border lost 30 % of its area at 100 faces).
 Veto evaluateCandidate(const SimplifyContext& ctx, uint32_t halfEdge, Evaluation* out);
+
+// The same cost, error, offset and veto for ranking, which reads nothing else: for a smooth pair placed
+// freely (the common case) *out's per-wedge fields are left empty, and no list is built.
+Veto evaluateCost(const SimplifyContext& ctx, uint32_t halfEdge, Evaluation* out);
 
 // One surviving face (a, b, moving corner) when its corner moves from `from` to `to`: DegenerateFace when
 // twice its area falls below 1e-12 of its longest edge squared (far below any sliver a renderer would

@@ -132,11 +132,10 @@ template <class Metric>
 void assembleGroupQuadrics(const SimplifyContext& ctx, Evaluation& e) {
   const uint32_t size = Metric::size(ctx.setup);
   e.groupQuadrics.resize(size_t(e.groupCount) * size);
-  if (e.groupCount == 1 && e.wedges.size() == 2) {  // a smooth pair
-    const double* a = &ctx.wedgeQuadrics[size_t(e.wedges[0]) * size];
-    const double* b = &ctx.wedgeQuadrics[size_t(e.wedges[1]) * size];
-    double* __restrict group = e.groupQuadrics.data();
-    for (uint32_t k = 0; k < size; ++k) group[k] = a[k] + b[k];
+  if (e.groupCount == 1 && e.wedges.size() == 2) {  // two wedges, one group
+    double* group = e.groupQuadrics.data();
+    sumCoefficients(group, &ctx.wedgeQuadrics[size_t(e.wedges[0]) * size],
+                    &ctx.wedgeQuadrics[size_t(e.wedges[1]) * size], size);
     Metric::translate(ctx.setup, group, e.origin);
     return;
   }
@@ -364,8 +363,56 @@ BorderConstraint borderConstraint(const SimplifyContext& ctx, const Evaluation& 
   return border;
 }
 
+// Stages 1–5 for a smooth pair placed freely (both endpoints interior, manifold, one wedge, neither
+// locked; optimal placement): the one unified wedge is v1's and v2's, so no ring is walked and no list
+// built. The arithmetic is the general path's, step for step, so both give the same bits. With `full`
+// the per-wedge fields of *e are filled for the vetoes and applyCollapse; without, only the cost, error,
+// offset and path (ranking needs no more), and the quadric and attributes live in the workspace.
 template <class Metric>
-Veto evaluate(const SimplifyContext& ctx, uint32_t halfEdge, Evaluation* e) {
+Veto evaluateSmoothPair(const SimplifyContext& ctx, Evaluation& e, bool full) {
+  const Setup& setup = ctx.setup;
+  const Connectivity& conn = ctx.conn;
+  const uint32_t size = Metric::size(setup), m = setup.rules.m;
+  const uint32_t w1 = ctx.mesh->cornerWedge[conn.firstCorner[e.v1]];
+  const uint32_t w2 = ctx.mesh->cornerWedge[conn.firstCorner[e.v2]];
+  const bool survives = smoothRingSurvives(conn, e.v1, e.f1, e.f2) || smoothRingSurvives(conn, e.v2, e.f1, e.f2);
+  double* q = ctx.work.pairQuadric.data();
+  double* attributes = ctx.work.pairAttributes.data();
+  if (full) {
+    e.wedges.assign({w1, w2});
+    e.wedgeAtV1.assign({1, 0});
+    e.wedgeMaterial.clear();
+    e.wedgeGroup.assign({0, 0});
+    e.groupCount = 1;
+    e.groupSurvives.assign(1, survives);
+    e.groupQuadrics.resize(size);
+    e.groupAttributes.resize(m);
+    q = e.groupQuadrics.data();
+    attributes = e.groupAttributes.data();
+  }
+  sumCoefficients(q, &ctx.wedgeQuadrics[size_t(w1) * size], &ctx.wedgeQuadrics[size_t(w2) * size], size);
+  Metric::translate(setup, q, e.origin);
+  GeometricQuadric reduced;
+  Metric::reduce(setup, q, &reduced);
+  VolumeConstraint volume;
+  if (setup.options.preserveVolume) volume = volumeConstraint(ctx, e);
+  e.offset = placePosition(reduced, volume, BorderConstraint{}, &e.path);
+  double area = 0.0;
+  if (survives) {
+    if (!Metric::solveAttributes(setup, q, e.offset, attributes)) scaledAttributes(ctx, w1, m, attributes);
+    if (m > 0) constrainAttributes(ctx, attributes);
+    e.cost = std::max(Metric::evaluate(setup, q, e.offset, attributes), 0.0);
+    area = Metric::area(setup, q);
+  } else {  // both wedges vanish: the position's quadric alone, attributes free
+    e.cost = std::max(reduced.evaluate(e.offset), 0.0);
+  }
+  e.error = area > 0.0 ? std::sqrt(e.cost / area) : 0.0;
+  if (!std::isfinite(e.cost) || !std::isfinite(e.error) || !e.offset.allFinite()) return Veto::NonFinite;
+  return Veto::None;
+}
+
+template <class Metric>
+Veto evaluate(const SimplifyContext& ctx, uint32_t halfEdge, Evaluation* e, bool full) {
   const Connectivity& conn = ctx.conn;
   const Setup& setup = ctx.setup;
   LODKIT_ASSERT(halfEdge < conn.opposite.size() && conn.faceAlive[faceOf(halfEdge)]);
@@ -390,6 +437,9 @@ Veto evaluate(const SimplifyContext& ctx, uint32_t halfEdge, Evaluation* e) {
 
   const Vec3 p1 = positionOf(ctx, e->v1), p2 = positionOf(ctx, e->v2);
   e->origin = 0.5 * (p1 + p2);
+  const bool endpoints = setup.options.placement == Placement::Endpoints;
+  if ((flags1 & flags2 & kVertexSmooth) && !locked1 && !locked2 && !endpoints)
+    return evaluateSmoothPair<Metric>(ctx, *e, full);
   gatherWedges(ctx, *e);
   unifyWedges(ctx, *e);
   assembleGroupQuadrics<Metric>(ctx, *e);
@@ -403,7 +453,6 @@ Veto evaluate(const SimplifyContext& ctx, uint32_t halfEdge, Evaluation* e) {
   const GeometricQuadric* vanishedOrNull = anyVanished ? &vanished : nullptr;
 
   const Vec3 x1 = p1 - e->origin, x2 = p2 - e->origin;
-  const bool endpoints = setup.options.placement == Placement::Endpoints;
   if (locked1 || locked2 || endpoints) {
     // Keep one endpoint: the locked one, or the cheaper of the two feasible ones.
     double best = -1.0;
@@ -442,7 +491,11 @@ Veto evaluate(const SimplifyContext& ctx, uint32_t halfEdge, Evaluation* e) {
 }  // namespace
 
 Veto evaluateCandidate(const SimplifyContext& ctx, uint32_t halfEdge, Evaluation* out) {
-  return withMetric(ctx.setup, [&](auto metric) { return evaluate<decltype(metric)>(ctx, halfEdge, out); });
+  return withMetric(ctx.setup, [&](auto metric) { return evaluate<decltype(metric)>(ctx, halfEdge, out, true); });
+}
+
+Veto evaluateCost(const SimplifyContext& ctx, uint32_t halfEdge, Evaluation* out) {
+  return withMetric(ctx.setup, [&](auto metric) { return evaluate<decltype(metric)>(ctx, halfEdge, out, false); });
 }
 
 }  // namespace lodkit::detail

@@ -186,6 +186,8 @@ void allocateWorkspace(SimplifyContext& ctx) {
   s.faceFrame.assign(ctx.setup.frameSize, 0.0);
   s.faceOffsets.assign(faceOffsetCount(ctx.setup.rules.quadricWidth), 0.0);
   s.faceQuadric.assign(ctx.setup.quadricSize, 0.0);
+  s.pairQuadric.assign(ctx.setup.quadricSize, 0.0);
+  s.pairAttributes.assign(ctx.setup.rules.m, 0.0);
   for (auto* v : {&s.parent, &s.neighbours, &s.groupRepresentative, &s.edgesToRank}) v->reserve(64);
 }
 
@@ -196,7 +198,7 @@ void rankAllCollapses(SimplifyContext& ctx) {
   for (uint32_t c = 0; c < corners; ++c) {
     if (canonicalHalfEdge(ctx.conn, c) != c) continue;
     ++ctx.evaluations;
-    const Veto veto = evaluateCandidate(ctx, c, &candidate);
+    const Veto veto = evaluateCost(ctx, c, &candidate);
     if (veto == Veto::None)
       ctx.heap.set(c, candidate.cost);
     else
