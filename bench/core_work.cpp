@@ -23,7 +23,7 @@ using namespace lodkit;
 namespace {
 
 struct Outcome {
-  size_t faces = 0, collapses = 0, evaluations = 0;
+  size_t faces = 0, collapses = 0, evaluations = 0, lowerBounds = 0;
 };
 
 __attribute__((noinline)) Outcome runLodkit(const bench::Mesh& mesh, double ratio, bool memoryless,
@@ -37,7 +37,7 @@ __attribute__((noinline)) Outcome runLodkit(const bench::Mesh& mesh, double rati
   const SimplifyResult result = simplify(&wedges, options);
   IndexedMesh out;
   toIndexedMesh(wedges, &out);
-  return {result.finalFaces, result.collapses, result.evaluations};
+  return {result.finalFaces, result.collapses, result.evaluations, result.lowerBounds};
 }
 
 __attribute__((noinline)) Outcome runMeshopt(const bench::Mesh& mesh, double ratio) {
@@ -91,7 +91,7 @@ int main(int argc, char** argv) {
   }
   if (normals) bench::addSmoothNormals(&mesh);
   const Outcome outcome = meshopt ? runMeshopt(mesh, ratio) : runLodkit(mesh, ratio, memoryless, threads);
-  std::printf("input_faces %zu\nfaces %zu\ncollapses %zu\nevaluations %zu\n", mesh.faces(), outcome.faces,
-              outcome.collapses, outcome.evaluations);
+  std::printf("input_faces %zu\nfaces %zu\ncollapses %zu\nevaluations %zu\nlower_bounds %zu\n", mesh.faces(),
+              outcome.faces, outcome.collapses, outcome.evaluations, outcome.lowerBounds);
   return 0;
 }

@@ -102,6 +102,12 @@ void inheritVanishingQuadrics(SimplifyContext& ctx, const Evaluation& e,
 }  // namespace
 
 void rankCandidate(SimplifyContext& ctx, uint32_t halfEdge) {
+  double bound;
+  if (ctx.setup.options.memoryless && lowerBoundOfCost(ctx, halfEdge, &bound)) {
+    ++ctx.lowerBounds;
+    ctx.heap.set(halfEdge, bound);
+    return;
+  }
   Evaluation& candidate = ctx.work.ranking;
   ++ctx.evaluations;
   const Veto veto = evaluateCost(ctx, halfEdge, &candidate);

@@ -16,7 +16,10 @@
 // it got dearer. An old key is a lower bound there (the vertex quadric only gains terms:
 // min (Q₁+Q₂+Q_u) ≥ min (Q₂+Q_u)), so the order is that of eager re-evaluation at a fraction of the
 // evaluations. Memoryless costs move both ways and a stale key misorders collapses (cow at 2 %: +60 %
-// rms), so there the edges around the new vertex are re-evaluated at once.
+// rms), so there the edges around the new vertex are ranked again at once — by a lower bound of their
+// new cost where one is cheap (lowerBoundOfCost: a smooth pair's unconstrained minimum, a fifth of an
+// evaluation), evaluated exactly when it reaches the top and filed again if dearer. The pop then takes
+// the cheapest exact cost, as eager evaluation would, at a fraction of the evaluations.
 //
 // High valence: a collapse touches the rings of its endpoints, the apexes of its dying faces and its
 // neighbours, so a vertex of valence n (a 20,000-face TRIANGLE_FAN's centre, an n-gon triangulated from
@@ -195,6 +198,7 @@ struct SimplifyContext {
 
   size_t collapses = 0;
   size_t evaluations = 0;
+  size_t lowerBounds = 0;  // candidates filed by lowerBoundOfCost instead of an evaluation
   double lastError = 0.0, worstError = 0.0;
   RejectionCounts rejected;
   RejectionCounts blocking;  // collapseUntilTarget, when vetoes stopped it (SimplifyResult::blocking)
@@ -272,6 +276,11 @@ Veto evaluateCandidate(const SimplifyContext& ctx, uint32_t halfEdge, Evaluation
 // The same cost, error, offset and veto for ranking, which reads nothing else: for a smooth pair placed
 // freely (the common case) *out's per-wedge fields are left empty, and no list is built.
 Veto evaluateCost(const SimplifyContext& ctx, uint32_t halfEdge, Evaluation* out);
+
+// Memoryless ranking (above): a lower bound of the cost evaluateCandidate would give the canonical
+// half-edge, far cheaper than the cost — for a smooth pair placed freely, sparse metrics — or false when
+// there is none (then the cost is evaluated). Pure.
+bool lowerBoundOfCost(const SimplifyContext& ctx, uint32_t halfEdge, double* bound);
 
 // One surviving face (a, b, moving corner) when its corner moves from `from` to `to`: DegenerateFace when
 // twice its area falls below 1e-12 of its longest edge squared (far below any sliver a renderer would

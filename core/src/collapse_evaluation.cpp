@@ -1,6 +1,7 @@
 // Evaluating a candidate collapse (v1, v2) → v: wedge unification, the vertex quadric, placement.
 #include <algorithm>
 #include <cmath>
+#include <type_traits>
 
 #include "assert.h"
 #include "collapse_engine.h"
@@ -411,6 +412,34 @@ Veto evaluateSmoothPair(const SimplifyContext& ctx, Evaluation& e, bool full) {
   return Veto::None;
 }
 
+// A lower bound of a smooth pair's cost, placed freely (evaluateSmoothPair's case): the unconstrained
+// minimum of its unified wedge's reduced quadric. Whatever the evaluation then does it only raises the
+// cost: Q(x*, s*) ≥ min_s Q(x*, s) = reduced(x*) ≥ min_x reduced(x), for the volume-constrained or
+// midpoint x* and clamped or renormalized attributes s* alike. False when there is none to give cheaply:
+// another case, a veto the flags show, Â ill-conditioned (the fallback decides), a value not finite.
+template <class Metric>
+bool smoothPairBound(const SimplifyContext& ctx, uint32_t halfEdge, double* bound) {
+  const Connectivity& conn = ctx.conn;
+  const Setup& setup = ctx.setup;
+  if (setup.options.placement == Placement::Endpoints || !isTwin(conn.opposite[halfEdge])) return false;
+  const uint32_t v1 = ctx.mesh->cornerVertex(halfEdge), v2 = ctx.mesh->cornerVertex(nextCorner(halfEdge));
+  const uint8_t flags1 = conn.vertexFlags[v1], flags2 = conn.vertexFlags[v2];
+  constexpr uint8_t kSpecial = kVertexComplex | kVertexHeavy | kVertexLocked | kVertexFrozen;
+  if (!(flags1 & flags2 & kVertexSmooth) || ((flags1 | flags2) & kSpecial)) return false;
+  const uint32_t size = Metric::size(setup);
+  double* q = ctx.work.pairQuadric.data();
+  sumCoefficients(q, &ctx.wedgeQuadrics[size_t(ctx.mesh->cornerWedge[conn.firstCorner[v1]]) * size],
+                  &ctx.wedgeQuadrics[size_t(ctx.mesh->cornerWedge[conn.firstCorner[v2]]) * size], size);
+  Metric::translate(setup, q, 0.5 * (positionOf(ctx, v1) + positionOf(ctx, v2)));
+  GeometricQuadric reduced;
+  Metric::reduce(setup, q, &reduced);
+  SymmetricInverse inverse;
+  if (!invertWellConditioned(reduced.A, &inverse)) return false;
+  // At the minimum x = −Â⁻¹b̂ the quadric's value is c + b̂ᵀx.
+  *bound = std::max(reduced.c - reduced.b.dot(inverse.times(reduced.b)), 0.0);
+  return std::isfinite(*bound);
+}
+
 template <class Metric>
 Veto evaluate(const SimplifyContext& ctx, uint32_t halfEdge, Evaluation* e, bool full) {
   const Connectivity& conn = ctx.conn;
@@ -492,6 +521,15 @@ Veto evaluate(const SimplifyContext& ctx, uint32_t halfEdge, Evaluation* e, bool
 
 Veto evaluateCandidate(const SimplifyContext& ctx, uint32_t halfEdge, Evaluation* out) {
   return withMetric(ctx.setup, [&](auto metric) { return evaluate<decltype(metric)>(ctx, halfEdge, out, true); });
+}
+
+bool lowerBoundOfCost(const SimplifyContext& ctx, uint32_t halfEdge, double* bound) {
+  return withMetric(ctx.setup, [&](auto metric) {
+    if constexpr (std::is_same_v<decltype(metric), DenseMetric>)
+      return false;
+    else
+      return smoothPairBound<decltype(metric)>(ctx, halfEdge, bound);
+  });
 }
 
 Veto evaluateCost(const SimplifyContext& ctx, uint32_t halfEdge, Evaluation* out) {

@@ -236,6 +236,7 @@ struct SharedProgress {
 void addCounts(const SimplifyResult& from, SimplifyResult* into) {
   into->collapses += from.collapses;
   into->evaluations += from.evaluations;
+  into->lowerBounds += from.lowerBounds;
   into->maxError = std::max(into->maxError, from.maxError);
   into->rejected.add(from.rejected);
 }
@@ -294,6 +295,7 @@ void regionPass(const WedgeMesh& in, const Setup& setup, const SimplifyOptions& 
       region.stats.stopReason = collapseUntilTarget(w.ctx, w.floor, bound);
       region.stats.collapses = w.ctx.collapses;
       region.stats.evaluations = w.ctx.evaluations;
+      region.stats.lowerBounds = w.ctx.lowerBounds;
       region.stats.maxError = w.ctx.worstError;
       region.stats.finalError = w.ctx.lastError;
       region.stats.rejected = w.ctx.rejected;
@@ -382,6 +384,7 @@ SimplifyResult simplifyInRegions(WedgeMesh* mesh, const SimplifyOptions& options
     SimplifyResult counts;
     counts.collapses = ctx.collapses;
     counts.evaluations = ctx.evaluations;
+    counts.lowerBounds = ctx.lowerBounds;
     counts.maxError = ctx.worstError;
     counts.rejected = ctx.rejected;
     addCounts(counts, &result);

@@ -194,16 +194,8 @@ void allocateWorkspace(SimplifyContext& ctx) {
 void rankAllCollapses(SimplifyContext& ctx) {
   const uint32_t corners = uint32_t(ctx.mesh->cornerWedge.size());
   ctx.heap.reset(corners, corners / 2 + 16);
-  Evaluation& candidate = ctx.work.ranking;
-  for (uint32_t c = 0; c < corners; ++c) {
-    if (canonicalHalfEdge(ctx.conn, c) != c) continue;
-    ++ctx.evaluations;
-    const Veto veto = evaluateCost(ctx, c, &candidate);
-    if (veto == Veto::None)
-      ctx.heap.set(c, candidate.cost);
-    else
-      dropVetoed(ctx, candidate, veto);
-  }
+  for (uint32_t c = 0; c < corners; ++c)
+    if (canonicalHalfEdge(ctx.conn, c) == c) rankCandidate(ctx, c);
 }
 
 // When vetoes alone stopped a run: what vetoes each remaining edge, into ctx.blocking — one evaluation per
@@ -393,6 +385,7 @@ SimplifyResult runSimplification(WedgeMesh* mesh, const SimplifyOptions& options
   result.finalFaces = mesh->faceCount();
   result.collapses = ctx->collapses;
   result.evaluations = ctx->evaluations;
+  result.lowerBounds = ctx->lowerBounds;
   result.finalError = ctx->lastError;
   result.maxError = ctx->worstError;
   result.scale = ctx->setup.scale;

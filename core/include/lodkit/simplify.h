@@ -141,6 +141,7 @@ struct SimplifyResult {
   size_t finalFaces = 0;
   size_t collapses = 0;
   size_t evaluations = 0;   // candidate collapses evaluated (the main cost: about evaluations / collapses per collapse)
+  size_t lowerBounds = 0;   // memoryless: candidates ranked by a cheap lower bound of their cost instead
   double finalError = 0.0;  // error of the last collapse performed (relative, see maxError)
   double maxError = 0.0;    // largest error of any collapse performed (relative)
   double scale = 1.0;       // the mesh's largest bounding-box extent: relative × scale = absolute
