@@ -17,7 +17,7 @@
 // min (Q₁+Q₂+Q_u) ≥ min (Q₂+Q_u)), so the order is that of eager re-evaluation at a fraction of the
 // evaluations. Memoryless costs move both ways and a stale key misorders collapses (cow at 2 %: +60 %
 // rms), so there the edges around the new vertex are ranked again at once — by a lower bound of their
-// new cost where one is cheap (lowerBoundOfCost: a smooth pair's unconstrained minimum, a fifth of an
+// new cost where one is cheap (lowerBoundOfCost: a smooth pair's unconstrained minimum, a third of an
 // evaluation), evaluated exactly when it reaches the top and filed again if dearer. The pop then takes
 // the cheapest exact cost, as eager evaluation would, at a fraction of the evaluations.
 //
