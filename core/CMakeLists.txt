@@ -28,10 +28,10 @@ endfunction()
 # lodkit_core_checked: the same sources with every LODKIT_ASSERT on, for the core's test suite (optimized
 # like the product, so the suite runs the code that ships, plus its invariant checks), and libstdc++'s own
 # checks too: an out-of-range operator[] (even &v[0] of an empty vector) aborts. A sanitized build's
-# lodkit_core is already that library, so there it is one library under both names (built once).
+# lodkit_core is already that library (the top level turns libstdc++'s checks on everywhere there), so
+# there it is one library under both names, built once.
 if(LODKIT_SANITIZE)
   lodkit_core_library(lodkit_core 1)
-  target_compile_definitions(lodkit_core PRIVATE _GLIBCXX_ASSERTIONS)
   if(LODKIT_BUILD_TESTS)
     add_library(lodkit_core_checked ALIAS lodkit_core)
   endif()

@@ -99,6 +99,16 @@ void inheritVanishingQuadrics(SimplifyContext& ctx, const Evaluation& e,
   Metric::addGeometric(ctx.setup, &ctx.wedgeQuadrics[size_t(heir) * size], vanished);
 }
 
+// Queues a canonical half-edge (kNone: none) for ranking, once per edgeMark: always, or only when it is
+// not in the heap.
+void queueEdge(SimplifyContext& ctx, uint32_t canonical, bool always) {
+  Workspace& s = ctx.work;
+  if (canonical == kNone || s.edgeStamp[canonical] == s.edgeMark) return;
+  if (!always && ctx.heap.contains(canonical)) return;
+  s.edgeStamp[canonical] = s.edgeMark;
+  s.edgesToRank.push_back(canonical);
+}
+
 }  // namespace
 
 void rankCandidate(SimplifyContext& ctx, uint32_t halfEdge) {
@@ -292,25 +302,21 @@ void apply(SimplifyContext& ctx, const Evaluation& cand) {
   //    when they reach the top; memoryless, they are re-evaluated now. Edges at v that are not in the heap
   //    (new or vetoed) are ranked now, and so are the vetoed edges around v's neighbours, since moving v
   //    may have lifted their veto.
+  // Each edge once (it is met from both its faces); the order does not matter: ranking changes no state
+  // the ranking reads, only the heap, whose order is (cost, id), and veto flags and counts.
+  s.edgesToRank.clear();
+  ++s.edgeMark;
   auto collectEdges = [&](uint32_t vertex, bool all) {
     conn.vertexFlags[vertex] &= uint8_t(~kVertexVetoed);
     forEachCorner(conn, vertex, [&](uint32_t c) {
-      for (uint32_t h : {c, prevCorner(c)}) {
-        const uint32_t canonical = canonicalHalfEdge(conn, h);
-        if (canonical != kNone && (all || !ctx.heap.contains(canonical))) s.edgesToRank.push_back(canonical);
-      }
+      for (uint32_t h : {c, prevCorner(c)}) queueEdge(ctx, canonicalHalfEdge(conn, h), all);
     });
   };
-  s.edgesToRank.clear();
   collectEdges(v1, options.memoryless);
   for (size_t i = 1; i < s.neighbours.size(); ++i)
     if ((conn.vertexFlags[s.neighbours[i]] & (kVertexVetoed | kVertexHeavy)) == kVertexVetoed)
       collectEdges(s.neighbours[i], false);
   for (uint32_t u : s.released) collectEdges(u, true);
-  // Each edge once (it is met from both its faces); the order does not matter, ranking changes no state
-  // but the heap, whose order is (cost, id).
-  std::sort(s.edgesToRank.begin(), s.edgesToRank.end());
-  s.edgesToRank.erase(std::unique(s.edgesToRank.begin(), s.edgesToRank.end()), s.edgesToRank.end());
   for (uint32_t edge : s.edgesToRank) rankCandidate(ctx, edge);
   if (ctx.afterCollapse) ctx.afterCollapse(ctx, cand, ctx.afterCollapseUser);
 }
@@ -322,6 +328,7 @@ bool releaseHeavyVertices(SimplifyContext& ctx) {
   std::vector<uint32_t>& edges = ctx.work.edgesToRank;
   ctx.heavyRing = 0xffffffffu;
   edges.clear();
+  ++ctx.work.edgeMark;
   for (uint32_t v = 0; v < ctx.mesh->vertexCount(); ++v) {
     if (!(conn.vertexFlags[v] & kVertexHeavy)) continue;
     conn.vertexFlags[v] &= uint8_t(~kVertexHeavy);
@@ -329,15 +336,10 @@ bool releaseHeavyVertices(SimplifyContext& ctx) {
     if (!ctx.vertexVolume.empty()) refreshVertexVolume(ctx, v);
     if (ctx.setup.options.memoryless) refreshWedgeQuadrics(ctx, v);
     forEachCorner(conn, v, [&](uint32_t c) {
-      for (uint32_t h : {c, prevCorner(c)}) {
-        const uint32_t canonical = canonicalHalfEdge(conn, h);
-        if (canonical != kNone && !ctx.heap.contains(canonical)) edges.push_back(canonical);
-      }
+      for (uint32_t h : {c, prevCorner(c)}) queueEdge(ctx, canonicalHalfEdge(conn, h), false);
     });
   }
   if (edges.empty()) return false;
-  std::sort(edges.begin(), edges.end());
-  edges.erase(std::unique(edges.begin(), edges.end()), edges.end());
   for (uint32_t edge : edges) rankCandidate(ctx, edge);
   return true;
 }

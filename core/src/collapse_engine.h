@@ -131,6 +131,7 @@ struct Workspace {
   std::vector<uint32_t> wedgeStamp, wedgeLocal;  // per wedge: a local index, valid while the stamp matches
   uint32_t stamp = 0;
   std::vector<uint32_t> vertexStamp;  // per vertex: marks of the current ring walk
+  std::vector<uint32_t> vertexLocal;  // per vertex: a local index, valid while the stamp matches
   uint32_t vertexMark = 0;
   std::vector<uint8_t> wedgeSurvives;    // per local wedge, while grouping
   std::vector<uint8_t> groupHasKept;     // per group: has a wedge of the kept endpoint
@@ -147,11 +148,14 @@ struct Workspace {
   std::vector<uint32_t> groupRenumber;  // mergeAdoptedGroups
   std::vector<uint32_t> groupMaterial;  // placeAttributesAndCost, adopting kept wedges
   std::vector<WeldedNeighbour> weldRing1, weldRing2;  // weldedLinkConditionHolds
-  std::vector<uint32_t> edgesToRank;
+  std::vector<uint32_t> edgesToRank;  // canonical half-edges, each once: queued while edgeStamp = edgeMark
+  std::vector<uint32_t> edgeStamp;    // per half-edge
+  uint32_t edgeMark = 0;
   std::vector<uint32_t> released;  // heavy vertices a collapse made light again
   struct FanFace {
-    uint32_t a, b;  // the face's vertices other than the collapsing one
-    Vec3 normal;    // unit normal after the collapse
+    uint32_t outer[2];        // the face's vertices other than the collapsing one
+    uint32_t previousWith[2];  // the fan face before it holding outer[k] (2 × face + slot), or kNone
+    Vec3 normal;              // unit normal after the collapse
   };
   std::vector<FanFace> fan;  // fold-over check
   Evaluation ranking;        // rankCandidate's

@@ -123,7 +123,7 @@ Veto checkSurvivingFaces(const SimplifyContext& ctx, const Evaluation& cand) {
       Vec3 normal, before;
       veto = checkMovedFace(a, b, from, target, cosLimit, &normal, &before);
       if (veto != Veto::None) return;
-      fan.push_back({ia, ib, normal});
+      fan.push_back({{ia, ib}, {kNone, kNone}, normal});
       // The neighbour across (a, b): the twin of this face's half-edge a → b, at corner next(c).
       const uint32_t twin = ctx.conn.opposite[nextCorner(c)];
       if (!isTwin(twin)) return;
@@ -132,20 +132,27 @@ Veto checkSurvivingFaces(const SimplifyContext& ctx, const Evaluation& cand) {
       const Vec3 across = (a - b).cross(positionOf(ctx, apex) - b);
       const double acrossNorm = across.norm();
       if (!(acrossNorm > 0.0)) return;
+      if (!(normal.dot(across) < kFlatFoldedCos * acrossNorm)) return;  // not folded flat after
       const bool foldedBefore = before.dot(across) < kFlatFoldedCos * before.norm() * acrossNorm;
-      if (!foldedBefore && normal.dot(across) < kFlatFoldedCos * acrossNorm) veto = Veto::FoldOver;
+      if (!foldedBefore) veto = Veto::FoldOver;
     });
   }
   if (veto != Veto::None) return veto;
-  // Pairs across the new edges (v, x): faces sharing an outer vertex x. Quadratic in the fan size, so
-  // skipped for very large fans (where a single collapse rarely folds two neighbours).
+  // Pairs across the new edges (v, x): faces sharing an outer vertex x, found through each vertex's
+  // chain of the fan faces before it that hold it (vertexLocal: 2 × face + slot of its latest). Skipped
+  // for very large fans (where a single collapse rarely folds two neighbours).
   if (fan.size() > 64) return Veto::None;
-  for (size_t i = 0; i < fan.size(); ++i)
-    for (size_t j = i + 1; j < fan.size(); ++j) {
-      const auto& p = fan[i];
-      const auto& q = fan[j];
-      const bool adjacent = p.a == q.a || p.a == q.b || p.b == q.a || p.b == q.b;
-      if (adjacent && p.normal.dot(q.normal) < kFoldedCos) return Veto::FoldOver;
+  Workspace& s = ctx.work;
+  const uint32_t mark = ++s.vertexMark;
+  for (uint32_t i = 0; i < fan.size(); ++i)
+    for (uint32_t slot = 0; slot < 2; ++slot) {
+      const uint32_t x = fan[i].outer[slot];
+      const uint32_t latest = s.vertexStamp[x] == mark ? s.vertexLocal[x] : kNone;
+      for (uint32_t at = latest; at != kNone; at = fan[at / 2].previousWith[at % 2])
+        if (fan[at / 2].normal.dot(fan[i].normal) < kFoldedCos) return Veto::FoldOver;
+      fan[i].previousWith[slot] = latest;
+      s.vertexStamp[x] = mark;
+      s.vertexLocal[x] = 2 * i + slot;
     }
   return Veto::None;
 }

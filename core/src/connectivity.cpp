@@ -1,8 +1,9 @@
 #include "connectivity.h"
 
 #include <algorithm>
+#include <utility>
+#include <vector>
 
-#include "radix_sort.h"
 
 namespace lodkit::detail {
 namespace {
@@ -47,26 +48,62 @@ bool isSingleFan(const Connectivity& conn, uint32_t first, size_t ringSize) {
 
 std::vector<uint32_t> edgePartners(const WedgeMesh& mesh) {
   const uint32_t corners = uint32_t(mesh.cornerWedge.size());
-  std::vector<uint32_t> low(corners), high(corners), order(corners);
-  for (uint32_t c = 0; c < corners; ++c) {
-    const uint32_t a = mesh.cornerVertex(c), b = mesh.cornerVertex(nextCorner(c));
-    low[c] = std::min(a, b);
-    high[c] = std::max(a, b);
-    order[c] = c;
-  }
-  radixSort(order, 2, [&](uint32_t c, uint32_t k) { return k == 0 ? low[c] : high[c]; });
-  std::vector<uint32_t> partner(corners, kBoundary);
-  auto samePair = [&](uint32_t x, uint32_t y) { return low[x] == low[y] && high[x] == high[y]; };
-  for (size_t i = 0; i < order.size();) {
-    size_t j = i + 1;
-    while (j < order.size() && samePair(order[j], order[i])) ++j;
-    if (j - i == 2) {
-      partner[order[i]] = order[i + 1];
-      partner[order[i + 1]] = order[i];
-    } else if (j - i > 2) {
-      for (size_t k = i; k < j; ++k) partner[order[k]] = kNonManifold;
+  const size_t vertices = mesh.vertexCount();
+  // Each half-edge's lower and upper vertex, face by face.
+  std::vector<uint32_t> low(corners), high(corners);
+  for (uint32_t f = 0; 3 * f < corners; ++f) {
+    const uint32_t v[3] = {mesh.cornerVertex(3 * f), mesh.cornerVertex(3 * f + 1), mesh.cornerVertex(3 * f + 2)};
+    for (uint32_t k = 0; k < 3; ++k) {
+      const uint32_t a = v[k], b = v[k == 2 ? 0 : k + 1];
+      low[3 * f + k] = std::min(a, b);
+      high[3 * f + k] = std::max(a, b);
     }
-    i = j;
+  }
+  // The half-edges bucketed by their lower vertex (a counting sort): after the scatter, bucket v is
+  // [end[v − 1], end[v]).
+  std::vector<uint32_t> end(vertices + 1, 0), bucketed(corners);
+  for (uint32_t c = 0; c < corners; ++c) ++end[low[c] + 1];
+  for (size_t v = 1; v <= vertices; ++v) end[v] += end[v - 1];
+  for (uint32_t c = 0; c < corners; ++c) bucketed[end[low[c]]++] = c;
+  std::vector<uint32_t> partner(corners, kBoundary);
+  // A run of half-edges on one vertex pair: two are partners, three or more are non-manifold.
+  auto settle = [&](const uint32_t* run, size_t count) {
+    if (count == 2) {
+      partner[run[0]] = run[1];
+      partner[run[1]] = run[0];
+    } else if (count > 2) {
+      for (size_t k = 0; k < count; ++k) partner[run[k]] = kNonManifold;
+    }
+  };
+  // A bucket holds about twice its vertex's valence: small ones are matched pairwise, large ones (a fan
+  // of thousands, crafted or not) sorted by their upper vertex, so no input makes this quadratic.
+  constexpr size_t kPairwise = 32;
+  std::vector<uint32_t> run;
+  std::vector<std::pair<uint32_t, uint32_t>> sorted;
+  for (size_t v = 0; v < vertices; ++v) {
+    const uint32_t* bucket = bucketed.data() + (v ? end[v - 1] : 0);
+    const size_t size = end[v] - (v ? end[v - 1] : 0);
+    if (size <= kPairwise) {
+      for (size_t i = 0; i < size; ++i) {
+        if (partner[bucket[i]] != kBoundary) continue;  // already in an earlier one's run
+        const uint32_t upper = high[bucket[i]];
+        run.assign(1, bucket[i]);
+        for (size_t j = i + 1; j < size; ++j)
+          if (high[bucket[j]] == upper) run.push_back(bucket[j]);
+        settle(run.data(), run.size());
+      }
+      continue;
+    }
+    sorted.clear();
+    for (size_t i = 0; i < size; ++i) sorted.push_back({high[bucket[i]], bucket[i]});
+    std::sort(sorted.begin(), sorted.end());
+    for (size_t i = 0; i < size;) {
+      size_t j = i;
+      run.clear();
+      while (j < size && sorted[j].first == sorted[i].first) run.push_back(sorted[j++].second);
+      settle(run.data(), run.size());
+      i = j;
+    }
   }
   return partner;
 }

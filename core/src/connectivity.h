@@ -64,8 +64,8 @@ struct Connectivity {
 };
 
 // Per corner, the other half-edge of its edge when exactly two faces share the edge (in either direction),
-// kBoundary when it is the only one, kNonManifold when three or more do. Radix-sorted on the unordered
-// vertex pair: O(corners), whatever the input.
+// kBoundary when it is the only one, kNonManifold when three or more do. Bucketed on the lower vertex,
+// matched within a bucket: O(corners), and O(corners · log) at worst (one vertex in every face).
 std::vector<uint32_t> edgePartners(const WedgeMesh& mesh);
 
 // Builds rings, twins and vertex flags (boundary, complex, locked from mesh.vertexLocked; with

@@ -114,21 +114,11 @@ void zeroWedgeQuadrics(SimplifyContext& ctx, uint32_t vertex) {
   });
 }
 
-// Sparse: area·Q_f of each face around the vertex — cached (memoryless), else computed here (the
-// memory-based fill, which needs each face three times but keeps no cache: 11 + 4m doubles a face would
-// more than double its peak) — plus its sharp edges' quadrics.
-template <uint32_t W>
-void refreshWedgeQuadricsOf(SimplifyContext& ctx, SparseMetricOf<W> metric, uint32_t vertex) {
-  using Metric = decltype(metric);
+// The wedge quadrics of `vertex`: the sum of faceQuadric(f) over its faces plus its sharp edges'
+// quadrics, in ring order.
+template <class Metric, class FaceQuadric>
+void sumWedgeQuadrics(SimplifyContext& ctx, uint32_t vertex, FaceQuadric&& faceQuadric) {
   const uint32_t size = Metric::size(ctx.setup);
-  const bool cached = !ctx.faceQuadrics.empty();
-  LODKIT_ASSERT(!cached || ctx.faceQuadrics.size() == ctx.mesh->faceCount() * size_t(size));
-  double* scratch = ctx.work.faceQuadric.data();
-  auto faceQuadric = [&](uint32_t f) -> const double* {
-    if (cached) return ctx.faceQuadrics.data() + size_t(f) * size;
-    computeFaceQuadric<Metric>(ctx, f, scratch);
-    return scratch;
-  };
   const Connectivity& conn = ctx.conn;
   if (conn.vertexFlags[vertex] & kVertexSmooth) {  // one wedge: its quadric starts as the first face's
     const uint32_t first = conn.firstCorner[vertex];
@@ -146,6 +136,26 @@ void refreshWedgeQuadricsOf(SimplifyContext& ctx, SparseMetricOf<W> metric, uint
     double* q = &ctx.wedgeQuadrics[size_t(ctx.mesh->cornerWedge[c]) * size];
     addCoefficients(q, faceQuadric(faceOf(c)), size);
     addEdgeQuadricsAt<Metric>(ctx, vertex, c, q);
+  });
+}
+
+// Sparse: area·Q_f of each face around the vertex — cached (memoryless), else computed here (the
+// memory-based fill, which needs each face three times but keeps no cache: 11 + 4m doubles a face would
+// more than double its peak) — plus its sharp edges' quadrics.
+template <uint32_t W>
+void refreshWedgeQuadricsOf(SimplifyContext& ctx, SparseMetricOf<W> metric, uint32_t vertex) {
+  using Metric = decltype(metric);
+  const uint32_t size = Metric::size(ctx.setup);
+  if (!ctx.faceQuadrics.empty()) {
+    LODKIT_ASSERT(ctx.faceQuadrics.size() == ctx.mesh->faceCount() * size_t(size));
+    const double* cache = ctx.faceQuadrics.data();
+    sumWedgeQuadrics<Metric>(ctx, vertex, [&](uint32_t f) { return cache + size_t(f) * size; });
+    return;
+  }
+  double* scratch = ctx.work.faceQuadric.data();
+  sumWedgeQuadrics<Metric>(ctx, vertex, [&](uint32_t f) -> const double* {
+    computeFaceQuadric<Metric>(ctx, f, scratch);
+    return scratch;
   });
 }
 

@@ -182,6 +182,8 @@ void allocateWorkspace(SimplifyContext& ctx) {
   s.wedgeStamp.assign(mesh.wedgeCount(), 0);
   s.wedgeLocal.assign(mesh.wedgeCount(), 0);
   s.vertexStamp.assign(mesh.vertexCount(), 0);
+  s.vertexLocal.assign(mesh.vertexCount(), 0);
+  s.edgeStamp.assign(mesh.cornerWedge.size(), 0);
   s.cornerAttributes.assign(3 * size_t(ctx.setup.rules.m) + 3, 0.0);
   s.faceFrame.assign(ctx.setup.frameSize, 0.0);
   s.faceOffsets.assign(faceOffsetCount(ctx.setup.rules.quadricWidth), 0.0);

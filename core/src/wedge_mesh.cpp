@@ -1,9 +1,9 @@
 // Building the wedge mesh from an indexed triangle list, and converting back.
 //
 // Stages: validate → weld positions into vertices → merge identical corners into wedges → drop
-// degenerate faces → number vertices and wedges by first use. Every grouping step sorts keys (radix sort,
-// linear whatever the input) rather than hashing them, so the numbering never depends on addresses or
-// hash seeds (determinism, issue 2 item 8) and no crafted input makes it quadratic.
+// degenerate faces → number vertices and wedges by first use. Every grouping step sorts keys (radix or
+// counting sort, linear whatever the input) rather than hashing them, so the numbering never depends on
+// addresses or hash seeds (determinism, issue 2 item 8) and no crafted input makes it quadratic.
 #include "lodkit/wedge_mesh.h"
 
 #include <algorithm>
@@ -136,6 +136,7 @@ std::vector<uint32_t> weldPositions(const IndexedMeshView& in, double epsilon) {
 std::vector<uint32_t> classifyAttributes(const IndexedMeshView& in, const std::vector<uint32_t>& welded) {
   const uint32_t m = in.schema.totalWidth();
   const size_t n = in.vertexCount;
+  if (m == 0) return welded;  // one class per welded vertex, named by its representative (its lowest)
   std::vector<uint32_t> order(n);
   std::iota(order.begin(), order.end(), 0u);
   auto compare = [&](uint32_t a, uint32_t b) {
@@ -158,6 +159,15 @@ std::vector<uint32_t> classifyAttributes(const IndexedMeshView& in, const std::v
     i = j;
   }
   return cls;
+}
+
+// The items 0..n−1 in ascending (key, index) order, for keys below `keys` (a stable counting sort).
+void countingSort(const std::vector<uint32_t>& key, size_t keys, std::vector<uint32_t>* order) {
+  std::vector<uint32_t> start(keys + 1, 0);
+  for (uint32_t k : key) ++start[k + 1];
+  for (size_t k = 1; k <= keys; ++k) start[k] += start[k - 1];
+  order->resize(key.size());
+  for (uint32_t i = 0; i < key.size(); ++i) (*order)[start[key[i]]++] = i;
 }
 
 bool hasZeroArea(const float* positions, uint32_t a, uint32_t b, uint32_t c) {
@@ -209,9 +219,16 @@ Status buildWedgeMesh(const IndexedMeshView& in, const WeldOptions& weld, WedgeM
       cornerMaterial[3 * i + k] = in.faceMaterials ? in.faceMaterials[f] : 0u;
     }
   }
-  std::iota(order.begin(), order.end(), 0u);
-  detail::radixSort(order, 2,
-                    [&](uint32_t c, uint32_t k) { return k == 0 ? cornerClass[c] : cornerMaterial[c]; });
+  const bool oneMaterial = !in.faceMaterials || std::all_of(keptFaces.begin(), keptFaces.end(), [&](uint32_t f) {
+    return in.faceMaterials[f] == in.faceMaterials[keptFaces[0]];
+  });
+  if (oneMaterial) {
+    countingSort(cornerClass, in.vertexCount, &order);
+  } else {
+    std::iota(order.begin(), order.end(), 0u);
+    detail::radixSort(order, 2,
+                      [&](uint32_t c, uint32_t k) { return k == 0 ? cornerClass[c] : cornerMaterial[c]; });
+  }
   std::vector<uint32_t> cornerGroup(corners);
   std::vector<uint32_t> groupClass,
       groupSource;  // source: the lowest input vertex used by the group's corners
