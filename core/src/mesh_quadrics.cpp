@@ -123,9 +123,24 @@ void sumWedgeQuadrics(SimplifyContext& ctx, uint32_t vertex, FaceQuadric&& faceQ
   if (conn.vertexFlags[vertex] & kVertexSmooth) {  // one wedge: its quadric starts as the first face's
     const uint32_t first = conn.firstCorner[vertex];
     double* q = &ctx.wedgeQuadrics[size_t(ctx.mesh->cornerWedge[first]) * size];
+    // A smooth vertex's fan is closed, so its corners' next vertices are all its neighbours: when they
+    // are smooth too, no edge of the ring is sharp (addEdgeQuadricsAt adds nothing) and the faces alone
+    // are summed, in the same order.
+    uint8_t ring = kVertexSmooth;
+    uint32_t c = first;
+    do {
+      ring &= conn.vertexFlags[ctx.mesh->cornerVertex(nextCorner(c))];
+      c = conn.nextAroundVertex[c];
+    } while (c != first);
+    if (ring & kVertexSmooth) {
+      setCoefficients(q, faceQuadric(faceOf(first)), size);
+      for (c = conn.nextAroundVertex[first]; c != first; c = conn.nextAroundVertex[c])
+        addCoefficients(q, faceQuadric(faceOf(c)), size);
+      return;
+    }
     setCoefficients(q, faceQuadric(faceOf(first)), size);
     addEdgeQuadricsAt<Metric>(ctx, vertex, first, q);
-    for (uint32_t c = conn.nextAroundVertex[first]; c != first; c = conn.nextAroundVertex[c]) {
+    for (c = conn.nextAroundVertex[first]; c != first; c = conn.nextAroundVertex[c]) {
       addCoefficients(q, faceQuadric(faceOf(c)), size);
       addEdgeQuadricsAt<Metric>(ctx, vertex, c, q);
     }
