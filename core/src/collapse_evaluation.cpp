@@ -10,7 +10,6 @@
 namespace lodkit::detail {
 namespace {
 
-
 void unite(std::vector<uint32_t>& parent, uint32_t a, uint32_t b) {
   a = findRoot(parent, a);
   b = findRoot(parent, b);

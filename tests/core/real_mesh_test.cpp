@@ -1,4 +1,4 @@
-// Property tests on the shared real meshes (skipped with a message when ../shared/data is absent):
+// Property tests on the real meshes in tests/data (a missing file fails its check, shared_data.h):
 // manifold in → manifold out, no fold-overs, seams closed, target reached.
 #include <doctest/doctest.h>
 
