@@ -84,13 +84,15 @@ std::vector<uint32_t> edgePartners(const WedgeMesh& mesh) {
     const uint32_t* bucket = bucketed.data() + (v ? end[v - 1] : 0);
     const size_t size = end[v] - (v ? end[v - 1] : 0);
     if (size <= kPairwise) {
+      uint32_t members[kPairwise];
       for (size_t i = 0; i < size; ++i) {
         if (partner[bucket[i]] != kBoundary) continue;  // already in an earlier one's run
         const uint32_t upper = high[bucket[i]];
-        run.assign(1, bucket[i]);
+        size_t count = 0;
+        members[count++] = bucket[i];
         for (size_t j = i + 1; j < size; ++j)
-          if (high[bucket[j]] == upper) run.push_back(bucket[j]);
-        settle(run.data(), run.size());
+          if (high[bucket[j]] == upper) members[count++] = bucket[j];
+        settle(members, count);
       }
       continue;
     }
