@@ -368,6 +368,17 @@ BorderConstraint borderConstraint(const SimplifyContext& ctx, const Evaluation& 
 // built. The arithmetic is the general path's, step for step, so both give the same bits. With `full`
 // the per-wedge fields of *e are filled for the vetoes and applyCollapse; without, only the cost, error,
 // offset and path (ranking needs no more), and the quadric and attributes live in the workspace.
+// A smooth pair's unified wedge quadric — its two wedges' sum — about `origin`, into q, and that quadric
+// with its attributes eliminated into *reduced (zero on entry).
+template <class Metric>
+void smoothPairQuadric(const SimplifyContext& ctx, uint32_t w1, uint32_t w2, const Vec3& origin, double* q,
+                       GeometricQuadric* reduced) {
+  const uint32_t size = Metric::size(ctx.setup);
+  sumCoefficients(q, &ctx.wedgeQuadrics[size_t(w1) * size], &ctx.wedgeQuadrics[size_t(w2) * size], size);
+  Metric::translate(ctx.setup, q, origin);
+  Metric::reduce(ctx.setup, q, reduced);
+}
+
 template <class Metric>
 Veto evaluateSmoothPair(const SimplifyContext& ctx, Evaluation& e, bool full) {
   const Setup& setup = ctx.setup;
@@ -396,10 +407,8 @@ Veto evaluateSmoothPair(const SimplifyContext& ctx, Evaluation& e, bool full) {
     q = e.groupQuadrics.data();
     attributes = e.groupAttributes.data();
   }
-  sumCoefficients(q, &ctx.wedgeQuadrics[size_t(w1) * size], &ctx.wedgeQuadrics[size_t(w2) * size], size);
-  Metric::translate(setup, q, e.origin);
   GeometricQuadric reduced;
-  Metric::reduce(setup, q, &reduced);
+  smoothPairQuadric<Metric>(ctx, w1, w2, e.origin, q, &reduced);
   VolumeConstraint volume;
   if (setup.options.preserveVolume) volume = volumeConstraint(ctx, e);
   e.offset = placePosition(reduced, volume, BorderConstraint{}, &e.path);
@@ -431,13 +440,10 @@ bool smoothPairBound(const SimplifyContext& ctx, uint32_t halfEdge, double* boun
   const uint8_t flags1 = conn.vertexFlags[v1], flags2 = conn.vertexFlags[v2];
   constexpr uint8_t kSpecial = kVertexComplex | kVertexHeavy | kVertexLocked | kVertexFrozen;
   if (!(flags1 & flags2 & kVertexSmooth) || ((flags1 | flags2) & kSpecial)) return false;
-  const uint32_t size = Metric::size(setup);
-  double* q = ctx.work.pairQuadric.data();
-  sumCoefficients(q, &ctx.wedgeQuadrics[size_t(ctx.mesh->cornerWedge[conn.firstCorner[v1]]) * size],
-                  &ctx.wedgeQuadrics[size_t(ctx.mesh->cornerWedge[conn.firstCorner[v2]]) * size], size);
-  Metric::translate(setup, q, 0.5 * (positionOf(ctx, v1) + positionOf(ctx, v2)));
   GeometricQuadric reduced;
-  Metric::reduce(setup, q, &reduced);
+  smoothPairQuadric<Metric>(ctx, ctx.mesh->cornerWedge[conn.firstCorner[v1]],
+                            ctx.mesh->cornerWedge[conn.firstCorner[v2]],
+                            0.5 * (positionOf(ctx, v1) + positionOf(ctx, v2)), ctx.work.pairQuadric.data(), &reduced);
   SymmetricInverse inverse;
   if (!invertWellConditioned(reduced.A, &inverse)) return false;
   // At the minimum x = −Â⁻¹b̂ the quadric's value is c + b̂ᵀx.
