@@ -1,9 +1,10 @@
 // Building the wedge mesh from an indexed triangle list, and converting back.
 //
 // Stages: validate → weld positions into vertices → merge identical corners into wedges → drop
-// degenerate faces → number vertices and wedges by first use. Every grouping step sorts keys (radix or
-// counting sort, linear whatever the input) rather than hashing them, so the numbering never depends on
-// addresses or hash seeds (determinism, issue 2 item 8) and no crafted input makes it quadratic.
+// degenerate faces → number vertices and wedges by first use. Every grouping step sorts keys (radix
+// sort, linear whatever the input) or indexes arrays by them rather than hashing them, so the numbering
+// never depends on addresses or hash seeds (determinism, issue 2 item 8) and no crafted input makes it
+// quadratic.
 #include "lodkit/wedge_mesh.h"
 
 #include <algorithm>
@@ -137,8 +138,13 @@ std::vector<uint32_t> classifyAttributes(const IndexedMeshView& in, const std::v
   const uint32_t m = in.schema.totalWidth();
   const size_t n = in.vertexCount;
   if (m == 0) return welded;  // one class per welded vertex, named by its representative (its lowest)
-  std::vector<uint32_t> order(n);
-  std::iota(order.begin(), order.end(), 0u);
+  // An input vertex alone at its position is its own class: only the members of larger welds are sorted.
+  std::vector<uint32_t> weldSize(n, 0), cls(n), order;
+  for (size_t v = 0; v < n; ++v) ++weldSize[welded[v]];
+  for (uint32_t v = 0; v < n; ++v) {
+    cls[v] = v;
+    if (weldSize[welded[v]] > 1) order.push_back(v);
+  }
   auto compare = [&](uint32_t a, uint32_t b) {
     if (welded[a] != welded[b]) return welded[a] < welded[b] ? -1 : 1;
     for (uint32_t j = 0; j < m; ++j) {
@@ -151,23 +157,13 @@ std::vector<uint32_t> classifyAttributes(const IndexedMeshView& in, const std::v
   detail::radixSort(order, 1 + m, [&](uint32_t v, uint32_t k) {
     return k == 0 ? welded[v] : canonicalBits(in.attributes[size_t(v) * m + k - 1]);
   });
-  std::vector<uint32_t> cls(n);
-  for (size_t i = 0; i < n;) {
+  for (size_t i = 0; i < order.size();) {
     size_t j = i + 1;
-    while (j < n && compare(order[i], order[j]) == 0) ++j;
+    while (j < order.size() && compare(order[i], order[j]) == 0) ++j;
     for (size_t k = i; k < j; ++k) cls[order[k]] = order[i];
     i = j;
   }
   return cls;
-}
-
-// The items 0..n−1 in ascending (key, index) order, for keys below `keys` (a stable counting sort).
-void countingSort(const std::vector<uint32_t>& key, size_t keys, std::vector<uint32_t>* order) {
-  std::vector<uint32_t> start(keys + 1, 0);
-  for (uint32_t k : key) ++start[k + 1];
-  for (size_t k = 1; k <= keys; ++k) start[k] += start[k - 1];
-  order->resize(key.size());
-  for (uint32_t i = 0; i < key.size(); ++i) (*order)[start[key[i]]++] = i;
 }
 
 bool hasZeroArea(const float* positions, uint32_t a, uint32_t b, uint32_t c) {
@@ -210,7 +206,7 @@ Status buildWedgeMesh(const IndexedMeshView& in, const WeldOptions& weld, WedgeM
   // A wedge is a distinct (attribute class, material) pair among the kept corners. Sort the pairs, then
   // number wedges and vertices by first use so the layout follows the face order.
   const size_t corners = keptFaces.size() * 3;
-  std::vector<uint32_t> cornerClass(corners), cornerMaterial(corners), cornerInput(corners), order(corners);
+  std::vector<uint32_t> cornerClass(corners), cornerMaterial(corners), cornerInput(corners);
   for (size_t i = 0; i < keptFaces.size(); ++i) {
     const uint32_t f = keptFaces[i];
     for (uint32_t k = 0; k < 3; ++k) {
@@ -222,30 +218,38 @@ Status buildWedgeMesh(const IndexedMeshView& in, const WeldOptions& weld, WedgeM
   const bool oneMaterial = !in.faceMaterials || std::all_of(keptFaces.begin(), keptFaces.end(), [&](uint32_t f) {
     return in.faceMaterials[f] == in.faceMaterials[keptFaces[0]];
   });
-  if (oneMaterial) {
-    countingSort(cornerClass, in.vertexCount, &order);
+  std::vector<uint32_t> cornerGroup(corners);
+  std::vector<uint32_t> groupSource;  // per group: the lowest input vertex its corners use
+  if (oneMaterial) {  // a group is an attribute class, named by it: nothing to sort
+    groupSource.assign(in.vertexCount, kUnused);
+    for (size_t c = 0; c < corners; ++c) {
+      cornerGroup[c] = cornerClass[c];
+      groupSource[cornerClass[c]] = std::min(groupSource[cornerClass[c]], cornerInput[c]);
+    }
   } else {
+    std::vector<uint32_t> order(corners);
     std::iota(order.begin(), order.end(), 0u);
     detail::radixSort(order, 2,
                       [&](uint32_t c, uint32_t k) { return k == 0 ? cornerClass[c] : cornerMaterial[c]; });
-  }
-  std::vector<uint32_t> cornerGroup(corners);
-  std::vector<uint32_t> groupClass,
-      groupSource;  // source: the lowest input vertex used by the group's corners
-  for (size_t i = 0; i < corners; ++i) {
-    const uint32_t c = order[i], inputVertex = cornerInput[c];
-    if (i == 0 || cornerClass[c] != cornerClass[order[i - 1]] ||
-        cornerMaterial[c] != cornerMaterial[order[i - 1]]) {
-      groupClass.push_back(cornerClass[c]);
-      groupSource.push_back(inputVertex);
+    for (size_t i = 0; i < corners; ++i) {
+      const uint32_t c = order[i], inputVertex = cornerInput[c];
+      if (i == 0 || cornerClass[c] != cornerClass[order[i - 1]] || cornerMaterial[c] != cornerMaterial[order[i - 1]])
+        groupSource.push_back(inputVertex);
+      groupSource.back() = std::min(groupSource.back(), inputVertex);
+      cornerGroup[c] = uint32_t(groupSource.size() - 1);
     }
-    groupSource.back() = std::min(groupSource.back(), inputVertex);
-    cornerGroup[c] = uint32_t(groupClass.size() - 1);
   }
 
-  std::vector<uint32_t> groupWedge(groupClass.size(), kUnused);
+  std::vector<uint32_t> groupWedge(groupSource.size(), kUnused);
   std::vector<uint32_t> vertexId(in.vertexCount, kUnused);
   mesh->schema = in.schema;
+  // At most one wedge (and vertex) per input vertex: room for them up front, no regrowing.
+  const size_t most = std::min(in.vertexCount, corners);
+  mesh->positions.reserve(3 * most);
+  mesh->vertexLocked.reserve(most);
+  mesh->wedgeVertex.reserve(most);
+  mesh->wedgeSource.reserve(most);
+  mesh->wedgeAttributes.reserve(most * m);
   mesh->cornerWedge.resize(corners);
   mesh->faceMaterial.resize(keptFaces.size());
   for (size_t corner = 0; corner < corners; ++corner) {
