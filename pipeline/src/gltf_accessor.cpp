@@ -58,6 +58,10 @@ Status copyElements(const std::string& file, const std::string& pointer, const B
         file, pointer,
         "elements run past the end of their bufferView (" + std::to_string(view.size) + " bytes)");
   }
+  if (stride == elementSize) {  // tightly packed: one copy
+    std::memcpy(out, view.data + offset, count * elementSize);
+    return Status::success();
+  }
   for (size_t i = 0; i < count; ++i)
     std::memcpy(out + i * elementSize, view.data + offset + i * stride, elementSize);
   return Status::success();
@@ -214,6 +218,10 @@ Status readAccessor(const GltfSource& source, int64_t index, AccessorData* out) 
 std::vector<float> accessorFloats(const AccessorData& data) {
   std::vector<float> values(data.count * data.components);
   size_t component = componentSize(data.componentType);
+  if (data.componentType == kFloat && data.elementSize == data.components * sizeof(float)) {  // as stored
+    if (!values.empty()) std::memcpy(values.data(), data.bytes.data(), values.size() * sizeof(float));
+    return values;
+  }
   for (size_t e = 0; e < data.count; ++e) {
     const uint8_t* element = &data.bytes[e * data.elementSize];
     for (uint32_t c = 0; c < data.components; ++c) {
@@ -261,6 +269,10 @@ std::vector<float> accessorFloats(const AccessorData& data) {
 std::vector<uint32_t> accessorUnsigned(const AccessorData& data) {
   std::vector<uint32_t> values(data.count * data.components);
   size_t component = componentSize(data.componentType);
+  if (component == 4 && data.elementSize == data.components * sizeof(uint32_t)) {  // as stored
+    if (!values.empty()) std::memcpy(values.data(), data.bytes.data(), values.size() * sizeof(uint32_t));
+    return values;
+  }
   for (size_t e = 0; e < data.count; ++e) {
     for (uint32_t c = 0; c < data.components; ++c) {
       const uint8_t* p = &data.bytes[e * data.elementSize + c * component];
