@@ -389,19 +389,20 @@ Veto evaluateSmoothPair(const SimplifyContext& ctx, Evaluation& e, bool full) {
   const bool survives = smoothRingSurvives(conn, e.v1, e.f1, e.f2) || smoothRingSurvives(conn, e.v2, e.f1, e.f2);
   double* q = ctx.work.pairQuadric.data();
   double* attributes = ctx.work.pairAttributes.data();
-  if (full) {  // element by element: assign() from a list costs more than this whole block
-    e.wedges.resize(2);
-    e.wedges[0] = w1;
-    e.wedges[1] = w2;
-    e.wedgeAtV1.resize(2);
-    e.wedgeAtV1[0] = 1;
-    e.wedgeAtV1[1] = 0;
+  if (full) {  // element by element, inline: assign() or resize() call out and cost more than this block
+    e.wedges.clear();
+    e.wedges.push_back(w1);
+    e.wedges.push_back(w2);
+    e.wedgeAtV1.clear();
+    e.wedgeAtV1.push_back(1);
+    e.wedgeAtV1.push_back(0);
     e.wedgeMaterial.clear();
-    e.wedgeGroup.resize(2);
-    e.wedgeGroup[0] = e.wedgeGroup[1] = 0;
+    e.wedgeGroup.clear();
+    e.wedgeGroup.push_back(0);
+    e.wedgeGroup.push_back(0);
     e.groupCount = 1;
-    e.groupSurvives.resize(1);
-    e.groupSurvives[0] = survives;
+    e.groupSurvives.clear();
+    e.groupSurvives.push_back(survives);
     e.groupQuadrics.resize(size);
     e.groupAttributes.resize(m);
     q = e.groupQuadrics.data();

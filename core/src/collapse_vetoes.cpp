@@ -114,12 +114,13 @@ Veto checkSurvivingFaces(const SimplifyContext& ctx, const Evaluation& cand) {
   fan.clear();
   Veto veto = Veto::None;
   for (uint32_t vertex : {cand.v1, cand.v2}) {
+    const Vec3 from = positionOf(ctx, vertex);
     forEachCorner(ctx.conn, vertex, [&](uint32_t c) {
       if (veto != Veto::None) return;
       const uint32_t f = faceOf(c);
       if (f == cand.f1 || f == cand.f2) return;
       const uint32_t ia = ctx.mesh->cornerVertex(nextCorner(c)), ib = ctx.mesh->cornerVertex(prevCorner(c));
-      const Vec3 a = positionOf(ctx, ia), b = positionOf(ctx, ib), from = positionOf(ctx, vertex);
+      const Vec3 a = positionOf(ctx, ia), b = positionOf(ctx, ib);
       Vec3 normal, before;
       veto = checkMovedFace(a, b, from, target, cosLimit, &normal, &before);
       if (veto != Veto::None) return;
