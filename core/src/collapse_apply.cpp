@@ -280,20 +280,18 @@ void apply(SimplifyContext& ctx, const Evaluation& cand) {
   if (!ctx.faceQuadrics.empty()) refreshFaceQuadrics(ctx, v1);
   // A heavy vertex's volume sum and quadrics wait for its release (a released one is light again here).
   auto light = [&](uint32_t u) { return !(conn.vertexFlags[u] & kVertexHeavy); };
-  const bool volume = !ctx.vertexVolume.empty();
-  if (volume) forEachCorner(conn, v1, [&](uint32_t c) { refreshFaceVolume(ctx, faceOf(c)); });
-  if (options.memoryless && cand.keptEndpoint != kNone) {
+  if (!ctx.vertexVolume.empty()) {
+    forEachCorner(conn, v1, [&](uint32_t c) { refreshFaceVolume(ctx, faceOf(c)); });
     for (uint32_t u : s.neighbours)
-      if (volume && light(u)) refreshVertexVolume(ctx, u);
+      if (light(u)) refreshVertexVolume(ctx, u);
+  }
+  if (options.memoryless && cand.keptEndpoint != kNone) {
     if (light(v1)) refreshWedgeQuadrics(ctx, v1);
     for (uint32_t u : s.changedNeighbours)
       if (light(u)) refreshWedgeQuadrics(ctx, u);
-  } else if (options.memoryless) {  // the volume sums and the wedge quadrics, independent of each other
+  } else if (options.memoryless) {
     for (uint32_t u : s.neighbours)
-      if (light(u)) volume ? refreshVolumeAndWedgeQuadrics(ctx, u) : refreshWedgeQuadrics(ctx, u);
-  } else if (volume) {
-    for (uint32_t u : s.neighbours)
-      if (light(u)) refreshVertexVolume(ctx, u);
+      if (light(u)) refreshWedgeQuadrics(ctx, u);
   }
 
   ++ctx.collapses;

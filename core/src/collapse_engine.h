@@ -255,9 +255,6 @@ void fillWedgeQuadrics(SimplifyContext& ctx);
 // The same for the wedges of one vertex, from the mesh as it is now (memoryless: after a collapse, for v
 // and each of its neighbours). Sparse metrics sum the cached face quadrics as they are.
 void refreshWedgeQuadrics(SimplifyContext& ctx, uint32_t vertex);
-// refreshVertexVolume and refreshWedgeQuadrics of one vertex, with the same results, in one walk around
-// it where it can (memoryless, sparse, a smooth vertex). Needs the volume sums.
-void refreshVolumeAndWedgeQuadrics(SimplifyContext& ctx, uint32_t vertex);
 
 // g_VOL and d_VOL of section 6.2 for a candidate, from the per-vertex volume sums (volume_constraint.cpp).
 VolumeConstraint volumeConstraint(const SimplifyContext& ctx, const Evaluation& candidate);

@@ -363,11 +363,6 @@ BorderConstraint borderConstraint(const SimplifyContext& ctx, const Evaluation& 
   return border;
 }
 
-// Stages 1–5 for a smooth pair placed freely (both endpoints interior, manifold, one wedge, neither
-// locked; optimal placement): the one unified wedge is v1's and v2's, so no ring is walked and no list
-// built. The arithmetic is the general path's, step for step, so both give the same bits. With `full`
-// the per-wedge fields of *e are filled for the vetoes and applyCollapse; without, only the cost, error,
-// offset and path (ranking needs no more), and the quadric and attributes live in the workspace.
 // A smooth pair's unified wedge quadric — its two wedges' sum — about `origin`, into q, and that quadric
 // with its attributes eliminated into *reduced (zero on entry).
 template <class Metric>
@@ -379,6 +374,11 @@ void smoothPairQuadric(const SimplifyContext& ctx, uint32_t w1, uint32_t w2, con
   Metric::reduce(ctx.setup, q, reduced);
 }
 
+// Stages 1–5 for a smooth pair placed freely (both endpoints interior, manifold, one wedge, neither
+// locked; optimal placement): the one unified wedge is v1's and v2's, so no ring is walked and no list
+// built. The arithmetic is the general path's, step for step, so both give the same bits. With `full`
+// the per-wedge fields of *e are filled for the vetoes and applyCollapse; without, only the cost, error,
+// offset and path (ranking needs no more), and the quadric and attributes live in the workspace.
 template <class Metric>
 Veto evaluateSmoothPair(const SimplifyContext& ctx, Evaluation& e, bool full) {
   const Setup& setup = ctx.setup;

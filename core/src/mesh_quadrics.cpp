@@ -174,38 +174,6 @@ void refreshWedgeQuadricsOf(SimplifyContext& ctx, SparseMetricOf<W> metric, uint
   });
 }
 
-// Memoryless, sparse, with the volume sums: S_v and the wedge quadric of a smooth vertex in one walk
-// around it — the faces' N_f and cached quadrics summed in ring order, as refreshVertexVolume and the
-// smooth-ring case of sumWedgeQuadrics sum them — while checking that its neighbours are smooth; when
-// one is not, the quadric is summed again with its edges (the volume sum stands). False when `vertex` is
-// not smooth: nothing is written.
-template <class Metric>
-bool refreshSmoothVertex(SimplifyContext& ctx, uint32_t vertex) {
-  const Connectivity& conn = ctx.conn;
-  if (!(conn.vertexFlags[vertex] & kVertexSmooth)) return false;
-  const uint32_t size = Metric::size(ctx.setup), first = conn.firstCorner[vertex];
-  const double* cache = ctx.faceQuadrics.data();
-  double* q = &ctx.wedgeQuadrics[size_t(ctx.mesh->cornerWedge[first]) * size];
-  double volume[3] = {0.0, 0.0, 0.0};
-  uint8_t ring = kVertexSmooth;
-  uint32_t c = first;
-  do {
-    const uint32_t f = faceOf(c);
-    ring &= conn.vertexFlags[ctx.mesh->cornerVertex(nextCorner(c))];
-    const double* normal = &ctx.faceVolume[3 * size_t(f)];
-    for (int k = 0; k < 3; ++k) volume[k] += normal[k];
-    if (c == first)
-      setCoefficients(q, cache + size_t(f) * size, size);
-    else
-      addCoefficients(q, cache + size_t(f) * size, size);
-    c = conn.nextAroundVertex[c];
-  } while (c != first);
-  std::copy_n(volume, 3, &ctx.vertexVolume[3 * size_t(vertex)]);
-  if (!(ring & kVertexSmooth))
-    sumWedgeQuadrics<Metric>(ctx, vertex, [&](uint32_t f) { return cache + size_t(f) * size; });
-  return true;
-}
-
 // Dense (GH98): from the face's corners.
 void refreshWedgeQuadricsOf(SimplifyContext& ctx, DenseMetric, uint32_t vertex) {
   const uint32_t size = ctx.setup.quadricSize, m = ctx.setup.rules.m;
@@ -224,19 +192,6 @@ void refreshWedgeQuadricsOf(SimplifyContext& ctx, DenseMetric, uint32_t vertex) 
 
 void refreshWedgeQuadrics(SimplifyContext& ctx, uint32_t vertex) {
   withMetric(ctx.setup, [&](auto metric) { refreshWedgeQuadricsOf(ctx, metric, vertex); });
-}
-
-void refreshVolumeAndWedgeQuadrics(SimplifyContext& ctx, uint32_t vertex) {
-  LODKIT_ASSERT(ctx.vertexVolume.size() == 3 * ctx.mesh->vertexCount());
-  const bool fused = withMetric(ctx.setup, [&](auto metric) {
-    if constexpr (std::is_same_v<decltype(metric), DenseMetric>)
-      return false;
-    else
-      return !ctx.faceQuadrics.empty() && refreshSmoothVertex<decltype(metric)>(ctx, vertex);
-  });
-  if (fused) return;
-  refreshVertexVolume(ctx, vertex);
-  refreshWedgeQuadrics(ctx, vertex);
 }
 
 void refreshFaceQuadrics(SimplifyContext& ctx, uint32_t vertex) {
