@@ -17,12 +17,12 @@ namespace lodkit {
 namespace {
 
 using detail::ClosestPoint;
-using detail::MeasuredMesh;
-using detail::SplitMix64;
-using detail::SurfaceSample;
 using detail::hasArea;
+using detail::MeasuredMesh;
 using detail::noArea;
 using detail::prepareMesh;
+using detail::SplitMix64;
+using detail::SurfaceSample;
 using detail::validateMesh;
 using detail::validateSchemas;
 
@@ -103,20 +103,21 @@ void measureDirection(const MeasuredMesh& from, const MeasuredMesh& to, size_t c
   const IndexedMesh& toMesh = *to.mesh;
   const AttributeSchema& schema = fromMesh.schema;
   const uint32_t width = schema.totalWidth();
-  detail::projectSamples(from, to, count, rng, buffers, [&](const SurfaceSample& sample, const ClosestPoint& closest) {
-    const double distance = std::sqrt(closest.squaredDistance);
-    sums->squaredDistance += closest.squaredDistance;
-    sums->fourthPowerDistance += closest.squaredDistance * closest.squaredDistance;
-    sums->maxDistance = std::max(sums->maxDistance, distance);
-    if (width == 0) return;
-    detail::interpolateAttributes(fromMesh, sample.face, sample.barycentric, width, fromValues->data());
-    detail::interpolateAttributes(toMesh, closest.face, closest.barycentric, width, toValues->data());
-    for (size_t group = 0; group < schema.groups.size(); ++group) {
-      const uint32_t offset = schema.offsetOf(group);
-      accumulateGroup(schema.groups[group], fromValues->data() + offset, toValues->data() + offset,
-                      &sums->groups[group]);
-    }
-  });
+  detail::projectSamples(
+      from, to, count, rng, buffers, [&](const SurfaceSample& sample, const ClosestPoint& closest) {
+        const double distance = std::sqrt(closest.squaredDistance);
+        sums->squaredDistance += closest.squaredDistance;
+        sums->fourthPowerDistance += closest.squaredDistance * closest.squaredDistance;
+        sums->maxDistance = std::max(sums->maxDistance, distance);
+        if (width == 0) return;
+        detail::interpolateAttributes(fromMesh, sample.face, sample.barycentric, width, fromValues->data());
+        detail::interpolateAttributes(toMesh, closest.face, closest.barycentric, width, toValues->data());
+        for (size_t group = 0; group < schema.groups.size(); ++group) {
+          const uint32_t offset = schema.offsetOf(group);
+          accumulateGroup(schema.groups[group], fromValues->data() + offset, toValues->data() + offset,
+                          &sums->groups[group]);
+        }
+      });
   sums->samples += count;
 }
 

@@ -17,7 +17,7 @@ std::string describeGroup(const AttributeGroup& group) {
   return std::string(attributeKindName(group.kind)) + "×" + std::to_string(group.width);
 }
 
-// 21 bits of each coordinate interleaved (x lowest): nearby points get nearby codes, mostly.
+// The 21 low bits of a value moved to every third bit, for mortonCode to interleave three of them.
 uint64_t spreadBits(uint64_t value) {
   value &= 0x1FFFFF;
   value = (value | value << 32) & 0x1F00000000FFFFull;
@@ -26,17 +26,6 @@ uint64_t spreadBits(uint64_t value) {
   value = (value | value << 4) & 0x10C30C30C30C30C3ull;
   value = (value | value << 2) & 0x1249249249249249ull;
   return value;
-}
-
-uint64_t mortonCode(const double point[3], const MeasuredMesh& bounds) {
-  uint64_t code = 0;
-  for (int axis = 0; axis < 3; ++axis) {
-    const double extent = bounds.boundsMax[axis] - bounds.boundsMin[axis];
-    double unit = extent > 0.0 ? (point[axis] - bounds.boundsMin[axis]) / extent : 0.0;
-    unit = std::min(std::max(unit, 0.0), 1.0);
-    code |= spreadBits(static_cast<uint64_t>(unit * 2097151.0)) << axis;
-  }
-  return code;
 }
 
 }  // namespace
@@ -122,6 +111,17 @@ bool hasArea(const MeasuredMesh& mesh) {
   return mesh.cumulativeArea.back() > 0.0;
 }
 
+uint64_t mortonCode(const double point[3], const MeasuredMesh& bounds) {
+  uint64_t code = 0;
+  for (int axis = 0; axis < 3; ++axis) {
+    const double extent = bounds.boundsMax[axis] - bounds.boundsMin[axis];
+    double unit = extent > 0.0 ? (point[axis] - bounds.boundsMin[axis]) / extent : 0.0;
+    unit = std::min(std::max(unit, 0.0), 1.0);
+    code |= spreadBits(static_cast<uint64_t>(unit * 2097151.0)) << axis;
+  }
+  return code;
+}
+
 void interpolateAttributes(const IndexedMesh& mesh, uint32_t face, const double barycentric[3],
                            uint32_t width, double* out) {
   for (uint32_t i = 0; i < width; ++i) out[i] = 0.0;
@@ -143,8 +143,8 @@ size_t affordableSamples(const MeasuredMesh& from, const MeasuredMesh& to, size_
                          ProjectionBuffers* buffers) {
   if (requested <= kPilotSamples) return requested;
   SplitMix64 pilot{seed ^ kPilotStreamKey};
-  detail::drawSurfaceSamples(from.mesh->positions.data(), from.mesh->indices.data(), from.cumulativeArea, &pilot,
-                             kPilotSamples, buffers->samples.data(), &buffers->pending);
+  detail::drawSurfaceSamples(from.mesh->positions.data(), from.mesh->indices.data(), from.cumulativeArea,
+                             &pilot, kPilotSamples, buffers->samples.data(), &buffers->pending);
   uint64_t tests = 0;
   uint32_t hintSlot = 0;
   for (size_t i = 0; i < kPilotSamples; ++i) {
@@ -160,8 +160,8 @@ size_t affordableSamples(const MeasuredMesh& from, const MeasuredMesh& to, size_
 
 size_t drawOrderedBlock(const MeasuredMesh& from, size_t count, SplitMix64* rng, ProjectionBuffers* buffers) {
   const size_t blockSize = std::min(kBlockSamples, count);
-  drawSurfaceSamples(from.mesh->positions.data(), from.mesh->indices.data(), from.cumulativeArea, rng, blockSize,
-                     buffers->samples.data(), &buffers->pending);
+  drawSurfaceSamples(from.mesh->positions.data(), from.mesh->indices.data(), from.cumulativeArea, rng,
+                     blockSize, buffers->samples.data(), &buffers->pending);
   for (size_t i = 0; i < blockSize; ++i)
     buffers->order[i] = {mortonCode(buffers->samples[i].point, from), static_cast<uint32_t>(i)};
   std::sort(buffers->order.begin(), buffers->order.begin() + static_cast<std::ptrdiff_t>(blockSize));

@@ -48,6 +48,10 @@ Status noArea(const char* name);
 void prepareMesh(const IndexedMesh& mesh, MeasuredMesh* prepared);
 bool hasArea(const MeasuredMesh& mesh);
 
+// A point's position along the Morton curve over the mesh's bounding box, 21 bits per axis interleaved
+// (x lowest): nearby points get nearby codes, mostly.
+uint64_t mortonCode(const double point[3], const MeasuredMesh& bounds);
+
 // Attribute vector of a mesh at a point of one face: Σ barycentric[k] × value of corner k's vertex.
 void interpolateAttributes(const IndexedMesh& mesh, uint32_t face, const double barycentric[3],
                            uint32_t width, double* out);

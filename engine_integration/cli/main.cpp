@@ -49,6 +49,8 @@ const char* const kSimplifyOptionsHelp =
     "                              merged input vertex)\n"
     "  --allow-sloppy              a level left > 5 % above its target is finished by vertex clustering\n"
     "                              (optimal placement; the report says which levels)\n"
+    "  --attribute-fit             re-solve each level's attributes by least squares against the original\n"
+    "                              (4-7 % lower attribute error, about a third more time; optimal placement)\n"
     "  --weight K=V,...            attribute weights α, K in normal, color, uv, tangent, weight, morph\n"
     "  --overdraw                  also optimize for overdraw (meshopt_optimizeOverdraw)\n"
     "  --samples N                 error-measure samples per level and direction (default 1 per 4 faces,\n"
@@ -112,6 +114,7 @@ bool isFlag(const std::string& name) {
                                        "--lock-borders",
                                        "--no-refine-endpoints",
                                        "--allow-sloppy",
+                                       "--attribute-fit",
                                        "--overdraw",
                                        "--force",
                                        "--json"};
@@ -144,7 +147,8 @@ const char* const kChainOptions[] = {"--help",          "--output",    "--metric
                                      "--lock-borders",  "--placement", "--no-refine-endpoints",
                                      "--weight",        "--overdraw",  "--samples",
                                      "--threads",       "--force",     "--json",
-                                     "--max-decoded-mb", "--allow-sloppy"};
+                                     "--max-decoded-mb", "--allow-sloppy",
+                                     "--attribute-fit"};
 const char* const kSimplifyOnly[] = {"--ratio", "--faces", "--error"};
 const char* const kLodsOnly[] = {"--levels", "--errors", "--layout"};
 const char* const kMeasureOptions[] = {"--help", "--samples", "--threads", "--json", "--max-decoded-mb"};
@@ -229,6 +233,7 @@ std::string parseSimplifyOptions(const Arguments& arguments, LodOptions* options
   else
     return "--placement must be optimal or endpoints";
   options->optimizeOverdraw = arguments.has("--overdraw");
+  options->attributeFit = arguments.has("--attribute-fit");
   if (!parseThreads(arguments, &options->threads)) return "--threads must be a whole number >= 0";
   if (arguments.has("--samples")) {
     double samples;
@@ -393,6 +398,9 @@ int runChain(const Arguments& arguments, bool lodsCommand) {
       before += report.acmrBefore * double(report.triangles);
       after += report.acmrAfter * double(report.triangles);
       total.seconds += report.seconds;
+      total.simplifySeconds += report.simplifySeconds;
+      total.fitSeconds += report.fitSeconds;
+      total.attributesFitted = total.attributesFitted || report.attributesFitted;
       total.targetRatio = report.targetRatio;
       total.targetTriangles += report.targetTriangles;
       if (total.stopReason == StopReason::TargetReached) total.stopReason = report.stopReason;

@@ -16,6 +16,7 @@
 #include <mutex>
 
 #include "core_convert.h"
+#include "lodkit/attribute_fit.h"
 #include "lodkit/measure.h"
 #include "lodkit/parallel.h"
 #include "optimize.h"
@@ -153,8 +154,11 @@ Status makeLevel(const Mesh& original, const IndexedMesh& originalPacked,
       };
     }
     SimplifyResult result;
-    if (byError || wedges->faceCount() > simplifyOptions.targetFaces)
+    if (byError || wedges->faceCount() > simplifyOptions.targetFaces) {
+      const Clock::time_point simplifyStart = Clock::now();
       result = simplify(wedges, simplifyOptions);
+      report.simplifySeconds = std::chrono::duration<double>(Clock::now() - simplifyStart).count();
+    }
     if (!result.status.ok()) return result.status;
     report.simplifierError = result.maxError;
     if (!byError) report.targetTriangles = simplifyOptions.targetFaces;
@@ -202,6 +206,20 @@ Status measureLevel(const MeasureReference& original, const LodOptions& options,
   return Status::success();
 }
 
+// Skin joints and weights follow each vertex's source (unpackMesh), so they are never refitted.
+bool fitsGroup(const LayoutGroup& group, const CoreLayout& layout, size_t g) {
+  return !group.joints && layout.schema.groups[g].kind != AttributeKind::Weight;
+}
+
+// Whether a chain refits its levels' attributes: asked for, with optimal placement (endpoint placement
+// keeps input vertices, which the shared-vertices layout relies on) and something to refit.
+bool fitsAttributes(const LodOptions& options, const CoreLayout& layout) {
+  if (!options.attributeFit || options.simplify.placement != Placement::Optimal) return false;
+  for (size_t g = 0; g < layout.groups.size(); ++g)
+    if (fitsGroup(layout.groups[g], layout, g)) return true;
+  return false;
+}
+
 Status buildMeshLods(const Mesh& original, int meshIndex, const LodOptions& options, unsigned threads,
                      const ProgressRelay& relay, MeshLods* lods) {
   using Clock = std::chrono::steady_clock;
@@ -231,6 +249,26 @@ Status buildMeshLods(const Mesh& original, int meshIndex, const LodOptions& opti
   // Levels are made in order (each continues the previous one) by one task while a second measures each
   // finished level against the original: on two threads the measure hides behind the simplification, on
   // one it follows it. Each level's figures go to its own report: the same on any number of threads.
+  // The attribute fit of a simplified level (lodkit/attribute_fit.h) runs in the measuring task, just
+  // before the level is measured: on two threads it overlaps the next level's simplification. The wedge
+  // mesh goes on to the next level unfitted, so the fit changes only this level's output, which is
+  // unpacked again from the refitted packed mesh.
+  std::shared_ptr<const MeasureReference> reference;
+  const bool fit = fitsAttributes(options, layout);
+  AttributeFitOptions fitOptions;
+  fitOptions.threads = 1;
+  for (size_t g = 0; g < layout.groups.size(); ++g) fitOptions.fitGroups.push_back(fitsGroup(layout.groups[g], layout, g));
+  auto fitLevel = [&](size_t level) -> Status {
+    const auto start = std::chrono::steady_clock::now();
+    AttributeFitResult fitted = fitAttributes(*reference, &packedLevels[level], fitOptions);
+    if (!fitted.status.ok()) return fitted.status;
+    unpackMesh(original, origins, layout, packedLevels[level], &lods->levels[level]);
+    LevelReport& report = lods->reports[level];
+    report.attributesFitted = true;
+    report.fitSeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    report.seconds += report.fitSeconds;
+    return Status::success();
+  };
   std::mutex mutex;
   std::condition_variable levelMade;
   size_t made = 0;
@@ -251,7 +289,6 @@ Status buildMeshLods(const Mesh& original, int meshIndex, const LodOptions& opti
     // The original's BVH, built once for the chain, and at once when a level will be simplified: on two
     // threads it is built while the first level is (it was the whole process's last serial second on a
     // 2M-triangle mesh), on one it comes first.
-    std::shared_ptr<const MeasureReference> reference;
     const bool simplifies =
         byError || std::any_of(options.ratios.begin(), options.ratios.end(), [](double r) { return r < 1.0; });
     if (simplifies) measureStatus = prepareMeasureReference(originalPacked, &reference);
@@ -263,6 +300,7 @@ Status buildMeshLods(const Mesh& original, int meshIndex, const LodOptions& opti
       }
       if (packedLevels[level].indices.empty()) continue;
       if (!reference && measureStatus.ok()) measureStatus = prepareMeasureReference(originalPacked, &reference);
+      if (measureStatus.ok() && fit) measureStatus = fitLevel(level);
       if (measureStatus.ok())
         measureStatus =
             measureLevel(*reference, options, originalFaces, packedLevels[level], &lods->reports[level]);

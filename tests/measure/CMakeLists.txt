@@ -1,7 +1,8 @@
-# The error measure (core/src/measure.cpp, bvh.cpp, sampling.cpp). The BVH and sampler tests reach into
-# core/src for the internal headers.
+# The error measure (core/src/measure.cpp, bvh.cpp, sampling.cpp) and the attribute fit built on it
+# (attribute_fit.cpp). The BVH and sampler tests reach into core/src for the internal headers.
 lodkit_add_test(measure_tests
   SOURCES measure_test.cpp measure_real_mesh_test.cpp measure_budget_test.cpp bvh_test.cpp sampling_test.cpp
+          attribute_fit_test.cpp
   LIBS lodkit_core)
 target_include_directories(measure_tests PRIVATE ${CMAKE_SOURCE_DIR}/core/src)
 

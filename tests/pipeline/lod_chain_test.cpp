@@ -172,8 +172,12 @@ TEST_CASE("skinned and morphed meshes keep valid skins (weights sum to 1, input 
   }
   LodOptions options;
   options.ratios = {1.0, 0.5, 0.25, 0.1};
+  SUBCASE("attributes as the collapses placed them") {}
+  SUBCASE("attributes refitted: skins are not, they follow their sources") { options.attributeFit = true; }
   std::vector<MeshLods> lods;
   REQUIRE(lodkit::buildLods(asset, options, &lods).ok());
+  for (size_t level = 1; level < lods[0].reports.size(); ++level)
+    CHECK(lods[0].reports[level].attributesFitted == options.attributeFit);
   std::vector<uint8_t> glb;
   REQUIRE(lodkit::writeAsset(asset, lods, lodkit::LodLayout::MsftLod, lodkit::OutputFormat::Glb, &glb).ok());
   Asset written;
@@ -214,6 +218,38 @@ TEST_CASE("skinned and morphed meshes keep valid skins (weights sum to 1, input 
   CHECK(document["meshes"][0]["weights"] == json({0.0}));
   CHECK(document["nodes"][0]["extensions"]["MSFT_lod"]["ids"].size() == 3);
   CHECK(document["nodes"][4]["skin"] == 0);
+}
+
+TEST_CASE("the attribute fit changes attributes only, keeps seams closed and is the same on any threads") {
+  std::string path = lodkit::test::sharedData("meshes/pirate.obj");
+  if (path.empty()) return;
+  Asset asset;
+  REQUIRE(lodkit::readAssetFile(path, &asset).ok());
+  LodOptions options;
+  options.ratios = {1.0, 0.25, 0.05};
+  std::vector<MeshLods> placed, fitted, fittedOneThread;
+  REQUIRE(lodkit::buildLods(asset, options, &placed).ok());
+  options.attributeFit = true;
+  REQUIRE(lodkit::buildLods(asset, options, &fitted).ok());
+  options.threads = 1;
+  REQUIRE(lodkit::buildLods(asset, options, &fittedOneThread).ok());
+  CHECK_FALSE(fitted[0].reports[0].attributesFitted);
+  for (size_t level = 0; level < options.ratios.size(); ++level) {
+    CAPTURE(level);
+    const lodkit::Primitive& a = placed[0].levels[level].primitives[0];
+    const lodkit::Primitive& b = fitted[0].levels[level].primitives[0];
+    CHECK(a.indices == b.indices);
+    CHECK(a.positions == b.positions);
+    CHECK(weldedBoundaryEdges(placed[0].levels[level]) == weldedBoundaryEdges(fitted[0].levels[level]));
+    CHECK(placed[0].reports[level].rmsError == fitted[0].reports[level].rmsError);
+    const bool refitted = level > 0;
+    CHECK(fitted[0].reports[level].attributesFitted == refitted);
+    CHECK((a.findStream("NORMAL")->values != b.findStream("NORMAL")->values) == refitted);
+    CHECK((a.findStream("TEXCOORD_0")->values != b.findStream("TEXCOORD_0")->values) == refitted);
+    CHECK(b.streams.size() == a.streams.size());
+    CHECK(fittedOneThread[0].levels[level].primitives[0].findStream("NORMAL")->values ==
+          b.findStream("NORMAL")->values);
+  }
 }
 
 TEST_CASE("MSFT_screencoverage decreases along the chain and follows the documented formula") {

@@ -55,6 +55,11 @@ struct LodOptions {
   AttributeWeights weights;
   LodLayout layout = LodLayout::MsftLod;
   bool optimizeOverdraw = false;  // meshopt_optimizeOverdraw after the vertex-cache pass
+  // After each level's last collapse, its attributes are re-solved by least squares against the original
+  // (lodkit/attribute_fit.h): 4–7 % lower attribute rms, for about a third more time on a chain (the
+  // fit's closest-point queries; bench/README, "Final attribute fit"), hence off by default. Optimal
+  // placement only (endpoint placement keeps input vertices); skin joints and weights are never refitted.
+  bool attributeFit = false;
   // Samples of the error measure per level and direction: 0 = max(10'000, min(50'000, faces / 4)).
   size_t measureSamples = 0;
   // Screen-coverage thresholds: a level is good enough while its measured error projects to at most
@@ -80,6 +85,9 @@ struct LevelReport {
   double acmrBefore = 0.0;        // meshopt_analyzeVertexCache, cache 16, before optimization
   double acmrAfter = 0.0;
   double seconds = 0.0;  // simplification + optimization + measurement of this level
+  double simplifySeconds = 0.0;    // of which the core's simplification (lodkit/simplify.h)
+  bool attributesFitted = false;   // LodOptions::attributeFit refitted this level
+  double fitSeconds = 0.0;         // of which the attribute fit (lodkit/attribute_fit.h)
   // Why the simplifier stopped (simplify.h; level 0 and levels already at their target: TargetReached),
   // the face target it was given (0 for level 0 and error-bound levels) and its vetoes on the way.
   StopReason stopReason = StopReason::TargetReached;

@@ -20,7 +20,8 @@ inline nlohmann::json rejectionsJson(const RejectionCounts& rejected) {
 
 // {"level", "triangles", "vertices", "targetRatio", "errorBound", "simplifierError", "rmsError",
 //  "maxError", "relativeRmsError", "rmsUncertainty", "acmrBefore", "acmrAfter", "seconds",
-//  "screenCoverage", "targetTriangles", "stopReason", "stopNote", "rejected", "clustered"}: the fields of
+//  "simplifySeconds", "attributesFitted", "fitSeconds", "screenCoverage", "targetTriangles", "stopReason",
+//  "stopNote", "rejected", "clustered"}: the fields of
 // LevelReport (lodkit/pipeline.h) under their own names (the stop reason by stopReasonName), plus the
 // level's number.
 inline nlohmann::json levelReportJson(const LevelReport& report, size_t level) {
@@ -42,6 +43,9 @@ inline nlohmann::json levelReportJson(const LevelReport& report, size_t level) {
           {"acmrBefore", report.acmrBefore},
           {"acmrAfter", report.acmrAfter},
           {"seconds", report.seconds},
+          {"simplifySeconds", report.simplifySeconds},
+          {"attributesFitted", report.attributesFitted},
+          {"fitSeconds", report.fitSeconds},
           {"screenCoverage", report.screenCoverage}};
 }
 
