@@ -4,6 +4,7 @@
 //
 // usage: node bench/meshopt_comparison.mjs [--out DIR] [--samples N] [--ratios 0.01,0.05,...]
 //          [--inputs grid,bunny,fandisk,pirate,engine] [--weight K=V,...] [--meshopt-weights ours|recommended|both]
+//          [--attribute-fit] (ours with the final attribute fit, lodkit --attribute-fit)
 //          [--json FILE]
 // Needs build/native/lodkit and build/native/bench/paper_tables (for the colour grid) and ../shared/data.
 import { execFileSync } from 'node:child_process';
@@ -29,6 +30,7 @@ const samples = Number(option('--samples', '250000'));
 const ratios = option('--ratios', '0.01,0.05,0.1,0.25').split(',').map(Number);
 const inputNames = option('--inputs', 'grid,bunny,fandisk,pirate,engine').split(',');
 const weightOverride = option('--weight', '');
+const attributeFit = args.includes('--attribute-fit');
 const meshoptWeights = option('--meshopt-weights', 'both');
 const jsonOut = option('--json', '');
 const creaseDegrees = 30;
@@ -187,7 +189,7 @@ function faceCount(file) {
 
 function ours(input, ratio, file, faces = 0) {
   const weightArg = Object.entries(ourWeights).map(([k, v]) => `${k === 'texcoord' ? 'uv' : k}=${v}`).join(',');
-  execFileSync(lodkit, ['simplify', input.file, '-o', file, ...(faces ? ['--faces', String(faces)] : ['--ratio', String(ratio)]), '--weight', weightArg, '--force', '--samples', '10000'], { stdio: 'ignore' });
+  execFileSync(lodkit, ['simplify', input.file, '-o', file, ...(faces ? ['--faces', String(faces)] : ['--ratio', String(ratio)]), '--weight', weightArg, ...(attributeFit ? ['--attribute-fit'] : []), '--force', '--samples', '10000'], { stdio: 'ignore' });
 }
 
 // meshopt at the face count LODkit reached (equal face counts). OBJ: one mesh, that exact target. glTF:
@@ -249,7 +251,7 @@ for (const input of prepareInputs()) {
 const kinds = ['color', 'normal', 'texcoord'];
 const quotient = (a, b) => (b < 1e-12 ? 'n/a (theirs exact)' : (a / b).toFixed(2));
 const format = (x) => (x === undefined ? '–' : x < 0.001 ? x.toExponential(2) : x.toPrecision(3));
-console.log(`samples ${samples} per direction; our weights ${JSON.stringify(ourWeights)}; meshopt runs: ${modes.map((m) => m.label).join(', ')}`);
+console.log(`samples ${samples} per direction; our weights ${JSON.stringify(ourWeights)}${attributeFit ? " with the attribute fit" : ""}; meshopt runs: ${modes.map((m) => m.label).join(', ')}`);
 console.log('| input | ratio | ours faces | ours geom rms | best meshopt geom rms (run) | geom ratio | attribute | ours rms | best meshopt rms (run) | attr ratio |');
 console.log('|---|---|---|---|---|---|---|---|---|---|');
 for (const row of rows) {

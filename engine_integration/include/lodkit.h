@@ -47,7 +47,7 @@ extern "C" {
  * the version it was compiled against. */
 #define LODKIT_VERSION_MAJOR 0
 #define LODKIT_VERSION_MINOR 1
-#define LODKIT_VERSION_PATCH 5
+#define LODKIT_VERSION_PATCH 6
 #define LODKIT_VERSION (LODKIT_VERSION_MAJOR * 10000 + LODKIT_VERSION_MINOR * 100 + LODKIT_VERSION_PATCH)
 
 LODKIT_API uint32_t lodkit_version(void);
@@ -231,6 +231,11 @@ typedef struct lodkit_chain_options {
    * attribute-aware vertex clustering (SimplifyOptions::allowSloppy; PLACEMENT_OPTIMAL only);
    * lodkit_level_info.clustered says which; default 0. */
   int allow_sloppy;
+  /* Since 0.1.6. After each level's last collapse its attributes are re-solved by least squares against
+   * the input (lodkit/attribute_fit.h; PLACEMENT_OPTIMAL only; skin weights are kept): 4-7 % lower
+   * attribute error for about a third more time; default 0. */
+  int attribute_fit;
+  int reserved2; /* the 0.1.6 layout's trailing padding, named so later fields lie beyond a 0.1.6 struct_size; ignored */
 } lodkit_chain_options;
 
 /* Sets struct_size and every default above. */

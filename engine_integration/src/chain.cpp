@@ -5,8 +5,10 @@
 #include <cmath>
 #include <cstddef>
 #include <limits>
+#include <memory>
 
 #include "capi_internal.h"
+#include "lodkit/attribute_fit.h"
 #include "lodkit/measure.h"
 #include "lodkit/simplify.h"
 #include "mesh_input.h"
@@ -286,6 +288,20 @@ lodkit_result generate(lodkit_context* context, const lodkit_mesh_desc* mesh,
   if (options.target_count == 0) options.target_kind = LODKIT_TARGET_RATIO;
   SimplifyOptions core = coreOptions(options, input);
   size_t inputFaces = wedges.faceCount();
+  // The input prepared once for every level's measurement and attribute fit (its BVH and area table).
+  const bool fit = options.attribute_fit != 0 && core.placement == Placement::Optimal &&
+                   input.schema.totalWidth() > 0;
+  std::shared_ptr<const MeasureReference> reference;
+  if (options.measure_error || fit) {
+    Status prepared = prepareMeasureReference(original, &reference);
+    if (!prepared.ok())
+      return fail(context, toResult(prepared.code), "preparing the input for measuring: %s",
+                  prepared.message.c_str());
+  }
+  AttributeFitOptions fitOptions;
+  fitOptions.threads = options.threads;
+  for (const AttributeGroup& group : input.schema.groups)  // skin weights stay the collapses' (as joints)
+    fitOptions.fitGroups.push_back(group.kind != AttributeKind::Weight);
   double summedBound = 0.0;
   IndexedMesh simplified;
   for (uint32_t k = 0; k < targetCount; ++k) {
@@ -306,6 +322,13 @@ lodkit_result generate(lodkit_context* context, const lodkit_mesh_desc* mesh,
                   simplification.status.message.c_str());
     }
     toIndexedMesh(wedges, &simplified);
+    if (fit && !simplified.indices.empty()) {
+      AttributeFitResult fitted = fitAttributes(*reference, &simplified, fitOptions);
+      if (!fitted.status.ok()) {
+        return fail(context, toResult(fitted.status.code), "fitting the attributes of level %u: %s", k + 1,
+                    fitted.status.message.c_str());
+      }
+    }
     ChainLevel& level = chain->levels[k + 1];
     level.targetTriangles = simplification.targetFaces;
     level.stopReason = simplification.stopReason;
@@ -319,7 +342,7 @@ lodkit_result generate(lodkit_context* context, const lodkit_mesh_desc* mesh,
       MeasureOptions measure;
       measure.samples = options.measure_samples;
       measure.threads = options.threads;
-      MeasureResult measured = measureDeviation(original, simplified, measure);
+      MeasureResult measured = measureDeviation(*reference, simplified, measure);
       if (!measured.status.ok()) {
         return fail(context, toResult(measured.status.code), "measuring level %u: %s", k + 1,
                     measured.status.message.c_str());

@@ -165,6 +165,7 @@ void lodkit_chain_options_init(lodkit_chain_options* options) {
   options->refine_endpoints = 1;
   options->threads = 0;
   options->allow_sloppy = 0;
+  options->attribute_fit = 0;
 }
 
 }  // extern "C"

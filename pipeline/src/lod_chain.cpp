@@ -257,7 +257,8 @@ Status buildMeshLods(const Mesh& original, int meshIndex, const LodOptions& opti
   const bool fit = fitsAttributes(options, layout);
   AttributeFitOptions fitOptions;
   fitOptions.threads = 1;
-  for (size_t g = 0; g < layout.groups.size(); ++g) fitOptions.fitGroups.push_back(fitsGroup(layout.groups[g], layout, g));
+  for (size_t g = 0; g < layout.groups.size(); ++g)
+    fitOptions.fitGroups.push_back(fitsGroup(layout.groups[g], layout, g));
   auto fitLevel = [&](size_t level) -> Status {
     const auto start = std::chrono::steady_clock::now();
     AttributeFitResult fitted = fitAttributes(*reference, &packedLevels[level], fitOptions);

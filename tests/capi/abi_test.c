@@ -703,6 +703,62 @@ static void testAllowSloppy(void) {
   lodkit_context_destroy(context);
 }
 
+/* Since 0.1.6 attribute_fit re-solves each level's attributes against the input: a grid whose UV is
+ * (x², y²) (which a coarser linear interpolation cannot follow exactly) keeps its triangles, positions,
+ * unit normals and carried joints, and only its UVs change. */
+static void testAttributeFit(void) {
+  enum { MAX_VERTICES = VERTICES };
+  lodkit_mesh_desc mesh;
+  lodkit_chain_options options;
+  lodkit_context* context = NULL;
+  lodkit_chain* chain[2] = {NULL, NULL};
+  lodkit_level_info info[2];
+  double quarter = 0.25;
+  static Grid grid;
+  static float positions[2][MAX_VERTICES][3], uvs[2][MAX_VERTICES][2], normals[MAX_VERTICES][3];
+  static unsigned char joints[MAX_VERTICES][4];
+  int run, v;
+  size_t i;
+  CHECK(lodkit_context_create(NULL, &context) == LODKIT_OK);
+  buildGrid(&grid);
+  for (v = 0; v < VERTICES; ++v) {
+    grid.vertices[v].uv[0] *= grid.vertices[v].uv[0];
+    grid.vertices[v].uv[1] *= grid.vertices[v].uv[1];
+  }
+  describe(&grid, &mesh);
+  lodkit_chain_options_init(&options);
+  CHECK(options.attribute_fit == 0);
+  options.targets = &quarter;
+  options.target_count = 1;
+  for (run = 0; run < 2; ++run) {
+    lodkit_output_stream position = {LODKIT_SEMANTIC_POSITION, 0, LODKIT_COMPONENT_FLOAT32, 3, positions[run],
+                                     sizeof(positions[run][0])};
+    lodkit_output_stream uv = {LODKIT_SEMANTIC_TEXCOORD, 0, LODKIT_COMPONENT_FLOAT32, 2, uvs[run],
+                               sizeof(uvs[run][0])};
+    lodkit_output_stream normal = {LODKIT_SEMANTIC_NORMAL, 0, LODKIT_COMPONENT_FLOAT32, 3, normals,
+                                   sizeof(normals[0])};
+    lodkit_output_stream joint = {LODKIT_SEMANTIC_JOINTS, 0, LODKIT_COMPONENT_UINT8, 4, joints, sizeof(joints[0])};
+    options.attribute_fit = run;
+    CHECK(lodkit_generate_chain(context, &mesh, &options, &chain[run]) == LODKIT_OK);
+    info[run].struct_size = sizeof(info[run]);
+    CHECK(lodkit_chain_level_info(chain[run], 1, &info[run]) == LODKIT_OK);
+    CHECK(info[run].vertex_count <= MAX_VERTICES);
+    CHECK(lodkit_chain_copy_stream(chain[run], 1, &position) == LODKIT_OK);
+    CHECK(lodkit_chain_copy_stream(chain[run], 1, &uv) == LODKIT_OK);
+    CHECK(lodkit_chain_copy_stream(chain[run], 1, &normal) == LODKIT_OK);
+    CHECK(lodkit_chain_copy_stream(chain[run], 1, &joint) == LODKIT_OK);
+    for (i = 0; i < info[run].vertex_count; ++i) {
+      CHECK(fabs(normals[i][2] - 1.0) < 1e-6);
+      CHECK(joints[i][0] == 3 && joints[i][1] == 1);
+    }
+    lodkit_chain_destroy(chain[run]);
+  }
+  CHECK(info[0].triangle_count == info[1].triangle_count && info[0].vertex_count == info[1].vertex_count);
+  CHECK(memcmp(positions[0], positions[1], info[0].vertex_count * sizeof(positions[0][0])) == 0);
+  CHECK(memcmp(uvs[0], uvs[1], info[0].vertex_count * sizeof(uvs[0][0])) != 0);
+  lodkit_context_destroy(context);
+}
+
 int main(void) {
   testVersion();
   testChain();
@@ -711,6 +767,7 @@ int main(void) {
   testStructSize();
   testStopReason();
   testAllowSloppy();
+  testAttributeFit();
   testRefineEndpoints();
   testThreads();
   testDropIn();

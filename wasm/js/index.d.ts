@@ -44,6 +44,10 @@ export interface SimplifyOptions {
   /** A run left more than 5 % above its face target is finished by vertex clustering (placement 'optimal'
    *  only; the report's `clustered` says when). Default false. */
   allowSloppy?: boolean;
+  /** After the last collapse, re-solve every vertex's attributes by least squares against the input (the C++
+   *  core's lodkit/attribute_fit.h; placement 'optimal' only; skin weights are kept): 4–7 % lower attribute
+   *  error for a few closest-point queries per output triangle. The report's `attributesFitted` says when. Default false. */
+  attributeFit?: boolean;
   /** 'optimal' (default): positions and attributes solved; 'endpoints': output vertices are input vertices. */
   placement?: 'optimal' | 'endpoints';
   /** Layout of the attributes array; absent or [] = no attributes. */
@@ -98,6 +102,8 @@ export interface SimplifyReport {
   splitVertices: number;
   /** allowSloppy: vertex clustering finished the run (stopReason says why collapsing stopped). */
   clustered: boolean;
+  /** attributeFit: the attributes were re-solved against the input. */
+  attributesFitted: boolean;
   rejected: Rejections;
 }
 
@@ -179,6 +185,8 @@ export interface GenerateLodsOptions {
   refineEndpoints?: boolean;
   /** See SimplifyOptions.allowSloppy: per level. Default false. */
   allowSloppy?: boolean;
+  /** See SimplifyOptions.attributeFit: per level, against the original (about a third more time on a chain). Default false. */
+  attributeFit?: boolean;
   weights?: Partial<Record<'normal' | 'color' | 'texcoord' | 'tangent' | 'weight' | 'morph', number>>;
   /** Side files of a .gltf (buffers, images), by URI. */
   resources?: Record<string, Uint8Array>;
@@ -202,6 +210,10 @@ export interface LevelReport {
   acmrBefore: number;
   acmrAfter: number;
   seconds: number;
+  /** Of `seconds`: the core's simplification, and the attribute fit (0 when it did not run). */
+  simplifySeconds: number;
+  attributesFitted: boolean;
+  fitSeconds: number;
   screenCoverage: number;
   /** The triangle target the level was given (0 for level 0 and error-bound levels). */
   targetTriangles: number;

@@ -78,7 +78,7 @@ function expectObject(operation, name, value) {
 const SIMPLIFY_KEYS = [
   'ratio', 'targetFaces', 'maxError', 'metric', 'memoryless', 'preserveVolume', 'lockBorder', 'keepStraightBorders', 'refineEndpoints', 'placement',
   'attributeLayout', 'weights', 'weldEpsilon', 'boundaryWeight', 'sharpEdgeWeight', 'maxNormalRotationDeg',
-  'allowComponentRemoval', 'keepInputVertices', 'meshoptWeights',
+  'allowComponentRemoval', 'keepInputVertices', 'meshoptWeights', 'permissive', 'allowSloppy', 'attributeFit',
 ];
 
 function pick(options, keys) {
@@ -177,7 +177,7 @@ export function measure(a, b, options = {}) {
 }
 
 const LODS_KEYS = ['levels', 'errors', 'layout', 'metric', 'memoryless', 'preserveVolume', 'keepStraightBorders', 'refineEndpoints', 'weights', 'placement',
-  'optimizeOverdraw', 'measureSamples', 'pixelTolerance', 'screenHeightPixels', 'name'];
+  'allowSloppy', 'attributeFit', 'optimizeOverdraw', 'measureSamples', 'pixelTolerance', 'screenHeightPixels', 'name'];
 
 /** Whether this build of the module has the glTF pipeline (generateLods); needs `ready`. */
 export function hasPipeline() {

@@ -77,6 +77,7 @@ Status readLodOptions(const json& object, LodOptions* options, std::string* name
   if (!(status = readBoolean(object, "keepStraightBorders", &options->simplify.keepStraightBorders)).ok()) return status;
   if (!(status = readBoolean(object, "refineEndpoints", &options->simplify.refineEndpoints)).ok()) return status;
   if (!(status = readBoolean(object, "allowSloppy", &options->simplify.allowSloppy)).ok()) return status;
+  if (!(status = readBoolean(object, "attributeFit", &options->attributeFit)).ok()) return status;
   if (!(status = readBoolean(object, "optimizeOverdraw", &options->optimizeOverdraw)).ok()) return status;
   if (!(status = readNumber(object, "pixelTolerance", 0.0, 1e9, &options->pixelTolerance)).ok()) return status;
   if (!(status = readNumber(object, "screenHeightPixels", 1.0, 1e9, &options->screenHeightPixels)).ok()) return status;

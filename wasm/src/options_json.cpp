@@ -191,6 +191,7 @@ Status readSimplifyRequest(const json& object, SimplifyRequest* request) {
   if (!(status = readNumber(object, "weldEpsilon", 0.0, unbounded, &request->weld.epsilon)).ok()) return status;
   if (!(status = readBoolean(object, "keepInputVertices", &request->keepInputVertices)).ok()) return status;
   if (!(status = readBoolean(object, "reportProgress", &request->reportProgress)).ok()) return status;
+  if (!(status = readBoolean(object, "attributeFit", &request->attributeFit)).ok()) return status;
 
   auto placement = object.find("placement");
   if (placement != object.end() && !placement->is_null()) {

@@ -43,11 +43,13 @@ struct SimplifyRequest {
   WeldOptions weld;
   bool keepInputVertices = false;  // corners of different input vertices never share a wedge
   bool reportProgress = false;     // call hostReportProgress (and so allow cancellation)
+  bool attributeFit = false;       // refit attributes against the input afterwards (lodkit/attribute_fit.h)
 };
 
 // Reads ratio, targetFaces, maxError, metric, memoryless, preserveVolume, lockBorder, placement,
 // attributeLayout, weights, weldEpsilon, boundaryWeight, sharpEdgeWeight, maxNormalRotationDeg,
-// allowComponentRemoval, keepInputVertices and reportProgress; absent keys keep the core's defaults.
+// allowComponentRemoval, keepInputVertices, attributeFit and reportProgress; absent keys keep the core's
+// defaults.
 Status readSimplifyRequest(const nlohmann::json& object, SimplifyRequest* request);
 
 // Parses "hoppe99" | "gh98" | "gh97".

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "host.h"
+#include "lodkit/attribute_fit.h"
 #include "lodkit/simplify.h"
 #include "lodkit/wedge_mesh.h"
 #include "options_json.h"
@@ -32,8 +33,10 @@ json rejectionsToJson(const RejectionCounts& rejected) {
   return counts;
 }
 
-json reportToJson(const BuildReport& build, const SimplifyResult& simplified, const std::vector<float>& weights) {
+json reportToJson(const BuildReport& build, const SimplifyResult& simplified,
+                  const std::vector<float>& weights, bool attributesFitted) {
   return {{"attributeWeights", weights},
+          {"attributesFitted", attributesFitted},
           {"build",
            {{"inputVertices", build.inputVertices}, {"vertices", build.vertices}, {"wedges", build.wedges},
             {"faces", build.faces}, {"degenerateFaces", build.degenerateFaces}}},
@@ -136,6 +139,22 @@ void runSimplify(const uint32_t* indices, uint32_t indexCount, const float* posi
 
   IndexedMesh out;
   toIndexedMesh(mesh, &out);
+  const bool fit = request.attributeFit && request.options.placement == Placement::Optimal &&
+                   !view.schema.groups.empty() && !out.indices.empty();
+  if (fit) {
+    IndexedMesh input;
+    input.schema = view.schema;
+    input.positions.assign(positions, positions + size_t(vertexCount) * 3);
+    const size_t floats = size_t(vertexCount) * view.schema.totalWidth();
+    input.attributes.assign(view.attributes, view.attributes + floats);
+    input.indices.assign(indices, indices + indexCount);
+    AttributeFitOptions fitOptions;
+    for (size_t g = 0; g < view.schema.groups.size(); ++g)  // not skin weights, not the hidden vertex index
+      fitOptions.fitGroups.push_back(view.schema.groups[g].kind != AttributeKind::Weight &&
+                                     !(request.keepInputVertices && g + 1 == view.schema.groups.size()));
+    AttributeFitResult fitted = fitAttributes(input, &out, fitOptions);
+    if (!fitted.status.ok()) return fail(result, std::move(fitted.status));
+  }
   result->indices = std::move(out.indices);
   result->positions = std::move(out.positions);
   result->attributes = request.keepInputVertices ? withoutVertexIdentity(out.attributes, width)
@@ -143,7 +162,7 @@ void runSimplify(const uint32_t* indices, uint32_t indexCount, const float* posi
   result->sourceVertex = std::move(out.sourceVertex);
   result->error = simplified.maxError;
   for (float& weight : weightsUsed) weight = float(weight * simplified.attributeWeightScale);
-  result->report = reportToJson(build, simplified, weightsUsed).dump();
+  result->report = reportToJson(build, simplified, weightsUsed, fit).dump();
 }
 
 }  // namespace

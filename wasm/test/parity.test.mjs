@@ -53,6 +53,8 @@ const CASES = [
   { mesh: 'cow.off', options: { ratio: 0.02, placement: 'endpoints' } },
   { mesh: 'cow.off', options: { ratio: 0.02, placement: 'endpoints', refineEndpoints: false } },
   { mesh: 'fandisk.off', options: { ratio: 0.1, placement: 'endpoints', keepInputVertices: true, weights: { normal: 1, color: 1 }, meshoptWeights: true } },
+  { mesh: 'bunny00.off', options: { ratio: 0.1, attributeFit: true } },
+  { mesh: 'pirate.obj', options: { ratio: 0.05, attributeFit: true, keepInputVertices: true } },
 ];
 
 for (const { mesh: name, options } of CASES) {
@@ -173,4 +175,29 @@ test('meshoptWeights scales the given weights and reports the α used', { skip }
   assert.ok(scaled.every((alpha) => alpha === scaled[0]), 'one factor for every group');
   assert.deepEqual(run({ weights: given }), given);
   assert.deepEqual(run({ meshoptWeights: true }), run({}), 'the defaults are α and stay as they are');
+});
+
+test('attributeFit changes the attributes only; allowSloppy and permissive reach the core', { skip }, async (t) => {
+  await lodkit.ready;
+  const mesh = loadMesh('cow.off');
+  if (mesh === null) assert.fail('tests/data/meshes/cow.off is missing');
+  const run = (options) =>
+    lodkit.simplify(mesh.indices, mesh.positions, mesh.attributes, { ratio: 0.05, attributeLayout: mesh.attributeLayout, ...options });
+  const placed = run({});
+  const fitted = run({ attributeFit: true });
+  assert.equal(placed.report.attributesFitted, false);
+  assert.equal(fitted.report.attributesFitted, true);
+  assert.deepEqual(bytesOf(fitted.indices), bytesOf(placed.indices));
+  assert.deepEqual(bytesOf(fitted.positions), bytesOf(placed.positions));
+  assert.notDeepEqual(bytesOf(fitted.attributes), bytesOf(placed.attributes));
+  assert.equal(run({ attributeFit: true, placement: 'endpoints' }).report.attributesFitted, false, 'endpoint placement keeps input vertices');
+
+  // A grid with locked borders cannot reach 1/20 by collapses: allowSloppy finishes it by clustering.
+  const square = grid(33);
+  const sloppy = (allowSloppy) =>
+    lodkit.simplify(square.indices, square.positions, null, { ratio: 0.05, lockBorder: true, allowSloppy }).report;
+  assert.equal(sloppy(false).clustered, false);
+  assert.equal(sloppy(true).clustered, true);
+  // permissive is read (a wrong type is refused by the C layer, so it got there).
+  assert.throws(() => run({ permissive: 'yes' }), /permissive/);
 });
