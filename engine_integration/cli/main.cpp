@@ -50,7 +50,7 @@ const char* const kSimplifyOptionsHelp =
     "  --allow-sloppy              a level left > 5 % above its target is finished by vertex clustering\n"
     "                              (optimal placement; the report says which levels)\n"
     "  --attribute-fit             re-solve each level's attributes by least squares against the original\n"
-    "                              (4-7 % lower attribute error, about a third more time; optimal placement)\n"
+    "                              (0-21 % lower attribute error, about a third more time; optimal placement)\n"
     "  --weight K=V,...            attribute weights α, K in normal, color, uv, tangent, weight, morph\n"
     "  --overdraw                  also optimize for overdraw (meshopt_optimizeOverdraw)\n"
     "  --samples N                 error-measure samples per level and direction (default 1 per 4 faces,\n"

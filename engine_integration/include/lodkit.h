@@ -232,8 +232,8 @@ typedef struct lodkit_chain_options {
    * lodkit_level_info.clustered says which; default 0. */
   int allow_sloppy;
   /* Since 0.1.6. After each level's last collapse its attributes are re-solved by least squares against
-   * the input (lodkit/attribute_fit.h; PLACEMENT_OPTIMAL only; skin weights are kept): 4-7 % lower
-   * attribute error for about a third more time; default 0. */
+   * the input (lodkit/attribute_fit.h; PLACEMENT_OPTIMAL only; skin weights are kept): 0-21 % lower
+   * attribute error (bunny normals 5-8 %) for about a third more time; default 0. */
   int attribute_fit;
   int reserved2; /* the 0.1.6 layout's trailing padding, named so later fields lie beyond a 0.1.6 struct_size; ignored */
 } lodkit_chain_options;

@@ -45,8 +45,8 @@ export interface SimplifyOptions {
    *  only; the report's `clustered` says when). Default false. */
   allowSloppy?: boolean;
   /** After the last collapse, re-solve every vertex's attributes by least squares against the input (the C++
-   *  core's lodkit/attribute_fit.h; placement 'optimal' only; skin weights are kept): 4–7 % lower attribute
-   *  error for a few closest-point queries per output triangle. The report's `attributesFitted` says when. Default false. */
+   *  core's lodkit/attribute_fit.h; placement 'optimal' only; skin weights are kept): 0–21 % lower attribute
+   *  error (bunny normals 5–8 %) for 3 closest-point queries per output triangle. The report's `attributesFitted` says when. Default false. */
   attributeFit?: boolean;
   /** 'optimal' (default): positions and attributes solved; 'endpoints': output vertices are input vertices. */
   placement?: 'optimal' | 'endpoints';

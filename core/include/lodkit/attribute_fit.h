@@ -8,8 +8,9 @@
 // 1999 wedge mesh. An IndexedMesh vertex is a wedge, so a seam's or crease's sides are solved separately
 // while the corners that share a wedge share its solution.
 //
-// Measured (bench/README, "Final attribute fit"): 4–7 % lower normal rms on bunny00 at every ratio from
-// 50 % to 1 %, 2–5 % lower colour rms on the colour grid, 1–7 % on pirate; the geometry is untouched.
+// Measured (bench/README, "Final attribute fit"): 5–8 % lower normal rms on bunny00 at every ratio from
+// 50 % to 1 %, 2–5 % lower colour rms on the colour grid, 1–21 % on pirate, ±0 on fandisk; the geometry
+// is untouched.
 #pragma once
 
 #include <cstddef>

@@ -56,9 +56,10 @@ struct LodOptions {
   LodLayout layout = LodLayout::MsftLod;
   bool optimizeOverdraw = false;  // meshopt_optimizeOverdraw after the vertex-cache pass
   // After each level's last collapse, its attributes are re-solved by least squares against the original
-  // (lodkit/attribute_fit.h): 4–7 % lower attribute rms, for about a third more time on a chain (the
-  // fit's closest-point queries; bench/README, "Final attribute fit"), hence off by default. Optimal
-  // placement only (endpoint placement keeps input vertices); skin joints and weights are never refitted.
+  // (lodkit/attribute_fit.h): 0–21 % lower attribute rms (bunny normals 5–8 %), for about a third more time
+  // on a chain (the fit's closest-point queries; bench/README, "Final attribute fit"), hence off by
+  // default. Optimal placement only (endpoint placement keeps input vertices); skin joints and weights are
+  // never refitted.
   bool attributeFit = false;
   // Samples of the error measure per level and direction: 0 = max(10'000, min(50'000, faces / 4)).
   size_t measureSamples = 0;
