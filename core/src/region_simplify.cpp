@@ -8,6 +8,7 @@
 
 #include "lodkit/parallel.h"
 #include "manifold_split.h"
+#include "morton.h"
 #include "radix_sort.h"
 
 namespace lodkit::detail {
@@ -20,17 +21,6 @@ struct Partition {
   std::vector<uint8_t> border;  // per vertex: used by faces of more than one region
   size_t regions() const { return start.size() - 1; }
 };
-
-// Spreads the low 21 bits of x to every third bit.
-uint64_t spreadBits(uint64_t x) {
-  x &= 0x1fffff;
-  x = (x | x << 32) & 0x1f00000000ffffull;
-  x = (x | x << 16) & 0x1f0000ff0000ffull;
-  x = (x | x << 8) & 0x100f00f00f00f00full;
-  x = (x | x << 4) & 0x10c30c30c30c30c3ull;
-  x = (x | x << 2) & 0x1249249249249249ull;
-  return x;
-}
 
 // Runs of the Morton order, each about kRegionFaces faces; `shifted` starts them half a run later (the
 // run that wraps around holds both ends of the curve), so the next pass's borders fall inside this

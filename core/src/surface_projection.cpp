@@ -3,6 +3,8 @@
 #include <cmath>
 #include <string>
 
+#include "morton.h"
+
 namespace lodkit::detail {
 
 namespace {
@@ -15,17 +17,6 @@ constexpr uint64_t kPilotStreamKey = 0x9E3779B97F4A7C15ull;
 
 std::string describeGroup(const AttributeGroup& group) {
   return std::string(attributeKindName(group.kind)) + "×" + std::to_string(group.width);
-}
-
-// The 21 low bits of a value moved to every third bit, for mortonCode to interleave three of them.
-uint64_t spreadBits(uint64_t value) {
-  value &= 0x1FFFFF;
-  value = (value | value << 32) & 0x1F00000000FFFFull;
-  value = (value | value << 16) & 0x1F0000FF0000FFull;
-  value = (value | value << 8) & 0x100F00F00F00F00Full;
-  value = (value | value << 4) & 0x10C30C30C30C30C3ull;
-  value = (value | value << 2) & 0x1249249249249249ull;
-  return value;
 }
 
 }  // namespace
