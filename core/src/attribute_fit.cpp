@@ -371,10 +371,7 @@ AttributeFitResult fitAttributes(const MeasureReference& original, IndexedMesh* 
   const size_t width = fitWidth(context);
   if (width == 0) return result;
   projectAll(&context);
-  if (!(context.area > 0.0)) {
-    result.status = detail::noArea("simplified");
-    return result;
-  }
+  if (!(context.area > 0.0)) return result;  // no surface, nothing to fit: the values stay
   const size_t vertices = simplified->vertexCount();
   const uint32_t totalWidth = simplified->schema.totalWidth();
   context.before.resize(vertices * width);

@@ -162,7 +162,7 @@ TEST_CASE("normals come back unit length, tangent w and unselected groups keep e
   }
 }
 
-TEST_CASE("bad fit arguments are refused and leave the mesh as it was") {
+TEST_CASE("bad fit arguments are refused and leave the mesh as it was; a mesh without area is kept") {
   const AttributeSchema colour = schemaOf({makeAttributeGroup(AttributeKind::Color, 3)});
   IndexedMesh original, simplified;
   appendGrid(0.0f, 4, colour, linearColour, &original);
@@ -178,6 +178,13 @@ TEST_CASE("bad fit arguments are refused and leave the mesh as it was") {
   other.schema = schemaOf({makeAttributeGroup(AttributeKind::Texcoord, 3)});
   result = fitAttributes(original, &other, AttributeFitOptions());
   CHECK(result.status.code == StatusCode::InvalidArgument);
+
+  IndexedMesh flat = simplified;  // every corner on one point: no surface, nothing to fit, no error
+  for (size_t i = 3; i < flat.positions.size(); ++i) flat.positions[i] = flat.positions[i % 3];
+  result = fitAttributes(original, &flat, AttributeFitOptions());
+  CHECK(result.status.ok());
+  CHECK(result.fittedVertices == 0);
+  CHECK(flat.attributes == before.attributes);
 
   simplified.indices[1] = 99;
   result = fitAttributes(original, &simplified, AttributeFitOptions());

@@ -50,8 +50,9 @@ struct AttributeFitResult {
 };
 
 // Refits the attributes of *simplified against `original` (see the top of this file). Preconditions and
-// statuses as measureDeviation's, plus fitGroups' size (SizeMismatch); *simplified is unchanged unless
-// the status is ok. Positions, indices, materials and sources are never touched. Memory: (6 + 3w) × 8
+// statuses as measureDeviation's, plus fitGroups' size (SizeMismatch), except that a simplified mesh
+// whose faces all have zero area is no error: it has no surface to fit, and keeps its values
+// (fittedVertices = 0). *simplified is unchanged unless the status is ok. Positions, indices, materials and sources are never touched. Memory: (6 + 3w) × 8
 // bytes per simplified face (w the refitted floats per vertex) plus the sparse matrix (≈ 7 entries per
 // vertex); time O(points × log(original faces)) for the projections plus one sparse solve per refitted
 // float, whose conjugate-gradient iterations stay in the tens (a mass matrix is well conditioned).
