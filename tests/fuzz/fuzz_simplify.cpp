@@ -1,12 +1,14 @@
 // Fuzz target: simplify() on any mesh — random topology (non-manifold edges and vertices, degenerate and
 // duplicate faces, a vertex of huge valence), NaN/Inf and repeated positions, attributes or none — and
 // random options. Whatever it is given, the core returns a status, and on success a valid mesh: every
-// index in range, positions finite, no more faces than it was given.
+// index in range, positions finite, no more faces than it was given; the attribute fit on it, when the
+// input asks, returns a status and on success finite attributes over the same positions and indices.
 #include <cmath>
 #include <cstdint>
 #include <vector>
 
 #include "fuzz_input.h"
+#include "lodkit/attribute_fit.h"
 #include "lodkit/simplify.h"
 #include "lodkit/wedge_mesh.h"
 
@@ -16,6 +18,26 @@ namespace {
 
 void require(bool condition) {
   if (!condition) __builtin_trap();
+}
+
+// The attribute fit on the result (lodkit/attribute_fit.h): a status, and on success only finite
+// attributes, positions and indices untouched.
+void fitAgainstInput(const IndexedMeshView& view, IndexedMesh* simplified) {
+  IndexedMesh input;
+  input.schema = view.schema;
+  input.positions.assign(view.positions, view.positions + 3 * view.vertexCount);
+  if (view.attributes != nullptr)
+    input.attributes.assign(view.attributes, view.attributes + view.vertexCount * view.schema.totalWidth());
+  input.indices.assign(view.indices, view.indices + view.indexCount);
+  const std::vector<float> positions = simplified->positions;
+  const std::vector<uint32_t> indices = simplified->indices;
+  AttributeFitOptions options;
+  options.threads = 1;
+  options.minPoints = 0;
+  const AttributeFitResult fitted = fitAttributes(input, simplified, options);
+  if (!fitted.status.ok()) return;
+  require(simplified->positions == positions && simplified->indices == indices);
+  for (float value : simplified->attributes) require(std::isfinite(value));
 }
 
 }  // namespace
@@ -84,5 +106,6 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   IndexedMesh out;
   toIndexedMesh(mesh, &out);
   for (uint32_t i : out.indices) require(i < out.vertexCount());
+  if ((more & 4) && !out.indices.empty()) fitAgainstInput(view, &out);
   return 0;
 }
