@@ -11,50 +11,15 @@ import assert from 'node:assert/strict';
 import { existsSync, readFileSync } from 'node:fs';
 import { tmpdir } from 'node:os';
 import path from 'node:path';
-import { fileURLToPath } from 'node:url';
-import { chromium } from 'playwright-core';
 import validator from 'gltf-validator';
-import { startServer } from '../serve.mjs';
+import { NO_BROWSER, NO_TIMEOUT, TEST_DATA, WASM_MODULE, openDemo, waitForRun } from './browser.mjs';
 import { decodePng, luminanceVariance } from './png.mjs';
 
-const REPO_ROOT = path.resolve(path.dirname(fileURLToPath(import.meta.url)), '../..');
-const SHARED_DATA = path.resolve(REPO_ROOT, 'tests/data');
-const ENGINE_GLB = path.join(SHARED_DATA, 'gltf/2CylinderEngine.glb');
-const CHROMIUM = '/usr/bin/chromium';
-const WASM_MODULE = path.join(REPO_ROOT, 'wasm/dist/lodkit_wasm.mjs');
+const ENGINE_GLB = path.join(TEST_DATA, 'gltf/2CylinderEngine.glb');
 const LONG_TASK_LIMIT_MS = 100;
 // "Near target": meshoptimizer and LODkit both stop at or just under the target unless vetoes stall
 // them; 10 % (at least 16 triangles) leaves room for that on CAD models with many small parts.
 const TARGET_TOLERANCE = 0.1;
-
-const LAUNCH_ARGS = [
-  '--headless', '--no-sandbox', '--disable-gpu', '--disable-background-networking',
-  '--disable-component-update', '--no-first-run', '--use-gl=swiftshader', '--enable-unsafe-swiftshader',
-];
-
-// No time limits anywhere (playwright's default 30 s is turned off): the page finishes or reports an error.
-// Polling every 250 ms rather than every animation frame (playwright's default), which would make the
-// page produce frames — main-thread work of the test's own — for the whole run.
-const NO_TIMEOUT = { timeout: 0, polling: 250 };
-
-async function waitForRun(page, previousRuns) {
-  await page.waitForFunction(
-    (runs) => {
-      const demo = window.lodkitDemo;
-      return demo && (demo.phase === 'error' || (demo.runs > runs && demo.phase === 'done' &&
-        (demo.plot.status === 'done' || demo.plot.status === 'failed')));
-    },
-    previousRuns, NO_TIMEOUT,
-  );
-  return page.evaluate(() => ({
-    phase: window.lodkitDemo.phase,
-    runs: window.lodkitDemo.runs,
-    model: window.lodkitDemo.model && window.lodkitDemo.model.name,
-    stats: window.lodkitDemo.publicStats,
-    plot: window.lodkitDemo.plot,
-    messages: window.lodkitDemo.messages,
-  }));
-}
 
 function assertNearTarget(name, triangles, target) {
   const tolerance = Math.max(16, Math.ceil(TARGET_TOLERANCE * target));
@@ -102,17 +67,8 @@ function truncatedGlb() {
   return bytes;
 }
 
-test('browser demo end to end', { skip: !existsSync(CHROMIUM) && `no ${CHROMIUM} on this machine` }, async (t) => {
-  const { server, url } = await startServer({ port: 0 });
-  const browser = await chromium.launch({ executablePath: CHROMIUM, args: LAUNCH_ARGS });
-  t.after(async () => {
-    await browser.close();
-    server.close();
-  });
-  const page = await browser.newPage({ viewport: { width: 1280, height: 900 }, acceptDownloads: true });
-  const pageErrors = [];
-  page.on('pageerror', (error) => pageErrors.push(error.message));
-  await page.goto(url);
+test('browser demo end to end', { skip: NO_BROWSER }, async (t) => {
+  const { browser, page, url, pageErrors } = await openDemo(t);
   const initial = await waitForRun(page, 0);
   assert.equal(initial.phase, 'done', `the default model did not simplify: ${initial.messages.join('; ')}`);
 
@@ -223,7 +179,7 @@ test('browser demo end to end', { skip: !existsSync(CHROMIUM) && `no ${CHROMIUM}
     const message = await page.textContent('#message');
     assert.match(message, /broken\.glb/);
     assert.match(message, /declares 4096 bytes but the file has 64/);
-    const bad = path.join(SHARED_DATA, 'bad/IndexOutOfRange');
+    const bad = path.join(TEST_DATA, 'bad/IndexOutOfRange');
     if (existsSync(bad)) {
       await page.setInputFiles('#file-input', [path.join(bad, 'IndexOutOfRange.gltf'), path.join(bad, 'IndexOutOfRange.bin')]);
       await page.waitForFunction(() => /out of range/.test(document.getElementById('message').textContent), null, NO_TIMEOUT);
