@@ -88,6 +88,13 @@ function setRunStatus(text) {
   $('run-status').textContent = text;
 }
 
+// Empties the plot (curves, caption, demo.plot): a plot only ever shows the current model and options.
+function clearPlot(caption) {
+  demo.plot = { status: 'pending', yLabel: '', series: [] };
+  $('plot').replaceChildren();
+  $('plot-caption').textContent = caption;
+}
+
 // ----- targets and options -----
 
 function targetTriangles() {
@@ -208,7 +215,7 @@ async function runSimplification() {
   compareRpc.call('cancel', {});
   const target = targetTriangles();
   demo.phase = 'simplifying';
-  demo.plot = { status: 'pending', yLabel: '', series: [] };
+  clearPlot('Error against triangle count: runs after the simplification.');
   demo.runs++;
   demo.stats = { originalTriangles: model.flat.triangleCount, targetTriangles: target, lodkit: null, meshopt: null };
   updateStats();
@@ -270,6 +277,12 @@ async function runPlot(model, run) {
     { name: 'LODkit', color: '#4fb0ff', points: [] },
     { name: 'meshoptimizer', color: '#ff9f43', points: [] },
   ];
+  if (targets.length === 0) {
+    demo.plot = { status: 'skipped', yLabel, series };
+    $('plot-caption').textContent = `No plot: at ${model.flat.triangleCount.toLocaleString('en-US')} triangles every ` +
+      `plot target (${PLOT_RATIOS.join(', ')} × the input) is below ${MIN_PLOT_TRIANGLES} triangles.`;
+    return;
+  }
   demo.plot = { status: 'running', yLabel, series };
   const busy = beginBusy('plot');
   const draw = () => renderPlot($('plot'), lodkitAvailable ? series : series.slice(1), { yLabel, marker: targetTriangles() });
@@ -317,6 +330,7 @@ async function setModel({ scene, name, sourceBytes, resources, warnings = [], is
   const { center, radius, diagonal } = boundsOf(flat.positions);
   compareRpc.call('cancel', {});
   runId++;
+  clearPlot('Error against triangle count: runs after the simplification of the new model.');
   // The scene is kept only for the default model, which has no file: generateLods gets it exported.
   demo.model = { name, flat, scene: sourceBytes ? null : scene, sourceBytes, resources, isDefault, diagonal };
   for (const pane of PANES) {
