@@ -12,13 +12,16 @@ import { createDefaultModel } from './default_model.mjs';
 import { exportGlb, downloadBytes } from './export.mjs';
 import { flattenScene } from './flatten.mjs';
 import { loadModelFiles } from './model_loader.mjs';
-import { renderPlot } from './plot.mjs';
+import { CURVE_MATCH, errorAt, renderPlot } from './plot.mjs';
 import { renderStats } from './stats_panel.mjs';
 import { DualViewer, HEAT_RAMP_CSS, PANES, buildGeometry, heatColors, makeSurfaceMaterial } from './viewer.mjs';
 import { WorkerRpc, forWorker } from './worker_rpc.mjs';
 
 const PLOT_RATIOS = [0.5, 0.25, 0.1, 0.05, 0.02, 0.01];
 const MIN_PLOT_TRIANGLES = 8;
+// A side that stops more than 5 % above the target has missed it (the threshold of the CLI's warning).
+const MISSED_TARGET = 0.05;
+const SERIES = { lodkit: { name: 'LODkit', color: '#4fb0ff' }, meshopt: { name: 'meshoptimizer', color: '#ff9f43' } };
 
 const $ = (id) => document.getElementById(id);
 
@@ -194,8 +197,31 @@ async function showResults(model) {
     await new Promise((resolve) => setTimeout(resolve, 0));
     viewer.setPane(pane, geometry, makeSurfaceMaterial(model.flat.materials, model.flat.layout),
       heatColors(result.stats.heat.heat, scale));
-    $(`overlay-${pane}`).textContent = `${result.stats.triangles.toLocaleString('en-US')} triangles`;
+    $(`overlay-${pane}`).textContent = `${result.stats.triangles.toLocaleString('en-US')} triangles` +
+      (demo.stats[pane].missedTarget ? ` · target ${demo.stats.targetTriangles.toLocaleString('en-US')} missed` : '');
   }
+}
+
+// The comparison at equal triangle counts, when the two sides reached counts more than CURVE_MATCH
+// apart (one missed the target): at the larger count — a simplifier cannot be asked for more triangles
+// than it stopped at — with the side that reached fewer run there too by the plot. Null otherwise.
+function equalCountPlan() {
+  const reached = PANES.map((side) => (results[side] ? results[side].stats.triangles : 0));
+  if (!reached.every((triangles) => triangles > 0)) return null;
+  const triangles = Math.max(...reached);
+  const fewer = reached[0] < reached[1] ? 0 : 1;
+  if (reached[fewer] >= (1 - CURVE_MATCH) * triangles) return null;
+  return { triangles, runSide: PANES[fewer], pending: true };
+}
+
+// Both sides' errors at the planned count, read off their curves (plot.mjs errorAt).
+function finishEqualCount(series) {
+  const plan = demo.stats.equalCount;
+  if (!plan) return;
+  const errors = Object.fromEntries(PANES.map((side, k) => [side, errorAt(series[k].points, plan.triangles)]));
+  demo.stats.equalCount = { triangles: plan.triangles, ...errors };
+  demo.publicStats.equalCount = { triangles: plan.triangles, lodkit: errors.lodkit?.error ?? null, meshopt: errors.meshopt?.error ?? null };
+  updateStats();
 }
 
 function updateStats() {
@@ -241,9 +267,10 @@ async function runSimplification() {
       demo.stats[side] = { unavailable: outcome.value.unavailable };
     } else {
       results[side] = outcome.value;
-      demo.stats[side] = outcome.value.stats;
+      demo.stats[side] = { ...outcome.value.stats, missedTarget: outcome.value.stats.triangles > (1 + MISSED_TARGET) * target };
     }
   });
+  demo.stats.equalCount = equalCountPlan();
   mark('showResults');
   viewer.pauseRendering();
   await showResults(model);
@@ -264,48 +291,58 @@ async function runSimplification() {
   setRunStatus(`done · ${target.toLocaleString('en-US')} triangles targeted`);
   // Let the new meshes render before the plot's runs start, so rendering and simplifying stay apart.
   await new Promise((resolve) => requestAnimationFrame(() => requestAnimationFrame(resolve)));
-  if (run === runId) await runPlot(model, run);
+  if (run === runId) await runPlot(model, run, target);
 }
 
 // Error against triangle count for both simplifiers on the loaded model. y: geometric RMS of our
 // measure when the wasm package is there, else the heat map's RMS vertex distance (labelled as such).
-async function runPlot(model, run) {
+// Each curve starts with the comparison's own result (at `target`); the side an equal-count comparison
+// needs at another count (equalCountPlan) is also run there.
+async function runPlot(model, run, target) {
   const useMeasure = lodkitAvailable;
   const yLabel = useMeasure ? 'geometric RMS / diagonal' : 'heat-map RMS / diagonal';
+  const errorOf = (stats) => (useMeasure ? stats.measure.geometricRms / stats.measure.diagonal : stats.heat.rms / stats.heat.diagonal);
   const targets = PLOT_RATIOS.map((ratio) => Math.round(model.flat.triangleCount * ratio)).filter((t) => t >= MIN_PLOT_TRIANGLES);
-  const series = [
-    { name: 'LODkit', color: '#4fb0ff', points: [] },
-    { name: 'meshoptimizer', color: '#ff9f43', points: [] },
-  ];
+  const series = PANES.map((side) => ({ ...SERIES[side], points: [] }));
   if (targets.length === 0) {
     demo.plot = { status: 'skipped', yLabel, series };
     $('plot-caption').textContent = `No plot: at ${model.flat.triangleCount.toLocaleString('en-US')} triangles every ` +
       `plot target (${PLOT_RATIOS.join(', ')} × the input) is below ${MIN_PLOT_TRIANGLES} triangles.`;
+    finishEqualCount(series);
     return;
   }
+  PANES.forEach((side, k) => {
+    if (results[side]) series[k].points.push({ triangles: results[side].stats.triangles, error: errorOf(results[side].stats) });
+  });
+  const plotted = lodkitAvailable ? PANES : ['meshopt'];
+  const jobs = targets.map((triangles) => ({ triangles, sides: plotted }));
+  const plan = demo.stats.equalCount;
+  if (plan) jobs.push({ triangles: plan.triangles, sides: [plan.runSide] });
+  jobs.sort((a, b) => b.triangles - a.triangles);
   demo.plot = { status: 'running', yLabel, series };
   const busy = beginBusy('plot');
-  const draw = () => renderPlot($('plot'), lodkitAvailable ? series : series.slice(1), { yLabel, marker: targetTriangles() });
-  const errorOf = (stats) => (useMeasure ? stats.measure.geometricRms / stats.measure.diagonal : stats.heat.rms / stats.heat.diagonal);
+  const draw = () => renderPlot($('plot'), series.filter((s, k) => plotted.includes(PANES[k])), { yLabel, marker: target });
+  draw();
   try {
-    for (const [i, target] of targets.entries()) {
-      $('plot-caption').textContent = `Error against triangle count: computing ${i + 1} / ${targets.length}…`;
-      const sides = await Promise.all([
-        lodkitAvailable ? runSide('lodkit', target, false, false) : null,
-        runSide('meshopt', target, false, false),
-      ]);
+    for (const [i, job] of jobs.entries()) {
+      $('plot-caption').textContent = `Error against triangle count: computing ${i + 1} / ${jobs.length}…`;
+      const sides = await Promise.all(job.sides.map((side) => runSide(side, job.triangles, false, false)));
       if (run !== runId) return;
       sides.forEach((side, k) => {
-        if (side) series[k].points.push({ triangles: side.stats.triangles, error: errorOf(side.stats) });
+        series[PANES.indexOf(job.sides[k])].points.push({ triangles: side.stats.triangles, error: errorOf(side.stats) });
       });
       draw();
     }
+    finishEqualCount(series);
     demo.plot.status = 'done';
     const source = useMeasure ? 'our measure' : 'vertex distances of the heat map';
     $('plot-caption').textContent = `${yLabel} (${source}) against the triangles reached, for targets of ` +
-      `${PLOT_RATIOS.join(', ')} × the input` + (lodkitAvailable ? '.' : ' (meshoptimizer only: LODkit wasm not built).');
+      `${PLOT_RATIOS.join(', ')} × the input` + (lodkitAvailable ? '.' : ' (meshoptimizer only: LODkit wasm not built).') +
+      (plan ? ` ${SERIES[plan.runSide].name} also ran at ${plan.triangles.toLocaleString('en-US')} triangles, the other's count, ` +
+        'for the comparison at equal triangle counts.' : '');
   } catch (error) {
     if (run !== runId) return;
+    finishEqualCount(series);
     demo.plot.status = 'failed';
     $('plot-caption').textContent = `plot stopped: ${error.message || error}`;
   } finally {

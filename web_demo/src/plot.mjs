@@ -1,4 +1,5 @@
-// plot.mjs — the error-against-triangle-count chart as SVG, log–log (both quantities span decades).
+// plot.mjs — the error-against-triangle-count chart as SVG, log–log (both quantities span decades), and
+// reading a curve's error at a triangle count.
 
 const SVG_NS = 'http://www.w3.org/2000/svg';
 const WIDTH = 420;
@@ -73,4 +74,29 @@ export function renderPlot(svg, series, { yLabel, marker } = {}) {
     svg.append(element('rect', { x: MARGIN.left + 10, y: MARGIN.top + 8 + 16 * i, width: 10, height: 10, fill: s.color }));
     svg.append(element('text', { x: MARGIN.left + 26, y: MARGIN.top + 17 + 16 * i, class: 'plot-legend' }, s.name));
   });
+}
+
+// Two triangle counts within this fraction of each other count as equal: a curve's point that close to a
+// count gives its error there as measured.
+export const CURVE_MATCH = 0.01;
+
+// The error of a curve (points: [{ triangles, error }], any order) at `triangles`: the error of its point
+// nearest the count when that lies within CURVE_MATCH of it ({ error, measuredAt }), else interpolated
+// between the points on either side, linearly in log(error) against log(triangles) — the straight segment
+// the log–log plot draws ({ error, between: [lower, upper] }). Null outside the curve: it is never
+// extrapolated. Points with an error ≤ 0 are not on a log curve and are left out.
+export function errorAt(points, triangles) {
+  const curve = points.filter((p) => p.error > 0 && p.triangles > 0).sort((a, b) => a.triangles - b.triangles);
+  let nearest = null;
+  for (const p of curve) {
+    if (!nearest || Math.abs(p.triangles - triangles) < Math.abs(nearest.triangles - triangles)) nearest = p;
+  }
+  if (!nearest) return null;
+  if (Math.abs(nearest.triangles - triangles) <= CURVE_MATCH * triangles) return { error: nearest.error, measuredAt: nearest.triangles };
+  const above = curve.findIndex((p) => p.triangles > triangles);
+  if (above <= 0) return null;
+  const low = curve[above - 1];
+  const high = curve[above];
+  const t = Math.log(triangles / low.triangles) / Math.log(high.triangles / low.triangles);
+  return { error: Math.exp(Math.log(low.error) + t * Math.log(high.error / low.error)), between: [low.triangles, high.triangles] };
 }
