@@ -47,8 +47,9 @@ function heatOf(mesh) {
 }
 
 // Our measure (when the wasm package is there) and the heat map (when wanted, or when it is the only
-// measure), in parallel.
-async function measureResult(mesh, wantHeat, signal) {
+// measure), in parallel. reportedError is the simplifier's own estimate, relative to its scale (the
+// largest bounding-box extent for both); reportedErrorAbsolute the same in model units.
+async function measureResult(mesh, errorScale, wantHeat, signal) {
   const [measure, heat] = await Promise.all([
     lodkit ? lodkit.measure(model, mesh, model.layout, MEASURE_SAMPLES, { signal }) : null,
     wantHeat || !lodkit ? heatOf(mesh) : null,
@@ -58,6 +59,7 @@ async function measureResult(mesh, wantHeat, signal) {
     vertices: mesh.positions.length / 3,
     timeMs: mesh.timeMs,
     reportedError: mesh.error,
+    reportedErrorAbsolute: mesh.error * errorScale,
     measure,
     measureNote: lodkit ? '' : 'needs the LODkit wasm package',
     heat,
@@ -71,7 +73,7 @@ async function runSide(message, onProgress) {
     side === 'lodkit'
       ? await lodkit.simplify(model, model.layout, { ...lodkitOptions, targetFaces: target }, { signal, onProgress })
       : await simplifyWithMeshopt(target, meshoptWeights, lockBorder);
-  const stats = await measureResult(mesh, wantHeat, signal);
+  const stats = await measureResult(mesh, side === 'lodkit' ? mesh.report.scale : mesh.scale, wantHeat, signal);
   // The α each attribute kind ran with (the core's reading of the weights), for the LOD chain download.
   if (side === 'lodkit') stats.alphaByKind = Object.fromEntries(model.layout.map((group, g) => [group.kind, mesh.report.attributeWeights[g]]));
   const transfer = stats.heat ? [stats.heat.heat.buffer] : [];

@@ -113,36 +113,54 @@ function syncTargetField() {
   $('target-triangles').value = targetTriangles();
 }
 
-function weights() {
-  return {
-    normal: Number($('weight-normal').value) || 0,
-    texcoord: Number($('weight-texcoord').value) || 0,
-    color: Number($('weight-color').value) || 0,
-  };
+const WEIGHT_KINDS = ['normal', 'texcoord', 'color'];
+
+// The weight fields, checked: each must be a number ≥ 0 (meshoptimizer asserts on a negative weight and
+// LODkit refuses one). Marks each field aria-invalid or not; returns { byKind, problems: [text] }.
+function readWeights() {
+  const byKind = {};
+  const problems = [];
+  for (const kind of WEIGHT_KINDS) {
+    const field = $(`weight-${kind}`);
+    const value = Number(field.value);
+    let problem = '';
+    if (field.validity.badInput || field.value.trim() === '') problem = `the ${kind} weight is empty or not a number`;
+    else if (!Number.isFinite(value) || value < 0) problem = `the ${kind} weight is ${field.value}`;
+    if (problem) {
+      problems.push(problem);
+      field.setAttribute('aria-invalid', 'true');
+    } else {
+      field.removeAttribute('aria-invalid');
+      byKind[kind] = value;
+    }
+  }
+  return { byKind, problems };
 }
 
 // The weight fields are in meshoptimizer's units (its README: about 1 for normals and colours). LODkit
 // reads them the same way (meshoptWeights: the core turns each into the α with meshoptimizer's balance
 // of attribute against position), so "the same weight for both" compares like with like.
-function groupWeights(layout) {
-  const byKind = weights();
+function groupWeights(layout, byKind) {
   return layout.map((group) => byKind[group.kind] ?? 1);
 }
 
-function lodkitOptions(layout) {
+// What every simplification of one run uses (read once, so the plot's runs match the comparison even if
+// the controls change meanwhile). meshoptimizer weighs each attribute float; every float of a group gets
+// the group's weight.
+function runSettings(layout, byKind) {
+  const weights = groupWeights(layout, byKind);
   return {
-    metric: $('metric').value,
-    memoryless: $('memoryless').checked,
-    preserveVolume: $('preserve-volume').checked,
+    lodkitOptions: {
+      metric: $('metric').value,
+      memoryless: $('memoryless').checked,
+      preserveVolume: $('preserve-volume').checked,
+      lockBorder: $('lock-border').checked,
+      weights,
+      meshoptWeights: true,
+    },
+    meshoptWeights: weights.flatMap((weight, g) => new Array(layout[g].width).fill(weight)),
     lockBorder: $('lock-border').checked,
-    weights: groupWeights(layout),
-    meshoptWeights: true,
   };
-}
-
-// meshoptimizer weighs each attribute float; every float of a group gets the group's weight.
-function meshoptWeights(layout) {
-  return groupWeights(layout).flatMap((weight, g) => new Array(layout[g].width).fill(weight));
 }
 
 // ----- simplify, measure -----
@@ -160,7 +178,7 @@ function shareArray(array) {
 
 // One side of the comparison, simplified and measured in the comparison worker. wantHeat: also the heat
 // map; wantMesh: send the mesh back (for the views), not just its statistics (for the plot).
-async function runSide(side, target, wantHeat, wantMesh) {
+async function runSide(side, target, settings, wantHeat, wantMesh) {
   // meshoptimizer reports no progress: its bar goes from 0 to 1. (An indeterminate bar would animate,
   // repainting the page every frame while the workers run.)
   const progress = $(`progress-${side}`);
@@ -170,9 +188,7 @@ async function runSide(side, target, wantHeat, wantMesh) {
     const result = await compareRpc.call('side', {
       side,
       target,
-      lodkitOptions: lodkitOptions(demo.model.flat.layout),
-      meshoptWeights: meshoptWeights(demo.model.flat.layout),
-      lockBorder: $('lock-border').checked,
+      ...settings,
       wantHeat,
       wantMesh,
     }, [], (fraction) => (progress.value = fraction));
@@ -237,6 +253,15 @@ function publicStats(stats) {
 async function runSimplification() {
   const model = demo.model;
   if (!model) return;
+  const { byKind, problems } = readWeights();
+  if (problems.length > 0) {
+    demo.phase = 'refused';
+    setRunStatus('not run: see the message above');
+    showMessage(`Not simplified: ${problems.join('; ')}. A weight must be a number ≥ 0 (0 leaves the attribute out).`);
+    return;
+  }
+  showMessage('');
+  const settings = runSettings(model.flat.layout, byKind);
   const run = ++runId;
   compareRpc.call('cancel', {});
   const target = targetTriangles();
@@ -249,7 +274,7 @@ async function runSimplification() {
   const busy = beginBusy('simplify');
   const sides = PANES.map((side) => {
     if (side === 'lodkit' && !lodkitAvailable) return Promise.resolve({ unavailable: 'LODkit wasm not available (see the banner above)' });
-    return runSide(side, target, true, true);
+    return runSide(side, target, settings, true, true);
   });
   const settled = await Promise.allSettled(sides);
   if (run !== runId) {
@@ -291,14 +316,14 @@ async function runSimplification() {
   setRunStatus(`done · ${target.toLocaleString('en-US')} triangles targeted`);
   // Let the new meshes render before the plot's runs start, so rendering and simplifying stay apart.
   await new Promise((resolve) => requestAnimationFrame(() => requestAnimationFrame(resolve)));
-  if (run === runId) await runPlot(model, run, target);
+  if (run === runId) await runPlot(model, run, target, settings);
 }
 
 // Error against triangle count for both simplifiers on the loaded model. y: geometric RMS of our
 // measure when the wasm package is there, else the heat map's RMS vertex distance (labelled as such).
 // Each curve starts with the comparison's own result (at `target`); the side an equal-count comparison
 // needs at another count (equalCountPlan) is also run there.
-async function runPlot(model, run, target) {
+async function runPlot(model, run, target, settings) {
   const useMeasure = lodkitAvailable;
   const yLabel = useMeasure ? 'geometric RMS / diagonal' : 'heat-map RMS / diagonal';
   const errorOf = (stats) => (useMeasure ? stats.measure.geometricRms / stats.measure.diagonal : stats.heat.rms / stats.heat.diagonal);
@@ -326,7 +351,7 @@ async function runPlot(model, run, target) {
   try {
     for (const [i, job] of jobs.entries()) {
       $('plot-caption').textContent = `Error against triangle count: computing ${i + 1} / ${jobs.length}…`;
-      const sides = await Promise.all(job.sides.map((side) => runSide(side, job.triangles, false, false)));
+      const sides = await Promise.all(job.sides.map((side) => runSide(side, job.triangles, settings, false, false)));
       if (run !== runId) return;
       sides.forEach((side, k) => {
         series[PANES.indexOf(job.sides[k])].points.push({ triangles: side.stats.triangles, error: errorOf(side.stats) });
@@ -370,6 +395,8 @@ async function setModel({ scene, name, sourceBytes, resources, warnings = [], is
   clearPlot('Error against triangle count: runs after the simplification of the new model.');
   // The scene is kept only for the default model, which has no file: generateLods gets it exported.
   demo.model = { name, flat, scene: sourceBytes ? null : scene, sourceBytes, resources, isDefault, diagonal };
+  demo.stats = null;
+  $('stats-body').replaceChildren();
   for (const pane of PANES) {
     results[pane] = null;
     viewer.setPane(pane, buildGeometry(flat, flat.layout), makeSurfaceMaterial(flat.materials, flat.layout), null);

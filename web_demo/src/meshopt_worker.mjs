@@ -6,7 +6,8 @@
 //   attributeWeights: number[attributeStride], targetTriangles, lockBorder }
 // Message out: { id, type: 'done', result: { indices, positions, attributes, error, timeMs } } with the
 //   output compacted (only the vertices the simplified triangles use, in first-use order), or
-//   { id, type: 'error', message }. error is meshoptimizer's own relative error estimate (result_error).
+//   { id, type: 'error', message }. error is meshoptimizer's own error estimate (result_error), relative
+//   to scale, its getScale of the positions (the largest extent), so error × scale is in model units.
 
 import { MeshoptSimplifier } from '/node_modules/meshoptimizer/meshopt_simplifier.js';
 
@@ -38,6 +39,7 @@ function simplify(message) {
   const [remap, vertexCount] = MeshoptSimplifier.compactMesh(simplifiedIndices);
   const timeMs = performance.now() - started;
   return {
+    scale: MeshoptSimplifier.getScale(positions, 3),
     indices: simplifiedIndices,
     positions: gatherVertices(positions, 3, remap, vertexCount),
     attributes: attributes && attributeStride > 0 ? gatherVertices(attributes, attributeStride, remap, vertexCount) : null,

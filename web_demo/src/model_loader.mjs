@@ -3,8 +3,8 @@
 // Accepts one .glb, or one .gltf together with the files it references (.bin buffers, textures), matched
 // by file name. Before three's GLTFLoader sees the data, the container is checked here so that a broken
 // file yields a message naming the file and the defect (GLTFLoader's own errors are often generic):
-// GLB header (magic, version, declared length, chunk layout), glTF JSON syntax, asset version, and that
-// every external buffer is among the dropped files.
+// GLB header (magic, version, declared length, chunk layout), glTF JSON syntax, asset version, that the
+// meshes are not Draco-compressed, and that every external buffer is among the dropped files.
 
 import { GLTFLoader } from 'three/addons/loaders/GLTFLoader.js';
 import { MeshoptDecoder } from 'three/addons/libs/meshopt_decoder.module.js';
@@ -12,6 +12,7 @@ import { MeshoptDecoder } from 'three/addons/libs/meshopt_decoder.module.js';
 export class ModelLoadError extends Error {}
 
 const GLB_MAGIC = 0x46546c67; // 'glTF'
+const DRACO = 'KHR_draco_mesh_compression';
 const CHUNK_JSON = 0x4e4f534a; // 'JSON'
 
 // Checks the GLB container (glTF 2.0 spec, section 4.4 "Binary glTF Layout"): a 12-byte header (magic,
@@ -76,6 +77,15 @@ function checkJson(name, json) {
     throw new ModelLoadError(`${name}: glTF version ${version} is not supported (only 2.x)`);
   }
   if (!Array.isArray(json.meshes) || json.meshes.length === 0) throw new ModelLoadError(`${name}: the file has no meshes`);
+  // The demo ships no Draco decoder (three's GLTFLoader would say "No DRACOLoader instance provided").
+  // gltf-transform's copy command writes Draco geometry back uncompressed.
+  if ([...(json.extensionsUsed || []), ...(json.extensionsRequired || [])].includes(DRACO)) {
+    throw new ModelLoadError(
+      `${name}: its meshes are Draco-compressed (${DRACO}), and Draco is not supported in this demo. ` +
+        `Decompress the file first, e.g. with gltf-transform: ` +
+        `npx @gltf-transform/cli copy ${name} ${name.replace(/\.(glb|gltf)$/i, '')}-uncompressed.glb`,
+    );
+  }
 }
 
 function isExternal(uri) {

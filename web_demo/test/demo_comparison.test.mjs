@@ -1,13 +1,13 @@
 // demo_comparison.test.mjs — end-to-end tests of the browser demo's comparison, for the bugs of issue 16
 // (each failed before its fix): a new model clears the previous plot; a simplifier that stops short of
-// the target is flagged and both are compared at one triangle count. Same browser set-up as
-// demo.test.mjs (browser.mjs).
+// the target is flagged and both are compared at one triangle count; bad weights and Draco files get
+// plain messages; the error rows say their units. Same browser set-up as demo.test.mjs (browser.mjs).
 
 import { test } from 'node:test';
 import assert from 'node:assert/strict';
 import path from 'node:path';
 import { Document, NodeIO } from '@gltf-transform/core';
-import { NO_BROWSER, TEST_DATA, openDemo, waitForRun } from './browser.mjs';
+import { NO_BROWSER, NO_TIMEOUT, TEST_DATA, openDemo, waitForRun } from './browser.mjs';
 
 const BOX_GLB = path.join(TEST_DATA, 'gltf/BoxTextured.glb'); // 12 triangles
 
@@ -80,12 +80,37 @@ async function glbOf(name, { positions, normals, indices }) {
   return Buffer.from(await new NodeIO().writeBinary(document));
 }
 
+// A .gltf whose one triangle is Draco-compressed (the extension's JSON; the data is never decoded).
+function dracoGltf() {
+  return Buffer.from(JSON.stringify({
+    asset: { version: '2.0' },
+    extensionsUsed: ['KHR_draco_mesh_compression'],
+    extensionsRequired: ['KHR_draco_mesh_compression'],
+    buffers: [{ byteLength: 4, uri: 'data:application/octet-stream;base64,AAAAAA==' }],
+    bufferViews: [{ buffer: 0, byteLength: 4 }],
+    accessors: [{ componentType: 5126, count: 3, type: 'VEC3', min: [0, 0, 0], max: [1, 1, 0] }],
+    meshes: [{ primitives: [{ attributes: { POSITION: 0 },
+      extensions: { KHR_draco_mesh_compression: { bufferView: 0, attributes: { POSITION: 0 } } } }] }],
+    nodes: [{ mesh: 0 }],
+    scenes: [{ nodes: [0] }],
+    scene: 0,
+  }));
+}
+
 // The stats table as { label: [lodkit cell, meshoptimizer cell] }.
 function statsTable(page) {
   return page.evaluate(() => Object.fromEntries([...document.querySelectorAll('#stats-body tr')].map((row) => {
     const cells = [...row.cells].map((cell) => cell.textContent);
     return [cells[0], cells.slice(1)];
   })));
+}
+
+// Sets the page's files and waits for the message that follows.
+async function loadAndReadMessage(page, files) {
+  const count = await page.evaluate(() => window.lodkitDemo.messages.length);
+  await page.setInputFiles('#file-input', files);
+  await page.waitForFunction((n) => window.lodkitDemo.messages.length > n, count, NO_TIMEOUT);
+  return page.evaluate(() => window.lodkitDemo.messages.at(-1));
 }
 
 test('browser demo: comparison and input checks', { skip: NO_BROWSER }, async (t) => {
@@ -137,5 +162,51 @@ test('browser demo: comparison and input checks', { skip: NO_BROWSER }, async (t
     assert.ok(label, `no row compares at ${equalCount.triangles} triangles: ${Object.keys(table).join(' | ')}`);
     assert.match(table[label][0], /%/);
     assert.match(table[label][1], /%/);
+  });
+
+  await t.test('a negative weight is refused with a message naming it, before anything runs', async () => {
+    const before = await page.evaluate(() => ({ runs: window.lodkitDemo.runs, messages: window.lodkitDemo.messages.length }));
+    await page.fill('#weight-normal', '-1');
+    await page.click('#simplify');
+    await page.waitForFunction((n) => window.lodkitDemo.messages.length > n, before.messages, NO_TIMEOUT);
+    const messages = await page.evaluate((n) => window.lodkitDemo.messages.slice(n), before.messages);
+    assert.equal(messages.length, 1, messages.join(' | '));
+    assert.match(messages[0], /normal weight.*-1.*(number ≥ 0|at least 0)/i);
+    assert.equal(await page.evaluate(() => window.lodkitDemo.runs), before.runs, 'a run started with a negative weight');
+    assert.equal(await page.getAttribute('#weight-normal', 'aria-invalid'), 'true');
+    await page.fill('#weight-normal', '1');
+    await page.click('#simplify');
+    const run = await waitForRun(page, before.runs);
+    assert.equal(run.phase, 'done');
+    assert.equal(await page.getAttribute('#weight-normal', 'aria-invalid'), null);
+  });
+
+  await t.test('a Draco-compressed file is refused in plain words, with how to decompress it', async () => {
+    const message = await loadAndReadMessage(page, { name: 'draco.gltf', mimeType: 'model/gltf+json', buffer: dracoGltf() });
+    assert.match(message, /draco\.gltf/);
+    assert.match(message, /Draco/);
+    assert.match(message, /not supported/);
+    assert.match(message, /gltf-transform/);
+    assert.doesNotMatch(message, /DRACOLoader/);
+  });
+
+  await t.test('errors are shown with their units: normals in degrees, own estimates relative to the diagonal', async () => {
+    const runs = await page.evaluate(() => window.lodkitDemo.runs);
+    await page.click('#load-default');
+    const run = await waitForRun(page, runs);
+    assert.equal(run.phase, 'done');
+    const table = await statsTable(page);
+    const labels = Object.keys(table);
+    const own = labels.find((label) => label.startsWith('own error estimate'));
+    assert.match(own, /% of diagonal/);
+    for (const cell of table[own]) assert.match(cell, /^\d[\d.e+-]* %$/);
+    if (!lodkitAvailable) return;
+    const normal = labels.find((label) => label.startsWith('normal'));
+    assert.ok(normal, labels.join(' | '));
+    for (const cell of table[normal]) {
+      assert.match(cell, /\d+(\.\d+)?° mean/);
+      assert.match(cell, /\d+(\.\d+)?° max/);
+      assert.doesNotMatch(cell, /2\.000/);
+    }
   });
 });
