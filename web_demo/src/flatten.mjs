@@ -3,9 +3,12 @@
 // [{ kind: 'normal' | 'texcoord' | 'color', width }] (the wasm package's attributeLayout).
 //
 // Every triangle mesh of the scene is baked with its world transform (normals with the normal matrix),
-// so a CAD model of many nodes and primitives becomes one mesh; lines and points are skipped. An
-// attribute present on some primitives only is filled with a neutral value elsewhere (normals are
-// computed, UV 0, colour white). Non-indexed primitives are welded on exactly equal vertices so the
+// so a CAD model of many nodes and primitives becomes one mesh; lines and points are skipped. A skinned
+// mesh is baked with its skin applied, in the pose the scene's nodes give its skeleton as loaded (no
+// animation frame): the shape three.js draws. Its raw positions can be another size altogether (the
+// fox's are about 1/40 of it: its joints scale them up), and so would the glTF bind pose, which by
+// definition gives the raw positions back. An attribute present on some primitives only is filled with a
+// neutral value elsewhere (normals are computed, UV 0, colour white). Non-indexed primitives are welded on exactly equal vertices so the
 // simplifiers see connectivity. Bad data raises a FlattenError naming the mesh, primitive and vertex.
 
 import * as THREE from 'three';
@@ -38,6 +41,33 @@ function weldIndices(attributes, count) {
     }
   }
   return indices;
+}
+
+// For a skinned mesh, (v, out) => out set to the matrix taking its vertex v to world space as three.js
+// renders it (linear blend skinning, as SkinnedMesh.applyBoneTransform and the skinning shader):
+// matrixWorld · bindMatrixInverse · Σ_i w_i (bone_i.matrixWorld · boneInverse_i) · bindMatrix over the
+// vertex's four joints — a sum of matrices, because the blend is linear in them, so that one matrix
+// serves the position and (through its normal matrix) the normal. Null for a mesh without a skin: its
+// world matrix is every vertex's.
+function skinTransform(mesh) {
+  const geometry = mesh.geometry;
+  const skinIndex = geometry.getAttribute('skinIndex');
+  const skinWeight = geometry.getAttribute('skinWeight');
+  if (!mesh.isSkinnedMesh || !mesh.skeleton || !skinIndex || !skinWeight) return null;
+  const { bones, boneInverses } = mesh.skeleton;
+  const boneMatrices = bones.map((bone, i) => new THREE.Matrix4().multiplyMatrices(bone.matrixWorld, boneInverses[i]));
+  const before = new THREE.Matrix4().multiplyMatrices(mesh.matrixWorld, mesh.bindMatrixInverse);
+  const blend = new THREE.Matrix4();
+  return (v, out) => {
+    blend.elements.fill(0);
+    for (let k = 0; k < 4; k++) {
+      const weight = skinWeight.getComponent(v, k);
+      if (weight === 0) continue;
+      const bone = boneMatrices[skinIndex.getComponent(v, k)];
+      for (let e = 0; e < 16; e++) blend.elements[e] += weight * bone.elements[e];
+    }
+    return out.multiplyMatrices(before, blend).multiply(mesh.bindMatrix);
+  };
 }
 
 function collectPrimitives(root) {
@@ -110,6 +140,7 @@ export function flattenScene(root) {
   const positions = new Float32Array(vertexTotal * 3);
   const attributes = stride > 0 ? new Float32Array(vertexTotal * stride) : null;
   const normalMatrix = new THREE.Matrix3();
+  const vertexMatrix = new THREE.Matrix4();
   const vector = new THREE.Vector3();
   let indexCursor = 0;
   let repairedNormals = 0;
@@ -117,10 +148,10 @@ export function flattenScene(root) {
   for (const { mesh, indexArray, vertexOffset } of plans) {
     const geometry = mesh.geometry;
     const position = geometry.getAttribute('position');
-    const matrix = mesh.matrixWorld;
-    normalMatrix.getNormalMatrix(matrix);
+    const skin = skinTransform(mesh);
+    if (!skin) normalMatrix.getNormalMatrix(mesh.matrixWorld);
     for (let v = 0; v < position.count; v++) {
-      vector.fromBufferAttribute(position, v).applyMatrix4(matrix);
+      vector.fromBufferAttribute(position, v).applyMatrix4(skin ? skin(v, vertexMatrix) : mesh.matrixWorld);
       if (!Number.isFinite(vector.x) || !Number.isFinite(vector.y) || !Number.isFinite(vector.z)) {
         throw new FlattenError(
           `${describe(mesh, 0)}: position of vertex ${v} is not finite ` +
@@ -150,6 +181,7 @@ export function flattenScene(root) {
     for (let v = 0; v < position.count; v++) {
       let o = (vertexOffset + v) * stride;
       if (hasNormal) {
+        if (skin) normalMatrix.getNormalMatrix(skin(v, vertexMatrix));
         vector.fromBufferAttribute(normal, v).applyMatrix3(normalMatrix);
         const length = vector.length();
         if (!(length > 1e-12) || !Number.isFinite(length)) {

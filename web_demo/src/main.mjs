@@ -381,7 +381,8 @@ function boundsOf(positions) {
   const box = new THREE.Box3();
   box.setFromArray(positions);
   const sphere = box.getBoundingSphere(new THREE.Sphere());
-  return { center: sphere.center, radius: sphere.radius || 1, diagonal: box.min.distanceTo(box.max) };
+  return { center: sphere.center, radius: sphere.radius || 1, diagonal: box.min.distanceTo(box.max),
+    box: { min: box.min.toArray(), max: box.max.toArray() } };
 }
 
 async function setModel({ scene, name, sourceBytes, resources, warnings = [], isDefault = false }) {
@@ -389,12 +390,12 @@ async function setModel({ scene, name, sourceBytes, resources, warnings = [], is
   flat.indices = shareArray(flat.indices);
   flat.positions = shareArray(flat.positions);
   flat.attributes = shareArray(flat.attributes);
-  const { center, radius, diagonal } = boundsOf(flat.positions);
+  const { center, radius, diagonal, box } = boundsOf(flat.positions);
   compareRpc.call('cancel', {});
   runId++;
   clearPlot('Error against triangle count: runs after the simplification of the new model.');
   // The scene is kept only for the default model, which has no file: generateLods gets it exported.
-  demo.model = { name, flat, scene: sourceBytes ? null : scene, sourceBytes, resources, isDefault, diagonal };
+  demo.model = { name, flat, scene: sourceBytes ? null : scene, sourceBytes, resources, isDefault, diagonal, box };
   demo.stats = null;
   $('stats-body').replaceChildren();
   for (const pane of PANES) {

@@ -1,7 +1,8 @@
 // demo_comparison.test.mjs — end-to-end tests of the browser demo's comparison, for the bugs of issue 16
 // (each failed before its fix): a new model clears the previous plot; a simplifier that stops short of
 // the target is flagged and both are compared at one triangle count; bad weights and Draco files get
-// plain messages; the error rows say their units. Same browser set-up as demo.test.mjs (browser.mjs).
+// plain messages; the error rows say their units; a skinned model is simplified in the shape it is drawn
+// in. Same browser set-up as demo.test.mjs (browser.mjs).
 
 import { test } from 'node:test';
 import assert from 'node:assert/strict';
@@ -95,6 +96,31 @@ function dracoGltf() {
     scenes: [{ nodes: [0] }],
     scene: 0,
   }));
+}
+
+// A 0.1-unit cube skinned to two joints, as a .glb: a root joint scaled 20× and a tip 0.05 above it,
+// both with identity inverse bind matrices; the bottom corners follow the root, the top ones the tip. As
+// drawn it spans (0, 0, 0)–(2, 3, 2): ×20, the top also raised by 20 × 0.05.
+async function skinnedCubeGlb() {
+  const document = new Document();
+  const buffer = document.createBuffer();
+  const accessor = (type, array) => document.createAccessor().setType(type).setArray(array).setBuffer(buffer);
+  const corners = [[0, 0, 0], [0.1, 0, 0], [0.1, 0, 0.1], [0, 0, 0.1], [0, 0.1, 0], [0.1, 0.1, 0], [0.1, 0.1, 0.1], [0, 0.1, 0.1]];
+  const primitive = document.createPrimitive()
+    .setAttribute('POSITION', accessor('VEC3', new Float32Array(corners.flat())))
+    .setAttribute('JOINTS_0', accessor('VEC4', new Uint16Array(corners.flatMap((c) => [c[1] > 0 ? 1 : 0, 0, 0, 0]))))
+    .setAttribute('WEIGHTS_0', accessor('VEC4', new Float32Array(corners.flatMap(() => [1, 0, 0, 0]))))
+    .setIndices(accessor('SCALAR', new Uint16Array([0, 2, 1, 0, 3, 2, 4, 5, 6, 4, 6, 7, 0, 1, 5, 0, 5, 4, 1, 2, 6, 1, 6, 5, 2, 3,
+      7, 2, 7, 6, 3, 0, 4, 3, 4, 7])));
+  const root = document.createNode('root').setScale([20, 20, 20]);
+  const tip = document.createNode('tip').setTranslation([0, 0.05, 0]);
+  root.addChild(tip);
+  const identity = [1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1];
+  const skin = document.createSkin('skin').addJoint(root).addJoint(tip).setSkeleton(root)
+    .setInverseBindMatrices(accessor('MAT4', new Float32Array([...identity, ...identity])));
+  const body = document.createNode('body').setMesh(document.createMesh('cube').addPrimitive(primitive)).setSkin(skin);
+  document.createScene().addChild(body).addChild(root);
+  return Buffer.from(await new NodeIO().writeBinary(document));
 }
 
 // The stats table as { label: [lodkit cell, meshoptimizer cell] }.
@@ -208,5 +234,19 @@ test('browser demo: comparison and input checks', { skip: NO_BROWSER }, async (t
       assert.match(cell, /\d+(\.\d+)?° max/);
       assert.doesNotMatch(cell, /2\.000/);
     }
+  });
+
+  await t.test('a skinned model is simplified in the shape it is drawn in, not at its raw positions', async () => {
+    const runs = await page.evaluate(() => window.lodkitDemo.runs);
+    await page.setInputFiles('#file-input', { name: 'skinned-cube.glb', mimeType: 'model/gltf-binary', buffer: await skinnedCubeGlb() });
+    const run = await waitForRun(page, runs);
+    assert.equal(run.phase, 'done', run.messages.join('; '));
+    assert.equal(run.model, 'skinned-cube.glb');
+    const box = await page.evaluate(() => window.lodkitDemo.model.box);
+    [[0, 0, 0], [2, 3, 2]].forEach((corner, end) => corner.forEach((value, k) => {
+      const got = end === 0 ? box.min[k] : box.max[k];
+      assert.ok(Math.abs(got - value) < 1e-5, `bounding box ${JSON.stringify(box)}, expected (0, 0, 0)–(2, 3, 2)`);
+    }));
+    assert.deepEqual(pageErrors, []);
   });
 });
