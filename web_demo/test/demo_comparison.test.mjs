@@ -9,6 +9,7 @@ import assert from 'node:assert/strict';
 import path from 'node:path';
 import { Document, NodeIO } from '@gltf-transform/core';
 import { NO_BROWSER, NO_TIMEOUT, TEST_DATA, openDemo, waitForRun } from './browser.mjs';
+import { CUBE_CORNERS, CUBE_INDICES } from './cube.mjs';
 
 const BOX_GLB = path.join(TEST_DATA, 'gltf/BoxTextured.glb'); // 12 triangles
 
@@ -98,20 +99,18 @@ function dracoGltf() {
   }));
 }
 
-// A 0.1-unit cube skinned to two joints, as a .glb: a root joint scaled 20× and a tip 0.05 above it,
+// The 0.1-unit cube of cube.mjs skinned to two joints, as a .glb: a root joint scaled 20× and a tip 0.05 above it,
 // both with identity inverse bind matrices; the bottom corners follow the root, the top ones the tip. As
 // drawn it spans (0, 0, 0)–(2, 3, 2): ×20, the top also raised by 20 × 0.05.
 async function skinnedCubeGlb() {
   const document = new Document();
   const buffer = document.createBuffer();
   const accessor = (type, array) => document.createAccessor().setType(type).setArray(array).setBuffer(buffer);
-  const corners = [[0, 0, 0], [0.1, 0, 0], [0.1, 0, 0.1], [0, 0, 0.1], [0, 0.1, 0], [0.1, 0.1, 0], [0.1, 0.1, 0.1], [0, 0.1, 0.1]];
   const primitive = document.createPrimitive()
-    .setAttribute('POSITION', accessor('VEC3', new Float32Array(corners.flat())))
-    .setAttribute('JOINTS_0', accessor('VEC4', new Uint16Array(corners.flatMap((c) => [c[1] > 0 ? 1 : 0, 0, 0, 0]))))
-    .setAttribute('WEIGHTS_0', accessor('VEC4', new Float32Array(corners.flatMap(() => [1, 0, 0, 0]))))
-    .setIndices(accessor('SCALAR', new Uint16Array([0, 2, 1, 0, 3, 2, 4, 5, 6, 4, 6, 7, 0, 1, 5, 0, 5, 4, 1, 2, 6, 1, 6, 5, 2, 3,
-      7, 2, 7, 6, 3, 0, 4, 3, 4, 7])));
+    .setAttribute('POSITION', accessor('VEC3', new Float32Array(CUBE_CORNERS.flat())))
+    .setAttribute('JOINTS_0', accessor('VEC4', new Uint16Array(CUBE_CORNERS.flatMap((c) => [c[1] > 0 ? 1 : 0, 0, 0, 0]))))
+    .setAttribute('WEIGHTS_0', accessor('VEC4', new Float32Array(CUBE_CORNERS.flatMap(() => [1, 0, 0, 0]))))
+    .setIndices(accessor('SCALAR', new Uint16Array(CUBE_INDICES)));
   const root = document.createNode('root').setScale([20, 20, 20]);
   const tip = document.createNode('tip').setTranslation([0, 0.05, 0]);
   root.addChild(tip);

@@ -6,23 +6,15 @@ import { test } from 'node:test';
 import assert from 'node:assert/strict';
 import * as THREE from 'three';
 import { flattenScene } from '../src/flatten.mjs';
+import { CUBE_CORNERS, CUBE_INDICES } from './cube.mjs';
 
-// A 0.1-unit cube, corners 0–3 at y = 0 and 4–7 at y = 0.1, each with the normal pointing away from
-// the cube's centre.
-//
-//      7-----6        y
-//     /|    /|        |
-//    4-----5 |        +-- x
-//    | 3---|-2       /
-//    |/    |/       z
-//    0-----1
+// The cube of cube.mjs, each corner with the normal pointing away from the cube's centre.
 function cubeGeometry() {
-  const corners = [[0, 0, 0], [0.1, 0, 0], [0.1, 0, 0.1], [0, 0, 0.1], [0, 0.1, 0], [0.1, 0.1, 0], [0.1, 0.1, 0.1], [0, 0.1, 0.1]];
   const geometry = new THREE.BufferGeometry();
-  geometry.setAttribute('position', new THREE.Float32BufferAttribute(corners.flat(), 3));
-  const normals = corners.map((c) => new THREE.Vector3(c[0] - 0.05, c[1] - 0.05, c[2] - 0.05).normalize().toArray());
+  geometry.setAttribute('position', new THREE.Float32BufferAttribute(CUBE_CORNERS.flat(), 3));
+  const normals = CUBE_CORNERS.map((c) => new THREE.Vector3(c[0] - 0.05, c[1] - 0.05, c[2] - 0.05).normalize().toArray());
   geometry.setAttribute('normal', new THREE.Float32BufferAttribute(normals.flat(), 3));
-  geometry.setIndex([0, 2, 1, 0, 3, 2, 4, 5, 6, 4, 6, 7, 0, 1, 5, 0, 5, 4, 1, 2, 6, 1, 6, 5, 2, 3, 7, 2, 7, 6, 3, 0, 4, 3, 4, 7]);
+  geometry.setIndex(CUBE_INDICES);
   return geometry;
 }
 
