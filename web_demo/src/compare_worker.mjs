@@ -75,7 +75,12 @@ async function runSide(message, onProgress) {
       : await simplifyWithMeshopt(target, meshoptWeights, lockBorder);
   const stats = await measureResult(mesh, side === 'lodkit' ? mesh.report.scale : mesh.scale, wantHeat, signal);
   // The α each attribute kind ran with (the core's reading of the weights), for the LOD chain download.
-  if (side === 'lodkit') stats.alphaByKind = Object.fromEntries(model.layout.map((group, g) => [group.kind, mesh.report.attributeWeights[g]]));
+  // Why LODkit stopped more than 5 % above the target, in its own words ('' when it did not); meshoptimizer
+  // gives no reason.
+  if (side === 'lodkit') {
+    stats.alphaByKind = Object.fromEntries(model.layout.map((group, g) => [group.kind, mesh.report.attributeWeights[g]]));
+    stats.stopNote = mesh.report.stopNote;
+  }
   const transfer = stats.heat ? [stats.heat.heat.buffer] : [];
   if (!wantMesh) return { result: { mesh: null, stats }, transfer };
   transfer.push(mesh.indices.buffer, mesh.positions.buffer);

@@ -329,16 +329,17 @@ async function runPlot(model, run, target, settings) {
   const errorOf = (stats) => (useMeasure ? stats.measure.geometricRms / stats.measure.diagonal : stats.heat.rms / stats.heat.diagonal);
   const targets = PLOT_RATIOS.map((ratio) => Math.round(model.flat.triangleCount * ratio)).filter((t) => t >= MIN_PLOT_TRIANGLES);
   const series = PANES.map((side) => ({ ...SERIES[side], points: [] }));
+  const ownResults = PANES.map((side) => ({
+    points: results[side] ? [{ triangles: results[side].stats.triangles, error: errorOf(results[side].stats) }] : [],
+  }));
   if (targets.length === 0) {
     demo.plot = { status: 'skipped', yLabel, series };
     $('plot-caption').textContent = `No plot: at ${model.flat.triangleCount.toLocaleString('en-US')} triangles every ` +
       `plot target (${PLOT_RATIOS.join(', ')} × the input) is below ${MIN_PLOT_TRIANGLES} triangles.`;
-    finishEqualCount(series);
+    finishEqualCount(ownResults);
     return;
   }
-  PANES.forEach((side, k) => {
-    if (results[side]) series[k].points.push({ triangles: results[side].stats.triangles, error: errorOf(results[side].stats) });
-  });
+  PANES.forEach((side, k) => series[k].points.push(...ownResults[k].points));
   const plotted = lodkitAvailable ? PANES : ['meshopt'];
   const jobs = targets.map((triangles) => ({ triangles, sides: plotted }));
   const plan = demo.stats.equalCount;

@@ -1,5 +1,5 @@
 // stats_panel.mjs — the comparison table. Each side's entry is { triangles, missedTarget, vertices,
-// timeMs, reportedErrorAbsolute, measure, heat } (any may be missing) or { unavailable: reason };
+// timeMs, reportedErrorAbsolute, measure, heat, stopNote } (any may be missing) or { unavailable: reason };
 // stats.equalCount,
 // when the sides reached different counts, is { triangles, pending } until the plot has run, then
 // { triangles, lodkit, meshopt } with each side's plot.mjs errorAt (or null). Geometric errors are shown
@@ -106,7 +106,7 @@ export function renderStats(tbody, stats, layout) {
         cell.textContent = format(side, key);
         if (side.missedTarget && label.startsWith('triangles')) {
           cell.className = 'missed';
-          cell.title = 'stopped more than 5 % above the target: compare the errors at equal triangle counts (below, after the plot)';
+          cell.title = `${side.stopNote || 'stopped more than 5 % above the target'}. Compare the errors at equal triangle counts (below, after the plot).`;
         }
       }
       row.append(cell);
