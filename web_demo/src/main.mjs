@@ -12,13 +12,16 @@ import { createDefaultModel } from './default_model.mjs';
 import { exportGlb, downloadBytes } from './export.mjs';
 import { flattenScene } from './flatten.mjs';
 import { loadModelFiles } from './model_loader.mjs';
-import { renderPlot } from './plot.mjs';
+import { CURVE_MATCH, errorAt, renderPlot } from './plot.mjs';
 import { renderStats } from './stats_panel.mjs';
 import { DualViewer, HEAT_RAMP_CSS, PANES, buildGeometry, heatColors, makeSurfaceMaterial } from './viewer.mjs';
 import { WorkerRpc, forWorker } from './worker_rpc.mjs';
 
 const PLOT_RATIOS = [0.5, 0.25, 0.1, 0.05, 0.02, 0.01];
 const MIN_PLOT_TRIANGLES = 8;
+// A side that stops more than 5 % above the target has missed it (the threshold of the CLI's warning).
+const MISSED_TARGET = 0.05;
+const SERIES = { lodkit: { name: 'LODkit', color: '#4fb0ff' }, meshopt: { name: 'meshoptimizer', color: '#ff9f43' } };
 
 const $ = (id) => document.getElementById(id);
 
@@ -88,6 +91,13 @@ function setRunStatus(text) {
   $('run-status').textContent = text;
 }
 
+// Empties the plot (curves, caption, demo.plot): a plot only ever shows the current model and options.
+function clearPlot(caption) {
+  demo.plot = { status: 'pending', yLabel: '', series: [] };
+  $('plot').replaceChildren();
+  $('plot-caption').textContent = caption;
+}
+
 // ----- targets and options -----
 
 function targetTriangles() {
@@ -103,36 +113,54 @@ function syncTargetField() {
   $('target-triangles').value = targetTriangles();
 }
 
-function weights() {
-  return {
-    normal: Number($('weight-normal').value) || 0,
-    texcoord: Number($('weight-texcoord').value) || 0,
-    color: Number($('weight-color').value) || 0,
-  };
+const WEIGHT_KINDS = ['normal', 'texcoord', 'color'];
+
+// The weight fields, checked: each must be a number ≥ 0 (meshoptimizer asserts on a negative weight and
+// LODkit refuses one). Marks each field aria-invalid or not; returns { byKind, problems: [text] }.
+function readWeights() {
+  const byKind = {};
+  const problems = [];
+  for (const kind of WEIGHT_KINDS) {
+    const field = $(`weight-${kind}`);
+    const value = Number(field.value);
+    let problem = '';
+    if (field.validity.badInput || field.value.trim() === '') problem = `the ${kind} weight is empty or not a number`;
+    else if (!Number.isFinite(value) || value < 0) problem = `the ${kind} weight is ${field.value}`;
+    if (problem) {
+      problems.push(problem);
+      field.setAttribute('aria-invalid', 'true');
+    } else {
+      field.removeAttribute('aria-invalid');
+      byKind[kind] = value;
+    }
+  }
+  return { byKind, problems };
 }
 
 // The weight fields are in meshoptimizer's units (its README: about 1 for normals and colours). LODkit
 // reads them the same way (meshoptWeights: the core turns each into the α with meshoptimizer's balance
 // of attribute against position), so "the same weight for both" compares like with like.
-function groupWeights(layout) {
-  const byKind = weights();
+function groupWeights(layout, byKind) {
   return layout.map((group) => byKind[group.kind] ?? 1);
 }
 
-function lodkitOptions(layout) {
+// What every simplification of one run uses (read once, so the plot's runs match the comparison even if
+// the controls change meanwhile). meshoptimizer weighs each attribute float; every float of a group gets
+// the group's weight.
+function runSettings(layout, byKind) {
+  const weights = groupWeights(layout, byKind);
   return {
-    metric: $('metric').value,
-    memoryless: $('memoryless').checked,
-    preserveVolume: $('preserve-volume').checked,
+    lodkitOptions: {
+      metric: $('metric').value,
+      memoryless: $('memoryless').checked,
+      preserveVolume: $('preserve-volume').checked,
+      lockBorder: $('lock-border').checked,
+      weights,
+      meshoptWeights: true,
+    },
+    meshoptWeights: weights.flatMap((weight, g) => new Array(layout[g].width).fill(weight)),
     lockBorder: $('lock-border').checked,
-    weights: groupWeights(layout),
-    meshoptWeights: true,
   };
-}
-
-// meshoptimizer weighs each attribute float; every float of a group gets the group's weight.
-function meshoptWeights(layout) {
-  return groupWeights(layout).flatMap((weight, g) => new Array(layout[g].width).fill(weight));
 }
 
 // ----- simplify, measure -----
@@ -150,7 +178,7 @@ function shareArray(array) {
 
 // One side of the comparison, simplified and measured in the comparison worker. wantHeat: also the heat
 // map; wantMesh: send the mesh back (for the views), not just its statistics (for the plot).
-async function runSide(side, target, wantHeat, wantMesh) {
+async function runSide(side, target, settings, wantHeat, wantMesh) {
   // meshoptimizer reports no progress: its bar goes from 0 to 1. (An indeterminate bar would animate,
   // repainting the page every frame while the workers run.)
   const progress = $(`progress-${side}`);
@@ -160,9 +188,7 @@ async function runSide(side, target, wantHeat, wantMesh) {
     const result = await compareRpc.call('side', {
       side,
       target,
-      lodkitOptions: lodkitOptions(demo.model.flat.layout),
-      meshoptWeights: meshoptWeights(demo.model.flat.layout),
-      lockBorder: $('lock-border').checked,
+      ...settings,
       wantHeat,
       wantMesh,
     }, [], (fraction) => (progress.value = fraction));
@@ -187,8 +213,31 @@ async function showResults(model) {
     await new Promise((resolve) => setTimeout(resolve, 0));
     viewer.setPane(pane, geometry, makeSurfaceMaterial(model.flat.materials, model.flat.layout),
       heatColors(result.stats.heat.heat, scale));
-    $(`overlay-${pane}`).textContent = `${result.stats.triangles.toLocaleString('en-US')} triangles`;
+    $(`overlay-${pane}`).textContent = `${result.stats.triangles.toLocaleString('en-US')} triangles` +
+      (demo.stats[pane].missedTarget ? ` · target ${demo.stats.targetTriangles.toLocaleString('en-US')} missed` : '');
   }
+}
+
+// The comparison at equal triangle counts, when the two sides reached counts more than CURVE_MATCH
+// apart (one missed the target): at the larger count — a simplifier cannot be asked for more triangles
+// than it stopped at — with the side that reached fewer run there too by the plot. Null otherwise.
+function equalCountPlan() {
+  const reached = PANES.map((side) => (results[side] ? results[side].stats.triangles : 0));
+  if (!reached.every((triangles) => triangles > 0)) return null;
+  const triangles = Math.max(...reached);
+  const fewer = reached[0] < reached[1] ? 0 : 1;
+  if (reached[fewer] >= (1 - CURVE_MATCH) * triangles) return null;
+  return { triangles, runSide: PANES[fewer], pending: true };
+}
+
+// Both sides' errors at the planned count, read off their curves (plot.mjs errorAt).
+function finishEqualCount(series) {
+  const plan = demo.stats.equalCount;
+  if (!plan) return;
+  const errors = Object.fromEntries(PANES.map((side, k) => [side, errorAt(series[k].points, plan.triangles)]));
+  demo.stats.equalCount = { triangles: plan.triangles, ...errors };
+  demo.publicStats.equalCount = { triangles: plan.triangles, lodkit: errors.lodkit?.error ?? null, meshopt: errors.meshopt?.error ?? null };
+  updateStats();
 }
 
 function updateStats() {
@@ -204,11 +253,20 @@ function publicStats(stats) {
 async function runSimplification() {
   const model = demo.model;
   if (!model) return;
+  const { byKind, problems } = readWeights();
+  if (problems.length > 0) {
+    demo.phase = 'refused';
+    setRunStatus('not run: see the message above');
+    showMessage(`Not simplified: ${problems.join('; ')}. A weight must be a number ≥ 0 (0 leaves the attribute out).`);
+    return;
+  }
+  showMessage('');
+  const settings = runSettings(model.flat.layout, byKind);
   const run = ++runId;
   compareRpc.call('cancel', {});
   const target = targetTriangles();
   demo.phase = 'simplifying';
-  demo.plot = { status: 'pending', yLabel: '', series: [] };
+  clearPlot('Error against triangle count: runs after the simplification.');
   demo.runs++;
   demo.stats = { originalTriangles: model.flat.triangleCount, targetTriangles: target, lodkit: null, meshopt: null };
   updateStats();
@@ -216,7 +274,7 @@ async function runSimplification() {
   const busy = beginBusy('simplify');
   const sides = PANES.map((side) => {
     if (side === 'lodkit' && !lodkitAvailable) return Promise.resolve({ unavailable: 'LODkit wasm not available (see the banner above)' });
-    return runSide(side, target, true, true);
+    return runSide(side, target, settings, true, true);
   });
   const settled = await Promise.allSettled(sides);
   if (run !== runId) {
@@ -234,9 +292,10 @@ async function runSimplification() {
       demo.stats[side] = { unavailable: outcome.value.unavailable };
     } else {
       results[side] = outcome.value;
-      demo.stats[side] = outcome.value.stats;
+      demo.stats[side] = { ...outcome.value.stats, missedTarget: outcome.value.stats.triangles > (1 + MISSED_TARGET) * target };
     }
   });
+  demo.stats.equalCount = equalCountPlan();
   mark('showResults');
   viewer.pauseRendering();
   await showResults(model);
@@ -257,42 +316,59 @@ async function runSimplification() {
   setRunStatus(`done · ${target.toLocaleString('en-US')} triangles targeted`);
   // Let the new meshes render before the plot's runs start, so rendering and simplifying stay apart.
   await new Promise((resolve) => requestAnimationFrame(() => requestAnimationFrame(resolve)));
-  if (run === runId) await runPlot(model, run);
+  if (run === runId) await runPlot(model, run, target, settings);
 }
 
 // Error against triangle count for both simplifiers on the loaded model. y: geometric RMS of our
 // measure when the wasm package is there, else the heat map's RMS vertex distance (labelled as such).
-async function runPlot(model, run) {
+// Each curve starts with the comparison's own result (at `target`); the side an equal-count comparison
+// needs at another count (equalCountPlan) is also run there.
+async function runPlot(model, run, target, settings) {
   const useMeasure = lodkitAvailable;
   const yLabel = useMeasure ? 'geometric RMS / diagonal' : 'heat-map RMS / diagonal';
+  const errorOf = (stats) => (useMeasure ? stats.measure.geometricRms / stats.measure.diagonal : stats.heat.rms / stats.heat.diagonal);
   const targets = PLOT_RATIOS.map((ratio) => Math.round(model.flat.triangleCount * ratio)).filter((t) => t >= MIN_PLOT_TRIANGLES);
-  const series = [
-    { name: 'LODkit', color: '#4fb0ff', points: [] },
-    { name: 'meshoptimizer', color: '#ff9f43', points: [] },
-  ];
+  const series = PANES.map((side) => ({ ...SERIES[side], points: [] }));
+  const ownResults = PANES.map((side) => ({
+    points: results[side] ? [{ triangles: results[side].stats.triangles, error: errorOf(results[side].stats) }] : [],
+  }));
+  if (targets.length === 0) {
+    demo.plot = { status: 'skipped', yLabel, series };
+    $('plot-caption').textContent = `No plot: at ${model.flat.triangleCount.toLocaleString('en-US')} triangles every ` +
+      `plot target (${PLOT_RATIOS.join(', ')} × the input) is below ${MIN_PLOT_TRIANGLES} triangles.`;
+    finishEqualCount(ownResults);
+    return;
+  }
+  PANES.forEach((side, k) => series[k].points.push(...ownResults[k].points));
+  const plotted = lodkitAvailable ? PANES : ['meshopt'];
+  const jobs = targets.map((triangles) => ({ triangles, sides: plotted }));
+  const plan = demo.stats.equalCount;
+  if (plan) jobs.push({ triangles: plan.triangles, sides: [plan.runSide] });
+  jobs.sort((a, b) => b.triangles - a.triangles);
   demo.plot = { status: 'running', yLabel, series };
   const busy = beginBusy('plot');
-  const draw = () => renderPlot($('plot'), lodkitAvailable ? series : series.slice(1), { yLabel, marker: targetTriangles() });
-  const errorOf = (stats) => (useMeasure ? stats.measure.geometricRms / stats.measure.diagonal : stats.heat.rms / stats.heat.diagonal);
+  const draw = () => renderPlot($('plot'), series.filter((s, k) => plotted.includes(PANES[k])), { yLabel, marker: target });
+  draw();
   try {
-    for (const [i, target] of targets.entries()) {
-      $('plot-caption').textContent = `Error against triangle count: computing ${i + 1} / ${targets.length}…`;
-      const sides = await Promise.all([
-        lodkitAvailable ? runSide('lodkit', target, false, false) : null,
-        runSide('meshopt', target, false, false),
-      ]);
+    for (const [i, job] of jobs.entries()) {
+      $('plot-caption').textContent = `Error against triangle count: computing ${i + 1} / ${jobs.length}…`;
+      const sides = await Promise.all(job.sides.map((side) => runSide(side, job.triangles, settings, false, false)));
       if (run !== runId) return;
       sides.forEach((side, k) => {
-        if (side) series[k].points.push({ triangles: side.stats.triangles, error: errorOf(side.stats) });
+        series[PANES.indexOf(job.sides[k])].points.push({ triangles: side.stats.triangles, error: errorOf(side.stats) });
       });
       draw();
     }
+    finishEqualCount(series);
     demo.plot.status = 'done';
     const source = useMeasure ? 'our measure' : 'vertex distances of the heat map';
     $('plot-caption').textContent = `${yLabel} (${source}) against the triangles reached, for targets of ` +
-      `${PLOT_RATIOS.join(', ')} × the input` + (lodkitAvailable ? '.' : ' (meshoptimizer only: LODkit wasm not built).');
+      `${PLOT_RATIOS.join(', ')} × the input` + (lodkitAvailable ? '.' : ' (meshoptimizer only: LODkit wasm not built).') +
+      (plan ? ` ${SERIES[plan.runSide].name} also ran at ${plan.triangles.toLocaleString('en-US')} triangles, the other's count, ` +
+        'for the comparison at equal triangle counts.' : '');
   } catch (error) {
     if (run !== runId) return;
+    finishEqualCount(series);
     demo.plot.status = 'failed';
     $('plot-caption').textContent = `plot stopped: ${error.message || error}`;
   } finally {
@@ -306,7 +382,8 @@ function boundsOf(positions) {
   const box = new THREE.Box3();
   box.setFromArray(positions);
   const sphere = box.getBoundingSphere(new THREE.Sphere());
-  return { center: sphere.center, radius: sphere.radius || 1, diagonal: box.min.distanceTo(box.max) };
+  return { center: sphere.center, radius: sphere.radius || 1, diagonal: box.min.distanceTo(box.max),
+    box: { min: box.min.toArray(), max: box.max.toArray() } };
 }
 
 async function setModel({ scene, name, sourceBytes, resources, warnings = [], isDefault = false }) {
@@ -314,11 +391,14 @@ async function setModel({ scene, name, sourceBytes, resources, warnings = [], is
   flat.indices = shareArray(flat.indices);
   flat.positions = shareArray(flat.positions);
   flat.attributes = shareArray(flat.attributes);
-  const { center, radius, diagonal } = boundsOf(flat.positions);
+  const { center, radius, diagonal, box } = boundsOf(flat.positions);
   compareRpc.call('cancel', {});
   runId++;
+  clearPlot('Error against triangle count: runs after the simplification of the new model.');
   // The scene is kept only for the default model, which has no file: generateLods gets it exported.
-  demo.model = { name, flat, scene: sourceBytes ? null : scene, sourceBytes, resources, isDefault, diagonal };
+  demo.model = { name, flat, scene: sourceBytes ? null : scene, sourceBytes, resources, isDefault, diagonal, box };
+  demo.stats = null;
+  $('stats-body').replaceChildren();
   for (const pane of PANES) {
     results[pane] = null;
     viewer.setPane(pane, buildGeometry(flat, flat.layout), makeSurfaceMaterial(flat.materials, flat.layout), null);
