@@ -136,6 +136,10 @@ MeasureResult measureAgainst(const MeasuredMesh& measuredOriginal, const Indexed
 
 }  // namespace
 
+size_t defaultMeasureSamples(size_t originalFaces) {
+  return std::max<size_t>(10'000, std::min<size_t>(50'000, originalFaces / 4));
+}
+
 Status prepareMeasureReference(const IndexedMesh& original, std::shared_ptr<const MeasureReference>* out) {
   out->reset();
   Status status = validateMesh(original, "original");

@@ -183,10 +183,6 @@ lodkit_result readOptions(lodkit_context* context, const lodkit_chain_options* g
                 "options->max_normal_rotation_degrees = %g, expected (0, 180]",
                 options->max_normal_rotation_degrees);
   }
-  if (options->measure_error && options->measure_samples == 0) {
-    return fail(context, LODKIT_ERROR_INVALID_ARGUMENT,
-                "options->measure_samples is 0 but measure_error is set");
-  }
   if (options->measure_error && options->measure_samples > kMaxMeasureSamples) {
     return fail(context, LODKIT_ERROR_INVALID_ARGUMENT, "options->measure_samples = %u, at most %u",
                 options->measure_samples, kMaxMeasureSamples);
@@ -340,7 +336,7 @@ lodkit_result generate(lodkit_context* context, const lodkit_mesh_desc* mesh,
       level.errorAbsolute = 2.0 * bounds.radius;
     } else if (options.measure_error) {
       MeasureOptions measure;
-      measure.samples = options.measure_samples;
+      measure.samples = options.measure_samples ? options.measure_samples : defaultMeasureSamples(inputFaces);
       measure.threads = options.threads;
       MeasureResult measured = measureDeviation(*reference, simplified, measure);
       if (!measured.status.ok()) {

@@ -158,7 +158,7 @@ void lodkit_chain_options_init(lodkit_chain_options* options) {
   options->preserve_volume = 1;
   options->max_normal_rotation_degrees = 60.0;
   options->measure_error = 1;
-  options->measure_samples = 100000;
+  options->measure_samples = 0;
   options->pixel_error = 1.0;
   options->screen_height_pixels = 1080.0;
   options->keep_straight_borders = 1;

@@ -53,14 +53,6 @@ Bounds boundsOf(const Mesh& mesh) {
   return bounds;
 }
 
-// One sample per four original faces, 10 k .. 50 k per direction: the rms is then good to about ±0.5 %
-// (its standard error, LevelReport::rmsUncertainty: bunny00's levels 0.13–0.18 % at 250 k, 0.4–0.6 % at
-// 19 k). The measure's cost is linear in the samples; at the former 4 per face (up to 250 k) it was 80 %
-// of `lodkit lods` on bunny00 (callgrind), at this default about a fifth. --samples sets any other count.
-size_t defaultSamples(size_t faces) {
-  return std::max<size_t>(10'000, std::min<size_t>(50'000, faces / 4));
-}
-
 struct ProgressRelay {
   PipelineProgress progress;
   void* user;
@@ -194,7 +186,7 @@ Status measureLevel(const MeasureReference& original, const LodOptions& options,
                     const IndexedMesh& packed, LevelReport* report) {
   const auto start = std::chrono::steady_clock::now();
   MeasureOptions measure;
-  measure.samples = options.measureSamples ? options.measureSamples : defaultSamples(originalFaces);
+  measure.samples = options.measureSamples ? options.measureSamples : defaultMeasureSamples(originalFaces);
   measure.threads = 1;
   MeasureResult deviation = measureDeviation(original, packed, measure);
   if (!deviation.status.ok()) return deviation.status;

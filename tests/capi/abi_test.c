@@ -728,6 +728,7 @@ static void testAttributeFit(void) {
   describe(&grid, &mesh);
   lodkit_chain_options_init(&options);
   CHECK(options.attribute_fit == 0);
+  CHECK(options.measure_samples == 0); /* since 0.1.6: one per four input triangles, 10,000 to 50,000 */
   options.targets = &quarter;
   options.target_count = 1;
   for (run = 0; run < 2; ++run) {

@@ -274,9 +274,6 @@ TEST_CASE("chain: options out of range") {
   CHECK(generateFails(&square.mesh, &options, LODKIT_ERROR_INVALID_ARGUMENT).find("pixel_error") !=
         std::string::npos);
   lodkit_chain_options_init(&options);
-  options.measure_samples = 0;
-  CHECK(generateFails(&square.mesh, &options, LODKIT_ERROR_INVALID_ARGUMENT).find("measure_samples") !=
-        std::string::npos);
   options.measure_samples = UINT32_MAX;  // issue 15, defect 6: ran for minutes
   CHECK(generateFails(&square.mesh, &options, LODKIT_ERROR_INVALID_ARGUMENT) ==
         "options->measure_samples = 4294967295, at most 10000000");

@@ -42,6 +42,14 @@ struct MeasureOptions {
   unsigned threads = 0;
 };
 
+// The samples per direction a chain measures each level with when its caller does not say (lodkit lods,
+// the C ABI): one per four faces of the original, 10,000 to 50,000. The rms is then good to about
+// ±0.5 % (MeasureResult::rmsRelativeStandardError: bunny00's levels 0.13–0.18 % at 250 k, 0.4–0.6 % at
+// 19 k); the max, which depends on a sample landing near the worst spot, to about 15 % at 10 k (see
+// MeasureOptions::samples). The measure's cost is linear in the samples; at 4 per face (up to 250 k) it
+// was 80 % of `lodkit lods` on bunny00 (callgrind), at this rate about a fifth.
+size_t defaultMeasureSamples(size_t originalFaces);
+
 // Distances of the points sampled on one mesh to their closest points on the other.
 struct OneSidedDistance {
   size_t samples = 0;
