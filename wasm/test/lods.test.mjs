@@ -24,7 +24,7 @@ const STATUS_NAMES = ['Ok', 'InvalidArgument', 'SizeMismatch', 'IndexOutOfRange'
 function withoutTimes(report) {
   return {
     ...report,
-    meshes: report.meshes.map((mesh) => ({ ...mesh, levels: mesh.levels.map(({ seconds, ...level }) => level) })),
+    meshes: report.meshes.map((mesh) => ({ ...mesh, levels: mesh.levels.map(({ seconds, simplifySeconds, fitSeconds, ...level }) => level) })),
   };
 }
 
