@@ -248,12 +248,14 @@ Status buildMeshLods(const Mesh& original, int meshIndex, const LodOptions& opti
   std::shared_ptr<const MeasureReference> reference;
   const bool fit = fitsAttributes(options, layout);
   AttributeFitOptions fitOptions;
-  fitOptions.threads = 1;
+  fitOptions.threads = 1;  // while the other task makes the next level
   for (size_t g = 0; g < layout.groups.size(); ++g)
     fitOptions.fitGroups.push_back(fitsGroup(layout.groups[g], layout, g));
   auto fitLevel = [&](size_t level) -> Status {
     const auto start = std::chrono::steady_clock::now();
-    AttributeFitResult fitted = fitAttributes(*reference, &packedLevels[level], fitOptions);
+    AttributeFitOptions levelFit = fitOptions;
+    if (level + 1 == levelCount) levelFit.threads = threads;  // the last: the making task is done
+    AttributeFitResult fitted = fitAttributes(*reference, &packedLevels[level], levelFit);
     if (!fitted.status.ok()) return fitted.status;
     unpackMesh(original, origins, layout, packedLevels[level], &lods->levels[level]);
     LevelReport& report = lods->reports[level];
