@@ -36,7 +36,7 @@ function parse(argv) {
 function runChain(lodkit, input, output, layout) {
   const args = ['lods', input, '-o', output, '--force', '--json', '--samples', '2000', '--layout', layout];
   const report = JSON.parse(execFileSync(lodkit, args, { encoding: 'utf8', maxBuffer: 1 << 26 }));
-  return report.levels.filter((level) => level.targetTriangles > 0);
+  return report.files[0].levels.filter((level) => level.targetTriangles > 0);
 }
 
 const options = parse(process.argv.slice(2));

@@ -22,8 +22,16 @@ else()
   find_library(LODKIT_MESHOPTIMIZER_LIBRARY meshoptimizer REQUIRED)
   target_link_libraries(lodkit_pipeline PUBLIC ${LODKIT_MESHOPTIMIZER_LIBRARY})
 
-  add_executable(lodkit ${CMAKE_SOURCE_DIR}/engine_integration/cli/main.cpp)
-  target_link_libraries(lodkit PRIVATE lodkit_pipeline)
+  # The CLI's stages are a library of their own, so tests/cli can check planning, depfiles and records.
+  set(LODKIT_CLI_DIR ${CMAKE_SOURCE_DIR}/engine_integration/cli)
+  add_library(lodkit_cli_stages STATIC
+    ${LODKIT_CLI_DIR}/arguments.cpp ${LODKIT_CLI_DIR}/build_plan.cpp ${LODKIT_CLI_DIR}/build_record.cpp
+    ${LODKIT_CLI_DIR}/build_step.cpp ${LODKIT_CLI_DIR}/inspect_commands.cpp ${LODKIT_CLI_DIR}/progress_display.cpp)
+  target_include_directories(lodkit_cli_stages PUBLIC ${LODKIT_CLI_DIR})
+  target_link_libraries(lodkit_cli_stages PUBLIC lodkit_pipeline)
+  target_compile_options(lodkit_cli_stages PRIVATE -fno-exceptions -Wall -Wextra)
+  add_executable(lodkit ${LODKIT_CLI_DIR}/main.cpp)
+  target_link_libraries(lodkit PRIVATE lodkit_cli_stages)
   target_compile_options(lodkit PRIVATE -fno-exceptions -Wall -Wextra)
   set_target_properties(lodkit PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
 endif()

@@ -415,7 +415,6 @@ Status buildLods(const Asset& asset, const LodOptions& options, std::vector<Mesh
   std::vector<MeshLods> chains(meshes.size());
   std::vector<Status> statuses(meshes.size());
   std::mutex serialize;
-  size_t done = 0;
   bool cancelled = false;
   parallelFor(meshes.size(), outer, [&](size_t i) {
     {
@@ -433,8 +432,7 @@ Status buildLods(const Asset& asset, const LodOptions& options, std::vector<Mesh
       if (status.code == StatusCode::Cancelled) cancelled = true;
       return;
     }
-    ++done;
-    if (progress && !progress(done, meshCount, 1.0, progressUser)) cancelled = true;
+    if (progress && !progress(i, meshCount, 1.0, progressUser)) cancelled = true;
   });
   for (const Status& status : statuses)  // the first failure in mesh order
     if (!status.ok()) return status;

@@ -48,7 +48,7 @@ test('every shared glTF asset and mesh gives validator-clean outputs', { skip: s
       // Fewer measure samples than the default: the error figures do not matter here, validity does.
       const result = run(...command, '--json', '--samples', '20000');
       assert.equal(result.code, 0, `${command.join(' ')}: ${result.stderr}`);
-      const report = JSON.parse(result.stdout);
+      const report = JSON.parse(result.stdout).files[0];
       assert.equal(report.output, output);
       assert.ok(report.levels.length >= 1);
       const { errors, detail } = await validate(output);
@@ -294,10 +294,10 @@ test('--faces and --errors drive the targets', { skip: skipShared }, () => {
   const input = join(shared, 'meshes', 'bunny00.off');
   let result = run('simplify', input, '-o', join(work, 'bunny1000.glb'), '--faces', '1000', '--json', '--samples', '10000');
   assert.equal(result.code, 0, result.stderr);
-  assert.equal(JSON.parse(result.stdout).levels[0].triangles, 1000);
+  assert.equal(JSON.parse(result.stdout).files[0].levels[0].triangles, 1000);
   result = run('lods', input, '-o', join(work, 'bunny-errors.glb'), '--errors', '0.0005,0.002,0.01', '--json', '--samples', '10000');
   assert.equal(result.code, 0, result.stderr);
-  const levels = JSON.parse(result.stdout).levels;
+  const levels = JSON.parse(result.stdout).files[0].levels;
   assert.equal(levels.length, 4);
   for (let i = 1; i < levels.length; i++) {
     assert.ok(levels[i].triangles < levels[i - 1].triangles, JSON.stringify(levels));
@@ -311,7 +311,7 @@ test('every level says why it stopped; one that misses its target by more than 5
   const pirate = run('lods', join(shared, 'meshes', 'pirate.obj'), '-o', join(work, 'pirate.stop.glb'),
     '--levels', '1,0.1,0.01', '--json', '--samples', '2000');
   assert.equal(pirate.code, 0, pirate.stderr);
-  const report = JSON.parse(pirate.stdout);
+  const report = JSON.parse(pirate.stdout).files[0];
   const [level0, level1, level2] = report.meshes[0].levels;
   assert.equal(level0.targetTriangles, 0);
   assert.equal(level0.stopReason, 'targetReached');
@@ -325,7 +325,7 @@ test('every level says why it stopped; one that misses its target by more than 5
   assert.match(level2.stopNote, /^stopped at [\d,]+ faces for a target of 50: every remaining collapse was vetoed \(.*link condition.*fold-over/);
   const warning = `mesh 0 'mesh' level 2: ${level2.stopNote}`;
   assert.deepEqual(report.warnings, [warning]);
-  assert.ok(pirate.stderr.includes(`lodkit: warning: ${warning}`), pirate.stderr);
+  assert.ok(pirate.stderr.includes(`lodkit: warning: ${join(shared, 'meshes', 'pirate.obj')}: ${warning}`), pirate.stderr);
   assert.equal(report.levels[2].stopReason, 'noValidCollapse');
   assert.equal(report.levels[2].targetTriangles, 50);
   // The table shows the target and the reason.
@@ -335,7 +335,7 @@ test('every level says why it stopped; one that misses its target by more than 5
 
   const cow = run('lods', join(shared, 'meshes', 'cow.off'), '-o', join(work, 'cow.stop.glb'), '--json', '--samples', '2000');
   assert.equal(cow.code, 0, cow.stderr);
-  const chain = JSON.parse(cow.stdout);
+  const chain = JSON.parse(cow.stdout).files[0];
   assert.deepEqual(chain.warnings, []);
   for (const level of chain.meshes[0].levels) assert.equal(level.stopReason, 'targetReached');
   assert.equal(cow.stderr, '');
@@ -346,7 +346,7 @@ test('a closed box stops at a topology limit; levels that repeat the last one wr
   const output = join(work, 'box.repeats.glb');
   const box = run('lods', join(shared, 'gltf', 'BoxTextured.glb'), '-o', output, '--json', '--samples', '2000');
   assert.equal(box.code, 0, box.stderr);
-  const report = JSON.parse(box.stdout);
+  const report = JSON.parse(box.stdout).files[0];
   const levels = report.meshes[0].levels;
   assert.deepEqual(levels.map((level) => level.triangles), [12, 6, 4, 4, 4]);
   assert.deepEqual(levels.slice(2).map((level) => level.stopReason), ['topologyLimit', 'topologyLimit', 'topologyLimit']);

@@ -49,7 +49,7 @@ for (const [name, make] of Object.entries(targetCases)) {
       const result = spawnSync(lodkit, ['lods', input, '-o', output, '--force', '--json', '--samples', '2000',
         '--layout', layout], { encoding: 'utf8' });
       assert.equal(result.status, 0, result.stderr);
-      const levels = JSON.parse(result.stdout).levels.filter((level) => level.targetTriangles > 0);
+      const levels = JSON.parse(result.stdout).files[0].levels.filter((level) => level.targetTriangles > 0);
       assert.equal(levels.length, 4);
       for (const level of levels) {
         const reached = level.triangles <= 1.05 * level.targetTriangles;
@@ -74,12 +74,12 @@ test('--allow-sloppy: 2CylinderEngine reaches every level, clustered levels repo
 }, async () => {
   const output = join(work, 'engine.sloppy.glb');
   const args = ['lods', engine, '-o', output, '--force', '--samples', '2000'];
-  const plain = JSON.parse(spawnSync(lodkit, [...args, '--json'], { encoding: 'utf8' }).stdout);
+  const plain = JSON.parse(spawnSync(lodkit, [...args, '--json'], { encoding: 'utf8' }).stdout).files[0];
   assert.ok(plain.levels[4].triangles > 1.05 * plain.levels[4].targetTriangles, 'no longer a hard case');
   assert.ok(plain.levels.every((level) => level.clustered === false));
   const result = spawnSync(lodkit, [...args, '--json', '--allow-sloppy'], { encoding: 'utf8' });
   assert.equal(result.status, 0, result.stderr);
-  const report = JSON.parse(result.stdout);
+  const report = JSON.parse(result.stdout).files[0];
   for (const level of report.levels.slice(1))
     assert.ok(level.triangles <= 1.05 * level.targetTriangles, JSON.stringify(level));
   assert.equal(report.levels[4].clustered, true);

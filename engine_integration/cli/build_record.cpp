@@ -1,0 +1,155 @@
+#include "build_record.h"
+
+#include <cstdio>
+#include <cstring>
+
+namespace lodkit_cli {
+
+using Json = nlohmann::json;
+using lodkit::Status;
+
+namespace {
+
+constexpr uint64_t kPrime1 = 0x9E3779B185EBCA87ull, kPrime2 = 0xC2B2AE3D27D4EB4Full,
+                   kPrime3 = 0x165667B19E3779F9ull, kPrime4 = 0x85EBCA77C2B2AE63ull,
+                   kPrime5 = 0x27D4EB2F165667C5ull;
+constexpr int kRecordFormat = 1;
+
+uint64_t rotateLeft(uint64_t x, int bits) {
+  return (x << bits) | (x >> (64 - bits));
+}
+
+uint64_t load64(const uint8_t* p) {  // little-endian whatever the host, so hashes agree everywhere
+  uint64_t value = 0;
+  for (int i = 7; i >= 0; --i) value = (value << 8) | p[i];
+  return value;
+}
+
+uint64_t load32(const uint8_t* p) {
+  return uint64_t(p[0]) | uint64_t(p[1]) << 8 | uint64_t(p[2]) << 16 | uint64_t(p[3]) << 24;
+}
+
+uint64_t round(uint64_t lane, uint64_t word) {
+  return rotateLeft(lane + word * kPrime2, 31) * kPrime1;
+}
+
+uint64_t merge(uint64_t hash, uint64_t lane) {
+  return (hash ^ round(0, lane)) * kPrime1 + kPrime4;
+}
+
+std::string hashOfFile(const std::string& path) {
+  std::vector<uint8_t> bytes;
+  if (!lodkit::readWholeFile(path, lodkit::kMaxResourceBytes, &bytes).ok()) return "";
+  return hashText(contentHash(bytes.data(), bytes.size()));
+}
+
+bool stringField(const Json& object, const char* key, std::string* out) {
+  if (!object.contains(key) || !object[key].is_string()) return false;
+  *out = object[key].get<std::string>();
+  return true;
+}
+
+}  // namespace
+
+uint64_t contentHash(const uint8_t* data, size_t size, uint64_t seed) {
+  const uint8_t* p = data;
+  const uint8_t* const end = data + size;
+  uint64_t hash;
+  if (size >= 32) {
+    uint64_t lanes[4] = {seed + kPrime1 + kPrime2, seed + kPrime2, seed, seed - kPrime1};
+    for (; end - p >= 32; p += 32)
+      for (int k = 0; k < 4; ++k) lanes[k] = round(lanes[k], load64(p + 8 * k));
+    hash = rotateLeft(lanes[0], 1) + rotateLeft(lanes[1], 7) + rotateLeft(lanes[2], 12) +
+           rotateLeft(lanes[3], 18);
+    for (uint64_t lane : lanes) hash = merge(hash, lane);
+  } else {
+    hash = seed + kPrime5;
+  }
+  hash += uint64_t(size);
+  for (; end - p >= 8; p += 8) hash = rotateLeft(hash ^ round(0, load64(p)), 27) * kPrime1 + kPrime4;
+  if (end - p >= 4) hash = rotateLeft(hash ^ (load32(p) * kPrime1), 23) * kPrime2 + kPrime3, p += 4;
+  for (; p < end; ++p) hash = rotateLeft(hash ^ (*p * kPrime5), 11) * kPrime1;
+  hash ^= hash >> 33;
+  hash *= kPrime2;
+  hash ^= hash >> 29;
+  hash *= kPrime3;
+  return hash ^ (hash >> 32);
+}
+
+std::string hashText(uint64_t hash) {
+  char text[17];
+  std::snprintf(text, sizeof text, "%016llx", static_cast<unsigned long long>(hash));
+  return text;
+}
+
+std::string recordPath(const std::string& output) {
+  return output + ".lodkit";
+}
+
+const std::string& toolHash() {
+  static const std::string hash = hashOfFile("/proc/self/exe");
+  return hash;
+}
+
+bool readRecord(const std::string& path, BuildRecord* record) {
+  std::vector<uint8_t> bytes;
+  if (!lodkit::readWholeFile(path, 1 << 20, &bytes).ok()) return false;
+  const Json json = Json::parse(bytes.begin(), bytes.end(), nullptr, false);
+  if (!json.is_object() || !json.contains("format") || json["format"] != kRecordFormat ||
+      !json.contains("options") || !json["options"].is_object() || !json.contains("sideFiles") ||
+      !json["sideFiles"].is_array())
+    return false;
+  *record = BuildRecord();
+  record->options = json["options"];
+  if (!stringField(json, "tool", &record->tool) || !stringField(json, "input", &record->input) ||
+      !stringField(json, "output", &record->output))
+    return false;
+  for (const Json& side : json["sideFiles"]) {
+    SideFile file;
+    if (!side.is_object() || !stringField(side, "uri", &file.uri) || !stringField(side, "hash", &file.hash))
+      return false;
+    record->sideFiles.push_back(file);
+  }
+  return true;
+}
+
+Status writeRecord(const std::string& path, const BuildRecord& record) {
+  Json sideFiles = Json::array();
+  for (const SideFile& file : record.sideFiles) sideFiles.push_back({{"uri", file.uri}, {"hash", file.hash}});
+  const Json json = {{"format", kRecordFormat}, {"tool", record.tool},    {"options", record.options},
+                     {"input", record.input},   {"sideFiles", sideFiles}, {"output", record.output}};
+  const std::string text = json.dump(1, ' ', false, Json::error_handler_t::replace) + "\n";
+  return lodkit::writeFileAtomically(path, std::vector<uint8_t>(text.begin(), text.end()));
+}
+
+bool recordMatches(const BuildRecord& record, const Json& options, const std::string& inputHash,
+                   const std::string& inputFolder, const std::string& output) {
+  if (record.tool.empty() || record.tool != toolHash() || record.options != options ||
+      record.input != inputHash)
+    return false;
+  const std::unique_ptr<lodkit::ResourceProvider> folder = lodkit::makeFolderResources(inputFolder);
+  for (const SideFile& file : record.sideFiles) {
+    std::vector<uint8_t> bytes;
+    if (!folder->read(file.uri, lodkit::kMaxResourceBytes, &bytes).ok() ||
+        hashText(contentHash(bytes.data(), bytes.size())) != file.hash)
+      return false;
+  }
+  return hashOfFile(output) == record.output;
+}
+
+Status RecordingResources::read(const std::string& name, size_t maxBytes, std::vector<uint8_t>* out) const {
+  Status status = inner_->read(name, maxBytes, out);
+  if (!status.ok()) return status;
+  std::lock_guard<std::mutex> lock(mutex_);
+  for (const SideFile& file : read_)
+    if (file.uri == name) return status;
+  read_.push_back({name, hashText(contentHash(out->data(), out->size()))});
+  return status;
+}
+
+std::vector<SideFile> RecordingResources::sideFiles() const {
+  std::lock_guard<std::mutex> lock(mutex_);
+  return read_;
+}
+
+}  // namespace lodkit_cli
