@@ -223,17 +223,24 @@ std::string parseJobs(const Arguments& arguments, unsigned* jobs) {
   return "";
 }
 
+// An option some command reads with a value (an unknown one takes none, so that a misspelt option
+// cannot swallow the --json after it: its error is then reported as JSON).
+bool takesValue(const std::string& name) {
+  return !listed(name, kFlags) && (listed(name, kChainOptions) || listed(name, kSimplifyOnly) ||
+                                   listed(name, kLodsOnly) || listed(name, kMeasureOptions));
+}
+
 }  // namespace
 
 void parseArguments(int argc, char** argv, Arguments* arguments) {
   for (int i = 2; i < argc; ++i) {
     std::string token = argv[i];
     if (token.size() > 1 && token[0] == '-' && !std::isdigit(uint8_t(token[1]))) {
-      if (listed(token, kFlags)) {
-        arguments->options.push_back({token == "-h" ? "--help" : token, ""});
+      const std::string name = token == "-o" ? "--output" : token == "-h" ? "--help" : token;
+      if (!takesValue(name)) {
+        arguments->options.push_back({name, ""});
         continue;
       }
-      const std::string name = token == "-o" ? "--output" : token;
       if (i + 1 >= argc) arguments->missingValue = token;
       arguments->options.push_back({name, i + 1 < argc ? argv[++i] : ""});
     } else {

@@ -117,7 +117,8 @@ std::string planBuild(const ChainSettings& settings, BuildPlan* plan) {
       std::string problem = listFolder(input, canonicalOutput, &relativePaths, &plan->folders);
       if (!problem.empty()) return problem;
     } else {
-      relativePaths.push_back(fs::path(input).filename());
+      fs::path named = fs::path(input).lexically_normal();
+      relativePaths.push_back(named.has_filename() ? named.filename() : named.parent_path().filename());
     }
     for (const fs::path& relative : relativePaths) {
       BuildItem item;
