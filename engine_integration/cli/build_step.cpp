@@ -35,8 +35,9 @@ struct ItemResult {
   Outcome outcome = Outcome::Failed;
   int exitCode = kOk;
   std::string error;
-  std::vector<std::string>
-      warnings;  // the reader's (naming the file), then the levels' (lodkit/report_json.h)
+  // The reader's warnings (each naming the file), then the levels' (lodkit/report_json.h); the first
+  // assetWarnings are the reader's.
+  std::vector<std::string> warnings;
   size_t assetWarnings = 0;
   std::vector<std::string> filesRead;  // the input, then its side files (depfile prerequisites)
   size_t outputBytes = 0;

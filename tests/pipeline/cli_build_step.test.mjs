@@ -241,6 +241,28 @@ test('--pixel-error and --screen-height set the levels\' screen coverage', { ski
   assert.ok(Math.abs(host.extras.MSFT_screencoverage[0] - twoPixels[0]) < 1e-6, JSON.stringify(host.extras));
 });
 
+// util-linux's script(1) gives the command a terminal; its output is what the terminal showed.
+const haveScript = spawnSync('script', ['--version'], { encoding: 'utf8' }).status === 0;
+
+test('on a terminal: one progress line for the call, counting files, meshes and levels, never back, never above 100 %', {
+  skip: skip || (haveScript ? false : 'script(1) is not installed'),
+}, () => {
+  const assets = makeAssets('progress');
+  const command = [lodkit, 'lods', assets, '-o', join(work, 'progress-out') + '/', '--jobs', '2', ...fast]
+    .map((word) => `'${word}'`).join(' ');
+  const result = spawnSync('script', ['-qec', command, '/dev/null'], { encoding: 'utf8' });
+  assert.equal(result.status, 0, result.stdout);
+  const frames = result.stdout.split('\r').map((frame) => frame.replace(/\x1b\[K/g, '')).filter((frame) => frame.startsWith('['));
+  assert.ok(frames.length >= 2, result.stdout);
+  const percents = frames.map((frame) => Number(/\]\s+(\d+) %/.exec(frame)[1]));
+  for (let i = 1; i < percents.length; ++i) assert.ok(percents[i] >= percents[i - 1], `${percents}`);
+  assert.ok(percents.every((p) => p <= 100), `${percents}`);
+  assert.match(frames.at(-1), /100 %  files 4\/4  meshes 4\/4  levels 12\/12/);
+  // script's terminal is 80 columns: a line that wrapped could not be redrawn in place.
+  assert.ok(frames.every((frame) => frame.length < 80), frames.join('\n'));
+  assert.match(result.stdout, /4 built, 0 up to date, 0 failed/);
+});
+
 test('no progress display when stderr is not a terminal', { skip }, () => {
   const result = run(['lods', join(data, 'meshes', 'cow.off'), '-o', join(work, 'quiet.glb'), ...fast]);
   assert.equal(result.code, 0);
