@@ -55,6 +55,8 @@ std::string listFolder(const std::string& folder, const fs::path& outputFolder, 
     const fs::path& path = it->path();
     std::error_code entryError;
     const bool directory = it->is_directory(entryError);
+    // A link to a folder is not followed (no cycles, nothing outside the tree); a link to a file is read.
+    if (directory && it->is_symlink(entryError)) continue;
     if (path.filename().string()[0] == '.' || (directory && fs::equivalent(path, outputFolder, entryError))) {
       if (directory) it.disable_recursion_pending();
       continue;
@@ -113,6 +115,8 @@ std::string planBuild(const ChainSettings& settings, BuildPlan* plan) {
   for (const std::string& input : settings.inputs) {
     std::vector<fs::path> relativePaths;
     const bool folder = isFolder(input);
+    if (folder && fs::equivalent(input, outputFolder, error))
+      return input + ": is also the output folder, whose outputs the next run would read as inputs";
     if (folder) {
       std::string problem = listFolder(input, canonicalOutput, &relativePaths, &plan->folders);
       if (!problem.empty()) return problem;

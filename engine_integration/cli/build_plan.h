@@ -27,11 +27,12 @@ struct BuildPlan {
 bool isMeshFileName(const std::string& name);
 
 // Expands the inputs: a folder means every .glb/.gltf/.obj/.off in it, recursively, sorted by relative
-// path (component by component, each in byte order; entries whose name starts with '.' and the output folder
-// itself are skipped). With an output folder each output mirrors its input's path relative to the folder it
-// was found in (a file given by name: its own name), the extension replaced by the format's. One input and -o
-// FILE is the single-file form. Returns "" or the problem: several inputs or a folder without an output
-// folder, a folder that cannot be listed or holds no mesh files, two inputs mapped to one output.
+// path (component by component, each in byte order; entries whose name starts with '.', links to folders
+// and the output folder itself are skipped). With an output folder each output mirrors its input's path
+// relative to the folder it was found in (a file given by name: its own name), the extension replaced by the
+// format's. One input and -o FILE is the single-file form. Returns "" or the problem: several inputs or a
+// folder without an output folder, a folder that cannot be listed, holds no mesh files or is the output
+// folder, two inputs mapped to one output.
 std::string planBuild(const ChainSettings& settings, BuildPlan* plan);
 
 // Make rule in the compilers' -MD syntax: "targets: prerequisites", one per line after the first

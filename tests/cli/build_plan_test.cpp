@@ -43,11 +43,13 @@ ChainSettings settingsFor(std::vector<std::string> inputs, std::string output) {
 
 TEST_CASE("a folder gives its mesh files, sorted by path, mirrored below the output folder") {
   TemporaryFolder tree;
-  //   assets/ b.OBJ  a.glb  notes.txt  .hidden/x.off  sub/z.gltf  sub/deep/y.off  lods/old.glb (the output)
+  //   assets/ b.OBJ  a.glb  notes.txt  .hidden/x.off  sub/z.gltf  sub/deep/y.off  sub/loop → assets
+  //           lods/old.glb (the output)
   for (const char* file : {"assets/b.OBJ", "assets/a.glb", "assets/notes.txt", "assets/.hidden/x.off",
                            "assets/sub/z.gltf", "assets/sub/deep/y.off", "assets/lods/old.glb"})
     tree.touch(file);
   const std::string assets = (tree.path / "assets").string();
+  fs::create_directory_symlink(assets, assets + "/sub/loop");  // a cycle, never followed
   BuildPlan plan;
   REQUIRE(lodkit_cli::planBuild(settingsFor({assets + "/"}, assets + "/lods/"), &plan) == "");
   CHECK(plan.outputIsFolder);
@@ -107,6 +109,15 @@ TEST_CASE("two inputs onto one output are refused; one file named twice is built
         off + " and " + obj + " would both be written to " + (tree.path / "out" / "cow.glb").string());
   REQUIRE(lodkit_cli::planBuild(settingsFor({off, (tree.path / "a").string()}, out), &plan) == "");
   CHECK(plan.items.size() == 1);
+}
+
+TEST_CASE("an input folder that is also the output folder is refused") {
+  TemporaryFolder tree;
+  tree.touch("assets/cow.off");
+  const std::string assets = (tree.path / "assets").string();
+  BuildPlan plan;
+  CHECK(lodkit_cli::planBuild(settingsFor({assets}, assets + "/./"), &plan) ==
+        assets + ": is also the output folder, whose outputs the next run would read as inputs");
 }
 
 TEST_CASE("a folder without mesh files is an error naming it") {
