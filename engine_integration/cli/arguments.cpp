@@ -289,7 +289,6 @@ std::string parseReadLimits(const Arguments& arguments, lodkit::ReadLimits* limi
 }
 
 std::string parseChainSettings(const Arguments& arguments, bool lodsCommand, ChainSettings* settings) {
-  settings->lodsCommand = lodsCommand;
   settings->inputs = arguments.positional;
   settings->output = arguments.value("--output");
   settings->outDir = arguments.value("--out-dir");

@@ -42,7 +42,6 @@ std::string parseReadLimits(const Arguments& arguments, lodkit::ReadLimits* limi
 
 // A simplify or lods call: what to build from what, and how.
 struct ChainSettings {
-  bool lodsCommand = true;
   std::vector<std::string> inputs;  // files and folders, as given
   std::string output;               // -o: a file, or a folder when it ends in '/' or is one
   std::string outDir;               // --out-dir

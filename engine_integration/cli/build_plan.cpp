@@ -96,8 +96,7 @@ bool isMeshFileName(const std::string& name) {
 std::string planBuild(const ChainSettings& settings, BuildPlan* plan) {
   *plan = BuildPlan();
   const std::string outputFolder = outputFolderOf(settings);
-  plan->outputIsFolder = !outputFolder.empty();
-  if (!plan->outputIsFolder) {
+  if (outputFolder.empty()) {
     if (settings.inputs.size() > 1 || isFolder(settings.inputs[0]))
       return "several inputs or a folder need an output folder: -o DIR/ or --out-dir DIR";
     lodkit::OutputFormat format;

@@ -19,7 +19,6 @@ struct BuildItem {
 struct BuildPlan {
   std::vector<BuildItem> items;      // inputs in the order given, each folder's files sorted
   std::vector<std::string> folders;  // every folder listed (a depfile prerequisite: new files appear)
-  bool outputIsFolder = false;
 };
 
 // Input extensions a folder contributes (case-insensitive); a file named explicitly may be anything the

@@ -52,7 +52,6 @@ TEST_CASE("a folder gives its mesh files, sorted by path, mirrored below the out
   fs::create_directory_symlink(assets, assets + "/sub/loop");  // a cycle, never followed
   BuildPlan plan;
   REQUIRE(lodkit_cli::planBuild(settingsFor({assets + "/"}, assets + "/lods/"), &plan) == "");
-  CHECK(plan.outputIsFolder);
   std::vector<std::pair<std::string, std::string>> pairs;
   for (const auto& item : plan.items)
     pairs.push_back({fs::path(item.input).lexically_relative(assets).string(),
@@ -86,7 +85,6 @@ TEST_CASE("the single-file form and its usage errors") {
   const std::string cow = tree.touch("cow.off"), horse = tree.touch("horse.off");
   BuildPlan plan;
   REQUIRE(lodkit_cli::planBuild(settingsFor({cow}, "out.obj"), &plan) == "");
-  CHECK(!plan.outputIsFolder);
   CHECK(plan.items[0].output == "out.obj");
   CHECK(lodkit_cli::planBuild(settingsFor({cow}, "out.fbx"), &plan) ==
         "out.fbx: output must end in .glb, .gltf or .obj (or '/' for a folder)");
