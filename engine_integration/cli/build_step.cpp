@@ -350,6 +350,67 @@ void printJson(const Json& report) {
   std::printf("%s\n", report.dump(2, ' ', false, Json::error_handler_t::replace).c_str());
 }
 
+// Every item of the plan on the --jobs workers, largest files first (so that a big one does not start
+// last); the results land in input order regardless.
+std::vector<ItemResult> buildItems(const ChainSettings& settings, const BuildPlan& plan) {
+  const size_t count = plan.items.size();
+  std::vector<std::string> names;
+  std::vector<uint64_t> weights;
+  for (const BuildItem& item : plan.items) {
+    names.push_back(fs::path(item.input).filename().string());
+    weights.push_back(item.inputBytes);
+  }
+  ProgressDisplay progress(isatty(STDERR_FILENO) != 0, names, weights);
+  unsigned threadsPerFile = 1;
+  const unsigned workers = workersFor(settings, count, &threadsPerFile);
+  std::vector<size_t> order(count);
+  std::iota(order.begin(), order.end(), size_t(0));
+  std::stable_sort(order.begin(), order.end(),
+                   [&](size_t a, size_t b) { return plan.items[a].inputBytes > plan.items[b].inputBytes; });
+  std::vector<ItemResult> results(count);
+  lodkit::parallelFor(count, workers, [&](size_t k) {
+    const size_t i = order[k];
+    buildItem({settings, plan.items[i], i, threadsPerFile, &progress, &results[i]});
+  });
+  progress.clear();
+  return results;
+}
+
+// Warnings and errors on stderr in input order, each file's JSON, and the first failure's exit code.
+Json reportOutcomes(const BuildPlan& plan, const std::vector<ItemResult>& results, int* exitCode) {
+  Json files = Json::array();
+  for (size_t i = 0; i < results.size(); ++i) {
+    const ItemResult& result = results[i];
+    for (size_t w = 0; w < result.warnings.size(); ++w)  // on stderr a level's warning names its file too
+      std::fprintf(stderr, "lodkit: warning: %s%s\n",
+                   w < result.assetWarnings ? "" : (plan.items[i].input + ": ").c_str(),
+                   result.warnings[w].c_str());
+    if (result.outcome == Outcome::Failed) {
+      std::fprintf(stderr, "lodkit: %s\n", result.error.c_str());
+      if (*exitCode == kOk) *exitCode = result.exitCode;
+    }
+    files.push_back(fileJson(plan.items[i], result));
+  }
+  return files;
+}
+
+// Without --json: per file a line (and the level table when built), then a summary for several files.
+void printText(const BuildPlan& plan, const std::vector<ItemResult>& results, const Json& report) {
+  for (size_t i = 0; i < results.size(); ++i) {
+    const BuildItem& item = plan.items[i];
+    if (results[i].outcome == Outcome::UpToDate)
+      std::printf("%s -> %s: up to date\n", item.input.c_str(), item.output.c_str());
+    if (results[i].outcome != Outcome::Built) continue;
+    std::printf("%s -> %s (%zu bytes, %.2f s)\n", item.input.c_str(), item.output.c_str(),
+                results[i].outputBytes, results[i].seconds);
+    printLevelTable(results[i].levels);
+  }
+  if (results.size() > 1)
+    std::printf("%zu built, %zu up to date, %zu failed (%.2f s)\n", report["built"].get<size_t>(),
+                report["upToDate"].get<size_t>(), report["failed"].get<size_t>(),
+                report["seconds"].get<double>());
+}
+
 }  // namespace
 
 int failChainCommand(const Arguments& arguments, bool lodsCommand, int code, const std::string& message) {
@@ -369,43 +430,9 @@ int runChainCommand(const Arguments& arguments, bool lodsCommand) {
   BuildPlan plan;
   if (problem.empty()) problem = planBuild(settings, &plan);
   if (!problem.empty()) return failChainCommand(arguments, lodsCommand, kUsage, problem);
-
-  const size_t count = plan.items.size();
-  std::vector<std::string> names;
-  std::vector<uint64_t> weights;
-  for (const BuildItem& item : plan.items) {
-    names.push_back(fs::path(item.input).filename().string());
-    weights.push_back(item.inputBytes);
-  }
-  ProgressDisplay progress(isatty(STDERR_FILENO) != 0, names, weights);
-  unsigned threadsPerFile = 1;
-  const unsigned workers = workersFor(settings, count, &threadsPerFile);
-  // Largest files first, so a big one does not start last; results land in input order regardless.
-  std::vector<size_t> order(count);
-  std::iota(order.begin(), order.end(), size_t(0));
-  std::stable_sort(order.begin(), order.end(),
-                   [&](size_t a, size_t b) { return plan.items[a].inputBytes > plan.items[b].inputBytes; });
-  std::vector<ItemResult> results(count);
-  lodkit::parallelFor(count, workers, [&](size_t k) {
-    const size_t i = order[k];
-    buildItem({settings, plan.items[i], i, threadsPerFile, &progress, &results[i]});
-  });
-  progress.clear();
-
+  const std::vector<ItemResult> results = buildItems(settings, plan);
   int exitCode = kOk;
-  Json files = Json::array();
-  for (size_t i = 0; i < count; ++i) {
-    const ItemResult& result = results[i];
-    for (size_t w = 0; w < result.warnings.size(); ++w)  // on stderr a level's warning names its file too
-      std::fprintf(stderr, "lodkit: warning: %s%s\n",
-                   w < result.assetWarnings ? "" : (plan.items[i].input + ": ").c_str(),
-                   result.warnings[w].c_str());
-    if (result.outcome == Outcome::Failed) {
-      std::fprintf(stderr, "lodkit: %s\n", result.error.c_str());
-      if (exitCode == kOk) exitCode = result.exitCode;
-    }
-    files.push_back(fileJson(plan.items[i], result));
-  }
+  const Json files = reportOutcomes(plan, results, &exitCode);
   std::string depfileProblem;
   if (!settings.depfile.empty()) {
     Status status = writeDepfile(settings.depfile, plan, results);
@@ -418,22 +445,10 @@ int runChainCommand(const Arguments& arguments, bool lodsCommand) {
   const double seconds = std::chrono::duration<double>(Clock::now() - start).count();
   Json report = chainReport(lodsCommand, files, exitCode, seconds);
   if (!depfileProblem.empty()) report["error"] = depfileProblem;
-  if (settings.json) {
+  if (settings.json)
     printJson(report);
-    return exitCode;
-  }
-  for (size_t i = 0; i < count; ++i) {
-    const BuildItem& item = plan.items[i];
-    if (results[i].outcome == Outcome::UpToDate)
-      std::printf("%s -> %s: up to date\n", item.input.c_str(), item.output.c_str());
-    if (results[i].outcome != Outcome::Built) continue;
-    std::printf("%s -> %s (%zu bytes, %.2f s)\n", item.input.c_str(), item.output.c_str(),
-                results[i].outputBytes, results[i].seconds);
-    printLevelTable(results[i].levels);
-  }
-  if (count > 1)
-    std::printf("%zu built, %zu up to date, %zu failed (%.2f s)\n", report["built"].get<size_t>(),
-                report["upToDate"].get<size_t>(), report["failed"].get<size_t>(), seconds);
+  else
+    printText(plan, results, report);
   return exitCode;
 }
 
