@@ -45,7 +45,7 @@ function simplify(input, ratio, fit) {
   const file = path.join(out, `${path.basename(input.file, '.obj')}_${ratio}${fit ? '_fit' : ''}.obj`);
   const report = JSON.parse(execFileSync(lodkit, ['simplify', input.file, '-o', file, '--ratio', String(ratio), '--threads', '1',
     '--samples', '10000', '--force', '--json', ...(fit ? ['--attribute-fit'] : [])], { encoding: 'utf8' }));
-  const level = report.levels[0];
+  const level = report.files[0].levels[0];
   return { file, simplifySeconds: level.simplifySeconds, fitSeconds: level.fitSeconds, faces: level.triangles };
 }
 
