@@ -28,7 +28,8 @@ else()
     ${LODKIT_CLI_DIR}/arguments.cpp ${LODKIT_CLI_DIR}/build_plan.cpp ${LODKIT_CLI_DIR}/build_record.cpp
     ${LODKIT_CLI_DIR}/build_step.cpp ${LODKIT_CLI_DIR}/inspect_commands.cpp ${LODKIT_CLI_DIR}/progress_display.cpp)
   target_include_directories(lodkit_cli_stages PUBLIC ${LODKIT_CLI_DIR})
-  target_link_libraries(lodkit_cli_stages PUBLIC lodkit_pipeline)
+  find_library(LODKIT_XXHASH_LIBRARY xxhash REQUIRED)  # Debian's libxxhash-dev: the build records' hash
+  target_link_libraries(lodkit_cli_stages PUBLIC lodkit_pipeline PRIVATE ${LODKIT_XXHASH_LIBRARY})
   target_compile_options(lodkit_cli_stages PRIVATE -fno-exceptions -Wall -Wextra)
   add_executable(lodkit ${LODKIT_CLI_DIR}/main.cpp)
   target_link_libraries(lodkit PRIVATE lodkit_cli_stages)

@@ -5,7 +5,7 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 
 packages=(build-essential cmake pkg-config libeigen3-dev libtinygltf-dev nlohmann-json3-dev libstb-dev
-          libmeshoptimizer-dev doctest-dev emscripten chromium)
+          libmeshoptimizer-dev libxxhash-dev doctest-dev emscripten chromium)
 # Node.js 20 and npm come with the machine image; Debian's own are only a fallback when node is missing
 # (installing Debian's npm next to the image's node would conflict).
 command -v node >/dev/null || packages+=(nodejs npm)

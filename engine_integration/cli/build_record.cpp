@@ -1,5 +1,7 @@
 #include "build_record.h"
 
+#include <xxhash.h>
+
 #include <cstdio>
 #include <cstring>
 
@@ -10,32 +12,7 @@ using lodkit::Status;
 
 namespace {
 
-constexpr uint64_t kPrime1 = 0x9E3779B185EBCA87ull, kPrime2 = 0xC2B2AE3D27D4EB4Full,
-                   kPrime3 = 0x165667B19E3779F9ull, kPrime4 = 0x85EBCA77C2B2AE63ull,
-                   kPrime5 = 0x27D4EB2F165667C5ull;
 constexpr int kRecordFormat = 1;
-
-uint64_t rotateLeft(uint64_t x, int bits) {
-  return (x << bits) | (x >> (64 - bits));
-}
-
-uint64_t load64(const uint8_t* p) {  // little-endian whatever the host, so hashes agree everywhere
-  uint64_t value = 0;
-  for (int i = 7; i >= 0; --i) value = (value << 8) | p[i];
-  return value;
-}
-
-uint64_t load32(const uint8_t* p) {
-  return uint64_t(p[0]) | uint64_t(p[1]) << 8 | uint64_t(p[2]) << 16 | uint64_t(p[3]) << 24;
-}
-
-uint64_t round(uint64_t lane, uint64_t word) {
-  return rotateLeft(lane + word * kPrime2, 31) * kPrime1;
-}
-
-uint64_t merge(uint64_t hash, uint64_t lane) {
-  return (hash ^ round(0, lane)) * kPrime1 + kPrime4;
-}
 
 std::string hashOfFile(const std::string& path) {
   std::vector<uint8_t> bytes;
@@ -52,28 +29,7 @@ bool stringField(const Json& object, const char* key, std::string* out) {
 }  // namespace
 
 uint64_t contentHash(const uint8_t* data, size_t size, uint64_t seed) {
-  const uint8_t* p = data;
-  const uint8_t* const end = data + size;
-  uint64_t hash;
-  if (size >= 32) {
-    uint64_t lanes[4] = {seed + kPrime1 + kPrime2, seed + kPrime2, seed, seed - kPrime1};
-    for (; end - p >= 32; p += 32)
-      for (int k = 0; k < 4; ++k) lanes[k] = round(lanes[k], load64(p + 8 * k));
-    hash = rotateLeft(lanes[0], 1) + rotateLeft(lanes[1], 7) + rotateLeft(lanes[2], 12) +
-           rotateLeft(lanes[3], 18);
-    for (uint64_t lane : lanes) hash = merge(hash, lane);
-  } else {
-    hash = seed + kPrime5;
-  }
-  hash += uint64_t(size);
-  for (; end - p >= 8; p += 8) hash = rotateLeft(hash ^ round(0, load64(p)), 27) * kPrime1 + kPrime4;
-  if (end - p >= 4) hash = rotateLeft(hash ^ (load32(p) * kPrime1), 23) * kPrime2 + kPrime3, p += 4;
-  for (; p < end; ++p) hash = rotateLeft(hash ^ (*p * kPrime5), 11) * kPrime1;
-  hash ^= hash >> 33;
-  hash *= kPrime2;
-  hash ^= hash >> 29;
-  hash *= kPrime3;
-  return hash ^ (hash >> 32);
+  return XXH64(data, size, seed);
 }
 
 std::string hashText(uint64_t hash) {

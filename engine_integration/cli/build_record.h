@@ -25,9 +25,9 @@
 
 namespace lodkit_cli {
 
-// XXH64, xxHash's 64-bit function (tests/cli checks its published values): four multiply-rotate lanes
-// over 8-byte words, then an avalanche. Not cryptographic: it tells accidental changes apart, as make's
-// timestamps would, without depending on them. Stable across platforms and runs.
+// XXH64, xxHash's 64-bit function (Debian's libxxhash; tests/cli checks its published values). Not
+// cryptographic: it tells accidental changes apart, as make's timestamps would, without depending on
+// them. Stable across platforms and runs.
 uint64_t contentHash(const uint8_t* data, size_t size, uint64_t seed = 0);
 std::string hashText(uint64_t hash);  // 16 lower-case hex digits
 
