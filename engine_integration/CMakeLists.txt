@@ -70,14 +70,22 @@ write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/lodkitConfigVersion
   VERSION ${PROJECT_VERSION} COMPATIBILITY SameMinorVersion)
 install(FILES ${CMAKE_CURRENT_BINARY_DIR}/lodkitConfig.cmake ${CMAKE_CURRENT_BINARY_DIR}/lodkitConfigVersion.cmake
   DESTINATION ${lodkit_package_dir} COMPONENT lodkit)
-# The .pc names the prefix given at install time (cmake --install --prefix), not the configure-time one.
+# The .pc files name the prefix given at install time (cmake --install --prefix), not the configure-time
+# one. lodkit.pc links the shared library; lodkit-static.pc names liblodkit.a as a file (-l:liblodkit.a),
+# because `pkg-config --static` only adds Libs.private and the linker would still take the .so beside it.
 install(CODE "
   set(CMAKE_INSTALL_LIBDIR \"${CMAKE_INSTALL_LIBDIR}\")
   set(CMAKE_INSTALL_INCLUDEDIR \"${CMAKE_INSTALL_INCLUDEDIR}\")
   set(PROJECT_VERSION \"${PROJECT_VERSION}\")
-  configure_file(\"${CMAKE_CURRENT_SOURCE_DIR}/cmake/lodkit.pc.in\"
-                 \"\$ENV{DESTDIR}\${CMAKE_INSTALL_PREFIX}/${CMAKE_INSTALL_LIBDIR}/pkgconfig/lodkit.pc\" @ONLY)
+  foreach(name lodkit lodkit-static)
+    configure_file(\"${CMAKE_CURRENT_SOURCE_DIR}/cmake/\${name}.pc.in\"
+                   \"\$ENV{DESTDIR}\${CMAKE_INSTALL_PREFIX}/${CMAKE_INSTALL_LIBDIR}/pkgconfig/\${name}.pc\" @ONLY)
+  endforeach()
   " COMPONENT lodkit)
+# The build-step command (engine_integration/cli) goes with the package.
+if(TARGET lodkit)
+  install(TARGETS lodkit RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR} COMPONENT lodkit)
+endif()
 
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/examples/CMakeLists.txt)
   add_subdirectory(examples)
