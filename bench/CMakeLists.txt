@@ -19,3 +19,14 @@ target_link_libraries(core_work PRIVATE lodkit_core ${MESHOPTIMIZER_LIBRARY})
 add_executable(quality quality.cpp)
 target_include_directories(quality PRIVATE ${CMAKE_SOURCE_DIR}/tests/support)
 target_link_libraries(quality PRIVATE lodkit_core)
+
+# meshopt_simplifySloppy, meshoptimizer 0.18's against lodkit_meshopt's (bench/sloppy_probe.sh).
+if(TARGET lodkit_meshopt_0_18)
+  foreach(variant stock lodkit)
+    add_executable(sloppy_probe_${variant} sloppy_probe.cpp)
+    target_include_directories(sloppy_probe_${variant} PRIVATE ${CMAKE_SOURCE_DIR}/tests/support
+                               $<TARGET_PROPERTY:lodkit_core,INTERFACE_INCLUDE_DIRECTORIES>)
+  endforeach()
+  target_link_libraries(sloppy_probe_stock PRIVATE ${MESHOPTIMIZER_LIBRARY})
+  target_link_libraries(sloppy_probe_lodkit PRIVATE lodkit_meshopt_0_18)
+endif()

@@ -25,3 +25,22 @@ else()
   add_library(lodkit_eigen INTERFACE)
   target_link_libraries(lodkit_eigen INTERFACE Eigen3::Eigen)
 endif()
+
+# Debian's meshoptimizer source package, of the version the native library is (libmeshoptimizer-dev):
+# the WASM pipeline compiles it (Debian ships meshoptimizer as a native library only), and the drop-in
+# test builds its gltfpack. Fetched once per clone into .cache/ (tools/fetch_meshoptimizer_source.sh,
+# apt with its own lists, the machine's apt state untouched); `out_var` is the folder, or empty when the
+# fetch failed (no network) — callers then leave out what needs it, with a warning.
+function(lodkit_meshoptimizer_source out_var)
+  set(dir ${CMAKE_SOURCE_DIR}/.cache/meshoptimizer-source)
+  if(NOT EXISTS ${dir}/src/meshoptimizer.h)
+    message(STATUS "fetching Debian's meshoptimizer source into ${dir}")
+    execute_process(COMMAND bash ${CMAKE_SOURCE_DIR}/tools/fetch_meshoptimizer_source.sh ${dir}
+                    RESULT_VARIABLE fetch_result)
+  endif()
+  if(EXISTS ${dir}/src/meshoptimizer.h)
+    set(${out_var} ${dir} PARENT_SCOPE)
+  else()
+    set(${out_var} "" PARENT_SCOPE)
+  endif()
+endfunction()

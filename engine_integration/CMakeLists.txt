@@ -52,6 +52,8 @@ target_include_directories(lodkit_static PUBLIC
 # A C program linking the archive needs the C++ runtime the core uses, and meshoptimizer.
 target_link_libraries(lodkit_static INTERFACE meshoptimizer stdc++ m)
 
+add_subdirectory(meshopt)
+
 add_library(lodkit::lodkit ALIAS lodkit_shared)
 add_library(lodkit::lodkit_static ALIAS lodkit_static)
 

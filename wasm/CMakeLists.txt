@@ -31,22 +31,17 @@ endif()
 
 # Under em++ the pipeline needs meshoptimizer's sources, which Debian ships as a native library only.
 # Unless the build names them (LODKIT_MESHOPT_SOURCES, read by pipeline/), Debian's source package of
-# the same version as the native library is fetched once into the build tree
-# (tools/fetch_meshoptimizer_source.sh) and compiled into lodkit_pipeline, so WASM and native run the
-# same meshoptimizer code. Without it the module is built without generateLods.
+# the same version as the native library is fetched once per clone (cmake/Dependencies.cmake,
+# lodkit_meshoptimizer_source) and compiled into lodkit_pipeline, so WASM and native run the same
+# meshoptimizer code. Without it the module is built without generateLods.
 set(LODKIT_WASM_PIPELINE OFF)
 if(TARGET lodkit_pipeline AND NOT EMSCRIPTEN)
   set(LODKIT_WASM_PIPELINE ON)
 elseif(TARGET lodkit_pipeline AND DEFINED LODKIT_MESHOPT_SOURCES)
   set(LODKIT_WASM_PIPELINE ON)
 elseif(TARGET lodkit_pipeline)
-  set(LODKIT_WASM_MESHOPT_DIR ${CMAKE_BINARY_DIR}/third_party/meshoptimizer-source)
-  if(NOT EXISTS ${LODKIT_WASM_MESHOPT_DIR}/src/meshoptimizer.h)
-    message(STATUS "wasm: fetching Debian's meshoptimizer source for the WASM pipeline")
-    execute_process(COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tools/fetch_meshoptimizer_source.sh ${LODKIT_WASM_MESHOPT_DIR}
-                    RESULT_VARIABLE fetch_result)
-  endif()
-  if(EXISTS ${LODKIT_WASM_MESHOPT_DIR}/src/meshoptimizer.h)
+  lodkit_meshoptimizer_source(LODKIT_WASM_MESHOPT_DIR)
+  if(LODKIT_WASM_MESHOPT_DIR)
     file(GLOB meshopt_sources ${LODKIT_WASM_MESHOPT_DIR}/src/*.cpp)
     target_sources(lodkit_pipeline PRIVATE ${meshopt_sources})
     target_include_directories(lodkit_pipeline SYSTEM PRIVATE ${LODKIT_WASM_MESHOPT_DIR}/src)

@@ -14,6 +14,8 @@
 // box of all vertex_count vertices, or of the vertices the indices use with Sparse; absolute with
 // ErrorAbsolute. The core's errors are relative to its own mesh's largest side (the used vertices), and
 // are converted both ways through absolute units.
+#include "drop_in.h"
+
 #include <algorithm>
 #include <cmath>
 #include <cstdarg>
@@ -36,62 +38,9 @@ constexpr unsigned kErrorAbsolute = lodkit_SimplifyErrorAbsolute;
 constexpr unsigned kPrune = lodkit_SimplifyPrune;
 constexpr size_t kMaxAttributes = 32;  // meshoptimizer's limit
 
-size_t failDropIn(float* resultError, const char* format, ...)
-#if defined(__GNUC__)
-    __attribute__((format(printf, 2, 3)))
-#endif
-    ;
-
-size_t failDropIn(float* resultError, const char* format, ...) {
-  va_list arguments;
-  va_start(arguments, format);
-  std::vsnprintf(dropInError, sizeof(dropInError), format, arguments);
-  va_end(arguments);
-  if (resultError != nullptr) *resultError = 0.0f;
-  return 0;
-}
-
 const float* positionOf(const float* positions, size_t stride, size_t vertex) {
   return reinterpret_cast<const float*>(reinterpret_cast<const unsigned char*>(positions) + vertex * stride);
 }
-
-// The largest side of the bounding box of the given vertices (all of them when `vertices` is NULL).
-double largestExtent(const float* positions, size_t stride, const uint32_t* vertices, size_t count) {
-  double low[3] = {HUGE_VAL, HUGE_VAL, HUGE_VAL};
-  double high[3] = {-HUGE_VAL, -HUGE_VAL, -HUGE_VAL};
-  for (size_t i = 0; i < count; ++i) {
-    float xyz[3];
-    std::memcpy(xyz, positionOf(positions, stride, vertices == nullptr ? i : vertices[i]), sizeof(xyz));
-    for (int axis = 0; axis < 3; ++axis) {
-      if (!std::isfinite(xyz[axis])) continue;  // unused vertices may hold anything
-      low[axis] = std::min(low[axis], double(xyz[axis]));
-      high[axis] = std::max(high[axis], double(xyz[axis]));
-    }
-  }
-  double extent = 0.0;
-  for (int axis = 0; axis < 3; ++axis) {
-    if (high[axis] >= low[axis]) extent = std::max(extent, high[axis] - low[axis]);
-  }
-  return extent;
-}
-
-struct DropInCall {
-  unsigned int* destination;
-  const unsigned int* indices;
-  size_t indexCount;
-  const float* positions;
-  size_t vertexCount;
-  size_t positionStride;
-  const float* attributes;
-  size_t attributeStride;
-  const float* attributeWeights;
-  size_t attributeCount;
-  const unsigned char* vertexLock;
-  size_t targetIndexCount;
-  float targetError;
-  unsigned int options;
-  float* resultError;
-};
 
 // meshoptimizer asserts on these; we report them instead.
 bool checkCall(const DropInCall& call) {
@@ -170,97 +119,206 @@ uint32_t localIndex(const std::vector<uint32_t>& used, uint32_t vertex) {
   return uint32_t(std::lower_bound(used.begin(), used.end(), vertex) - used.begin());
 }
 
-size_t simplifyDropIn(const DropInCall& call) {
-  if (!checkCall(call)) return 0;
-  dropInError[0] = '\0';
-  if (call.indexCount == 0) {
-    if (call.resultError != nullptr) *call.resultError = 0.0f;
-    return 0;
-  }
-  std::vector<uint32_t> used = usedVertices(call);
-  size_t usedCount = used.size();
-  const uint32_t identityWidth = 2;  // vertex index as (high 16 bits, low 16 bits): exact in float
-  const size_t width = call.attributeCount + identityWidth;
+}  // namespace
 
-  IndexedMeshView view;
-  std::vector<float> positions(usedCount * 3);
-  std::vector<float> attributes(usedCount * width);
-  std::vector<uint8_t> locked;
-  if (call.vertexLock != nullptr) locked.resize(usedCount);
-  for (size_t local = 0; local < usedCount; ++local) {
-    uint32_t vertex = used[local];
-    std::memcpy(&positions[3 * local], positionOf(call.positions, call.positionStride, vertex),
-                3 * sizeof(float));
+size_t failDropIn(float* resultError, const char* format, ...) {
+  va_list arguments;
+  va_start(arguments, format);
+  std::vsnprintf(dropInError, sizeof(dropInError), format, arguments);
+  va_end(arguments);
+  if (resultError != nullptr) *resultError = 0.0f;
+  return 0;
+}
+
+void clearDropInError() {
+  dropInError[0] = '\0';
+}
+
+double largestExtent(const float* positions, size_t stride, const unsigned int* vertices, size_t count) {
+  double low[3] = {HUGE_VAL, HUGE_VAL, HUGE_VAL};
+  double high[3] = {-HUGE_VAL, -HUGE_VAL, -HUGE_VAL};
+  for (size_t i = 0; i < count; ++i) {
+    float xyz[3];
+    std::memcpy(xyz, positionOf(positions, stride, vertices == nullptr ? i : vertices[i]), sizeof(xyz));
     for (int axis = 0; axis < 3; ++axis) {
-      if (!std::isfinite(positions[3 * local + axis])) {
-        return failDropIn(call.resultError, "vertex %u: position = (%g, %g, %g) is not finite", vertex,
-                          double(positions[3 * local]), double(positions[3 * local + 1]),
-                          double(positions[3 * local + 2]));
-      }
+      if (!std::isfinite(xyz[axis])) continue;  // unused vertices may hold anything
+      low[axis] = std::min(low[axis], double(xyz[axis]));
+      high[axis] = std::max(high[axis], double(xyz[axis]));
     }
-    float* row = &attributes[local * width];
+  }
+  double extent = 0.0;
+  for (int axis = 0; axis < 3; ++axis) {
+    if (high[axis] >= low[axis]) extent = std::max(extent, high[axis] - low[axis]);
+  }
+  return extent;
+}
+
+namespace {
+
+// The caller's used vertices as the core's input: positions, the given attributes, and each vertex's
+// own index as a hidden group of weight 0 (see the top of this file), in `storage`.
+struct CallerMesh {
+  std::vector<uint32_t> used;  // local vertex → caller vertex, ascending
+  std::vector<float> positions;
+  std::vector<float> attributes;
+  std::vector<uint8_t> locked;
+  std::vector<uint32_t> indices;
+  IndexedMeshView view;
+  std::vector<float> weights;
+};
+
+constexpr uint32_t kIdentityWidth = 2;  // vertex index as (high 16 bits, low 16 bits): exact in float
+
+bool gatherCallerMesh(const DropInCall& call, CallerMesh* out) {
+  out->used = usedVertices(call);
+  const size_t usedCount = out->used.size();
+  const size_t width = call.attributeCount + kIdentityWidth;
+  out->positions.resize(usedCount * 3);
+  out->attributes.resize(usedCount * width);
+  if (call.vertexLock != nullptr) out->locked.resize(usedCount);
+  for (size_t local = 0; local < usedCount; ++local) {
+    const uint32_t vertex = out->used[local];
+    float* position = &out->positions[3 * local];
+    std::memcpy(position, positionOf(call.positions, call.positionStride, vertex), 3 * sizeof(float));
+    if (!std::isfinite(position[0]) || !std::isfinite(position[1]) || !std::isfinite(position[2])) {
+      return failDropIn(call.resultError, "vertex %u: position = (%g, %g, %g) is not finite", vertex,
+                        double(position[0]), double(position[1]), double(position[2])),
+             false;
+    }
+    float* row = &out->attributes[local * width];
     if (call.attributeCount > 0) {
       std::memcpy(row, positionOf(call.attributes, call.attributeStride, vertex),
                   call.attributeCount * sizeof(float));
       for (size_t a = 0; a < call.attributeCount; ++a) {
         if (!std::isfinite(row[a])) {
           return failDropIn(call.resultError, "vertex %u: attribute %zu = %g is not finite", vertex, a,
-                            double(row[a]));
+                            double(row[a])),
+                 false;
         }
       }
     }
     row[call.attributeCount] = float(vertex >> 16);
     row[call.attributeCount + 1] = float(vertex & 0xFFFFu);
     if (call.vertexLock != nullptr)
-      locked[local] = (call.vertexLock[vertex] & lodkit_SimplifyVertex_Lock) ? 1 : 0;
+      out->locked[local] = (call.vertexLock[vertex] & lodkit_SimplifyVertex_Lock) ? 1 : 0;
   }
-  std::vector<uint32_t> indices(call.indexCount);
-  for (size_t i = 0; i < call.indexCount; ++i) indices[i] = localIndex(used, call.indices[i]);
+  out->indices.resize(call.indexCount);
+  for (size_t i = 0; i < call.indexCount; ++i) out->indices[i] = localIndex(out->used, call.indices[i]);
+  return true;
+}
 
-  SimplifyOptions options;
+void describeCallerMesh(const DropInCall& call, CallerMesh* mesh) {
   for (size_t a = 0; a < call.attributeCount; ++a) {
-    view.schema.groups.push_back(makeAttributeGroup(AttributeKind::Generic, 1));
-    options.attributeWeights.push_back(call.attributeWeights[a]);
+    mesh->view.schema.groups.push_back(makeAttributeGroup(AttributeKind::Generic, 1));
+    mesh->weights.push_back(call.attributeWeights[a]);
   }
-  view.schema.groups.push_back(makeAttributeGroup(AttributeKind::Generic, identityWidth));
-  options.attributeWeights.push_back(0.0f);
-  view.positions = positions.data();
-  view.attributes = attributes.data();
-  view.vertexCount = usedCount;
-  view.indices = indices.data();
-  view.indexCount = indices.size();
-  view.vertexLocked = locked.empty() ? nullptr : locked.data();
+  mesh->view.schema.groups.push_back(makeAttributeGroup(AttributeKind::Generic, kIdentityWidth));
+  mesh->weights.push_back(0.0f);
+  mesh->view.positions = mesh->positions.data();
+  mesh->view.attributes = mesh->attributes.data();
+  mesh->view.vertexCount = mesh->used.size();
+  mesh->view.indices = mesh->indices.data();
+  mesh->view.indexCount = mesh->indices.size();
+  mesh->view.vertexLocked = mesh->locked.empty() ? nullptr : mesh->locked.data();
+}
 
-  WedgeMesh mesh;
-  Status status = buildWedgeMesh(view, WeldOptions{}, &mesh, nullptr);
-  if (!status.ok()) return failDropIn(call.resultError, "%s", status.message.c_str());
-  if (mesh.faceCount() == 0) {
-    if (call.resultError != nullptr) *call.resultError = 0.0f;
-    return 0;  // every triangle had zero area: meshoptimizer removes those too
-  }
+// Error units (see the top of this file): the caller's extent and the core's.
+struct ErrorScale {
+  double caller = 0.0;
+  double core = 0.0;
+};
 
-  double callerExtent = (call.options & kSparse)
-                            ? largestExtent(call.positions, call.positionStride, used.data(), usedCount)
-                            : largestExtent(call.positions, call.positionStride, nullptr, call.vertexCount);
-  double coreExtent = largestExtent(call.positions, call.positionStride, used.data(), usedCount);
-  double targetAbsolute =
-      (call.options & kErrorAbsolute) ? double(call.targetError) : double(call.targetError) * callerExtent;
+ErrorScale errorScale(const DropInCall& call, const std::vector<uint32_t>& used) {
+  ErrorScale scale;
+  scale.core = largestExtent(call.positions, call.positionStride, used.data(), used.size());
+  scale.caller = (call.options & kSparse)
+                     ? scale.core
+                     : largestExtent(call.positions, call.positionStride, nullptr, call.vertexCount);
+  return scale;
+}
 
-  options.placement = Placement::Endpoints;
+SimplifyOptions coreOptions(const DropInCall& call, const CallerMesh& mesh, const ErrorScale& scale,
+                            Placement placement) {
+  const double targetAbsolute =
+      (call.options & kErrorAbsolute) ? double(call.targetError) : double(call.targetError) * scale.caller;
+  SimplifyOptions options;
+  options.attributeWeights = mesh.weights;
+  options.placement = placement;
   options.targetFaces = call.targetIndexCount / 3;
   options.meshoptWeights = true;  // the caller's weights mean what they mean to meshoptimizer
-  options.maxError = coreExtent > 0.0 ? targetAbsolute / coreExtent : 0.0;
+  options.maxError = scale.core > 0.0 ? targetAbsolute / scale.core : 0.0;
   options.lockBorders = (call.options & kLockBorder) != 0;
   options.allowComponentRemoval = (call.options & kPrune) != 0;
   options.permissive = (call.options & lodkit_SimplifyPermissive) != 0;
-  SimplifyResult result = simplify(&mesh, options);
-  if (!result.status.ok()) return failDropIn(call.resultError, "%s", result.status.message.c_str());
+  return options;
+}
 
-  IndexedMesh simplified;
-  toIndexedMesh(mesh, &simplified);
-  for (size_t i = 0; i < simplified.indices.size(); ++i) {
-    call.destination[i] = used[simplified.sourceVertex[simplified.indices[i]]];
+// One simplification of the caller's mesh; false (message recorded) when the core refuses it.
+bool simplifyCallerMesh(const DropInCall& call, const CallerMesh& mesh, const SimplifyOptions& options,
+                        IndexedMesh* simplified, SimplifyResult* result) {
+  WedgeMesh wedges;
+  Status status = buildWedgeMesh(mesh.view, WeldOptions{}, &wedges, nullptr);
+  if (!status.ok()) return failDropIn(call.resultError, "%s", status.message.c_str()), false;
+  if (wedges.faceCount() == 0) return true;  // every triangle had zero area: meshoptimizer drops those too
+  *result = simplify(&wedges, options);
+  if (!result->status.ok()) return failDropIn(call.resultError, "%s", result->status.message.c_str()), false;
+  toIndexedMesh(wedges, simplified);
+  return true;
+}
+
+// meshopt_simplifyWithUpdate writes each output vertex into the caller vertex it came from, so no two
+// output vertices may come from one caller vertex. Splitting a non-manifold vertex into fans
+// (core/src/manifold_split.h) copies its source to every fan; under optimal placement the fans may move
+// apart, which the caller's buffer cannot hold.
+bool sourcesDistinct(const IndexedMesh& simplified) {
+  std::vector<uint32_t> sources = simplified.sourceVertex;
+  std::sort(sources.begin(), sources.end());
+  return std::adjacent_find(sources.begin(), sources.end()) == sources.end();
+}
+
+void writeBack(const DropInCall& call, const CallerMesh& mesh, const IndexedMesh& simplified) {
+  const size_t width = call.attributeCount + kIdentityWidth;
+  for (size_t v = 0; v < simplified.vertexCount(); ++v) {
+    const uint32_t vertex = mesh.used[simplified.sourceVertex[v]];
+    float* position = reinterpret_cast<float*>(reinterpret_cast<unsigned char*>(call.updatedPositions) +
+                                               vertex * call.positionStride);
+    std::memcpy(position, &simplified.positions[3 * v], 3 * sizeof(float));
+    if (call.attributeCount == 0) continue;
+    float* row = reinterpret_cast<float*>(reinterpret_cast<unsigned char*>(call.updatedAttributes) +
+                                          vertex * call.attributeStride);
+    std::memcpy(row, &simplified.attributes[v * width], call.attributeCount * sizeof(float));
   }
+}
+
+}  // namespace
+
+// Stages: check → gather the caller's mesh → simplify (with update: optimal placement, falling back to
+// endpoints when two output vertices would share a caller vertex) → write indices, data, error.
+size_t simplifyDropIn(const DropInCall& call) {
+  if (!checkCall(call)) return 0;
+  clearDropInError();
+  if (call.resultError != nullptr) *call.resultError = 0.0f;
+  if (call.indexCount == 0) return 0;
+  CallerMesh mesh;
+  if (!gatherCallerMesh(call, &mesh)) return 0;
+  describeCallerMesh(call, &mesh);
+  const ErrorScale scale = errorScale(call, mesh.used);
+
+  const bool update = call.updatedPositions != nullptr;
+  IndexedMesh simplified;
+  SimplifyResult result;
+  Placement placement = update ? Placement::Optimal : Placement::Endpoints;
+  if (!simplifyCallerMesh(call, mesh, coreOptions(call, mesh, scale, placement), &simplified, &result))
+    return 0;
+  if (update && !sourcesDistinct(simplified)) {
+    placement = Placement::Endpoints;
+    if (!simplifyCallerMesh(call, mesh, coreOptions(call, mesh, scale, placement), &simplified, &result))
+      return 0;
+  }
+  for (size_t i = 0; i < simplified.indices.size(); ++i) {
+    call.destination[i] = mesh.used[simplified.sourceVertex[simplified.indices[i]]];
+  }
+  if (update) writeBack(call, mesh, simplified);
   if (call.resultError != nullptr) {
     // The largest collapse error, the quantity target_error bounds (so result_error ≤ target_error, as
     // with meshoptimizer). With weights on meshoptimizer's balance (meshoptWeights) its attribute term
@@ -268,13 +326,11 @@ size_t simplifyDropIn(const DropInCall& call) {
     // tests/capi/drop_in_attributes.test.mjs (it was 20–120× with α = weight).
     const double absolute = result.maxError * result.scale;
     const double reported =
-        (call.options & kErrorAbsolute) ? absolute : (callerExtent > 0.0 ? absolute / callerExtent : 0.0);
+        (call.options & kErrorAbsolute) ? absolute : (scale.caller > 0.0 ? absolute / scale.caller : 0.0);
     *call.resultError = float(reported);
   }
   return simplified.indices.size();
 }
-
-}  // namespace
 
 }  // namespace lodkit::capi
 

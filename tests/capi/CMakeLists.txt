@@ -52,3 +52,39 @@ endif()
 
 find_package(Threads REQUIRED)
 lodkit_add_test(capi_threads SOURCES threads_test.cpp LIBS lodkit_shared Threads::Threads)
+
+# lodkit_meshopt (issue 18, item 1): its declarations against Debian's meshoptimizer.h (a compile-time
+# check), and gltfpack 0.18 built twice from Debian's source — stock, and with src/simplifier.cpp left
+# out and liblodkit_meshopt_0_18.a linked — for gltfpack_drop_in.test.mjs. Release builds only: the
+# sanitized suites cover the drop-in through capi_drop_in_parity.
+add_library(capi_meshopt_abi_check OBJECT meshopt_abi_check.cpp)
+target_include_directories(capi_meshopt_abi_check PRIVATE ${CMAKE_SOURCE_DIR}/engine_integration/meshopt)
+if(NOT LODKIT_SANITIZE)
+  lodkit_meshoptimizer_source(meshopt_source)
+  if(meshopt_source)
+    file(GLOB meshopt_library_sources ${meshopt_source}/src/*.cpp)
+    list(REMOVE_ITEM meshopt_library_sources ${meshopt_source}/src/simplifier.cpp)
+    set(gltfpack_files animation basisenc basislib fileio gltfpack image json material mesh node parseobj
+                       parsegltf stream write)
+    list(TRANSFORM gltfpack_files PREPEND ${meshopt_source}/gltf/)
+    list(TRANSFORM gltfpack_files APPEND .cpp)
+    add_library(gltfpack_meshoptimizer_rest OBJECT ${meshopt_library_sources})
+    add_library(gltfpack_objects OBJECT ${gltfpack_files} ${meshopt_source}/tools/meshloader.cpp)
+    foreach(target gltfpack_meshoptimizer_rest gltfpack_objects)
+      target_include_directories(${target} PRIVATE ${meshopt_source}/src)
+      target_compile_options(${target} PRIVATE -w)  # third-party code, built as its CMake does
+    endforeach()
+    add_executable(gltfpack_stock $<TARGET_OBJECTS:gltfpack_objects> $<TARGET_OBJECTS:gltfpack_meshoptimizer_rest>
+                                  ${meshopt_source}/src/simplifier.cpp)
+    target_compile_options(gltfpack_stock PRIVATE -w)
+    add_executable(gltfpack_lodkit $<TARGET_OBJECTS:gltfpack_objects> $<TARGET_OBJECTS:gltfpack_meshoptimizer_rest>)
+    target_link_libraries(gltfpack_lodkit PRIVATE lodkit_meshopt_0_18)
+    set_target_properties(gltfpack_stock gltfpack_lodkit PROPERTIES LINKER_LANGUAGE CXX
+                          RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/gltfpack)
+  else()
+    message(WARNING "no meshoptimizer source: gltfpack is not built and its drop-in test skips")
+  endif()
+endif()
+lodkit_add_test(capi_meshopt_api SOURCES meshopt_api_test.cpp LIBS lodkit_meshopt_static)
+add_test(NAME capi_meshopt_exported_symbols
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/check_meshopt_symbols.sh $<TARGET_FILE:lodkit_meshopt_shared>)
