@@ -199,21 +199,60 @@ bool buildChain(const ItemContext& context, const Asset& asset, std::vector<Mesh
   return true;
 }
 
-// Stage 4: the output (its folder made first), replaced atomically, then its record.
+// Stage 4a: the images a glTF output names by URI, beside it (folders made as needed). One already there
+// with the same bytes is left alone (another asset of the batch wrote it, or it is the input's own);
+// one with other bytes is replaced only when the output itself is lodkit's to replace (it exists, so
+// checkOutput found its record, or --force).
+bool writeSideFiles(const ItemContext& context, const std::vector<lodkit::SideFileOutput>& files) {
+  const fs::path folder = fs::path(context.item.output).parent_path();
+  std::error_code error;
+  const bool replaceable = context.settings.force || fs::exists(context.item.output, error);
+  for (const lodkit::SideFileOutput& file : files) {
+    const fs::path path = folder / file.path;
+    std::vector<uint8_t> existing;
+    if (fs::exists(path, error)) {
+      if (lodkit::readWholeFile(path.string(), lodkit::kMaxResourceBytes, &existing).ok() &&
+          existing == file.bytes)
+        continue;
+      if (!replaceable)
+        return context.failWith(kOutput, path.string() + ": exists with other content than image '" +
+                                             file.uri + "' of " + context.item.output +
+                                             " (use --force to overwrite it)");
+    }
+    const fs::path imageFolder = path.parent_path();
+    if (!imageFolder.empty() && !fs::is_directory(imageFolder, error) &&
+        !fs::create_directories(imageFolder, error))
+      return context.failWith(kOutput,
+                              imageFolder.string() + ": cannot create the image folder: " + error.message());
+    Status status = lodkit::writeFileAtomically(path.string(), file.bytes);
+    if (!status.ok()) return context.failWith(kOutput, status.message);
+  }
+  return true;
+}
+
+// Stage 4: the output (its folder made first) and its side files, the output replaced atomically last
+// (it never names an image that is not there yet), then its record.
 bool writeOutput(const ItemContext& context, const Asset& asset, const std::vector<MeshLods>& lods,
                  const std::string& inputHash, const std::vector<SideFile>& sideFiles) {
   const BuildItem& item = context.item;
   context.progress->setPhase(context.index, Phase::Writing);
   lodkit::OutputFormat format;
   lodkit::outputFormatFromPath(item.output, &format);
-  std::vector<uint8_t> bytes;
-  Status status = lodkit::writeAsset(asset, lods, context.settings.options.layout, format, &bytes);
+  lodkit::WrittenAsset written;
+  Status status = lodkit::writeAssetFiles(asset, lods, context.settings.options.layout, format,
+                                          fs::path(item.output).filename().string(), &written);
   if (!status.ok()) return context.failWith(kProcessing, status.message);
+  ItemResult& result = *context.result;  // the writer's warnings name the file, as the reader's do
+  result.warnings.insert(result.warnings.begin() + long(result.assetWarnings), written.warnings.begin(),
+                         written.warnings.end());
+  result.assetWarnings += written.warnings.size();
+  const std::vector<uint8_t>& bytes = written.bytes;
   const fs::path parent = fs::path(item.output).parent_path();
   std::error_code error;
   if (!parent.empty() && !fs::is_directory(parent, error) && !fs::create_directories(parent, error))
     return context.failWith(kOutput,
                             parent.string() + ": cannot create the output folder: " + error.message());
+  if (!writeSideFiles(context, written.sideFiles)) return false;
   status = lodkit::writeFileAtomically(item.output, bytes);
   if (!status.ok()) return context.failWith(kOutput, status.message);
   BuildRecord record{toolHash(), context.settings.recordedOptions, inputHash, sideFiles,

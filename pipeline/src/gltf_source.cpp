@@ -12,6 +12,7 @@
 #include <cmath>
 #include <cstring>
 
+#include "image_convert.h"
 #include "lodkit/asset.h"
 #include "meshopt_filters.h"
 
@@ -34,26 +35,6 @@ struct DomBuilder : nlohmann::detail::json_sax_dom_parser<Json> {
 
 uint32_t readLittle32(const uint8_t* bytes) {
   return uint32_t(bytes[0]) | uint32_t(bytes[1]) << 8 | uint32_t(bytes[2]) << 16 | uint32_t(bytes[3]) << 24;
-}
-
-int hexValue(char c) {
-  if (c >= '0' && c <= '9') return c - '0';
-  if (c >= 'a' && c <= 'f') return c - 'a' + 10;
-  if (c >= 'A' && c <= 'F') return c - 'A' + 10;
-  return -1;
-}
-
-std::string percentDecode(const std::string& uri) {
-  std::string decoded;
-  for (size_t i = 0; i < uri.size(); ++i) {
-    if (uri[i] == '%' && i + 2 < uri.size() && hexValue(uri[i + 1]) >= 0 && hexValue(uri[i + 2]) >= 0) {
-      decoded.push_back(char(hexValue(uri[i + 1]) * 16 + hexValue(uri[i + 2])));
-      i += 2;
-    } else {
-      decoded.push_back(uri[i]);
-    }
-  }
-  return decoded;
 }
 
 int base64Value(char c) {
@@ -94,54 +75,25 @@ bool decodeDataUri(const std::string& uri, std::string* mime, std::vector<uint8_
   return true;
 }
 
-std::string mimeFromName(const std::string& name) {
-  auto endsWith = [&](const char* suffix) {
-    size_t length = std::strlen(suffix);
-    if (name.size() < length) return false;
-    for (size_t i = 0; i < length; ++i) {
-      if (std::tolower(uint8_t(name[name.size() - length + i])) != suffix[i]) return false;
-    }
-    return true;
-  };
-  if (endsWith(".png")) return "image/png";
-  if (endsWith(".jpg") || endsWith(".jpeg")) return "image/jpeg";
-  if (endsWith(".webp")) return "image/webp";
-  if (endsWith(".ktx2")) return "image/ktx2";
-  return "";
-}
-
-// The image type an encoded image's first bytes say it is, or "" when they name none glTF embeds.
-std::string mimeFromBytes(const std::vector<uint8_t>& bytes) {
-  auto startsWith = [&](std::initializer_list<uint8_t> magic, size_t at = 0) {
-    if (bytes.size() < at + magic.size()) return false;
-    size_t k = at;
-    for (uint8_t byte : magic)
-      if (bytes[k++] != byte) return false;
-    return true;
-  };
-  if (startsWith({0x89, 'P', 'N', 'G', 0x0D, 0x0A, 0x1A, 0x0A})) return "image/png";
-  if (startsWith({0xFF, 0xD8, 0xFF})) return "image/jpeg";
-  if (startsWith({'R', 'I', 'F', 'F'}) && startsWith({'W', 'E', 'B', 'P'}, 8)) return "image/webp";
-  if (startsWith({0xAB, 'K', 'T', 'X', ' ', '2', '0', 0xBB, 0x0D, 0x0A, 0x1A, 0x0A})) return "image/ktx2";
-  return "";
-}
-
 std::string at(const std::string& array, size_t index) {
   return "/" + array + "/" + std::to_string(index);
 }
 
+// Reads a data: URI, or a side file named by a relative URI (sideFileName: percent-decoded, '\' read as
+// '/', then confined to the asset's folder); *name is the side file's name, "" for a data: URI.
 Status loadUri(const std::string& file, const std::string& pointer, const std::string& uri,
-               const ResourceProvider* resources, std::string* mime, std::vector<uint8_t>* out) {
+               const ResourceProvider* resources, std::string* name, std::vector<uint8_t>* out) {
+  name->clear();
   if (uri.compare(0, 5, "data:") == 0) {
-    if (!decodeDataUri(uri, mime, out)) return gltfError(file, pointer, "not a base64 data: URI");
+    std::string mime;
+    if (!decodeDataUri(uri, &mime, out)) return gltfError(file, pointer, "not a base64 data: URI");
     return Status::success();
   }
-  std::string name = percentDecode(uri);
-  std::string problem = uriConfinementProblem(name);
+  *name = sideFileName(uri);
+  std::string problem = uriConfinementProblem(*name);
   if (!problem.empty()) return gltfError(file, pointer, "refused URI '" + uri + "': " + problem);
   if (!resources) return gltfError(file, pointer, "external URI '" + uri + "' but no side files available");
-  *mime = mimeFromName(name);
-  Status status = resources->read(name, kMaxResourceBytes, out);
+  Status status = resources->read(*name, kMaxResourceBytes, out);
   if (!status.ok()) return gltfError(file, pointer, status.message);
   return Status::success();
 }
@@ -250,8 +202,8 @@ Status loadBuffers(const std::string& file, const ByteSpan& binChunk, bool isGlb
     std::vector<uint8_t>& bytes = source->buffers[i];
     if (buffer.contains("uri")) {
       if (!buffer["uri"].is_string()) return gltfError(file, pointer + "/uri", "not a string");
-      std::string mime;
-      status = loadUri(file, pointer + "/uri", buffer["uri"].get<std::string>(), resources, &mime, &bytes);
+      std::string name;
+      status = loadUri(file, pointer + "/uri", buffer["uri"].get<std::string>(), resources, &name, &bytes);
       if (!status.ok()) return status;
     } else if (isGlb && i == 0 && binChunk.data) {
       bytes.assign(binChunk.data, binChunk.data + binChunk.size);
@@ -326,13 +278,11 @@ Status loadImages(const std::string& file, const ResourceProvider* resources, Gl
   if (!images.is_array()) return gltfError(file, "/images", "not an array");
   source->imageBytes.resize(images.size());
   source->imageMimeTypes.resize(images.size());
+  source->imageFiles.resize(images.size());
   for (size_t i = 0; i < images.size(); ++i) {
     const Json& image = images[i];
     std::string pointer = at("images", i);
     if (!image.is_object()) return gltfError(file, pointer, "not an object");
-    if (image.contains("mimeType") && image["mimeType"].is_string()) {
-      source->imageMimeTypes[i] = image["mimeType"].get<std::string>();
-    }
     Status status;
     int64_t view = -1;
     getIndex(image, "bufferView", &view, file, pointer + "/bufferView", &status);
@@ -343,22 +293,21 @@ Status loadImages(const std::string& file, const ResourceProvider* resources, Gl
       const ByteSpan& span = source->views[size_t(view)];
       source->imageBytes[i].assign(span.data, span.data + span.size);
     } else if (image.contains("uri") && image["uri"].is_string()) {
-      std::string mime;
-      status = loadUri(file, pointer + "/uri", image["uri"].get<std::string>(), resources, &mime,
-                       &source->imageBytes[i]);
+      status = loadUri(file, pointer + "/uri", image["uri"].get<std::string>(), resources,
+                       &source->imageFiles[i], &source->imageBytes[i]);
       if (!status.ok()) {
-        // Images are passed through, never decoded: a missing one costs the texture, not the geometry.
-        warnings->push_back(status.message + " (image kept as a reference)");
+        // Images are passed through: a missing one costs the texture, not the geometry.
+        warnings->push_back(status.message + " (image " + std::to_string(i) +
+                            " is left out of the output, with the textures that use it)");
         source->imageBytes[i].clear();
-      } else if (source->imageMimeTypes[i].empty()) {
-        source->imageMimeTypes[i] = mime;
+        source->imageFiles[i].clear();
       }
     } else {
       return gltfError(file, pointer, "neither uri nor bufferView");
     }
     // The bytes decide, not a URI's extension or a declared mimeType (a JPEG named without an extension
     // was written as image/png); bytes of no embeddable type leave the type unknown.
-    if (!source->imageBytes[i].empty()) source->imageMimeTypes[i] = mimeFromBytes(source->imageBytes[i]);
+    source->imageMimeTypes[i] = embeddableMimeType(imageFormatOf(source->imageBytes[i]));
   }
   return Status::success();
 }

@@ -32,7 +32,8 @@ struct GltfSource {
   std::vector<ByteSpan> views;                     // bytes of bufferView i (into buffers or decodedViews)
   std::vector<int64_t> viewStrides;                // byteStride of bufferView i, 0 when absent
   std::vector<std::vector<uint8_t>> imageBytes;    // encoded bytes of image i (empty: unavailable)
-  std::vector<std::string> imageMimeTypes;         // "image/png", ...; "" when unknown
+  std::vector<std::string> imageMimeTypes;         // "image/png", ... by the bytes; "" when not embeddable
+  std::vector<std::string> imageFiles;             // image i's side-file name (sideFileName), "" if none
   // ReadLimits::maxDecodedBytes (0 before loading: loadGltfSource sets the default), and what has been
   // decoded so far — every accessor read and compressed view counts (chargeDecoded).
   uint64_t decodeBudget = 0;

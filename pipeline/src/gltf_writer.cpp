@@ -5,6 +5,7 @@
 #include <map>
 
 #include "gltf_source.h"
+#include "image_output.h"
 #include "lodkit/writers.h"
 
 namespace lodkit {
@@ -242,17 +243,27 @@ struct Writer {
     return Status::success();
   }
 
-  void embedImages() {
-    if (!document.contains("images") || !source) return;
-    for (size_t i = 0; i < document["images"].size(); ++i) {
+  // Each image where the plan puts it: a bufferView with its mimeType, or a side file's URI; images
+  // the plan leaves out are removed with the textures using them.
+  void placeImages(const ImageOutputPlan& plan) {
+    if (!document.contains("images") || !document["images"].is_array()) return;
+    for (size_t i = 0; i < plan.images.size() && i < document["images"].size(); ++i) {
       Json& image = document["images"][i];
-      const std::vector<uint8_t>& bytes = source->imageBytes[i];
-      // Unavailable, or of a type glTF cannot embed (a TGA): the reference stays as it was.
-      if (bytes.empty() || source->imageMimeTypes[i].empty()) continue;
-      image.erase("uri");
-      image["bufferView"] = builder.addView(bytes.data(), bytes.size(), 0, 0);
-      image["mimeType"] = source->imageMimeTypes[i];
+      const ImageOutput& output = plan.images[i];
+      if (output.destination == ImageDestination::Embedded) {
+        image.erase("uri");
+        image["bufferView"] = builder.addView(output.bytes.data(), output.bytes.size(), 0, 0);
+        image["mimeType"] = output.mimeType;
+      } else if (output.destination == ImageDestination::SideFile) {
+        image.erase("bufferView");
+        image["uri"] = output.uri;
+        if (output.mimeType.empty())
+          image.erase("mimeType");
+        else
+          image["mimeType"] = output.mimeType;
+      }
     }
+    removeDroppedImages(plan.images, &document);
   }
 
   // The JSON of one level's mesh: the source mesh's object (name, weights, extras) with new primitives.
@@ -310,6 +321,65 @@ void addExtension(Json* document, const char* list, const std::string& name) {
   (*document)[list].push_back(name);
 }
 
+// The morph target count of node `node`'s mesh if every primitive of it has that many (> 0), else 0.
+size_t morphTargetCount(const Json& document, int64_t node) {
+  const Json& nodes = document["nodes"];
+  if (node < 0 || size_t(node) >= nodes.size() || !nodes[size_t(node)].contains("mesh")) return 0;
+  const Json& mesh = nodes[size_t(node)]["mesh"];
+  if (!mesh.is_number_integer() || mesh.get<int64_t>() < 0 ||
+      size_t(mesh.get<int64_t>()) >= document["meshes"].size())
+    return 0;
+  const Json& primitives = document["meshes"][size_t(mesh.get<int64_t>())]["primitives"];
+  size_t count = 0;
+  for (size_t p = 0; p < primitives.size(); ++p) {
+    const Json& targets = primitives[p].contains("targets") ? primitives[p]["targets"] : Json::array();
+    if (!targets.is_array() || targets.empty() || (p > 0 && targets.size() != count)) return 0;
+    count = targets.size();
+  }
+  return count;
+}
+
+// A morph-weight channel animating a host node animates each of its LOD nodes too: the channel is
+// repeated with the LOD node as target, sharing the sampler. Only onto LOD meshes with the host's
+// number of targets (the sampler's output holds that many weights per key); the chain keeps every
+// target on every level, so a skipped node means a level lost them, and is reported.
+void duplicateWeightChannels(const std::map<size_t, std::vector<size_t>>& lodNodesOfHost,
+                             const std::string& file, Json* document, std::vector<std::string>* warnings) {
+  if (lodNodesOfHost.empty() || !document->contains("animations") || !(*document)["animations"].is_array())
+    return;
+  Json& animations = (*document)["animations"];
+  for (size_t a = 0; a < animations.size(); ++a) {
+    if (!animations[a].is_object() || !animations[a].contains("channels") ||
+        !animations[a]["channels"].is_array())
+      continue;
+    Json& channels = animations[a]["channels"];
+    const size_t originalChannels = channels.size();
+    for (size_t c = 0; c < originalChannels; ++c) {
+      const Json channel = channels[c];
+      if (!channel.is_object() || !channel.contains("target") || !channel["target"].is_object()) continue;
+      const Json& target = channel["target"];
+      if (target.value("path", "") != "weights" || !target.contains("node") ||
+          !target["node"].is_number_integer())
+        continue;
+      const int64_t host = target["node"].get<int64_t>();
+      auto lodNodes = host >= 0 ? lodNodesOfHost.find(size_t(host)) : lodNodesOfHost.end();
+      if (lodNodes == lodNodesOfHost.end()) continue;
+      const size_t hostTargets = morphTargetCount(*document, host);
+      for (size_t lodNode : lodNodes->second) {
+        if (hostTargets == 0 || morphTargetCount(*document, int64_t(lodNode)) != hostTargets) {
+          warnings->push_back(file + ": /animations/" + std::to_string(a) + "/channels/" + std::to_string(c) +
+                              ": morph weights not copied to LOD node " + std::to_string(lodNode) +
+                              " (its mesh does not have the host's morph targets)");
+          continue;
+        }
+        Json copy = channel;
+        copy["target"]["node"] = lodNode;
+        channels.push_back(std::move(copy));
+      }
+    }
+  }
+}
+
 Json synthesizedDocument(const Asset& asset) {
   Json document = {{"asset", {{"version", "2.0"}, {"generator", "lodkit"}}}, {"scene", 0}};
   Json nodes = Json::array(), meshes = Json::array(), roots = Json::array();
@@ -332,13 +402,23 @@ Json synthesizedDocument(const Asset& asset) {
 }  // namespace
 
 Status writeGltfAsset(const Asset& asset, const std::vector<MeshLods>& lods, LodLayout layout, bool binary,
-                      std::vector<uint8_t>* out) {
+                      bool sideFiles, const std::string& outputName, WrittenAsset* written) {
   Writer writer{
       asset, asset.gltf.get(), asset.gltf ? asset.gltf->document : synthesizedDocument(asset), {}, {}, false};
   Json& document = writer.document;
   Status status = writer.source ? writer.copyNonMeshAccessors() : Status::success();
   if (!status.ok()) return status;
-  writer.embedImages();
+  *written = WrittenAsset();
+  if (writer.source) {
+    const ImageContainer container = !sideFiles ? ImageContainer::OneFile
+                                     : binary   ? ImageContainer::Glb
+                                                : ImageContainer::GltfWithSideFiles;
+    ImageOutputPlan plan = planImageOutputs(*writer.source, container, outputName);
+    writer.placeImages(plan);
+    written->sideFiles = std::move(plan.sideFiles);
+    written->warnings = std::move(plan.warnings);
+  }
+  std::vector<uint8_t>* out = &written->bytes;
   if (!document.contains("meshes")) document["meshes"] = Json::array();
   Json& meshes = document["meshes"];
   size_t originalMeshCount = meshes.size();
@@ -416,6 +496,7 @@ Status writeGltfAsset(const Asset& asset, const std::vector<MeshLods>& lods, Lod
   }
   // Nodes: each node showing a chained mesh gets one extra node per coarser level.
   bool usedLod = false;
+  std::map<size_t, std::vector<size_t>> lodNodesOfHost;
   if (document.contains("nodes") && document["nodes"].is_array()) {
     Json& nodes = document["nodes"];
     size_t originalNodes = nodes.size();
@@ -449,6 +530,7 @@ Status writeGltfAsset(const Asset& asset, const std::vector<MeshLods>& lods, Lod
         lodNode["name"] = name + "_LOD" + std::to_string(written[i].second);
         nodes.push_back(lodNode);
         ids.push_back(nodes.size() - 1);
+        lodNodesOfHost[n].push_back(nodes.size() - 1);
         const LevelReport& report = chain.reports[written[i].second];
         listing.push_back({{"node", nodes.size() - 1},
                            {"level", written[i].second},
@@ -466,6 +548,7 @@ Status writeGltfAsset(const Asset& asset, const std::vector<MeshLods>& lods, Lod
       }
     }
   }
+  duplicateWeightChannels(lodNodesOfHost, asset.sourceName, &document, &written->warnings);
   document["accessors"] = writer.builder.accessors;
   document["bufferViews"] = writer.builder.views;
   if (writer.builder.accessors.empty()) document.erase("accessors");

@@ -6,8 +6,9 @@
 
 namespace lodkit {
 
+// gltf_writer.cpp; `sideFiles` false is the one-file form (lodkit/writers.h).
 Status writeGltfAsset(const Asset& asset, const std::vector<MeshLods>& lods, LodLayout layout, bool binary,
-                      std::vector<uint8_t>* out);
+                      bool sideFiles, const std::string& outputName, WrittenAsset* written);
 
 namespace {
 
@@ -88,8 +89,12 @@ bool outputFormatFromPath(const std::string& path, OutputFormat* format) {
 
 Status writeAsset(const Asset& asset, const std::vector<MeshLods>& lods, LodLayout layout,
                   OutputFormat format, std::vector<uint8_t>* out) {
-  if (format != OutputFormat::Obj)
-    return writeGltfAsset(asset, lods, layout, format == OutputFormat::Glb, out);
+  if (format != OutputFormat::Obj) {
+    WrittenAsset written;
+    Status status = writeGltfAsset(asset, lods, layout, format == OutputFormat::Glb, false, "", &written);
+    *out = std::move(written.bytes);
+    return status;
+  }
   std::string text = "# written by lodkit\n";
   size_t positionBase = 0, texcoordBase = 0, normalBase = 0;
   for (size_t m = 0; m < asset.meshes.size(); ++m) {
@@ -109,6 +114,14 @@ Status writeAsset(const Asset& asset, const std::vector<MeshLods>& lods, LodLayo
   }
   out->assign(text.begin(), text.end());
   return Status::success();
+}
+
+Status writeAssetFiles(const Asset& asset, const std::vector<MeshLods>& lods, LodLayout layout,
+                       OutputFormat format, const std::string& outputName, WrittenAsset* out) {
+  if (format != OutputFormat::Obj)
+    return writeGltfAsset(asset, lods, layout, format == OutputFormat::Glb, true, outputName, out);
+  *out = WrittenAsset();
+  return writeAsset(asset, lods, layout, format, &out->bytes);
 }
 
 }  // namespace lodkit

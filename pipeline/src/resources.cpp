@@ -62,7 +62,29 @@ class MemoryResources final : public ResourceProvider {
   std::map<std::string, std::vector<uint8_t>> files_;
 };
 
+int hexValue(char c) {
+  if (c >= '0' && c <= '9') return c - '0';
+  if (c >= 'a' && c <= 'f') return c - 'a' + 10;
+  if (c >= 'A' && c <= 'F') return c - 'A' + 10;
+  return -1;
+}
+
 }  // namespace
+
+std::string sideFileName(const std::string& uri) {
+  std::string decoded;
+  for (size_t i = 0; i < uri.size(); ++i) {
+    if (uri[i] == '%' && i + 2 < uri.size() && hexValue(uri[i + 1]) >= 0 && hexValue(uri[i + 2]) >= 0) {
+      decoded.push_back(char(hexValue(uri[i + 1]) * 16 + hexValue(uri[i + 2])));
+      i += 2;
+    } else {
+      decoded.push_back(uri[i]);
+    }
+  }
+  for (char& c : decoded)
+    if (c == '\\') c = '/';
+  return decoded;
+}
 
 std::string uriConfinementProblem(const std::string& name) {
   if (name.empty()) return "empty name";

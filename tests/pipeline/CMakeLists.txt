@@ -2,6 +2,7 @@
 # The Khronos-validator checks of the CLI's outputs are node tests (*.test.mjs here, run by tools/test.sh).
 lodkit_add_test(pipeline_tests
   SOURCES text_reader_test.cpp gltf_reader_test.cpp bad_input_test.cpp lod_chain_test.cpp writer_test.cpp
+    image_output_test.cpp
   LIBS lodkit_pipeline)
 target_include_directories(pipeline_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 # The filter tests compare pipeline/src/meshopt_filters.h with libmeshoptimizer's own decoders.

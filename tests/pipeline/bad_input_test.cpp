@@ -202,8 +202,8 @@ TEST_CASE("path-traversal URIs in buffers are refused; in images they cost the i
   REQUIRE(readAsset("t.gltf", builder.gltfWithSideFile("t.bin"), resources.get(), &asset).ok());
   REQUIRE(asset.warnings.size() == 1);
   CHECK(asset.warnings[0] ==
-        "t.gltf: /images/0/uri: refused URI '..%2F..%2Fsecret.png': '..' leaves the asset's folder (image "
-        "kept as a reference)");
+        "t.gltf: /images/0/uri: refused URI '..%2F..%2Fsecret.png': '..' leaves the asset's folder (image 0 "
+        "is left out of the output, with the textures that use it)");
 }
 
 TEST_CASE("JSON nested 100,000 deep is rejected before parsing") {

@@ -225,8 +225,8 @@ TEST_CASE(
   const json& images = written.document["images"];
   CHECK(images[0]["mimeType"] == "image/jpeg");  // was image/png: the URI has no extension
   CHECK(images[0].contains("bufferView"));
-  CHECK(images[1]["uri"] == "old.tga");  // a TGA cannot be embedded: the reference stays
-  CHECK(!images[1].contains("bufferView"));
+  CHECK(images[1]["mimeType"] == "image/png");  // a TGA is not glTF: converted (image_output_test.cpp)
+  CHECK(!images[1].contains("uri"));
   const json& used = written.document["extensionsUsed"];
   CHECK(std::find(used.begin(), used.end(), "KHR_materials_unlit") != used.end());
   // COLOR_0 from unsigned ints is not glTF: refused by name (it was read as colours of 1e9).

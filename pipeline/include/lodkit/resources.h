@@ -28,6 +28,11 @@ class ResourceProvider {
   virtual Status read(const std::string& name, size_t maxBytes, std::vector<uint8_t>* out) const = 0;
 };
 
+// The side-file name a glTF URI stands for: percent-decoded (RFC 3986), with '\' read as '/', since
+// assets exported on Windows write "textures\SpiderTex.jpg". The result still needs
+// uriConfinementProblem: "C:\x" or "\\server\x" become a drive letter or an absolute path there.
+std::string sideFileName(const std::string& uri);
+
 // Checks that a relative URI stays inside the asset's folder: no "..", no absolute path, no drive
 // letter, no backslash, no scheme (file:, http:, ...). Returns "" when fine, else the reason.
 std::string uriConfinementProblem(const std::string& name);

@@ -26,12 +26,39 @@ enum class OutputFormat : uint8_t { Gltf, Glb, Obj };
 // The format an output path's extension asks for; false when it is none of .gltf, .glb, .obj.
 bool outputFormatFromPath(const std::string& path, OutputFormat* format);
 
+// A file an output names by a relative URI: an image copied or converted beside a .gltf or .glb.
+struct SideFileOutput {
+  std::string uri;  // as written in the document: '/' separators, percent-encoded, never ".." or absolute
+  std::string path;  // the same, decoded: where to write it, relative to the output's folder
+  std::vector<uint8_t> bytes;
+};
+
+// Everything one output consists of.
+struct WrittenAsset {
+  std::vector<uint8_t> bytes;             // the .gltf, .glb or .obj
+  std::vector<SideFileOutput> sideFiles;  // to be written beside it (glTF output only)
+  std::vector<std::string> warnings;      // images converted, kept as side files or left out; one line each
+};
+
+// Writes the asset as writeAsset below does, with the images of a glTF input placed so the output is
+// self-contained wherever its folder is copied (the rules: pipeline/README.md, "Images"): a .glb embeds
+// every PNG/JPEG/WebP/KTX2 image, a .gltf keeps external images external and lists them as side files;
+// a TGA, BMP, GIF or PSD is converted to PNG; an image that can be neither embedded nor converted
+// becomes a side file; a missing image is left out with the textures that use it. `outputName` is the
+// output's file name (without folder), which names side files of images the input embedded.
+// The caller writes out->sideFiles (each at <output folder>/<path>) and out->bytes; nothing touches
+// the disk here.
+Status writeAssetFiles(const Asset& asset, const std::vector<MeshLods>& lods, LodLayout layout,
+                       OutputFormat format, const std::string& outputName, WrittenAsset* out);
+
 // Writes the asset with each chained mesh replaced by its levels. One level per chain: the mesh is
 // simply replaced. Several: level 0 replaces the mesh and the others are linked per `layout`
 // (lodkit/pipeline.h); a level with as many triangles as the level before it (nothing removed) or with
 // none left is not written. OBJ output writes every level of every mesh as its own object "<mesh>_LOD<i>"
 // (level 0 keeps the mesh's name) with usemtl per primitive; texture coordinates are flipped back to
-// OBJ's convention. Output bytes go to *out; nothing is written to disk here.
+// OBJ's convention. Output bytes go to *out; nothing is written to disk here. This is the one-file form:
+// every image glTF allows (or stb converts to PNG) is embedded, an image that can only be a side file
+// is left out with the textures that use it.
 Status writeAsset(const Asset& asset, const std::vector<MeshLods>& lods, LodLayout layout,
                   OutputFormat format, std::vector<uint8_t>* out);
 
