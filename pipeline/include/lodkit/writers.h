@@ -3,12 +3,13 @@
 // glTF output starts from the input document and keeps everything the pipeline did not change
 // (materials, textures, images, samplers, nodes, animations, skins, cameras, extras, unknown
 // extensions). All binary data is repacked into one buffer (the GLB's BIN chunk, or a data: URI in a
-// .gltf): images are embedded as bufferViews, accessors that meshes do not own (animation, skin,
-// points and lines) are copied densely (sparse substitution applied, EXT_meshopt_compression decoded),
+// .gltf): images are embedded or become side files as pipeline/README.md ("Images") says, accessors
+// that meshes do not own (animation, skin, points and lines) are copied densely (sparse substitution applied, EXT_meshopt_compression decoded),
 // mesh data is written as floats (positions, normals, tangents, texcoords, colours, weights, morph
 // deltas), 16-bit joints and 16/32-bit indices. EXT_meshopt_compression and KHR_draco_mesh_compression
 // are removed from the extension lists, KHR_mesh_quantization is kept only when copied accessors still
-// need it. Accessors referenced only from unknown extensions are not preserved.
+// need it. Accessors referenced only from unknown extensions are not preserved. A morph-weight
+// animation channel on a host node is repeated onto each of its LOD nodes.
 #pragma once
 
 #include <cstdint>
