@@ -36,11 +36,13 @@ ImageFormat imageFormatOf(const std::vector<uint8_t>& bytes) {
   if (startsWith({0x89, 'P', 'N', 'G', 0x0D, 0x0A, 0x1A, 0x0A})) return ImageFormat::Png;
   if (startsWith({0xFF, 0xD8, 0xFF})) return ImageFormat::Jpeg;
   if (startsWith({'R', 'I', 'F', 'F'}) && startsWith({'W', 'E', 'B', 'P'}, 8)) return ImageFormat::Webp;
-  if (startsWith({0xAB, 'K', 'T', 'X', ' ', '2', '0', 0xBB, 0x0D, 0x0A, 0x1A, 0x0A})) return ImageFormat::Ktx2;
+  if (startsWith({0xAB, 'K', 'T', 'X', ' ', '2', '0', 0xBB, 0x0D, 0x0A, 0x1A, 0x0A}))
+    return ImageFormat::Ktx2;
   if (startsWith({'B', 'M'})) return ImageFormat::Bmp;
   if (startsWith({'G', 'I', 'F', '8'})) return ImageFormat::Gif;
   if (startsWith({'8', 'B', 'P', 'S'})) return ImageFormat::Psd;
-  if (startsWith({'#', '?', 'R', 'A', 'D', 'I', 'A', 'N', 'C', 'E'}) || startsWith({'#', '?', 'R', 'G', 'B', 'E'}))
+  if (startsWith({'#', '?', 'R', 'A', 'D', 'I', 'A', 'N', 'C', 'E'}) ||
+      startsWith({'#', '?', 'R', 'G', 'B', 'E'}))
     return ImageFormat::Hdr;
   if (startsWith({0x53, 0x80, 0xF6, 0x34})) return ImageFormat::Pic;
   if (startsWith({'P', '5'}) || startsWith({'P', '6'})) return ImageFormat::Pnm;
@@ -108,7 +110,9 @@ void appendBytes(void* context, void* data, int size) {
 
 }  // namespace
 
-std::string imageFormatName(ImageFormat format, bool decodable) { return namesOf(format, decodable).name; }
+std::string imageFormatName(ImageFormat format, bool decodable) {
+  return namesOf(format, decodable).name;
+}
 
 std::string imageFileExtension(ImageFormat format, bool decodable) {
   return namesOf(format, decodable).extension;

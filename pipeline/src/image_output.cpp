@@ -57,7 +57,8 @@ PreparedImage prepareImage(const std::vector<uint8_t>& input) {
   std::vector<uint8_t> png;
   std::string problem;
   if (convertImageToPng(input, &png, &problem)) {
-    prepared.conversion = imageFormatName(format, true) + " image converted to PNG (glTF allows PNG and JPEG)";
+    prepared.conversion =
+        imageFormatName(format, true) + " image converted to PNG (glTF allows PNG and JPEG)";
     prepared.bytes = std::move(png);
     prepared.mimeType = "image/png";
     prepared.extension = "png";

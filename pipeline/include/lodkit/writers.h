@@ -4,12 +4,12 @@
 // (materials, textures, images, samplers, nodes, animations, skins, cameras, extras, unknown
 // extensions). All binary data is repacked into one buffer (the GLB's BIN chunk, or a data: URI in a
 // .gltf): images are embedded or become side files as pipeline/README.md ("Images") says, accessors
-// that meshes do not own (animation, skin, points and lines) are copied densely (sparse substitution applied, EXT_meshopt_compression decoded),
-// mesh data is written as floats (positions, normals, tangents, texcoords, colours, weights, morph
-// deltas), 16-bit joints and 16/32-bit indices. EXT_meshopt_compression and KHR_draco_mesh_compression
-// are removed from the extension lists, KHR_mesh_quantization is kept only when copied accessors still
-// need it. Accessors referenced only from unknown extensions are not preserved. A morph-weight
-// animation channel on a host node is repeated onto each of its LOD nodes.
+// that meshes do not own (animation, skin, points and lines) are copied densely (sparse substitution applied,
+// EXT_meshopt_compression decoded), mesh data is written as floats (positions, normals, tangents, texcoords,
+// colours, weights, morph deltas), 16-bit joints and 16/32-bit indices. EXT_meshopt_compression and
+// KHR_draco_mesh_compression are removed from the extension lists, KHR_mesh_quantization is kept only when
+// copied accessors still need it. Accessors referenced only from unknown extensions are not preserved. A
+// morph-weight animation channel on a host node is repeated onto each of its LOD nodes.
 #pragma once
 
 #include <cstdint>
@@ -29,7 +29,7 @@ bool outputFormatFromPath(const std::string& path, OutputFormat* format);
 
 // A file an output names by a relative URI: an image copied or converted beside a .gltf or .glb.
 struct SideFileOutput {
-  std::string uri;  // as written in the document: '/' separators, percent-encoded, never ".." or absolute
+  std::string uri;   // as written in the document: '/' separators, percent-encoded, never ".." or absolute
   std::string path;  // the same, decoded: where to write it, relative to the output's folder
   std::vector<uint8_t> bytes;
 };
