@@ -68,29 +68,67 @@ PreparedImage prepareImage(const std::vector<uint8_t>& input) {
   return prepared;
 }
 
-// Side files by path: a second image at a taken path with other bytes gets "_<image index>" added.
+// Side files by path: a second image at a taken path with other bytes gets "_<image index>" added
+// (and "-<n>" after that, should that be taken too), so no URI ever names another image's bytes.
 class SideFileNames {
  public:
   explicit SideFileNames(std::vector<SideFileOutput>* files) : files_(files) {}
   std::string claim(const std::string& path, size_t image, const std::vector<uint8_t>& bytes) {
+    const size_t dot = extensionStart(path);
     std::string chosen = path;
-    auto taken = byPath_.find(chosen);
-    if (taken != byPath_.end() && (*files_)[taken->second].bytes != bytes) {
-      const size_t dot = extensionStart(path);
-      chosen = path.substr(0, dot) + "_" + std::to_string(image) + path.substr(dot);
-      taken = byPath_.find(chosen);
+    for (int attempt = 0;; ++attempt) {
+      auto taken = byPath_.find(chosen);
+      if (taken == byPath_.end()) break;
+      if ((*files_)[taken->second].bytes == bytes) return (*files_)[taken->second].uri;
+      chosen = path.substr(0, dot) + "_" + std::to_string(image) +
+               (attempt == 0 ? "" : "-" + std::to_string(attempt)) + path.substr(dot);
     }
-    if (taken == byPath_.end()) {
-      byPath_[chosen] = files_->size();
-      files_->push_back({encodeUriPath(chosen), chosen, bytes});
-    }
-    return encodeUriPath(chosen);
+    byPath_[chosen] = files_->size();
+    files_->push_back({encodeUriPath(chosen), chosen, bytes});
+    return files_->back().uri;
   }
 
  private:
   std::vector<SideFileOutput>* files_;
   std::map<std::string, size_t> byPath_;
 };
+
+// One image with bytes: where it goes (the rules in image_output.h), and a warning line when it was
+// converted or cannot be embedded.
+ImageOutput placeImage(const GltfSource& source, size_t i, ImageContainer container,
+                       const std::string& outputName, SideFileNames* names,
+                       std::vector<std::string>* warnings) {
+  PreparedImage prepared = prepareImage(source.imageBytes[i]);
+  const std::string& inputFile = source.imageFiles[i];
+  const bool embeddable = !prepared.mimeType.empty();
+  const bool sideFileWanted = container == ImageContainer::GltfWithSideFiles && !inputFile.empty();
+  ImageOutput image;
+  std::string outcome;
+  if (embeddable && !sideFileWanted) {
+    image.destination = ImageDestination::Embedded;
+    outcome = "embedded";
+  } else if (container == ImageContainer::OneFile) {
+    image.destination = ImageDestination::Dropped;
+    outcome = "left out, with the textures that use it (this output cannot have side files)";
+  } else {
+    const bool converted = embeddable && !prepared.conversion.empty();
+    const std::string path =
+        inputFile.empty() ? stemOf(outputName) + "_image" + std::to_string(i) + "." + prepared.extension
+        : converted       ? inputFile.substr(0, extensionStart(inputFile)) + "." + prepared.extension
+                          : inputFile;
+    image.destination = ImageDestination::SideFile;
+    image.uri = names->claim(path, i, prepared.bytes);
+    outcome = "written as the side file '" + image.uri + "'";
+  }
+  if (!prepared.conversion.empty()) {
+    const std::string origin = inputFile.empty() ? "" : " ('" + inputFile + "')";
+    warnings->push_back(source.name + ": /images/" + std::to_string(i) + origin + ": " + prepared.conversion +
+                        (embeddable ? "; " : ": not embedded; ") + outcome);
+  }
+  image.bytes = std::move(prepared.bytes);
+  image.mimeType = std::move(prepared.mimeType);
+  return image;
+}
 
 }  // namespace
 
@@ -99,41 +137,10 @@ ImageOutputPlan planImageOutputs(const GltfSource& source, ImageContainer contai
   ImageOutputPlan plan;
   SideFileNames names(&plan.sideFiles);
   for (size_t i = 0; i < source.imageBytes.size(); ++i) {
-    ImageOutput image;
-    const std::string where = source.name + ": /images/" + std::to_string(i);
-    if (source.imageBytes[i].empty()) {  // the reader warned
-      plan.images.push_back(std::move(image));
-      continue;
-    }
-    PreparedImage prepared = prepareImage(source.imageBytes[i]);
-    const std::string& inputFile = source.imageFiles[i];
-    const bool embeddable = !prepared.mimeType.empty();
-    const bool converted = embeddable && !prepared.conversion.empty();
-    const bool sideFileWanted = container == ImageContainer::GltfWithSideFiles && !inputFile.empty();
-    std::string outcome;
-    if (embeddable && !sideFileWanted) {
-      image.destination = ImageDestination::Embedded;
-      outcome = "embedded";
-    } else if (container == ImageContainer::OneFile) {
-      image.destination = ImageDestination::Dropped;
-      outcome = "left out, with the textures that use it (this output cannot have side files)";
-    } else {
-      const std::string path =
-          inputFile.empty() ? stemOf(outputName) + "_image" + std::to_string(i) + "." + prepared.extension
-          : converted       ? inputFile.substr(0, extensionStart(inputFile)) + "." + prepared.extension
-                            : inputFile;
-      image.destination = ImageDestination::SideFile;
-      image.uri = names.claim(path, i, prepared.bytes);
-      outcome = "written as the side file '" + image.uri + "'";
-    }
-    if (!prepared.conversion.empty()) {
-      const std::string origin = inputFile.empty() ? "" : " ('" + inputFile + "')";
-      plan.warnings.push_back(where + origin + ": " + prepared.conversion +
-                              (embeddable ? "; " : ": not embedded; ") + outcome);
-    }
-    image.bytes = std::move(prepared.bytes);
-    image.mimeType = std::move(prepared.mimeType);
-    plan.images.push_back(std::move(image));
+    // An image without bytes (the reader warned) stays Dropped.
+    plan.images.push_back(source.imageBytes[i].empty()
+                              ? ImageOutput()
+                              : placeImage(source, i, container, outputName, &names, &plan.warnings));
   }
   return plan;
 }
