@@ -358,9 +358,9 @@ void duplicateWeightChannels(const std::map<size_t, std::vector<size_t>>& lodNod
       const Json channel = channels[c];
       if (!channel.is_object() || !channel.contains("target") || !channel["target"].is_object()) continue;
       const Json& target = channel["target"];
-      if (target.value("path", "") != "weights" || !target.contains("node") ||
-          !target["node"].is_number_integer())
-        continue;
+      const bool weights = target.contains("path") && target["path"].is_string() &&
+                           target["path"].get<std::string>() == "weights";
+      if (!weights || !target.contains("node") || !target["node"].is_number_integer()) continue;
       const int64_t host = target["node"].get<int64_t>();
       auto lodNodes = host >= 0 ? lodNodesOfHost.find(size_t(host)) : lodNodesOfHost.end();
       if (lodNodes == lodNodesOfHost.end()) continue;

@@ -427,4 +427,14 @@ TEST_CASE(
     }
     CHECK(out.warnings.empty());
   }
+  // A channel whose path is not a string is copied as it was, never repeated (and never a crash).
+  builder.document["animations"][0]["channels"].push_back(
+      {{"sampler", 0}, {"target", {{"node", 0}, {"path", 5}}}});
+  REQUIRE(lodkit::readAsset("morph.glb", builder.glb(), nullptr, &asset).ok());
+  REQUIRE(lodkit::buildLods(asset, options, &lods).ok());
+  WrittenAsset odd;
+  REQUIRE(lodkit::writeAssetFiles(asset, lods, lodkit::LodLayout::MsftLod, lodkit::OutputFormat::Glb,
+                                  "odd.glb", &odd)
+              .ok());
+  CHECK(glbSource(odd.bytes).document["animations"][0]["channels"].size() == 5);
 }
