@@ -182,6 +182,16 @@ TEST_CASE("a .glb embeds external images; a .gltf copies them beside itself at t
   CHECK(gltf.sideFiles[1].path == "b.png");
   CHECK(gltf.warnings.empty());
 
+  // A data: URI image stays inside the output, whichever the format.
+  builder.document["images"][1] = {{"uri", "data:image/png;base64,iVBORw0KGgoAAAANSUhEUg=="}};
+  Asset inlined = readGltf(builder, {{"textures/Spider Tex.jpg", kJpeg}});
+  CHECK(inlined.gltf->imageBytes[1] == kPng);
+  CHECK(glbSource(written(inlined, lodkit::OutputFormat::Glb, "out.glb").bytes).imageBytes[1] == kPng);
+  WrittenAsset inlineGltf = written(inlined, lodkit::OutputFormat::Gltf, "out.gltf");
+  CHECK(inlineGltf.sideFiles.size() == 1);
+  CHECK(gltfDocument(inlineGltf.bytes)["images"][1]["mimeType"] == "image/png");
+  CHECK(gltfDocument(inlineGltf.bytes)["images"][1].contains("bufferView"));
+
   // The one-file form (WebAssembly, writeAsset) embeds them in the .gltf's own buffer, as before.
   Bytes single;
   REQUIRE(
