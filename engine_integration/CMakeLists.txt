@@ -28,8 +28,9 @@ target_compile_options(lodkit_capi_objects PRIVATE -fno-exceptions -fno-rtti -Wa
 set_target_properties(lodkit_capi_objects PROPERTIES
   CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON POSITION_INDEPENDENT_CODE ON)
 
-# lodkit_asset_load reads files through the pipeline, which decodes EXT_meshopt_compression with
-# Debian's libmeshoptimizer.
+# lodkit_asset_load reads files through the pipeline, which decodes EXT_meshopt_compression with its
+# private copy of meshoptimizer (lodkit_private_meshoptimizer, cmake/Dependencies.cmake) — inside both
+# libraries, under names no host's meshoptimizer shares — or, without the source, Debian's library.
 set(lodkit_objects $<TARGET_OBJECTS:lodkit_capi_objects> $<TARGET_OBJECTS:lodkit_core> $<TARGET_OBJECTS:lodkit_pipeline>)
 
 add_library(lodkit_shared SHARED ${lodkit_objects})
@@ -42,15 +43,22 @@ target_include_directories(lodkit_shared PUBLIC
 target_link_options(lodkit_shared PRIVATE
   -Wl,--version-script=${CMAKE_CURRENT_SOURCE_DIR}/src/lodkit.map -Wl,--no-undefined)
 set_property(TARGET lodkit_shared APPEND PROPERTY LINK_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/lodkit.map)
-target_link_libraries(lodkit_shared PRIVATE ${LODKIT_MESHOPTIMIZER_LIBRARY} m)
+target_link_libraries(lodkit_shared PRIVATE m)
 
 add_library(lodkit_static STATIC ${lodkit_objects})
 set_target_properties(lodkit_static PROPERTIES OUTPUT_NAME lodkit EXPORT_NAME lodkit_static LINKER_LANGUAGE CXX)
 target_include_directories(lodkit_static PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
-# A C program linking the archive needs the C++ runtime the core uses, and meshoptimizer.
-target_link_libraries(lodkit_static INTERFACE meshoptimizer stdc++ m)
+# A C program linking the archive needs the C++ runtime the core uses (and, without the private copy,
+# Debian's meshoptimizer).
+set(LODKIT_PC_MESHOPTIMIZER "")
+if(NOT LODKIT_PRIVATE_MESHOPTIMIZER)
+  target_link_libraries(lodkit_shared PRIVATE ${LODKIT_MESHOPTIMIZER_LIBRARY})
+  target_link_libraries(lodkit_static INTERFACE meshoptimizer)
+  set(LODKIT_PC_MESHOPTIMIZER "-lmeshoptimizer ")
+endif()
+target_link_libraries(lodkit_static INTERFACE stdc++ m)
 
 add_subdirectory(meshopt)
 
@@ -79,6 +87,7 @@ install(CODE "
   set(CMAKE_INSTALL_LIBDIR \"${CMAKE_INSTALL_LIBDIR}\")
   set(CMAKE_INSTALL_INCLUDEDIR \"${CMAKE_INSTALL_INCLUDEDIR}\")
   set(PROJECT_VERSION \"${PROJECT_VERSION}\")
+  set(LODKIT_PC_MESHOPTIMIZER \"${LODKIT_PC_MESHOPTIMIZER}\")
   foreach(name lodkit lodkit-static)
     configure_file(\"${CMAKE_CURRENT_SOURCE_DIR}/cmake/\${name}.pc.in\"
                    \"\$ENV{DESTDIR}\${CMAKE_INSTALL_PREFIX}/${CMAKE_INSTALL_LIBDIR}/pkgconfig/\${name}.pc\" @ONLY)

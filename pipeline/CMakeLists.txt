@@ -11,16 +11,20 @@ target_compile_options(lodkit_pipeline PRIVATE -fno-exceptions -Wall -Wextra)
 target_compile_definitions(lodkit_pipeline PRIVATE JSON_NOEXCEPTION)
 target_link_libraries(lodkit_pipeline PUBLIC lodkit_core)
 
+# meshoptimizer (vertex cache and fetch order, EXT_meshopt_compression) as a private copy, natively and
+# under em++ (cmake/Dependencies.cmake). Without its source: natively Debian's shared library, whose
+# meshopt_* symbols a host program's meshoptimizer can interpose (said at configure time); under em++
+# nothing, and wasm/ builds the module without the pipeline.
+lodkit_private_meshoptimizer(lodkit_pipeline)
 if(EMSCRIPTEN)
-  # Debian packages meshoptimizer as a native library only, so under em++ the WASM build names its
-  # sources in LODKIT_MESHOPT_SOURCES (nlohmann is header-only and comes through LODKIT_THIRD_PARTY).
+  # nlohmann is header-only and comes through LODKIT_THIRD_PARTY (cmake/Dependencies.cmake).
   target_include_directories(lodkit_pipeline SYSTEM PRIVATE ${LODKIT_THIRD_PARTY})
-  if(DEFINED LODKIT_MESHOPT_SOURCES)
-    target_sources(lodkit_pipeline PRIVATE ${LODKIT_MESHOPT_SOURCES})
-  endif()
 else()
-  find_library(LODKIT_MESHOPTIMIZER_LIBRARY meshoptimizer REQUIRED)
-  target_link_libraries(lodkit_pipeline PUBLIC ${LODKIT_MESHOPTIMIZER_LIBRARY})
+  if(NOT LODKIT_PRIVATE_MESHOPTIMIZER)
+    message(WARNING "no meshoptimizer source: the pipeline links Debian's libmeshoptimizer, which a host "
+                    "program's own meshoptimizer can interpose in liblodkit.so")
+    target_link_libraries(lodkit_pipeline PUBLIC ${LODKIT_MESHOPTIMIZER_LIBRARY})
+  endif()
 
   # The CLI's stages are a library of their own, so tests/cli can check planning, depfiles and records.
   set(LODKIT_CLI_DIR ${CMAKE_SOURCE_DIR}/engine_integration/cli)

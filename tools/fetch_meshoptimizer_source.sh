@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # fetch_meshoptimizer_source.sh DEST — puts Debian's meshoptimizer source (the package behind the native
-# libmeshoptimizer-dev, so WASM and native run the same meshoptimizer code) into DEST, for the WASM
-# build of the glTF pipeline: Debian ships meshoptimizer as a native library only.
+# libmeshoptimizer-dev) into DEST: the pipeline compiles it as a private copy, natively and for WASM
+# (Debian ships meshoptimizer as a native library only), and the drop-in test builds its gltfpack.
 #
 # Uses apt with its own source list, package lists and cache under a temporary folder, so the
 # machine's apt configuration and state are left as they are. Needs Debian's deb-src index to be

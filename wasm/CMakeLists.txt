@@ -29,26 +29,15 @@ if(EXISTS ${CMAKE_SOURCE_DIR}/core/include/lodkit/measure.h)
   list(APPEND LODKIT_WASM_EXPORTS _lodkitWasmMeasure)
 endif()
 
-# Under em++ the pipeline needs meshoptimizer's sources, which Debian ships as a native library only.
-# Unless the build names them (LODKIT_MESHOPT_SOURCES, read by pipeline/), Debian's source package of
-# the same version as the native library is fetched once per clone (cmake/Dependencies.cmake,
-# lodkit_meshoptimizer_source) and compiled into lodkit_pipeline, so WASM and native run the same
-# meshoptimizer code. Without it the module is built without generateLods.
+# Under em++ the pipeline needs meshoptimizer's sources, which Debian ships as a native library only:
+# pipeline/ compiles Debian's source package of the native library's version as a private copy
+# (cmake/Dependencies.cmake, lodkit_private_meshoptimizer), so WASM and native run the same meshoptimizer
+# code. Without it (no deb-src index reachable) the module is built without generateLods.
 set(LODKIT_WASM_PIPELINE OFF)
-if(TARGET lodkit_pipeline AND NOT EMSCRIPTEN)
-  set(LODKIT_WASM_PIPELINE ON)
-elseif(TARGET lodkit_pipeline AND DEFINED LODKIT_MESHOPT_SOURCES)
+if(TARGET lodkit_pipeline AND (NOT EMSCRIPTEN OR LODKIT_PRIVATE_MESHOPTIMIZER))
   set(LODKIT_WASM_PIPELINE ON)
 elseif(TARGET lodkit_pipeline)
-  lodkit_meshoptimizer_source(LODKIT_WASM_MESHOPT_DIR)
-  if(LODKIT_WASM_MESHOPT_DIR)
-    file(GLOB meshopt_sources ${LODKIT_WASM_MESHOPT_DIR}/src/*.cpp)
-    target_sources(lodkit_pipeline PRIVATE ${meshopt_sources})
-    target_include_directories(lodkit_pipeline SYSTEM PRIVATE ${LODKIT_WASM_MESHOPT_DIR}/src)
-    set(LODKIT_WASM_PIPELINE ON)
-  else()
-    message(WARNING "wasm: no meshoptimizer source (fetch failed): the module is built without generateLods")
-  endif()
+  message(WARNING "wasm: no meshoptimizer source (fetch failed): the module is built without generateLods")
 endif()
 if(LODKIT_WASM_PIPELINE)
   list(APPEND LODKIT_WASM_COMMON_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/src/lods_exports.cpp)

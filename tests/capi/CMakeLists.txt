@@ -25,6 +25,15 @@ target_link_libraries(capi_drop_in_figures PRIVATE capi_parity_support)
 add_executable(capi_drop_in_tool drop_in_tool.cpp)
 target_link_libraries(capi_drop_in_tool PRIVATE capi_parity_support)
 
+# One meshoptimizer per process: a host with its own meshopt_* (traps) against both libraries.
+foreach(kind shared static)
+  add_executable(capi_host_meshopt_${kind} host_meshopt.c)
+  set_target_properties(capi_host_meshopt_${kind} PROPERTIES C_STANDARD 99 ENABLE_EXPORTS ON)
+  target_link_libraries(capi_host_meshopt_${kind} PRIVATE lodkit_${kind})
+  add_test(NAME capi_host_meshopt_${kind}
+    COMMAND capi_host_meshopt_${kind} ${LODKIT_SHARED_DATA}/gltf/pirate-meshopt-compressed.glb)
+endforeach()
+
 add_test(NAME capi_exported_symbols
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/check_exported_symbols.sh $<TARGET_FILE:lodkit_shared>)
 

@@ -6,7 +6,7 @@ lodkit_add_test(pipeline_tests
   LIBS lodkit_pipeline)
 target_include_directories(pipeline_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 # The filter tests compare pipeline/src/meshopt_filters.h with libmeshoptimizer's own decoders.
-lodkit_add_test(meshopt_filter_tests SOURCES meshopt_filters_test.cpp LIBS lodkit_pipeline)
+lodkit_add_test(meshopt_filter_tests SOURCES meshopt_filters_test.cpp LIBS lodkit_pipeline ${LODKIT_MESHOPTIMIZER_LIBRARY})
 target_include_directories(meshopt_filter_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_SOURCE_DIR}/pipeline/src)
 target_compile_definitions(meshopt_filter_tests PRIVATE JSON_NOEXCEPTION)
 # The writer tests decode outputs with the pipeline's own checked reader (pipeline/src/gltf_source.h),
