@@ -1,5 +1,5 @@
 cmake_minimum_required(VERSION 3.25)
-project(lodkit VERSION 0.1.6 LANGUAGES C CXX)
+project(lodkit VERSION 0.1.7 LANGUAGES C CXX)
 
 # Determinism (issue 2, item 8): the same input and options give bit-identical output, natively and under
 # Emscripten. So: IEEE arithmetic only — no fast-math, and no fused multiply-add contraction, which the

@@ -1,5 +1,6 @@
 /* import_hook.c — how an engine's asset importer uses LODkit: load the file through the C ABI, build an
- * LOD chain per primitive, copy each level into the engine's own vertex format, and log what it did.
+ * LOD chain per mesh (its primitives jointly, one submesh each), copy each level into the engine's own
+ * vertex format, and log what it did.
  *
  *   usage: lodkit_import_hook <file.glb|.gltf|.obj|.off> [pixel error] [screen height]
  *
@@ -114,43 +115,55 @@ int main(int argc, char** argv) {
   }
   for (mesh = 0; mesh < lodkit_asset_mesh_count(asset); ++mesh) {
     lodkit_asset_mesh_info meshInfo;
+    lodkit_mesh_desc desc;
+    lodkit_chain* chain = NULL;
     meshInfo.struct_size = sizeof(meshInfo);
     lodkit_asset_mesh(asset, mesh, &meshInfo);
+    printf("mesh %u \"%s\": %zu triangles in %u primitives (one chain: their borders stay closed)\n", mesh,
+           meshInfo.name, meshInfo.triangle_count, meshInfo.primitive_count);
     for (primitive = 0; primitive < meshInfo.primitive_count; ++primitive) {
-      lodkit_mesh_desc desc;
       lodkit_asset_primitive_info primitiveInfo;
-      lodkit_chain* chain = NULL;
       primitiveInfo.struct_size = sizeof(primitiveInfo);
       lodkit_asset_primitive(asset, mesh, primitive, &desc, &primitiveInfo);
-      printf("mesh %u \"%s\" primitive %u (material \"%s\"): %zu vertices, %zu triangles\n", mesh,
-             meshInfo.name, primitive, primitiveInfo.material_name, primitiveInfo.vertex_count,
-             primitiveInfo.triangle_count);
-      if (lodkit_generate_chain(context, &desc, &options, &chain) != LODKIT_OK) {
-        printf("  skipped: %s\n", lodkit_last_error(context));
-        ++failures;
-        continue;
-      }
-      totalIn += primitiveInfo.triangle_count;
-      for (level = 0; level < lodkit_chain_level_count(chain); ++level) {
-        lodkit_level_info info;
-        EngineLevel copy;
-        memset(&copy, 0, sizeof(copy));
-        info.struct_size = sizeof(info);
-        lodkit_chain_level_info(chain, level, &info);
-        if (copyLevel(chain, level, &desc, &copy) != LODKIT_OK) {
-          printf("  LOD%u: copy failed: %s\n", level, lodkit_last_error(context));
-          ++failures;
-        }
-        uploadedBytes +=
-            copy.vertex_count * sizeof(EngineVertex) + copy.index_count * (copy.wide_indices ? 4 : 2);
-        printf("  LOD%u %7zu triangles %7zu vertices  error %.4g (%.3f %% of extent)  screen size %.4f\n",
-               level, info.triangle_count, info.vertex_count, info.error_absolute,
-               100.0 * info.error_relative, info.screen_size);
-        if (level + 1 == lodkit_chain_level_count(chain)) totalOut += info.triangle_count;
-        releaseLevel(&copy);
-      }
-      lodkit_chain_destroy(chain);
+      printf("  primitive %u: material \"%s\", %zu vertices, %zu triangles\n", primitive,
+             primitiveInfo.material_name, primitiveInfo.vertex_count, primitiveInfo.triangle_count);
     }
+    /* The mesh's primitives as one description, a submesh each: simplified jointly. */
+    if (lodkit_asset_mesh_desc(asset, mesh, &desc) != LODKIT_OK ||
+        lodkit_generate_chain(context, &desc, &options, &chain) != LODKIT_OK) {
+      printf("  skipped: %s\n", lodkit_last_error(context));
+      ++failures;
+      continue;
+    }
+    totalIn += meshInfo.triangle_count;
+    for (level = 0; level < lodkit_chain_level_count(chain); ++level) {
+      lodkit_level_info info;
+      lodkit_submesh ranges[64];
+      EngineLevel copy;
+      size_t range;
+      memset(&copy, 0, sizeof(copy));
+      info.struct_size = sizeof(info);
+      lodkit_chain_level_info(chain, level, &info);
+      if (copyLevel(chain, level, &desc, &copy) != LODKIT_OK) {
+        printf("  LOD%u: copy failed: %s\n", level, lodkit_last_error(context));
+        ++failures;
+      }
+      uploadedBytes +=
+          copy.vertex_count * sizeof(EngineVertex) + copy.index_count * (copy.wide_indices ? 4 : 2);
+      printf(
+          "  LOD%u %7zu triangles %7zu vertices  error %.4g (%.3f %% of extent)  screen size %.4f  per "
+          "primitive:",
+          level, info.triangle_count, info.vertex_count, info.error_absolute, 100.0 * info.error_relative,
+          info.screen_size);
+      /* Each primitive's triangles are the level's submesh range of its index (material_id). */
+      if (info.submesh_count <= 64 && lodkit_chain_copy_submeshes(chain, level, ranges, 64) == LODKIT_OK) {
+        for (range = 0; range < info.submesh_count; ++range) printf(" %zu", ranges[range].index_count / 3);
+      }
+      printf("\n");
+      if (level + 1 == lodkit_chain_level_count(chain)) totalOut += info.triangle_count;
+      releaseLevel(&copy);
+    }
+    lodkit_chain_destroy(chain);
   }
   printf(
       "imported: %zu triangles in, %zu in the last LODs, %zu bytes of engine vertex and index data, %d "

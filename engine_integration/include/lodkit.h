@@ -47,7 +47,7 @@ extern "C" {
  * the version it was compiled against. */
 #define LODKIT_VERSION_MAJOR 0
 #define LODKIT_VERSION_MINOR 1
-#define LODKIT_VERSION_PATCH 6
+#define LODKIT_VERSION_PATCH 7
 #define LODKIT_VERSION (LODKIT_VERSION_MAJOR * 10000 + LODKIT_VERSION_MINOR * 100 + LODKIT_VERSION_PATCH)
 
 LODKIT_API uint32_t lodkit_version(void);
@@ -110,7 +110,12 @@ typedef enum lodkit_semantic {
   LODKIT_SEMANTIC_JOINTS = 5,
   /* 1..8 skin weights; in the metric, but output values are carried with the joints */
   LODKIT_SEMANTIC_WEIGHTS = 6,
-  LODKIT_SEMANTIC_GENERIC = 7 /* 1..16 components of anything else */
+  LODKIT_SEMANTIC_GENERIC = 7, /* 1..16 components of anything else */
+  /* Morph target set_index's displacement of the vertex (glTF targets[n].POSITION / NORMAL / TANGENT):
+   * 3 components, in the metric like GENERIC, so every level's targets stay consistent with its base. */
+  LODKIT_SEMANTIC_MORPH_POSITION = 8,
+  LODKIT_SEMANTIC_MORPH_NORMAL = 9,
+  LODKIT_SEMANTIC_MORPH_TANGENT = 10
 } lodkit_semantic;
 
 typedef enum lodkit_component_type {
@@ -347,7 +352,8 @@ LODKIT_API lodkit_result lodkit_chain_copy_source_vertices(const lodkit_chain* c
  * For import hooks and tools that let LODkit read the file: every triangle primitive becomes a
  * ready-made lodkit_mesh_desc whose streams point into the asset. glTF vertex data arrives decoded to
  * FLOAT32 (dequantized, meshopt-decompressed, sparse applied, strips and fans as lists); JOINTS_n as
- * UINT16 × 4. Points and lines are not listed. Side files (.bin) are read from the file's own folder
+ * UINT16 × 4; morph target n's POSITION / NORMAL / TANGENT deltas as MORPH_* streams with set_index n
+ * (since 0.1.7; other deltas as GENERIC). Points and lines are not listed. Side files (.bin) are read from the file's own folder
  * only. The asset's data is allocated with the context's allocator; destroy the asset before it. */
 typedef struct lodkit_asset lodkit_asset;
 
@@ -383,6 +389,18 @@ typedef struct lodkit_asset_primitive_info {
 LODKIT_API lodkit_result lodkit_asset_primitive(const lodkit_asset* asset, uint32_t mesh, uint32_t primitive,
                                                 lodkit_mesh_desc* mesh_desc,
                                                 lodkit_asset_primitive_info* info);
+
+/* Since 0.1.7. Fills *mesh_desc with all the mesh's triangle primitives as one description, for a chain
+ * that simplifies them jointly, as the lodkit CLI does (the borders between primitives stay closed,
+ * where separate chains would open cracks): primitive 0's vertices, then primitive 1's, ...; every
+ * stream any primitive has (at the widest component count among them; where a primitive lacks it, the
+ * neutral value: normal +z, tangent +x with w = 1, colour opaque white, weight 1 on the first joint, 0
+ * otherwise, morph deltas 0); 32-bit indices; one submesh per primitive with material_id = its index in
+ * the mesh, so each level's submesh ranges give every primitive's triangles back. Pointers into the
+ * asset, valid until lodkit_asset_destroy (a mesh of several primitives holds a merged copy of them).
+ * LODKIT_ERROR_EMPTY_MESH for a mesh without triangles. */
+LODKIT_API lodkit_result lodkit_asset_mesh_desc(const lodkit_asset* asset, uint32_t mesh,
+                                                lodkit_mesh_desc* mesh_desc);
 
 /* What a recoverable load dropped or repaired, one line each (owned by the asset). */
 LODKIT_API uint32_t lodkit_asset_warning_count(const lodkit_asset* asset);

@@ -36,6 +36,10 @@ ComponentRange allowedComponents(lodkit_semantic semantic) {
       return {1, 8};
     case LODKIT_SEMANTIC_GENERIC:
       return {1, 16};
+    case LODKIT_SEMANTIC_MORPH_POSITION:
+    case LODKIT_SEMANTIC_MORPH_NORMAL:
+    case LODKIT_SEMANTIC_MORPH_TANGENT:
+      return {3, 3};
   }
   return {0, 0};
 }

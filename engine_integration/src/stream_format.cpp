@@ -62,6 +62,12 @@ const char* semanticName(int semantic) {
       return "WEIGHTS";
     case LODKIT_SEMANTIC_GENERIC:
       return "GENERIC";
+    case LODKIT_SEMANTIC_MORPH_POSITION:
+      return "MORPH_POSITION";
+    case LODKIT_SEMANTIC_MORPH_NORMAL:
+      return "MORPH_NORMAL";
+    case LODKIT_SEMANTIC_MORPH_TANGENT:
+      return "MORPH_TANGENT";
   }
   return "unknown";
 }

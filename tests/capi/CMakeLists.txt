@@ -14,6 +14,8 @@ target_link_libraries(capi_abi_c PRIVATE lodkit_shared m)
 add_test(NAME capi_abi_c COMMAND capi_abi_c)
 
 lodkit_add_test(capi_misuse SOURCES misuse_test.cpp LIBS lodkit_shared)
+lodkit_add_test(capi_asset_mesh SOURCES asset_mesh_test.cpp LIBS lodkit_shared)
+target_include_directories(capi_asset_mesh PRIVATE ${CMAKE_SOURCE_DIR}/tests/pipeline)
 
 # Parity with Debian's meshoptimizer 0.18: the test asserts, the figures program prints.
 add_library(capi_parity_support STATIC parity_support.cpp)
