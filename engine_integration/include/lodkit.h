@@ -354,7 +354,8 @@ LODKIT_API lodkit_result lodkit_chain_copy_source_vertices(const lodkit_chain* c
  * FLOAT32 (dequantized, meshopt-decompressed, sparse applied, strips and fans as lists); JOINTS_n as
  * UINT16 × 4; morph target n's POSITION / NORMAL / TANGENT deltas as MORPH_* streams with set_index n
  * (since 0.1.7; other deltas as GENERIC). Points and lines are not listed. Side files (.bin) are read from the file's own folder
- * only. The asset's data is allocated with the context's allocator; destroy the asset before it. */
+ * only. The asset's data is allocated with the context's allocator (but for the reader's own model, kept
+ * for lodkit_asset_write); destroy the asset before the context. */
 typedef struct lodkit_asset lodkit_asset;
 
 /* Reads the file at path (UTF-8). Failures (missing file, malformed glTF, indices out of range, missing
@@ -405,6 +406,18 @@ LODKIT_API lodkit_result lodkit_asset_mesh_desc(const lodkit_asset* asset, uint3
 /* What a recoverable load dropped or repaired, one line each (owned by the asset). */
 LODKIT_API uint32_t lodkit_asset_warning_count(const lodkit_asset* asset);
 LODKIT_API const char* lodkit_asset_warning(const lodkit_asset* asset, uint32_t warning);
+
+/* Since 0.1.7. Writes the asset with an LOD chain for every mesh, as `lodkit lods` does: each mesh's
+ * primitives simplified jointly, each level measured against the original, the levels linked by MSFT_lod
+ * with MSFT_screencoverage from options->pixel_error and screen_height_pixels; nodes, materials,
+ * textures, skins, morph targets and animations kept (pipeline/README.md). Levels: options' RATIO
+ * targets (of each mesh's triangles) or ERROR bounds; TRIANGLES is refused (an asset's meshes differ in
+ * size). Attribute weights are LODkit's defaults per semantic; measure_error is ignored (screen coverage
+ * needs the measure). The format follows path's extension: .glb (images embedded), .gltf (buffers
+ * embedded, the input's external images copied beside it) or .obj. Each file is replaced atomically, so
+ * a failure leaves no half-written output. Messages go to the asset's context. */
+LODKIT_API lodkit_result lodkit_asset_write(const lodkit_asset* asset, const lodkit_chain_options* options,
+                                            const char* path);
 
 /* ---- Drop-in for meshoptimizer's simplifier ---------------------------------------------------------
  * Same signatures, option bits and units as meshoptimizer 1.x's meshopt_simplify and

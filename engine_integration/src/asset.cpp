@@ -7,9 +7,11 @@
 
 #include <algorithm>
 #include <cstdlib>
+#include <memory>
 #include <string>
 #include <vector>
 
+#include "asset_source.h"
 #include "capi_internal.h"
 
 namespace lodkit::capi {
@@ -90,6 +92,8 @@ struct lodkit_asset {
   lodkit::capi::AllocatedArray<char> text;             // NUL-terminated names and warnings
   lodkit::capi::AllocatedArray<size_t> materialNames;  // per material: offset into text
   lodkit::capi::AllocatedArray<size_t> warnings;       // per warning: offset into text
+  // The reader's model, kept for lodkit_asset_write (nodes, materials, images, skins, animations).
+  std::shared_ptr<const lodkit::Asset> source;
 };
 
 namespace lodkit::capi {
@@ -328,6 +332,14 @@ const PrimitiveRecord* primitiveOf(const lodkit_asset* asset, uint32_t mesh, uin
 
 }  // namespace
 
+const Asset& sourceOf(const lodkit_asset& asset) {
+  return *asset.source;
+}
+
+lodkit_context* contextOf(const lodkit_asset& asset) {
+  return asset.context;
+}
+
 }  // namespace lodkit::capi
 
 using lodkit::capi::fail;
@@ -353,6 +365,7 @@ lodkit_result lodkit_asset_load(lodkit_context* context, const char* path, lodki
     lodkit::capi::destroyAsset(asset);
     return result;
   }
+  asset->source = std::make_shared<const lodkit::Asset>(std::move(loaded));
   *out_asset = asset;
   return succeed(context);
 }

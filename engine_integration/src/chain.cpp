@@ -8,6 +8,7 @@
 #include <memory>
 
 #include "capi_internal.h"
+#include "chain_options.h"
 #include "lodkit/attribute_fit.h"
 #include "lodkit/measure.h"
 #include "lodkit/simplify.h"
@@ -23,8 +24,6 @@ constexpr uint32_t kMaxTargets = 32;
 constexpr size_t kChainOptionsFirstSize = offsetof(lodkit_chain_options, keep_straight_borders);
 // lodkit_level_info as first published (before 0.1.4's stop reason).
 constexpr size_t kLevelInfoFirstSize = offsetof(lodkit_level_info, target_triangle_count);
-const double kDefaultRatios[] = {0.5, 0.25, 0.125, 0.0625};
-
 struct ChainLevel {
   size_t vertexCount = 0;
   AllocatedArray<float> positions;        // vertexCount × 3
@@ -126,6 +125,10 @@ bool storeLevel(const Allocator& allocator, const IndexedMesh& mesh,
 // at seconds per million (UINT32_MAX ran for minutes).
 constexpr uint32_t kMaxMeasureSamples = 10'000'000;
 
+}  // namespace
+
+const double kDefaultRatios[4] = {0.5, 0.25, 0.125, 0.0625};
+
 lodkit_result readOptions(lodkit_context* context, const lodkit_chain_options* given,
                           lodkit_chain_options* options) {
   lodkit_chain_options_init(options);
@@ -196,7 +199,7 @@ lodkit_result readOptions(lodkit_context* context, const lodkit_chain_options* g
   return LODKIT_OK;
 }
 
-SimplifyOptions coreOptions(const lodkit_chain_options& options, const MeshInput& input) {
+SimplifyOptions coreOptions(const lodkit_chain_options& options) {
   SimplifyOptions core;
   core.metric = options.metric == LODKIT_METRIC_GH97   ? Metric::GH97
                 : options.metric == LODKIT_METRIC_GH98 ? Metric::GH98
@@ -205,7 +208,6 @@ SimplifyOptions coreOptions(const lodkit_chain_options& options, const MeshInput
   core.preserveVolume = options.preserve_volume != 0;
   core.placement =
       options.placement == LODKIT_PLACEMENT_ENDPOINTS ? Placement::Endpoints : Placement::Optimal;
-  core.attributeWeights = input.attributeWeights;
   core.lockBorders = options.lock_borders != 0;
   core.keepStraightBorders = options.keep_straight_borders != 0;
   core.refineEndpoints = options.refine_endpoints != 0;
@@ -214,6 +216,8 @@ SimplifyOptions coreOptions(const lodkit_chain_options& options, const MeshInput
   core.maxNormalRotationDeg = options.max_normal_rotation_degrees;
   return core;
 }
+
+namespace {
 
 // Sets the targets of level k (counted from 1) on the core's options.
 void applyTarget(const lodkit_chain_options& options, double target, size_t inputFaces,
@@ -282,11 +286,12 @@ lodkit_result generate(lodkit_context* context, const lodkit_mesh_desc* mesh,
   const double* targets = options.target_count > 0 ? options.targets : kDefaultRatios;
   uint32_t targetCount = options.target_count > 0 ? options.target_count : 4;
   if (options.target_count == 0) options.target_kind = LODKIT_TARGET_RATIO;
-  SimplifyOptions core = coreOptions(options, input);
+  SimplifyOptions core = coreOptions(options);
+  core.attributeWeights = input.attributeWeights;
   size_t inputFaces = wedges.faceCount();
   // The input prepared once for every level's measurement and attribute fit (its BVH and area table).
-  const bool fit = options.attribute_fit != 0 && core.placement == Placement::Optimal &&
-                   input.schema.totalWidth() > 0;
+  const bool fit =
+      options.attribute_fit != 0 && core.placement == Placement::Optimal && input.schema.totalWidth() > 0;
   std::shared_ptr<const MeasureReference> reference;
   if (options.measure_error || fit) {
     Status prepared = prepareMeasureReference(original, &reference);
@@ -435,8 +440,8 @@ lodkit_result lodkit_chain_level_info(const lodkit_chain* chain, uint32_t level,
                        : stored->stopReason == StopReason::TopologyLimit   ? LODKIT_STOP_TOPOLOGY_LIMIT
                                                                            : LODKIT_STOP_TARGET_REACHED;
   const lodkit::RejectionCounts& r = stored->rejected;
-  filled.rejected = {r.linkCondition, r.foldOver, r.degenerateFace, r.tetrahedron, r.componentRemoval,
-                     r.locked, r.nonManifold, r.seam, r.highValence, r.nonFinite};
+  filled.rejected = {r.linkCondition, r.foldOver,    r.degenerateFace, r.tetrahedron, r.componentRemoval,
+                     r.locked,        r.nonManifold, r.seam,           r.highValence, r.nonFinite};
   filled.clustered = stored->clustered ? 1 : 0;
   std::memcpy(static_cast<void*>(info), &filled, std::min(info->struct_size, sizeof(filled)));
   return succeed(chain->context);

@@ -1,6 +1,7 @@
-// asset_mesh_test.cpp — the asset loader's morph targets (MORPH_* streams) and a mesh's primitives as
-// one description (lodkit_asset_mesh_desc), simplified jointly with the border between them closed
-// (issue 18, item 4). The input is generated: a grid over [0, 1]² in two primitives split at x = 1/2,
+// asset_mesh_test.cpp — the asset loader's morph targets (MORPH_* streams), a mesh's primitives as one
+// description (lodkit_asset_mesh_desc) simplified jointly with the border between them closed, and the
+// asset's chains written as glTF (lodkit_asset_write) (issue 18, item 4). The input is generated: a grid over
+// [0, 1]² in two primitives split at x = 1/2,
 //
 //   primitive 0 (material 0):  x ≤ 1/2, NORMAL, TEXCOORD_0        +-----+-----+
 //   primitive 1 (material 1):  x ≥ 1/2, NORMAL, COLOR_0 (vec4)    |  0  |  1  |
@@ -205,4 +206,53 @@ TEST_CASE("simplified jointly, the primitives keep their shared border closed an
       CHECK(deltas[3 * v + 2] == doctest::Approx(positions[3 * v]).epsilon(1e-4).scale(1.0));
   }
   lodkit_chain_destroy(chain);
+}
+
+TEST_CASE("lodkit_asset_write writes every mesh's chain, which loads back with its primitives and targets") {
+  Loaded loaded;
+  for (const char* extension : {".glb", ".gltf"}) {
+    const std::string path = (std::filesystem::temp_directory_path() /
+                              ("lodkit_asset_write_" + std::to_string(getpid()) + extension))
+                                 .string();
+    REQUIRE(lodkit_asset_write(loaded.asset, nullptr, path.c_str()) == LODKIT_OK);
+    CHECK(std::string(lodkit_last_error(loaded.context)).empty());
+    lodkit_asset* written = nullptr;
+    REQUIRE(lodkit_asset_load(loaded.context, path.c_str(), &written) == LODKIT_OK);
+    std::filesystem::remove(path);
+    // The original mesh, then one mesh per further level (MSFT_lod nodes), each with both primitives.
+    REQUIRE(lodkit_asset_mesh_count(written) == 5);
+    size_t previous = SIZE_MAX;
+    for (uint32_t mesh = 0; mesh < 5; ++mesh) {
+      lodkit_asset_mesh_info info;
+      info.struct_size = sizeof(info);
+      REQUIRE(lodkit_asset_mesh(written, mesh, &info) == LODKIT_OK);
+      CHECK(info.primitive_count == 2);
+      CHECK(info.triangle_count < previous);
+      previous = info.triangle_count;
+      lodkit_mesh_desc desc;
+      REQUIRE(lodkit_asset_primitive(written, mesh, 1, &desc, nullptr) == LODKIT_OK);
+      CHECK(findStream(desc, LODKIT_SEMANTIC_MORPH_POSITION, 0) != nullptr);
+    }
+    lodkit_asset_destroy(written);
+  }
+}
+
+TEST_CASE("lodkit_asset_write refuses what it cannot do, naming it, and writes nothing") {
+  Loaded loaded;
+  CHECK(lodkit_asset_write(loaded.asset, nullptr, "levels.fbx") == LODKIT_ERROR_INVALID_ARGUMENT);
+  CHECK(std::string(lodkit_last_error(loaded.context)) ==
+        "lodkit_asset_write: levels.fbx: the name must end in .glb, .gltf or .obj");
+  lodkit_chain_options options;
+  lodkit_chain_options_init(&options);
+  const double triangles[] = {100};
+  options.target_kind = LODKIT_TARGET_TRIANGLES;
+  options.targets = triangles;
+  options.target_count = 1;
+  CHECK(lodkit_asset_write(loaded.asset, &options, "levels.glb") == LODKIT_ERROR_INVALID_ARGUMENT);
+  CHECK(std::string(lodkit_last_error(loaded.context)).find("TRIANGLES targets") != std::string::npos);
+  CHECK(lodkit_asset_write(loaded.asset, nullptr, "/nonexistent-folder/levels.glb") == LODKIT_ERROR_IO);
+  CHECK(std::string(lodkit_last_error(loaded.context)).find("/nonexistent-folder/levels.glb") !=
+        std::string::npos);
+  CHECK(!std::filesystem::exists("levels.glb"));
+  CHECK(lodkit_asset_write(nullptr, nullptr, "levels.glb") == LODKIT_ERROR_INVALID_ARGUMENT);
 }
