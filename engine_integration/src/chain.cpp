@@ -11,6 +11,7 @@
 #include "chain_options.h"
 #include "lodkit/attribute_fit.h"
 #include "lodkit/measure.h"
+#include "lodkit/pipeline.h"
 #include "lodkit/simplify.h"
 #include "mesh_input.h"
 #include "stream_format.h"
@@ -83,13 +84,6 @@ Bounds boundsOf(const std::vector<float>& positions) {
   }
   bounds.radius = 0.5 * std::sqrt(squaredDiagonal);
   return bounds;
-}
-
-// The screen size of lodkit.h (lodkit_level_info.screen_size): pixels = e·H·s / (2R) ≤ p ⇔ s ≤ 2Rp / (eH).
-double suggestedScreenSize(double errorAbsolute, double radius, const lodkit_chain_options& options) {
-  if (!(errorAbsolute > 0.0)) return 1.0;
-  double size = 2.0 * radius * options.pixel_error / (errorAbsolute * options.screen_height_pixels);
-  return std::min(1.0, std::max(0.0, size));
 }
 
 // Stores one level, ordering triangles by submesh (a stable counting sort, so the simplifier's order
@@ -354,7 +348,8 @@ lodkit_result generate(lodkit_context* context, const lodkit_mesh_desc* mesh,
     }
     level.errorRelative = bounds.largestExtent > 0.0 ? level.errorAbsolute / bounds.largestExtent : 0.0;
     level.screenSize = std::min(chain->levels[k].screenSize,
-                                suggestedScreenSize(level.errorAbsolute, bounds.radius, options));
+                                screenFractionWithin(level.errorAbsolute, bounds.radius, options.pixel_error,
+                                                     options.screen_height_pixels));
     if (!storeLevel(allocator, simplified, input.submeshMaterial, &level)) {
       return fail(context, LODKIT_ERROR_OUT_OF_MEMORY, "allocating level %u failed", k + 1);
     }

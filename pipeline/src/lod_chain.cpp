@@ -284,8 +284,8 @@ Status buildMeshLods(const Mesh& original, int meshIndex, const LodOptions& opti
     // The original's BVH, built once for the chain, and at once when a level will be simplified: on two
     // threads it is built while the first level is (it was the whole process's last serial second on a
     // 2M-triangle mesh), on one it comes first.
-    const bool simplifies =
-        byError || std::any_of(options.ratios.begin(), options.ratios.end(), [](double r) { return r < 1.0; });
+    const bool simplifies = byError || std::any_of(options.ratios.begin(), options.ratios.end(),
+                                                   [](double r) { return r < 1.0; });
     if (simplifies) measureStatus = prepareMeasureReference(originalPacked, &reference);
     for (size_t level = 0; level < levelCount; ++level) {
       {
@@ -294,7 +294,8 @@ Status buildMeshLods(const Mesh& original, int meshIndex, const LodOptions& opti
         if (!makeStatus.ok()) return;
       }
       if (packedLevels[level].indices.empty()) continue;
-      if (!reference && measureStatus.ok()) measureStatus = prepareMeasureReference(originalPacked, &reference);
+      if (!reference && measureStatus.ok())
+        measureStatus = prepareMeasureReference(originalPacked, &reference);
       if (measureStatus.ok() && fit) measureStatus = fitLevel(level);
       if (measureStatus.ok())
         measureStatus =
@@ -359,19 +360,20 @@ Status buildMeshLods(const Mesh& original, int meshIndex, const LodOptions& opti
   for (size_t level = 0; level < levelCount; ++level) {
     double next = level + 1 < levelCount ? lods->reports[level + 1].maxError : -1.0;
     worst = std::max(worst, next);
-    double threshold = 0.0;
-    if (next >= 0.0) {
-      threshold = worst > 0.0
-                      ? 2.0 * bounds.radius * options.pixelTolerance / (worst * options.screenHeightPixels)
-                      : 1.0;
-      threshold = std::min(threshold, 1.0);
-    }
-    lods->reports[level].screenCoverage = threshold;
+    lods->reports[level].screenCoverage =
+        next >= 0.0
+            ? screenFractionWithin(worst, bounds.radius, options.pixelTolerance, options.screenHeightPixels)
+            : 0.0;
   }
   return Status::success();
 }
 
 }  // namespace
+
+double screenFractionWithin(double error, double radius, double pixels, double screenHeight) {
+  if (!(error > 0.0)) return 1.0;
+  return std::min(1.0, std::max(0.0, 2.0 * radius * pixels / (error * screenHeight)));
+}
 
 Status buildLods(const Asset& asset, const LodOptions& options, std::vector<MeshLods>* lods,
                  PipelineProgress progress, void* progressUser) {

@@ -118,6 +118,13 @@ using PipelineProgress = bool (*)(size_t mesh, size_t meshCount, double fraction
 Status buildLods(const Asset& asset, const LodOptions& options, std::vector<MeshLods>* lods,
                  PipelineProgress progress = nullptr, void* progressUser = nullptr);
 
+// The largest fraction of the screen height an object's bounding sphere of `radius` may cover while an
+// error of `error` (input units) stays within `pixels` on a screen `screenHeight` pixels tall: the error
+// projects to e·H·s / (2R) pixels at screen fraction s, so s ≤ 2Rp / (eH). Clamped to [0, 1]; 1 for no
+// error. The chains' switch points, MSFT_screencoverage here and lodkit_level_info.screen_size in the
+// C ABI, both come from it.
+double screenFractionWithin(double error, double radius, double pixels, double screenHeight);
+
 // Vertices (distinct positions) and wedges (distinct attribute vectors per position) of a mesh's
 // triangle primitives as the simplifier sees them (`lodkit info`: wedges per vertex).
 Status countWedges(const Mesh& mesh, size_t* vertices, size_t* wedges);
