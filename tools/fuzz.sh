@@ -19,7 +19,7 @@ while [ $# -gt 0 ]; do
     *) targets+=("$1"); shift ;;
   esac
 done
-[ ${#targets[@]} -eq 0 ] && targets=(fuzz_simplify fuzz_read_asset fuzz_meshopt_filters fuzz_capi)
+[ ${#targets[@]} -eq 0 ] && targets=(fuzz_simplify fuzz_read_asset fuzz_meshopt_filters fuzz_capi fuzz_meshopt)
 command -v clang++-14 >/dev/null || { echo "fuzz.sh: needs clang-14 (apt-get install clang-14)" >&2; exit 1; }
 
 cmake -S . -B build/fuzz -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_C_COMPILER=clang-14 \

@@ -131,13 +131,21 @@ void cellKeys(const PointSet& points, const Grid& grid, std::vector<uint64_t>* o
 }
 
 size_t numberCells(const std::vector<uint64_t>& keys, std::vector<uint32_t>* cellOf) {
-  std::unordered_map<uint64_t, uint32_t> number;
-  number.reserve(keys.size());
+  // Open addressing with linear probing, at most half full (a multiplicative hash of the key).
+  int bits = 1;
+  while ((size_t(1) << bits) < 2 * keys.size()) ++bits;
+  const size_t mask = (size_t(1) << bits) - 1;
+  std::vector<uint64_t> slotKey(mask + 1);
+  std::vector<uint32_t> slotCell(mask + 1, UINT32_MAX);
   cellOf->resize(keys.size());
+  uint32_t cells = 0;
   for (size_t v = 0; v < keys.size(); ++v) {
-    (*cellOf)[v] = number.emplace(keys[v], uint32_t(number.size())).first->second;
+    size_t slot = size_t((keys[v] * 0x9E3779B97F4A7C15ull) >> (64 - bits));
+    while (slotCell[slot] != UINT32_MAX && slotKey[slot] != keys[v]) slot = (slot + 1) & mask;
+    if (slotCell[slot] == UINT32_MAX) slotKey[slot] = keys[v], slotCell[slot] = cells++;
+    (*cellOf)[v] = slotCell[slot];
   }
-  return number.size();
+  return cells;
 }
 
 size_t countClusteredTriangles(const std::vector<uint64_t>& keys, const unsigned int* indices,
@@ -150,37 +158,42 @@ size_t countClusteredTriangles(const std::vector<uint64_t>& keys, const unsigned
   return count;
 }
 
-size_t clusterTriangles(const PointSet& points, const unsigned int* indices, size_t indexCount,
-                        const Grid& grid, unsigned int* destination, ClusterError* error) {
+Clustering clusterVertices(const PointSet& points, const unsigned int* indices, size_t indexCount,
+                           const Grid& grid) {
+  Clustering clustering;
   std::vector<uint64_t> keys;
   cellKeys(points, grid, &keys);
-  std::vector<uint32_t> cellOf;
-  const size_t cells = numberCells(keys, &cellOf);
-  const std::vector<PlaneQuadric> quadrics = cellQuadrics(points, indices, indexCount, cellOf, cells);
-
+  const size_t cells = numberCells(keys, &clustering.cellOf);
+  const std::vector<PlaneQuadric> quadrics =
+      cellQuadrics(points, indices, indexCount, clustering.cellOf, cells);
   // Representatives: the least mean squared plane distance, ties to the lowest vertex index.
-  std::vector<uint32_t> representative(cells, UINT32_MAX);
+  clustering.representative.assign(cells, UINT32_MAX);
   std::vector<double> representativeError(cells, HUGE_VAL);
   for (size_t v = 0; v < points.count; ++v) {
-    const uint32_t cell = cellOf[v];
+    const uint32_t cell = clustering.cellOf[v];
     const double error = quadrics[cell].meanSquaredDistance(points.unit[v]);
-    if (error < representativeError[cell])
-      representativeError[cell] = error, representative[cell] = uint32_t(v);
+    // The first member stands in until one is strictly better, so no cell is left without one.
+    if (clustering.representative[cell] == UINT32_MAX || error < representativeError[cell])
+      representativeError[cell] = error, clustering.representative[cell] = uint32_t(v);
   }
-
-  *error = ClusterError{};
   for (size_t c = 0; c < cells; ++c) {
-    error->total += representativeError[c] * quadrics[c].weight;
-    error->maxRms = std::max(error->maxRms, std::sqrt(representativeError[c]));
+    clustering.error.total += representativeError[c] * quadrics[c].weight;
+    clustering.error.maxRms = std::max(clustering.error.maxRms, std::sqrt(representativeError[c]));
   }
+  return clustering;
+}
+
+size_t emitTriangles(const Clustering& clustering, const unsigned int* indices, size_t indexCount,
+                     unsigned int* destination) {
   std::vector<unsigned int> kept;
   std::unordered_set<std::array<uint32_t, 3>, TriangleHash> seen;
+  const std::vector<uint32_t>& cellOf = clustering.cellOf;
   for (size_t f = 0; f + 2 < indexCount; f += 3) {
     std::array<uint32_t, 3> cell = {cellOf[indices[f]], cellOf[indices[f + 1]], cellOf[indices[f + 2]]};
     if (cell[0] == cell[1] || cell[1] == cell[2] || cell[0] == cell[2]) continue;
     std::rotate(cell.begin(), std::min_element(cell.begin(), cell.end()), cell.end());  // winding kept
     if (!seen.insert(cell).second) continue;
-    for (uint32_t c : cell) kept.push_back(representative[c]);
+    for (uint32_t c : cell) kept.push_back(clustering.representative[c]);
   }
   std::copy(kept.begin(), kept.end(), destination);
   return kept.size();
@@ -219,7 +232,9 @@ size_t clusterPoints(const PointSet& points, const Grid& grid, unsigned int* des
     double distance = 0.0;
     for (int k = 0; k < 6; ++k)
       distance += (feature[k] - mean[cellOf[v]][k]) * (feature[k] - mean[cellOf[v]][k]);
-    if (distance < nearestDistance[cellOf[v]])
+    // The first member stands in until one is strictly nearer: colours may be NaN or huge, and a NaN
+    // distance must not leave a cell without a point.
+    if (nearest[cellOf[v]] == UINT32_MAX || distance < nearestDistance[cellOf[v]])
       nearestDistance[cellOf[v]] = distance, nearest[cellOf[v]] = uint32_t(v);
   }
   std::copy(nearest.begin(), nearest.end(), destination);

@@ -40,7 +40,7 @@ std::array<double, 3> positionOf(const PointSet& points, size_t vertex);
 // offset × that side. Resolutions are real numbers, so a search can land close to any target count
 // rather than jump between integer grids (a step from r to r + 1 changes the count by about 2/r of it).
 struct Grid {
-  double resolution = 1.0;  // in [1, 1024]
+  double resolution = 1.0;  // in (0, 1024]; below 1 every vertex falls in one cell
   double offset = 0.0;      // in [0, 1)
 };
 
@@ -81,11 +81,11 @@ void cellKeys(const PointSet& points, const Grid& grid, std::vector<uint64_t>* k
 size_t numberCells(const std::vector<uint64_t>& keys, std::vector<uint32_t>* cellOf);
 
 // The triangles of `indices` whose three corners lie in three different cells (an upper bound on what
-// clustering keeps: repeats are removed only by clusterTriangles).
+// clustering keeps: repeats are removed only by emitTriangles).
 size_t countClusteredTriangles(const std::vector<uint64_t>& keys, const unsigned int* indices,
                                size_t indexCount);
 
-// What clusterTriangles made: the largest representative's rms distance to its cell's face planes, and
+// What a clustering costs: the largest representative's rms distance to its cell's face planes, and
 // the sum over cells of the area-weighted squared distances (the clustering's quadric error, which
 // ranks candidate grids), both relative to the bounding box's largest side.
 struct ClusterError {
@@ -93,13 +93,21 @@ struct ClusterError {
   double total = 0.0;
 };
 
-// Sloppy simplification on one grid: each cell's representative is the member vertex with the
-// least squared distance to its cell's face planes (Garland & Heckbert 1997 quadrics, area-weighted);
-// faces across three cells are kept with their corners replaced by representatives, repeats removed,
-// winding kept. Writes the indices to destination (room for indexCount; may alias indices), returns
-// their count, and the error in *error.
-size_t clusterTriangles(const PointSet& points, const unsigned int* indices, size_t indexCount,
-                        const Grid& grid, unsigned int* destination, ClusterError* error);
+// Sloppy simplification on one grid, its first half: each cell's representative is the member vertex
+// with the least squared distance to its cell's face planes (Garland & Heckbert 1997 quadrics,
+// area-weighted), ties to the lowest index.
+struct Clustering {
+  std::vector<uint32_t> cellOf;          // per vertex
+  std::vector<uint32_t> representative;  // per cell
+  ClusterError error;
+};
+Clustering clusterVertices(const PointSet& points, const unsigned int* indices, size_t indexCount,
+                           const Grid& grid);
+
+// Its second half: faces across three cells, corners replaced by representatives, repeats removed,
+// winding kept, written to destination (room for indexCount; may alias indices); returns the count.
+size_t emitTriangles(const Clustering& clustering, const unsigned int* indices, size_t indexCount,
+                     unsigned int* destination);
 
 // Point clustering on one grid: each cell keeps the member nearest the cell's mean (positions
 // relative to the largest side, colours × colorWeight). Writes one vertex per cell, in order of first

@@ -78,25 +78,29 @@ size_t simplifySloppy(PointSet points, unsigned int* destination, const unsigned
   // bench/sloppy_probe.sh measures the result against meshoptimizer 0.18's single integer grid.
   const double pointsPerAxis = std::floor(1.0 / std::max(double(targetError), 1.0 / 1025.0));
   const double lowest = std::max(pointsPerAxis - 1.0, 1.0);
-  std::vector<unsigned int> candidate(indexCount);
   std::vector<uint64_t> keys;
-  size_t written = 0;
-  ClusterError best;
-  for (double offset : {0.0, 0.25, 0.5, 0.75}) {
-    const Grid grid = finestGridWithin(targetIndexCount / 3, lowest, offset, [&](const Grid& g) {
-      cellKeys(points, g, &keys);
-      return countClusteredTriangles(keys, indices, indexCount);
-    });
-    ClusterError error;
-    const size_t count = clusterTriangles(points, indices, indexCount, grid, candidate.data(), &error);
-    if (offset == 0.0 || error.total < best.total) {
-      best = error;
-      written = count;
-      std::copy(candidate.begin(), candidate.begin() + count, destination);
+  auto clusteredTriangles = [&](const Grid& g) {
+    cellKeys(points, g, &keys);
+    return countClusteredTriangles(keys, indices, indexCount);
+  };
+  const size_t target = targetIndexCount / 3;
+  const Grid found = finestGridWithin(target, lowest, 0.0, clusteredTriangles);
+  Clustering best = clusterVertices(points, indices, indexCount, found);
+  // The other phases at the resolution found, made coarser (a few steps, by the square-root law) where
+  // they exceed the target there; never coarser than the error bound allows.
+  for (double offset : {0.25, 0.5, 0.75}) {
+    Grid grid{found.resolution, offset};
+    size_t count = clusteredTriangles(grid);
+    for (int step = 0; step < 4 && count > target && grid.resolution > lowest; ++step) {
+      grid.resolution = std::max(lowest, grid.resolution * std::sqrt(double(target) / double(count)) * 0.995);
+      count = clusteredTriangles(grid);
     }
+    if (count > target && found.resolution > lowest) continue;
+    Clustering candidate = clusterVertices(points, indices, indexCount, grid);
+    if (candidate.error.total < best.error.total) best = std::move(candidate);
   }
-  if (resultError != nullptr) *resultError = float(best.maxRms);
-  return written;
+  if (resultError != nullptr) *resultError = float(best.error.maxRms);
+  return emitTriangles(best, indices, indexCount, destination);
 }
 
 size_t simplifyPoints(PointSet points, unsigned int* destination, size_t targetVertexCount) {
@@ -116,7 +120,8 @@ size_t simplifyPoints(PointSet points, unsigned int* destination, size_t targetV
   placeInUnitBox(&points);
   std::vector<uint64_t> keys;
   std::vector<uint32_t> cellOf;
-  const Grid grid = finestGridWithin(targetVertexCount, 1.0, 0.0, [&](const Grid& g) {
+  // From cells twice the box's side (every point in one: any target ≥ 1 is met) to the finest.
+  const Grid grid = finestGridWithin(targetVertexCount, 0.5, 0.0, [&](const Grid& g) {
     cellKeys(points, g, &keys);
     return numberCells(keys, &cellOf);
   });

@@ -185,7 +185,9 @@ TEST_CASE("simplified jointly, the primitives keep their shared border closed an
             LODKIT_OK);
     // Edges by position: one used by a single triangle is a crack unless it lies on the grid's outline.
     std::map<std::pair<std::vector<float>, std::vector<float>>, int> uses;
-    auto at = [&](uint32_t v) { return std::vector<float>(&positions[3 * v], &positions[3 * v + 3]); };
+    auto at = [&](uint32_t v) {
+      return std::vector<float>(positions.data() + 3 * v, positions.data() + 3 * v + 3);
+    };
     for (size_t f = 0; f < indices.size(); f += 3) {
       for (int k = 0; k < 3; ++k) {
         std::vector<float> a = at(indices[f + k]), b = at(indices[f + (k + 1) % 3]);

@@ -104,8 +104,8 @@ TEST_CASE("meshopt_simplifyWithUpdate places kept vertices optimally and leaves 
   size_t moved = 0;
   double worstHeight = 0.0;
   for (size_t v = 0; v < grid.vertexCount(); ++v) {
-    const bool same =
-        std::equal(&grid.positions[3 * v], &grid.positions[3 * v + 3], &original.positions[3 * v]);
+    const bool same = std::equal(grid.positions.data() + 3 * v, grid.positions.data() + 3 * v + 3,
+                                 original.positions.data() + 3 * v);
     if (!used.count(unsigned(v))) {
       CHECK(same);  // not in the result: untouched
       CHECK(height[v] == original.positions[3 * v + 2]);
@@ -193,6 +193,8 @@ TEST_CASE("meshopt_simplifyPoints keeps at most the target, each point once, col
   CHECK(distinct.size() == count);
   CHECK(*distinct.rbegin() < 1000);
   CHECK(meshopt_simplifyPoints(out.data(), positions.data(), 1000, 12, nullptr, 0, 0.0f, 2000) == 1000);
+  // A target of one point is met too (every point in one cell; found by fuzz_meshopt).
+  CHECK(meshopt_simplifyPoints(out.data(), positions.data(), 1000, 12, colors.data(), 12, 1.0f, 1) == 1);
 }
 
 TEST_CASE("misuse returns 0 and names what is wrong") {
