@@ -92,8 +92,10 @@ struct lodkit_asset {
   lodkit::capi::AllocatedArray<char> text;             // NUL-terminated names and warnings
   lodkit::capi::AllocatedArray<size_t> materialNames;  // per material: offset into text
   lodkit::capi::AllocatedArray<size_t> warnings;       // per warning: offset into text
-  // The reader's model, kept for lodkit_asset_write (nodes, materials, images, skins, animations).
-  std::shared_ptr<const lodkit::Asset> source;
+  // The reader's model, kept for lodkit_asset_write (nodes, materials, images, skins, animations). A
+  // unique_ptr: this file is built without RTTI, and a shared_ptr control block made here would have a
+  // vtable without type information (UBSan's vptr check refuses it).
+  std::unique_ptr<const lodkit::Asset> source;
 };
 
 namespace lodkit::capi {
@@ -365,7 +367,7 @@ lodkit_result lodkit_asset_load(lodkit_context* context, const char* path, lodki
     lodkit::capi::destroyAsset(asset);
     return result;
   }
-  asset->source = std::make_shared<const lodkit::Asset>(std::move(loaded));
+  asset->source = std::make_unique<const lodkit::Asset>(std::move(loaded));
   *out_asset = asset;
   return succeed(context);
 }
