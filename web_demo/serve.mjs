@@ -3,8 +3,9 @@
 //   node web_demo/serve.mjs [--port 8080] [--host 127.0.0.1]     (or PORT=8080 node web_demo/serve.mjs)
 //
 // Serves what the page loads and nothing else — web_demo/, the LODkit package (wasm/js, wasm/dist) and
-// the two npm packages it imports (three, meshoptimizer) — at the repository's paths, and opens at
-// http://127.0.0.1:<port>/web_demo/. Why these choices:
+// the npm packages it imports (three, meshoptimizer; gltf-transform with its two dependencies for the
+// per-side downloads) — at the repository's paths, and opens at http://127.0.0.1:<port>/web_demo/.
+// Why these choices:
 // - only GET/HEAD, only regular files under those folders whose real path (symlinks resolved) stays
 //   there, and no dot-files or dot-folders, so nothing else of the checkout (sources, .git, tests) leaks;
 // - only requests whose Host is this machine by name (localhost, 127.0.0.1, [::1], or the --host given):
@@ -13,12 +14,17 @@
 // - .mjs and .wasm get their proper MIME types: browsers refuse module scripts served as text/plain and
 //   WebAssembly.instantiateStreaming needs application/wasm;
 // - COOP/COEP make the page crossOriginIsolated, which SharedArrayBuffer (wasm threads) requires;
+// - JavaScript is served with the page's import map applied (BARE_IMPORTS: `from 'three'` becomes
+//   `from '/node_modules/three/build/three.module.js'`), because module workers have no import map
+//   (Chromium 156 still ignores the page's in workers), and the model worker imports three.js's
+//   GLTFLoader, which imports 'three'; on the page the rewritten URL is the one the map gives, so both
+//   load one module instance;
 // - binds 127.0.0.1 by default: a development tool, not a public server.
 // Port 0 picks a free port; the actual URL is printed on stdout and returned by startServer().
 
 import { createServer } from 'node:http';
 import { createReadStream } from 'node:fs';
-import { realpath, stat } from 'node:fs/promises';
+import { readFile, realpath, stat } from 'node:fs/promises';
 import path from 'node:path';
 import { fileURLToPath, pathToFileURL } from 'node:url';
 
@@ -60,7 +66,38 @@ function sendText(response, statusCode, text) {
 }
 
 // The folders served, relative to the repository root.
-const SERVED = ['web_demo', 'wasm/js', 'wasm/dist', 'node_modules/three', 'node_modules/meshoptimizer'];
+const SERVED = ['web_demo', 'wasm/js', 'wasm/dist', 'node_modules/three', 'node_modules/meshoptimizer',
+  'node_modules/@gltf-transform/core', 'node_modules/@gltf-transform/extensions', 'node_modules/property-graph',
+  'node_modules/ktx-parse'];
+
+// The page's import map (index.html), applied by the server to every JavaScript file it sends (see
+// above). A key ending in '/' maps a prefix.
+export const BARE_IMPORTS = {
+  three: '/node_modules/three/build/three.module.js',
+  'three/addons/': '/node_modules/three/examples/jsm/',
+  '@gltf-transform/core': '/node_modules/@gltf-transform/core/dist/index.js',
+  '@gltf-transform/extensions': '/node_modules/@gltf-transform/extensions/dist/index.js',
+  'property-graph': '/node_modules/property-graph/dist/index.mjs',
+  'ktx-parse': '/node_modules/ktx-parse/dist/ktx-parse.modern.js',
+};
+
+// `from '<specifier>'`, `import '<specifier>'` and `import('<specifier>')`, either quote. Only the
+// specifiers of BARE_IMPORTS are changed, so a match in a comment or a string is harmless.
+const IMPORT_SPECIFIER = /(\b(?:from|import)\s*\(?\s*)(["'])([^"'\n]+)\2/g;
+
+function mapSpecifier(specifier) {
+  if (Object.hasOwn(BARE_IMPORTS, specifier) && !specifier.endsWith('/')) return BARE_IMPORTS[specifier];
+  const prefix = Object.keys(BARE_IMPORTS).find((key) => key.endsWith('/') && specifier.startsWith(key));
+  return prefix ? BARE_IMPORTS[prefix] + specifier.slice(prefix.length) : null;
+}
+
+// The source with BARE_IMPORTS applied.
+export function applyImportMap(source) {
+  return source.replace(IMPORT_SPECIFIER, (match, head, quote, specifier) => {
+    const mapped = mapSpecifier(specifier);
+    return mapped ? `${head}${quote}${mapped}${quote}` : match;
+  });
+}
 
 // Whether a Host header names this machine (or the host the server was told to bind).
 function isLocalHost(header, boundHost) {
@@ -90,8 +127,7 @@ async function resolveRequestPath(root, urlPath, served) {
     }
     if (!info.isFile()) return null;
     const real = await realpath(candidate);
-    const allowed = served.map((folder) => path.join(root, folder) + path.sep);
-    if (!allowed.some((folder) => real.startsWith(folder))) return null;
+    if (!served.some((folder) => real.startsWith(folder + path.sep))) return null;
     return { file: real, size: info.size };
   } catch {
     return null;
@@ -103,7 +139,15 @@ async function resolveRequestPath(root, urlPath, served) {
 // Resolves to { server, url, port } once listening.
 export async function startServer({ port = 8080, host = '127.0.0.1', root = REPO_ROOT, alsoServe = [] } = {}) {
   const realRoot = await realpath(root);
-  const served = [...SERVED, ...alsoServe];
+  // Each folder by its real path: node_modules may be a symlink (a git worktree sharing another's).
+  const served = [];
+  for (const folder of [...SERVED, ...alsoServe]) {
+    try {
+      served.push(await realpath(path.join(realRoot, folder)));
+    } catch {
+      // not there (e.g. wasm/dist before the package is built): nothing under it is served
+    }
+  }
   const server = createServer((request, response) => {
     handle(request, response).catch(() => {
       if (!response.headersSent) sendText(response, 500, 'internal error');
@@ -137,7 +181,14 @@ export async function startServer({ port = 8080, host = '127.0.0.1', root = REPO
       sendText(response, 404, `not found: ${url.pathname}`);
       return;
     }
-    const type = MIME_TYPES[path.extname(target.file).toLowerCase()] || 'application/octet-stream';
+    const extension = path.extname(target.file).toLowerCase();
+    const type = MIME_TYPES[extension] || 'application/octet-stream';
+    if (extension === '.js' || extension === '.mjs') {
+      const body = Buffer.from(applyImportMap(await readFile(target.file, 'utf8')));
+      response.writeHead(200, { ...SECURITY_HEADERS, 'Content-Type': type, 'Content-Length': body.length });
+      response.end(request.method === 'HEAD' ? undefined : body);
+      return;
+    }
     response.writeHead(200, { ...SECURITY_HEADERS, 'Content-Type': type, 'Content-Length': target.size });
     if (request.method === 'HEAD') {
       response.end();

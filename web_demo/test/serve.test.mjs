@@ -4,7 +4,7 @@
 import { test } from 'node:test';
 import assert from 'node:assert/strict';
 import { request } from 'node:http';
-import { startServer } from '../serve.mjs';
+import { applyImportMap, startServer } from '../serve.mjs';
 
 // A raw HTTP request (fetch would normalize '..' in the path before sending it).
 function get(port, rawPath, method = 'GET', headers = {}) {
@@ -62,6 +62,24 @@ test('static server', async (t) => {
       '/wasm/src/wasm_api.h', '/node_modules/playwright-core/package.json', '/wasm/README.md']) {
       assert.equal((await get(port, other, 'HEAD')).status, 404, other);
     }
+  });
+
+  await t.test('serves three.js and gltf-transform, also through a symlinked node_modules', async () => {
+    for (const file of ['/node_modules/three/build/three.module.js', '/node_modules/@gltf-transform/core/dist/index.js',
+      '/node_modules/property-graph/dist/index.mjs', '/node_modules/ktx-parse/dist/ktx-parse.modern.js']) {
+      assert.equal((await get(port, file, 'HEAD')).status, 200, file);
+    }
+  });
+
+  await t.test('JavaScript comes with the page\'s import map applied, for module workers, which have none', async () => {
+    const loader = (await get(port, '/node_modules/three/examples/jsm/loaders/GLTFLoader.js')).body.toString();
+    assert.match(loader, /\} from '\/node_modules\/three\/build\/three\.module\.js';/);
+    assert.doesNotMatch(loader, /from 'three';/);
+    assert.match(loader, /from '\.\.\/utils\/BufferGeometryUtils\.js'/, 'relative imports are left alone');
+    assert.equal(applyImportMap(`import{a}from"property-graph";import 'three/addons/x.js'; const s = 'three';`),
+      `import{a}from"/node_modules/property-graph/dist/index.mjs";import '/node_modules/three/examples/jsm/x.js'; const s = 'three';`);
+    const head = await get(port, '/node_modules/three/examples/jsm/loaders/GLTFLoader.js', 'HEAD');
+    assert.equal(Number(head.headers['content-length']), Buffer.byteLength(loader));
   });
 
   await t.test('a request the URL parser refuses gets 400, and the server keeps answering (issue 15, defect 4)', async () => {
