@@ -7,9 +7,20 @@
 //
 // Messages in (worker_rpc.mjs protocol, { id, type, ... }):
 //   connect                              → { available, reason }
-//   setModel { indices, positions, attributes, layout, attributeStride } (shared arrays, kept) → {}
+//   setModel { indices, positions, attributes, layout, attributeStride, primitives } (shared arrays, kept) → {}
 //   side { side: 'lodkit' | 'meshopt', target, lodkitOptions, meshoptWeights, lockBorder,
 //          wantHeat, wantMesh }          → { mesh | null, stats } ; progress events for 'lodkit'
+//          mesh: { indices (faces grouped by primitive), positions, attributes, sourceVertex, groups:
+//          [{ primitive, material, start, count }] (ranges of indices), error, timeMs }
+//
+// Primitives (issue 16, bug 2): the flattened model keeps each primitive's vertices apart, and both
+// sides simplify all of them jointly. A face keeps its primitive (so its material): meshoptimizer's
+// output vertices are input vertices, and an edge joins vertices of one primitive, so a collapse never
+// moves a face's corner into another primitive. For LODkit a material border must be a seam, as the
+// core makes it when the CLI passes faceMaterials (core/src/wedge_mesh.cpp: a wedge is an attribute
+// class and a material); the wasm API takes no face materials, so each vertex carries its primitive's
+// index in a hidden generic attribute of weight 0: corners of two primitives are then never one wedge,
+// and the weight keeps it out of every quadric. Each output vertex's sourceVertex names its primitive.
 //   cancel                               → aborts the LODkit calls in flight (they reject 'Cancelled')
 //   generateLods { bytes, options }      → { glb, report } ; progress events
 
@@ -66,13 +77,86 @@ async function measureResult(mesh, errorScale, wantHeat, signal) {
   };
 }
 
+// The model's attributes with each vertex's primitive index appended as a hidden generic group (see
+// above), and that layout; the model's own when it has one primitive.
+function withPrimitiveIds({ attributes, attributeStride, layout, primitives, positions }) {
+  if (primitives.length < 2) return { attributes, layout, hidden: false };
+  const vertexCount = positions.length / 3;
+  const stride = attributeStride + 1;
+  const widened = new Float32Array(vertexCount * stride);
+  primitives.forEach(({ vertexStart, vertexCount: count }, p) => {
+    for (let v = vertexStart; v < vertexStart + count; v++) {
+      for (let k = 0; k < attributeStride; k++) widened[v * stride + k] = attributes[v * attributeStride + k];
+      widened[v * stride + attributeStride] = p;
+    }
+  });
+  return { attributes: widened, layout: [...layout, { kind: 'generic', width: 1 }], hidden: true };
+}
+
+// Drops the hidden last float of each output vertex again.
+function withoutPrimitiveIds(attributes, stride) {
+  if (stride === 0) return null;
+  const vertexCount = attributes.length / (stride + 1);
+  const narrowed = new Float32Array(vertexCount * stride);
+  for (let v = 0; v < vertexCount; v++) narrowed.set(attributes.subarray(v * (stride + 1), v * (stride + 1) + stride), v * stride);
+  return narrowed;
+}
+
+async function simplifyWithLodkit(target, options, signal, onProgress) {
+  const input = { indices: model.indices, positions: model.positions, attributes: model.lodkitInput.attributes };
+  const weights = model.lodkitInput.hidden ? [...options.weights, 0] : options.weights;
+  const mesh = await lodkit.simplify(input, model.lodkitInput.layout, { ...options, weights, targetFaces: target }, { signal, onProgress });
+  if (model.lodkitInput.hidden) mesh.attributes = withoutPrimitiveIds(mesh.attributes, model.attributeStride);
+  return mesh;
+}
+
+// The primitive of flattened vertex v (primitives are in vertex order).
+function primitiveOf(v) {
+  const { primitives } = model;
+  let low = 0;
+  let high = primitives.length - 1;
+  while (low < high) {
+    const middle = (low + high + 1) >> 1;
+    if (primitives[middle].vertexStart <= v) low = middle;
+    else high = middle - 1;
+  }
+  return low;
+}
+
+// Reorders mesh.indices so that each primitive's faces are one range, in primitive order (a counting
+// sort: stable, so the faces keep their order within a primitive), and sets mesh.groups. A face's
+// primitive is its first corner's; mixedFaces counts faces whose corners disagree (none expected, see
+// above).
+function groupByPrimitive(mesh) {
+  const faceCount = mesh.indices.length / 3;
+  const facePrimitive = new Uint32Array(faceCount);
+  const counts = new Uint32Array(model.primitives.length);
+  let mixedFaces = 0;
+  for (let f = 0; f < faceCount; f++) {
+    const [a, b, c] = [0, 1, 2].map((k) => primitiveOf(mesh.sourceVertex[mesh.indices[3 * f + k]]));
+    if (a !== b || a !== c) mixedFaces++;
+    facePrimitive[f] = a;
+    counts[a]++;
+  }
+  const starts = new Uint32Array(model.primitives.length);
+  for (let p = 1; p < counts.length; p++) starts[p] = starts[p - 1] + counts[p - 1];
+  const grouped = new Uint32Array(mesh.indices.length);
+  const cursor = starts.slice();
+  for (let f = 0; f < faceCount; f++) grouped.set(mesh.indices.subarray(3 * f, 3 * f + 3), 3 * cursor[facePrimitive[f]]++);
+  mesh.indices = grouped;
+  mesh.groups = [...counts].map((count, p) => ({ primitive: p, material: model.primitives[p].material, start: 3 * starts[p], count: 3 * count }))
+    .filter((group) => group.count > 0);
+  mesh.mixedFaces = mixedFaces;
+}
+
 async function runSide(message, onProgress) {
   const { side, target, lodkitOptions, meshoptWeights, lockBorder, wantHeat, wantMesh } = message;
   const { signal } = abortController;
   const mesh =
     side === 'lodkit'
-      ? await lodkit.simplify(model, model.layout, { ...lodkitOptions, targetFaces: target }, { signal, onProgress })
+      ? await simplifyWithLodkit(target, lodkitOptions, signal, onProgress)
       : await simplifyWithMeshopt(target, meshoptWeights, lockBorder);
+  groupByPrimitive(mesh);
   const stats = await measureResult(mesh, side === 'lodkit' ? mesh.report.scale : mesh.scale, wantHeat, signal);
   // The α each attribute kind ran with (the core's reading of the weights), for the LOD chain download.
   // Why LODkit stopped more than 5 % above the target, in its own words ('' when it did not); meshoptimizer
@@ -81,12 +165,13 @@ async function runSide(message, onProgress) {
     stats.alphaByKind = Object.fromEntries(model.layout.map((group, g) => [group.kind, mesh.report.attributeWeights[g]]));
     stats.stopNote = mesh.report.stopNote;
   }
+  stats.mixedFaces = mesh.mixedFaces;
   const transfer = stats.heat ? [stats.heat.heat.buffer] : [];
   if (!wantMesh) return { result: { mesh: null, stats }, transfer };
-  transfer.push(mesh.indices.buffer, mesh.positions.buffer);
+  transfer.push(mesh.indices.buffer, mesh.positions.buffer, mesh.sourceVertex.buffer);
   if (mesh.attributes) transfer.push(mesh.attributes.buffer);
-  const { indices, positions, attributes, error, timeMs } = mesh;
-  return { result: { mesh: { indices, positions, attributes, error, timeMs }, stats }, transfer };
+  const { indices, positions, attributes, sourceVertex, groups, error, timeMs } = mesh;
+  return { result: { mesh: { indices, positions, attributes, sourceVertex, groups, error, timeMs }, stats }, transfer };
 }
 
 async function handle(message, onProgress) {
@@ -98,8 +183,9 @@ async function handle(message, onProgress) {
       }
       return { result: { available: Boolean(lodkit), reason: connection.reason || '' } };
     case 'setModel': {
-      const { indices, positions, attributes, layout, attributeStride } = message;
-      model = { indices, positions, attributes, layout, attributeStride };
+      const { indices, positions, attributes, layout, attributeStride, primitives } = message;
+      model = { indices, positions, attributes, layout, attributeStride, primitives };
+      model.lodkitInput = withPrimitiveIds(model);
       await distanceRpc.call('setOriginal', { indices, positions });
       return { result: {} };
     }

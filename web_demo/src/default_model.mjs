@@ -36,9 +36,10 @@ function makeNormalMap() {
       data[o + 3] = 255;
     }
   }
-  // A canvas, not a DataTexture: GLTFExporter (used to hand this model to generateLods) re-draws normal
-  // maps through a 2D canvas, which accepts canvases and images only.
-  const canvas = document.createElement('canvas');
+  // A canvas, not a DataTexture: GLTFExporter (the model worker writes this model as a .glb and loads
+  // that, like a dropped file) re-draws normal maps through a 2D canvas, which accepts canvases and
+  // images only. In a worker (no document) an OffscreenCanvas.
+  const canvas = typeof document === 'undefined' ? new OffscreenCanvas(size, size) : document.createElement('canvas');
   canvas.width = size;
   canvas.height = size;
   canvas.getContext('2d').putImageData(new ImageData(new Uint8ClampedArray(data.buffer), size, size), 0, 0);

@@ -1,14 +1,18 @@
 // flatten.mjs — turns a loaded three.js scene into the one indexed triangle mesh both simplifiers take:
 // world-space positions, plus an interleaved attribute vector per vertex described by a layout
-// [{ kind: 'normal' | 'texcoord' | 'color', width }] (the wasm package's attributeLayout).
+// [{ kind: 'normal' | 'tangent' | 'texcoord' | 'color', width, name }] (the wasm package's
+// attributeLayout; name is the three.js attribute it comes from: normal, tangent, uv, uv1, color).
 //
-// Every triangle mesh of the scene is baked with its world transform (normals with the normal matrix),
-// so a CAD model of many nodes and primitives becomes one mesh; lines and points are skipped. A skinned
+// Every triangle mesh of the scene is baked with its world transform (normals with the normal matrix,
+// tangents as directions), so a CAD model of many nodes and primitives becomes one mesh; lines and points
+// are skipped. Each three.js mesh (a glTF primitive) keeps its vertices apart and its range of vertices
+// and indices in `primitives`, with its material, so that a simplified result can be split back into
+// the primitives and drawn (and exported) each with its own material. A skinned
 // mesh is baked with its skin applied, in the pose the scene's nodes give its skeleton as loaded (no
 // animation frame): the shape three.js draws. Its raw positions can be another size altogether (the
 // fox's are about 1/40 of it: its joints scale them up), and so would the glTF bind pose, which by
 // definition gives the raw positions back. An attribute present on some primitives only is filled with a
-// neutral value elsewhere (normals are computed, UV 0, colour white). Non-indexed primitives are welded on exactly equal vertices so the
+// neutral value elsewhere (normals are computed, tangent +x, UV 0, colour white). Non-indexed primitives are welded on exactly equal vertices so the
 // simplifiers see connectivity. Bad data raises a FlattenError naming the mesh, primitive and vertex.
 
 import * as THREE from 'three';
@@ -49,7 +53,7 @@ function weldIndices(attributes, count) {
 // vertex's four joints — a sum of matrices, because the blend is linear in them, so that one matrix
 // serves the position and (through its normal matrix) the normal. Null for a mesh without a skin: its
 // world matrix is every vertex's.
-function skinTransform(mesh) {
+export function skinTransform(mesh) {
   const geometry = mesh.geometry;
   const skinIndex = geometry.getAttribute('skinIndex');
   const skinWeight = geometry.getAttribute('skinWeight');
@@ -82,25 +86,26 @@ function collectPrimitives(root) {
 
 // Returns { indices: Uint32Array, positions: Float32Array, attributes: Float32Array | null, layout,
 // attributeStride, vertexCount, triangleCount, materials: THREE.Material[] (distinct, in scene order),
-// warnings: string[] }. Throws FlattenError when the scene has no triangles or holds invalid data.
+// primitives: [{ object (the three.js mesh), vertexStart, vertexCount, indexStart, indexCount,
+// material (index into materials, -1 for none) }] in vertex order, warnings: string[] }. Throws FlattenError when the scene has no triangles or holds invalid data.
 export function flattenScene(root) {
   const meshes = collectPrimitives(root);
   if (meshes.length === 0) throw new FlattenError('the model contains no triangle meshes');
   const warnings = [];
-  let hasNormal = false;
-  let hasTexcoord = false;
+  const present = (name) => meshes.some((mesh) => mesh.geometry.getAttribute(name));
+  const hasNormal = present('normal');
   let colorWidth = 0;
   for (const mesh of meshes) {
-    const geometry = mesh.geometry;
-    if (geometry.getAttribute('normal')) hasNormal = true;
-    if (geometry.getAttribute('uv')) hasTexcoord = true;
-    const color = geometry.getAttribute('color');
+    const color = mesh.geometry.getAttribute('color');
     if (color) colorWidth = Math.max(colorWidth, color.itemSize === 4 ? 4 : 3);
   }
   const layout = [];
-  if (hasNormal) layout.push({ kind: 'normal', width: 3 });
-  if (hasTexcoord) layout.push({ kind: 'texcoord', width: 2 });
-  if (colorWidth > 0) layout.push({ kind: 'color', width: colorWidth });
+  if (hasNormal) layout.push({ kind: 'normal', width: 3, name: 'normal' });
+  // Tangents only with normals (a tangent frame needs both), as glTF requires.
+  if (hasNormal && present('tangent')) layout.push({ kind: 'tangent', width: 4, name: 'tangent' });
+  if (present('uv')) layout.push({ kind: 'texcoord', width: 2, name: 'uv' });
+  if (present('uv1')) layout.push({ kind: 'texcoord', width: 2, name: 'uv1' });
+  if (colorWidth > 0) layout.push({ kind: 'color', width: colorWidth, name: 'color' });
   const stride = layout.reduce((sum, group) => sum + group.width, 0);
 
   let vertexTotal = 0;
@@ -130,7 +135,7 @@ export function flattenScene(root) {
         );
       }
     }
-    plans.push({ mesh, indexArray, vertexOffset: vertexTotal });
+    plans.push({ mesh, indexArray, vertexOffset: vertexTotal, indexOffset: indexTotal });
     vertexTotal += position.count;
     indexTotal += indexArray.length;
   }
@@ -145,7 +150,8 @@ export function flattenScene(root) {
   let indexCursor = 0;
   let repairedNormals = 0;
   const materials = [];
-  for (const { mesh, indexArray, vertexOffset } of plans) {
+  const primitives = [];
+  for (const { mesh, indexArray, vertexOffset, indexOffset } of plans) {
     const geometry = mesh.geometry;
     const position = geometry.getAttribute('position');
     const skin = skinTransform(mesh);
@@ -165,9 +171,14 @@ export function flattenScene(root) {
     }
     for (let i = 0; i < indexArray.length; i++) indices[indexCursor + i] = indexArray[i] + vertexOffset;
     indexCursor += indexArray.length;
-    for (const material of Array.isArray(mesh.material) ? mesh.material : [mesh.material]) {
-      if (material && !materials.includes(material)) materials.push(material);
-    }
+    // glTF gives a primitive one material; a three.js mesh with a material array (geometry groups) is
+    // drawn here with its first.
+    const material = Array.isArray(mesh.material) ? mesh.material[0] : mesh.material;
+    if (material && !materials.includes(material)) materials.push(material);
+    primitives.push({
+      object: mesh, vertexStart: vertexOffset, vertexCount: position.count, indexStart: indexOffset,
+      indexCount: indexArray.length, material: material ? materials.indexOf(material) : -1,
+    });
     if (!attributes) continue;
 
     let normal = geometry.getAttribute('normal');
@@ -176,36 +187,29 @@ export function flattenScene(root) {
       copy.computeVertexNormals();
       normal = copy.getAttribute('normal');
     }
-    const uv = geometry.getAttribute('uv');
+    const tangent = geometry.getAttribute('tangent');
     const color = geometry.getAttribute('color');
     for (let v = 0; v < position.count; v++) {
       let o = (vertexOffset + v) * stride;
-      if (hasNormal) {
-        if (skin) normalMatrix.getNormalMatrix(skin(v, vertexMatrix));
-        vector.fromBufferAttribute(normal, v).applyMatrix3(normalMatrix);
-        const length = vector.length();
-        if (!(length > 1e-12) || !Number.isFinite(length)) {
-          // A zero or non-finite normal carries no direction; a fixed unit vector keeps the attribute
-          // space valid, and the warning tells the user their file had this.
-          vector.set(0, 0, 1);
-          repairedNormals++;
+      const matrix = skin ? skin(v, vertexMatrix) : mesh.matrixWorld;
+      for (const group of layout) {
+        if (group.kind === 'normal') {
+          if (skin) normalMatrix.getNormalMatrix(matrix);
+          if (!writeNormal(normal, v, normalMatrix, attributes, o)) repairedNormals++;
+          o += 3;
+        } else if (group.kind === 'tangent') {
+          o = writeTangent(tangent, v, matrix, attributes, o);
+        } else if (group.kind === 'texcoord') {
+          const uv = geometry.getAttribute(group.name);
+          const u = uv ? uv.getX(v) : 0;
+          const w = uv ? uv.getY(v) : 0;
+          attributes[o++] = Number.isFinite(u) ? u : 0;
+          attributes[o++] = Number.isFinite(w) ? w : 0;
         } else {
-          vector.multiplyScalar(1 / length);
-        }
-        attributes[o++] = vector.x;
-        attributes[o++] = vector.y;
-        attributes[o++] = vector.z;
-      }
-      if (hasTexcoord) {
-        const u = uv ? uv.getX(v) : 0;
-        const w = uv ? uv.getY(v) : 0;
-        attributes[o++] = Number.isFinite(u) ? u : 0;
-        attributes[o++] = Number.isFinite(w) ? w : 0;
-      }
-      if (colorWidth > 0) {
-        for (let k = 0; k < colorWidth; k++) {
-          const value = color && k < color.itemSize ? color.getComponent(v, k) : 1;
-          attributes[o++] = Number.isFinite(value) ? value : 1;
+          for (let k = 0; k < colorWidth; k++) {
+            const value = color && k < color.itemSize ? color.getComponent(v, k) : 1;
+            attributes[o++] = Number.isFinite(value) ? value : 1;
+          }
         }
       }
     }
@@ -220,6 +224,41 @@ export function flattenScene(root) {
     vertexCount: vertexTotal,
     triangleCount: indexTotal / 3,
     materials,
+    primitives,
     warnings,
   };
 }
+
+// Writes vertex v's normal turned by normalMatrix and made unit at attributes[o..o+2]; false when it was
+// zero or not finite: a fixed +Z then keeps the attribute space valid, and the caller warns that the
+// file had this.
+function writeNormal(normal, v, normalMatrix, attributes, o) {
+  const vector = scratch.fromBufferAttribute(normal, v).applyMatrix3(normalMatrix);
+  const length = vector.length();
+  const valid = length > 1e-12 && Number.isFinite(length);
+  if (valid) vector.multiplyScalar(1 / length);
+  else vector.set(0, 0, 1);
+  attributes[o] = vector.x;
+  attributes[o + 1] = vector.y;
+  attributes[o + 2] = vector.z;
+  return valid;
+}
+
+// Writes vertex v's tangent (xyz a direction in the surface, turned by matrix's linear part and made
+// unit; w the handedness, ±1) at attributes[o..o+3]; +x, +1 where the primitive has none or it is
+// degenerate. Returns the next offset.
+function writeTangent(tangent, v, matrix, attributes, o) {
+  let w = 1;
+  if (tangent) {
+    scratch.fromBufferAttribute(tangent, v).transformDirection(matrix);
+    w = tangent.getW(v) < 0 ? -1 : 1;
+  }
+  if (!tangent || !Number.isFinite(scratch.x + scratch.y + scratch.z) || scratch.lengthSq() === 0) scratch.set(1, 0, 0);
+  attributes[o] = scratch.x;
+  attributes[o + 1] = scratch.y;
+  attributes[o + 2] = scratch.z;
+  attributes[o + 3] = w;
+  return o + 4;
+}
+
+const scratch = new THREE.Vector3();

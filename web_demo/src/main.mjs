@@ -1,20 +1,17 @@
 // main.mjs — the LODkit browser demo: load a model, simplify it with LODkit (wasm worker) and with
 // meshoptimizer (its own worker) at the same triangle count, measure both, show them side by side.
 //
-// Responsiveness: all simplification, measuring and closest-point work runs in workers, and the viewer
-// renders only on demand; the main thread only copies arrays and updates the DOM while a run is in
-// flight. Each run is recorded as a "busy window" and every main-thread long task (PerformanceObserver
+// Responsiveness: loading (reading, parsing, decoding images, flattening: model_worker.mjs) and all
+// simplification, measuring and closest-point work run in workers, and the viewer renders only on
+// demand; the main thread only builds three.js objects from arrays and updates the DOM. Each run is recorded as a "busy window" and every main-thread long task (PerformanceObserver
 // 'longtask') is recorded too, so the e2e test can check that none longer than 100 ms overlapped a
 // window. Both are exposed on window.lodkitDemo with the current stats.
 
 import * as THREE from 'three';
-import { createDefaultModel } from './default_model.mjs';
-import { exportGlb, downloadBytes } from './export.mjs';
-import { flattenScene } from './flatten.mjs';
-import { loadModelFiles } from './model_loader.mjs';
+import { receiveMaterials } from './material_transfer.mjs';
 import { CURVE_MATCH, errorAt, renderPlot } from './plot.mjs';
 import { renderStats } from './stats_panel.mjs';
-import { DualViewer, HEAT_RAMP_CSS, PANES, buildGeometry, heatColors, makeSurfaceMaterial } from './viewer.mjs';
+import { DualViewer, HEAT_RAMP_CSS, PANES, buildGeometry, describeView, heatColors, makeSurfaceMaterials } from './viewer.mjs';
 import { WorkerRpc, forWorker } from './worker_rpc.mjs';
 
 const PLOT_RATIOS = [0.5, 0.25, 0.1, 0.05, 0.02, 0.01];
@@ -38,6 +35,12 @@ const demo = {
   timeline: [],
   downloads: [],
   runs: 0,
+  // One per model loaded: { name, parsedIn (the global scope the model worker's steps ran in), steps:
+  // [{ what, ms }] (the model worker's), ms
+  // (from the request to the model in place on the page) }.
+  loads: [],
+  // What each pane draws (viewer.mjs describeView).
+  views: {},
 };
 window.lodkitDemo = demo;
 
@@ -69,6 +72,7 @@ viewer.onRender = (started) => {
   demo.timeline.push({ what: 'render', at: started }, { what: 'render done', at: performance.now() });
 };
 const compareRpc = new WorkerRpc(new URL('./compare_worker.mjs', import.meta.url));
+const modelRpc = new WorkerRpc(new URL('./model_worker.mjs', import.meta.url));
 let lodkitAvailable = false;
 let runId = 0;
 let typedTarget = 0; // a triangle count typed by the user; 0 = use ratio^level
@@ -140,8 +144,9 @@ function readWeights() {
 // The weight fields are in meshoptimizer's units (its README: about 1 for normals and colours). LODkit
 // reads them the same way (meshoptWeights: the core turns each into the α with meshoptimizer's balance
 // of attribute against position), so "the same weight for both" compares like with like.
+// Tangents take the normal weight (both are directions of the surface frame).
 function groupWeights(layout, byKind) {
-  return layout.map((group) => byKind[group.kind] ?? 1);
+  return layout.map((group) => byKind[group.kind === 'tangent' ? 'normal' : group.kind] ?? 1);
 }
 
 // What every simplification of one run uses (read once, so the plot's runs match the comparison even if
@@ -169,7 +174,7 @@ function runSettings(layout, byKind) {
 // COOP/COEP): posting them to the three workers then shares memory instead of copying megabytes on the
 // main thread for every call. Nobody writes to them after flattening.
 function shareArray(array) {
-  if (!array || !globalThis.crossOriginIsolated) return array;
+  if (!array || !globalThis.crossOriginIsolated || array.buffer instanceof SharedArrayBuffer) return array;
   const shared = new array.constructor(new SharedArrayBuffer(array.byteLength));
   shared.set(array);
   return shared;
@@ -209,10 +214,9 @@ async function showResults(model) {
     const result = results[pane];
     if (!result) continue;
     await new Promise((resolve) => setTimeout(resolve, 0));
-    const geometry = buildGeometry(result.mesh, model.flat.layout);
+    const geometry = buildGeometry(result.mesh, model.flat.layout, result.mesh.groups);
     await new Promise((resolve) => setTimeout(resolve, 0));
-    viewer.setPane(pane, geometry, makeSurfaceMaterial(model.flat.materials, model.flat.layout),
-      heatColors(result.stats.heat.heat, scale));
+    showPane(pane, geometry, heatColors(result.stats.heat.heat, scale));
     $(`overlay-${pane}`).textContent = `${result.stats.triangles.toLocaleString('en-US')} triangles` +
       (demo.stats[pane].missedTarget ? ` · target ${demo.stats.targetTriangles.toLocaleString('en-US')} missed` : '');
   }
@@ -386,8 +390,18 @@ function boundsOf(positions) {
     box: { min: box.min.toArray(), max: box.max.toArray() } };
 }
 
-async function setModel({ scene, name, sourceBytes, resources, warnings = [], isDefault = false }) {
-  const flat = flattenScene(scene);
+// A pane shows geometry with the model's own materials (one per primitive: geometry groups).
+function showPane(pane, geometry, heat) {
+  const materials = makeSurfaceMaterials(demo.model.flat.materials, demo.model.flat.layout);
+  viewer.setPane(pane, geometry, materials, heat);
+  demo.views[pane] = describeView(geometry, materials);
+}
+
+// Puts a model from the model worker in place (see model_worker.mjs for its fields): materials built
+// again from their values, the views, the comparison worker's copy; then simplifies it.
+async function setModel(loaded, requested) {
+  const { flat } = loaded;
+  flat.materials = receiveMaterials(loaded.materials);
   flat.indices = shareArray(flat.indices);
   flat.positions = shareArray(flat.positions);
   flat.attributes = shareArray(flat.attributes);
@@ -395,19 +409,21 @@ async function setModel({ scene, name, sourceBytes, resources, warnings = [], is
   compareRpc.call('cancel', {});
   runId++;
   clearPlot('Error against triangle count: runs after the simplification of the new model.');
-  // The scene is kept only for the default model, which has no file: generateLods gets it exported.
-  demo.model = { name, flat, scene: sourceBytes ? null : scene, sourceBytes, resources, isDefault, diagonal, box };
+  const { modelId, name, sourceBytes, resources, isDefault } = loaded;
+  demo.model = { modelId, name, flat, sourceBytes, resources, isDefault, diagonal, box };
   demo.stats = null;
   $('stats-body').replaceChildren();
+  const groups = flat.primitives.map((p) => ({ start: p.indexStart, count: p.indexCount, material: p.material }));
   for (const pane of PANES) {
     results[pane] = null;
-    viewer.setPane(pane, buildGeometry(flat, flat.layout), makeSurfaceMaterial(flat.materials, flat.layout), null);
+    showPane(pane, buildGeometry(flat, flat.layout, groups), null);
     $(`overlay-${pane}`).textContent = `original · ${flat.triangleCount.toLocaleString('en-US')} triangles`;
   }
   viewer.frame(center, radius);
   $('model-name').textContent = `${name} · ${flat.triangleCount.toLocaleString('en-US')} triangles · ` +
-    `${flat.layout.map((g) => g.kind).join(', ') || 'positions only'}`;
-  showWarnings([...warnings, ...flat.warnings]);
+    `${flat.primitives.length} primitive${flat.primitives.length === 1 ? '' : 's'} · ` +
+    `${flat.layout.map((g) => g.name || g.kind).join(', ') || 'positions only'}`;
+  showWarnings([...loaded.warnings, ...flat.warnings]);
   $('download-lods').disabled = !lodkitAvailable;
   $('download-lodkit').disabled = true;
   $('download-meshopt').disabled = true;
@@ -420,14 +436,29 @@ async function setModel({ scene, name, sourceBytes, resources, warnings = [], is
     attributes: forWorker(flat.attributes, transfer),
     layout: flat.layout,
     attributeStride: flat.attributeStride,
+    primitives: flat.primitives,
   }, transfer);
+  demo.loads.push({ name, parsedIn: loaded.parsedIn, steps: loaded.steps, ms: performance.now() - requested });
   // Let the new model render first, so that drawing it does not fall into the simplification.
   await new Promise((resolve) => requestAnimationFrame(() => requestAnimationFrame(resolve)));
   runSimplification();
 }
 
+// Loads through the model worker (`request`: its call) and puts the model in place, inside a 'load'
+// busy window (the benchmark reads the long tasks in it).
+async function loadThrough(request) {
+  const requested = performance.now();
+  const busy = beginBusy('load');
+  try {
+    const loaded = await request();
+    await setModel(loaded, requested);
+  } finally {
+    endBusy(busy);
+  }
+}
+
 async function loadDefault() {
-  await setModel({ scene: createDefaultModel(), name: 'default torus knot (procedural)', isDefault: true });
+  await loadThrough(() => modelRpc.call('loadDefault', {}));
 }
 
 async function loadFiles(files) {
@@ -436,9 +467,8 @@ async function loadFiles(files) {
   demo.phase = 'loading';
   setRunStatus(`loading ${[...files].map((f) => f.name).join(', ')}…`);
   try {
-    const loaded = await loadModelFiles(files);
+    await loadThrough(() => modelRpc.call('load', { files: [...files] }));
     showMessage('');
-    await setModel(loaded);
   } catch (error) {
     demo.phase = previousPhase === 'loading' ? 'done' : previousPhase;
     setRunStatus('load failed; the previous model is still loaded');
@@ -452,23 +482,42 @@ function baseName() {
   return (demo.model.isDefault ? 'torus-knot' : demo.model.name.replace(/\.(glb|gltf)$/i, '')).replace(/[^\w.-]+/g, '_');
 }
 
+// Offers bytes to the user as a file download named fileName.
+function downloadBytes(bytes, fileName, mimeType = 'model/gltf-binary') {
+  const url = URL.createObjectURL(new Blob([bytes], { type: mimeType }));
+  const anchor = document.createElement('a');
+  anchor.href = url;
+  anchor.download = fileName;
+  document.body.append(anchor);
+  anchor.click();
+  anchor.remove();
+  setTimeout(() => URL.revokeObjectURL(url), 10_000);
+}
+
 function recordDownload(name, bytes, report) {
   demo.downloads.push({ name, size: bytes.byteLength, report: report || null });
   downloadBytes(bytes, name);
 }
 
+// A side's simplified mesh in the model's own scene (the model worker's scene_export.mjs: nodes,
+// materials, skins and animations kept, each primitive with the attributes it had).
 async function downloadMesh(pane) {
   const result = results[pane];
   if (!result) return;
-  const geometry = buildGeometry(result.mesh, demo.model.flat.layout);
-  const mesh = new THREE.Mesh(geometry, makeSurfaceMaterial(demo.model.flat.materials, demo.model.flat.layout));
-  mesh.name = `${baseName()}-${pane}`;
+  const { indices, positions, attributes, sourceVertex, groups } = result.mesh;
+  const transfer = [];
+  const mesh = {
+    indices: forWorker(indices, transfer), positions: forWorker(positions, transfer),
+    attributes: forWorker(attributes, transfer), sourceVertex: forWorker(sourceVertex, transfer), groups,
+  };
+  const busy = beginBusy('export');
   try {
-    recordDownload(`${baseName()}-${pane}-${result.stats.triangles}.glb`, await exportGlb(mesh));
+    const { glb } = await modelRpc.call('exportSide', { modelId: demo.model.modelId, mesh, layout: demo.model.flat.layout }, transfer);
+    recordDownload(`${baseName()}-${pane}-${result.stats.triangles}.glb`, glb);
   } catch (error) {
     showMessage(`Export failed: ${error.message || error}`);
   } finally {
-    geometry.dispose();
+    endBusy(busy);
   }
 }
 
@@ -482,7 +531,6 @@ async function downloadLodChain() {
   setRunStatus('generating the LOD chain…');
   const busy = beginBusy('generateLods');
   try {
-    if (!model.sourceBytes) model.sourceBytes = await exportGlb(model.scene);
     const ratio = Number($('ratio').value);
     const levels = [0, 1, 2, 3, 4, 5].map((level) => ratio ** level);
     const bytes = model.sourceBytes.slice();

@@ -4,8 +4,9 @@
 // Message in: { id, type: 'simplify', indices: Uint32Array, positions: Float32Array (xyz),
 //   attributes: Float32Array | null (attributeStride floats per vertex), attributeStride,
 //   attributeWeights: number[attributeStride], targetTriangles, lockBorder }
-// Message out: { id, type: 'done', result: { indices, positions, attributes, error, timeMs } } with the
-//   output compacted (only the vertices the simplified triangles use, in first-use order), or
+// Message out: { id, type: 'done', result: { indices, positions, attributes, sourceVertex, error, timeMs } }
+//   with the output compacted (only the vertices the simplified triangles use, in first-use order;
+//   sourceVertex the input vertex each output vertex is), or
 //   { id, type: 'error', message }. error is meshoptimizer's own error estimate (result_error), relative
 //   to scale, its getScale of the positions (the largest extent), so error × scale is in model units.
 
@@ -38,7 +39,11 @@ function simplify(message) {
   // compactMesh rewrites the indices in place and returns the old → new vertex remap.
   const [remap, vertexCount] = MeshoptSimplifier.compactMesh(simplifiedIndices);
   const timeMs = performance.now() - started;
+  // Each output vertex is an input vertex: which one (for the page's per-primitive split and export).
+  const sourceVertex = new Uint32Array(vertexCount);
+  for (let v = 0; v < remap.length; v++) if (remap[v] !== 0xffffffff) sourceVertex[remap[v]] = v;
   return {
+    sourceVertex,
     scale: MeshoptSimplifier.getScale(positions, 3),
     indices: simplifiedIndices,
     positions: gatherVertices(positions, 3, remap, vertexCount),
@@ -54,7 +59,7 @@ self.onmessage = async (event) => {
     await MeshoptSimplifier.ready;
     if (type !== 'simplify') throw new Error(`unknown message type '${type}'`);
     const result = simplify(event.data);
-    const transfer = [result.indices.buffer, result.positions.buffer];
+    const transfer = [result.indices.buffer, result.positions.buffer, result.sourceVertex.buffer];
     if (result.attributes) transfer.push(result.attributes.buffer);
     self.postMessage({ id, type: 'done', result }, transfer);
   } catch (error) {

@@ -1,4 +1,5 @@
 // model_loader.mjs — dropped or picked files → a three.js scene, with specific messages for bad files.
+// Runs in the model worker (model_worker.mjs): GLTFLoader's images are ImageBitmaps there.
 //
 // Accepts one .glb, or one .gltf together with the files it references (.bin buffers, textures), matched
 // by file name. Before three's GLTFLoader sees the data, the container is checked here so that a broken
@@ -92,7 +93,8 @@ function isExternal(uri) {
   return typeof uri === 'string' && !uri.startsWith('data:');
 }
 
-function resourceKey(uri) {
+// The dropped file's name a URI refers to (decoded, without folders).
+export function resourceKey(uri) {
   let decoded = uri;
   try {
     decoded = decodeURIComponent(uri);
@@ -106,8 +108,9 @@ async function readBytes(file) {
   return new Uint8Array(await file.arrayBuffer());
 }
 
-// files: an array of File (or Blob with .name). Resolves to { scene, name, sourceBytes, resources,
-// warnings } where sourceBytes is the .glb/.gltf file content and resources maps each referenced file
+// files: an array of File (or Blob with .name). Resolves to { scene, parser, name, sourceBytes, resources,
+// warnings } where parser is GLTFLoader's (its associations map each three.js object to its glTF
+// node, mesh and primitive), and sourceBytes is the .glb/.gltf file content and resources maps each referenced file
 // name to its bytes (what the wasm package's generateLods takes). Rejects with ModelLoadError.
 export async function loadModelFiles(files) {
   const list = [...files];
@@ -162,7 +165,7 @@ export async function loadModelFiles(files) {
     const payload = /\.glb$/i.test(main.name) ? sourceBytes.slice().buffer : new TextDecoder().decode(sourceBytes);
     const gltf = await loader.parseAsync(payload, '');
     if (!gltf.scene) throw new ModelLoadError(`${main.name}: the file has no scene to display`);
-    return { scene: gltf.scene, name: main.name, sourceBytes, resources, warnings };
+    return { scene: gltf.scene, parser: gltf.parser, name: main.name, sourceBytes, resources, warnings };
   } catch (error) {
     if (error instanceof ModelLoadError) throw error;
     const reason = String(error && error.message ? error.message : error).replace(/^THREE\.GLTFLoader: /, '');

@@ -25,8 +25,9 @@ const ATTRIBUTE_ROWS = {
   color: ['color error (our measure, 0–1 per channel)', 'Euclidean distance between the colours (channels 0–1) at each sample and at its closest point on the other mesh.'],
 };
 
-function attributeRow(measure, kind) {
-  const entry = measure && measure.attributes ? measure.attributes.find((a) => a.kind === kind) : null;
+// measure.attributes is in layout order: entry g is group g's.
+function attributeRow(measure, g) {
+  const entry = measure && measure.attributes ? measure.attributes[g] : null;
   if (!entry) return '—';
   if (Number.isFinite(entry.meanAngleDeg)) return `${entry.meanAngleDeg.toFixed(2)}° mean · ${entry.maxAngleDeg.toFixed(1)}° max`;
   return `${number(entry.rms)} rms / ${number(entry.max)} max`;
@@ -69,10 +70,11 @@ function rows(layout, stats) {
     const { triangles } = stats.equalCount;
     list.push([`geometric RMS at ${triangles.toLocaleString('en-US')} triangles (error curve, % of diagonal)`, (s, name) => equalCountError(stats.equalCount, name)]);
   }
-  for (const group of layout) {
+  layout.forEach((group, g) => {
     const [label, note] = ATTRIBUTE_ROWS[group.kind] || [`${group.kind} error (our measure)`, ''];
-    list.push([label, (s) => attributeRow(s.measure, group.kind), note]);
-  }
+    // A second UV set (TEXCOORD_1, three's uv1) gets a row of its own.
+    list.push([group.name === 'uv1' ? label.replace('texcoord', 'texcoord 1') : label, (s) => attributeRow(s.measure, g), note]);
+  });
   list.push(['heat map max (vertex distance, % of diagonal)', (s) => (s.heat ? percent(s.heat.max, s.heat.diagonal) : '—')]);
   list.push(['heat map RMS (vertex distance, % of diagonal)', (s) => (s.heat ? percent(s.heat.rms, s.heat.diagonal) : '—')]);
   return list;

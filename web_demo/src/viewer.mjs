@@ -63,9 +63,17 @@ function extractGroup(attributes, stride, offset, width, vertexCount) {
   return values;
 }
 
+// The three.js attribute of a layout group (flatten.mjs names each; a layout without names is the older
+// one-of-each-kind form).
+function attributeName(group) {
+  return group.name || { normal: 'normal', texcoord: 'uv', color: 'color', tangent: 'tangent' }[group.kind];
+}
+
 // De-interleaves a mesh { indices, positions, attributes } with the flattened layout into a
-// BufferGeometry (normals computed when the layout has none).
-export function buildGeometry(mesh, layout) {
+// BufferGeometry (normals computed when the layout has none). groups: [{ start, count, material }]
+// (ranges of indices, material an index into the pane's material array) become the geometry's groups,
+// so each primitive is drawn with its own material.
+export function buildGeometry(mesh, layout, groups = []) {
   const geometry = new THREE.BufferGeometry();
   geometry.setIndex(new THREE.BufferAttribute(mesh.indices, 1));
   geometry.setAttribute('position', new THREE.BufferAttribute(mesh.positions, 3));
@@ -74,27 +82,43 @@ export function buildGeometry(mesh, layout) {
   let offset = 0;
   for (const group of layout) {
     const values = extractGroup(mesh.attributes, stride, offset, group.width, vertexCount);
-    const name = { normal: 'normal', texcoord: 'uv', color: 'color' }[group.kind];
+    const name = attributeName(group);
     if (name) geometry.setAttribute(name, new THREE.BufferAttribute(values, group.width));
     offset += group.width;
   }
   if (!geometry.getAttribute('normal')) geometry.computeVertexNormals();
+  for (const group of groups) geometry.addGroup(group.start, group.count, Math.max(0, group.material));
   geometry.computeBoundingSphere();
   return geometry;
 }
 
-// The surface material: the model's own when it has exactly one (keeps its textures), else a neutral one.
-export function makeSurfaceMaterial(materials, layout) {
+// The surface materials of a pane, one per model material (index = a group's material): the model's
+// own, keeping their textures, drawn double-sided; a neutral one when the model has none. Vertex colours
+// are on wherever the layout has them (primitives without get white, which changes nothing).
+export function makeSurfaceMaterials(materials, layout) {
   const hasColor = layout.some((group) => group.kind === 'color');
-  if (materials.length === 1 && materials[0].isMaterial) {
-    const material = materials[0].clone();
-    material.vertexColors = hasColor;
-    material.side = THREE.DoubleSide;
-    return material;
-  }
-  return new THREE.MeshStandardMaterial({
-    color: 0xc9ced6, roughness: 0.55, metalness: 0.15, vertexColors: hasColor, side: THREE.DoubleSide,
+  const own = materials.filter((material) => material && material.isMaterial).map((material) => {
+    const copy = material.clone();
+    copy.vertexColors = hasColor;
+    copy.side = THREE.DoubleSide;
+    return copy;
   });
+  return own.length > 0 ? own : [new THREE.MeshStandardMaterial({
+    color: 0xc9ced6, roughness: 0.55, metalness: 0.15, vertexColors: hasColor, side: THREE.DoubleSide,
+  })];
+}
+
+// What a pane draws, per geometry group: { groups: [{ material (name), color ([r, g, b], working colour
+// space), triangles }], textured (a material has a colour map) } (for window.lodkitDemo.views).
+export function describeView(geometry, materials) {
+  const groups = geometry.groups.length > 0 ? geometry.groups : [{ start: 0, count: geometry.index.count, materialIndex: 0 }];
+  return {
+    groups: groups.map((group) => {
+      const material = materials[group.materialIndex] || materials[0];
+      return { material: material.name, color: material.color ? material.color.toArray() : null, triangles: group.count / 3 };
+    }),
+    textured: materials.some((material) => Boolean(material.map)),
+  };
 }
 
 function makeScene() {
@@ -178,7 +202,7 @@ export class DualViewer {
     if (this.onRender) this.onRender(started);
   }
 
-  // Shows geometry in a pane with a surface material and, when heatColors (Float32Array, rgb per vertex)
+  // Shows geometry in a pane with its surface materials (one per geometry group) and, when heatColors (Float32Array, rgb per vertex)
   // is given, a second geometry sharing the same buffers for the heat-map mode. The previous object's GPU
   // resources are released.
   setPane(pane, geometry, surfaceMaterial, heatColors) {
@@ -208,7 +232,7 @@ export class DualViewer {
       group, surface, heatMesh, wire,
       dispose: () => {
         geometry.dispose();
-        surface.material.dispose();
+        for (const material of [surface.material].flat()) material.dispose();
         wire.material.dispose();
         if (heatMesh) {
           heatMesh.geometry.dispose();

@@ -1,9 +1,12 @@
 // browser.mjs — what the demo's end-to-end tests share: Debian's Chromium (headless, SwiftShader WebGL)
 // through playwright-core, the demo's own server, and waiting for a run of the page to finish.
 
-import { existsSync } from 'node:fs';
+import assert from 'node:assert/strict';
+import { existsSync, readFileSync } from 'node:fs';
+import { tmpdir } from 'node:os';
 import path from 'node:path';
 import { fileURLToPath } from 'node:url';
+import validator from 'gltf-validator';
 import { chromium } from 'playwright-core';
 import { startServer } from '../serve.mjs';
 
@@ -59,4 +62,30 @@ export async function waitForRun(page, previousRuns) {
     plot: window.lodkitDemo.plot,
     messages: window.lodkitDemo.messages,
   }));
+}
+
+// Validates .glb bytes with gltf-validator: fails the test on any error; returns the report.
+export async function validateGlb(bytes, name) {
+  const report = await validator.validateBytes(new Uint8Array(bytes), { uri: name });
+  const errors = report.issues.messages.filter((m) => m.severity === 0).map((m) => `${m.code} ${m.pointer || ''}: ${m.message}`);
+  assert.equal(report.issues.numErrors, 0, `${name}: gltf-validator errors:\n${errors.join('\n')}`);
+  return report;
+}
+
+// Clicks a download button and returns the file, or fails with the page's message when the page
+// reports an error instead of offering a download.
+export async function download(page, buttonId) {
+  await page.waitForFunction((id) => !document.getElementById(id).disabled, buttonId, NO_TIMEOUT);
+  const before = await page.evaluate(() => ({ downloads: window.lodkitDemo.downloads.length, messages: window.lodkitDemo.messages.length }));
+  const offered = page.waitForEvent('download', NO_TIMEOUT);
+  offered.catch(() => {});
+  await page.click(`#${buttonId}`);
+  await page.waitForFunction((counts) => window.lodkitDemo.downloads.length > counts.downloads ||
+    window.lodkitDemo.messages.length > counts.messages, before, NO_TIMEOUT);
+  const messages = await page.evaluate((count) => window.lodkitDemo.messages.slice(count), before.messages);
+  assert.deepEqual(messages, [], `${buttonId}: the page reported an error instead of a download`);
+  const file = await offered;
+  const target = path.join(tmpdir(), `lodkit-demo-${process.pid}-${file.suggestedFilename()}`);
+  await file.saveAs(target);
+  return { name: file.suggestedFilename(), bytes: readFileSync(target) };
 }

@@ -8,11 +8,9 @@
 
 import { test } from 'node:test';
 import assert from 'node:assert/strict';
-import { existsSync, readFileSync } from 'node:fs';
-import { tmpdir } from 'node:os';
+import { existsSync } from 'node:fs';
 import path from 'node:path';
-import validator from 'gltf-validator';
-import { NO_BROWSER, NO_TIMEOUT, TEST_DATA, WASM_MODULE, openDemo, waitForRun } from './browser.mjs';
+import { NO_BROWSER, NO_TIMEOUT, TEST_DATA, WASM_MODULE, download, openDemo, validateGlb, waitForRun } from './browser.mjs';
 import { decodePng, luminanceVariance } from './png.mjs';
 
 const ENGINE_GLB = path.join(TEST_DATA, 'gltf/2CylinderEngine.glb');
@@ -29,31 +27,6 @@ function assertNearTarget(name, triangles, target) {
 
 function assertPositiveFinite(name, value) {
   assert.ok(Number.isFinite(value) && value > 0, `${name} should be finite and > 0, got ${value}`);
-}
-
-async function validateGlb(bytes, name) {
-  const report = await validator.validateBytes(new Uint8Array(bytes), { uri: name });
-  const errors = report.issues.messages.filter((m) => m.severity === 0).map((m) => `${m.code} ${m.pointer || ''}: ${m.message}`);
-  assert.equal(report.issues.numErrors, 0, `${name}: gltf-validator errors:\n${errors.join('\n')}`);
-  return report;
-}
-
-// Clicks a download button and returns the file, or fails with the page's message when the page
-// reports an error instead of offering a download.
-async function download(page, buttonId) {
-  await page.waitForFunction((id) => !document.getElementById(id).disabled, buttonId, NO_TIMEOUT);
-  const before = await page.evaluate(() => ({ downloads: window.lodkitDemo.downloads.length, messages: window.lodkitDemo.messages.length }));
-  const offered = page.waitForEvent('download', NO_TIMEOUT);
-  offered.catch(() => {});
-  await page.click(`#${buttonId}`);
-  await page.waitForFunction((counts) => window.lodkitDemo.downloads.length > counts.downloads ||
-    window.lodkitDemo.messages.length > counts.messages, before, NO_TIMEOUT);
-  const messages = await page.evaluate((count) => window.lodkitDemo.messages.slice(count), before.messages);
-  assert.deepEqual(messages, [], `${buttonId}: the page reported an error instead of a download`);
-  const file = await offered;
-  const target = path.join(tmpdir(), `lodkit-demo-${process.pid}-${file.suggestedFilename()}`);
-  await file.saveAs(target);
-  return { name: file.suggestedFilename(), bytes: readFileSync(target) };
 }
 
 // A GLB header that declares 4096 bytes on a 64-byte file: the loader must name the file and the defect.

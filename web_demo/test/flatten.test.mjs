@@ -64,7 +64,7 @@ test('a skinned mesh is baked where three.js draws it, not at its raw positions'
 test('a skinned mesh\'s normals turn with its joints', () => {
   const { scene, mesh } = skinnedCube();
   const flat = flattenScene(scene);
-  assert.deepEqual(flat.layout, [{ kind: 'normal', width: 3 }]);
+  assert.deepEqual(flat.layout, [{ kind: 'normal', width: 3, name: 'normal' }]);
   const normal = mesh.geometry.getAttribute('normal');
   const rootTurn = new THREE.Matrix4().makeRotationY(Math.PI / 2);
   const tipTurn = new THREE.Matrix4().makeRotationY(Math.PI / 2).multiply(new THREE.Matrix4().makeRotationZ(Math.PI / 6));
