@@ -414,12 +414,16 @@ async function setModel(loaded, requested) {
   demo.stats = null;
   $('stats-body').replaceChildren();
   const groups = flat.primitives.map((p) => ({ start: p.indexStart, count: p.indexCount, material: p.material }));
+  viewer.pauseRendering(); // one render once both panes are in place
   for (const pane of PANES) {
     results[pane] = null;
+    // Each pane's de-interleaving its own task (on a 1 M-triangle model about 50 ms each).
+    await new Promise((resolve) => setTimeout(resolve, 0));
     showPane(pane, buildGeometry(flat, flat.layout, groups), null);
     $(`overlay-${pane}`).textContent = `original · ${flat.triangleCount.toLocaleString('en-US')} triangles`;
   }
   viewer.frame(center, radius);
+  viewer.resumeRendering();
   $('model-name').textContent = `${name} · ${flat.triangleCount.toLocaleString('en-US')} triangles · ` +
     `${flat.primitives.length} primitive${flat.primitives.length === 1 ? '' : 's'} · ` +
     `${flat.layout.map((g) => g.name || g.kind).join(', ') || 'positions only'}`;
