@@ -6,9 +6,12 @@
 
 import { test } from 'node:test';
 import assert from 'node:assert/strict';
+import { mkdtempSync, rmSync } from 'node:fs';
+import { tmpdir } from 'node:os';
+import path from 'node:path';
 import { NO_BROWSER, NO_TIMEOUT, download, openDemo, validateGlb, waitForRun } from './browser.mjs';
 import { decodePng } from './png.mjs';
-import { SCENE_MATERIALS, describeGlb, sceneGlb } from './scene.mjs';
+import { SCENE_MATERIALS, describeGlb, sceneGlb, writeSceneGltf } from './scene.mjs';
 
 // Pixels of image columns [x0, x1) whose colour is clearly one material's: that channel above 90 and
 // the other two below half of it (lit, the colour keeps its hue).
@@ -106,6 +109,26 @@ test('browser demo: a scene of several meshes, materials, a skin and an animatio
       assert.ok(arm.getMin([])[0] >= 2.24 && arm.getMax([])[0] <= 2.76 && arm.getMin([])[1] >= -0.02,
         `arm: ${arm.getMin([])} … ${arm.getMax([])}`);
     }
+    assert.deepEqual(pageErrors, []);
+  });
+
+  await t.test('the same scene as a .gltf with its .bin and texture: loaded, drawn and exported alike', async () => {
+    const folder = mkdtempSync(path.join(tmpdir(), 'lodkit-scene-'));
+    t.after(() => rmSync(folder, { recursive: true, force: true }));
+    const runs = await page.evaluate(() => window.lodkitDemo.runs);
+    await page.setInputFiles('#file-input', await writeSceneGltf(folder));
+    const again = await waitForRun(page, runs);
+    assert.equal(again.phase, 'done', again.messages.join('; '));
+    assert.equal(again.model, 'scene.gltf');
+    const views = await page.evaluate(() => window.lodkitDemo.views);
+    assert.deepEqual(views.meshopt.groups.map((group) => group.material).sort(), ['blue', 'green', 'red']);
+    assert.equal(views.meshopt.textured, true);
+    const file = await download(page, 'download-meshopt');
+    await validateGlb(file.bytes, file.name);
+    const out = await describeGlb(file.bytes);
+    assert.deepEqual(out.nodes, source.nodes);
+    assert.deepEqual(out.animations, source.animations);
+    assert.equal(out.document.getRoot().listTextures().length, 1, 'the texture was not carried over');
     assert.deepEqual(pageErrors, []);
   });
 });

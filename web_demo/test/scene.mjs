@@ -10,6 +10,7 @@
 //   ├── arm: mesh 'arm' (material 'green'), skinned to shoulder → elbow
 //   └── shoulder (joint) └── elbow (joint; animation 'wave' turns it about z)
 
+import path from 'node:path';
 import { Document, NodeIO } from '@gltf-transform/core';
 import { encodeSolidPng } from './png.mjs';
 
@@ -67,6 +68,20 @@ function armTube(rings, segments) {
 }
 
 export async function sceneGlb() {
+  return Buffer.from(await new NodeIO().writeBinary(sceneDocument()));
+}
+
+// The same scene as a .gltf with its .bin and texture beside it, written into folder; resolves to the
+// paths of the three files.
+export async function writeSceneGltf(folder) {
+  const document = sceneDocument();
+  document.getRoot().listBuffers()[0].setURI('scene.bin');
+  document.getRoot().listTextures()[0].setURI('white.png');
+  await new NodeIO().write(path.join(folder, 'scene.gltf'), document);
+  return ['scene.gltf', 'scene.bin', 'white.png'].map((name) => path.join(folder, name));
+}
+
+function sceneDocument() {
   const document = new Document();
   const buffer = document.createBuffer();
   const accessor = (type, array) => document.createAccessor().setType(type).setArray(array).setBuffer(buffer);
@@ -113,7 +128,7 @@ export async function sceneGlb() {
     .setInterpolation('LINEAR');
   document.createAnimation('wave').addSampler(sampler)
     .addChannel(document.createAnimationChannel().setTargetNode(elbow).setTargetPath('rotation').setSampler(sampler));
-  return Buffer.from(await new NodeIO().writeBinary(document));
+  return document;
 }
 
 // What a .glb holds, for comparing an export with its input: nodes (name → parent's name), mesh
