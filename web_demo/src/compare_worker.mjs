@@ -156,7 +156,7 @@ async function runSide(message, onProgress) {
     side === 'lodkit'
       ? await simplifyWithLodkit(target, lodkitOptions, signal, onProgress)
       : await simplifyWithMeshopt(target, meshoptWeights, lockBorder);
-  groupByPrimitive(mesh);
+  if (wantMesh) groupByPrimitive(mesh); // only the views and downloads need the faces grouped
   const stats = await measureResult(mesh, side === 'lodkit' ? mesh.report.scale : mesh.scale, wantHeat, signal);
   // The α each attribute kind ran with (the core's reading of the weights), for the LOD chain download.
   // Why LODkit stopped more than 5 % above the target, in its own words ('' when it did not); meshoptimizer
@@ -165,7 +165,7 @@ async function runSide(message, onProgress) {
     stats.alphaByKind = Object.fromEntries(model.layout.map((group, g) => [group.kind, mesh.report.attributeWeights[g]]));
     stats.stopNote = mesh.report.stopNote;
   }
-  stats.mixedFaces = mesh.mixedFaces;
+  if (wantMesh) stats.mixedFaces = mesh.mixedFaces;
   const transfer = stats.heat ? [stats.heat.heat.buffer] : [];
   if (!wantMesh) return { result: { mesh: null, stats }, transfer };
   transfer.push(mesh.indices.buffer, mesh.positions.buffer, mesh.sourceVertex.buffer);

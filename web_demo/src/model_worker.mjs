@@ -59,7 +59,8 @@ async function load(files, { name, isDefault = false } = {}) {
   const flat = await step('flatten', () => flattenScene(loaded.scene));
   const references = gltfReferences(loaded.parser, flat.primitives);
   const materials = await step('materials', () => sendMaterials(flat.materials));
-  current = { modelId: nextModelId++, ...loaded, flat, references };
+  // The export needs the primitives (their three.js meshes and ranges), not the flattened arrays.
+  current = { modelId: nextModelId++, ...loaded, flat: { primitives: flat.primitives }, references };
   const message = {
     modelId: current.modelId,
     name: name || loaded.name,
