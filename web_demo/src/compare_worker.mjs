@@ -102,9 +102,17 @@ function withoutPrimitiveIds(attributes, stride) {
   return narrowed;
 }
 
+// The hidden primitive index's weight: 0, except for GH98, whose dense quadric refuses an unweighted
+// attribute (core/src/simplifier.cpp). There a small one: the index is constant within a primitive, so
+// its quadric adds nothing to a collapse inside one, and corners of two primitives are apart anyway.
+const GH98_HIDDEN_WEIGHT = 1e-3;
+function hiddenWeight(metric) {
+  return metric === 'gh98' ? GH98_HIDDEN_WEIGHT : 0;
+}
+
 async function simplifyWithLodkit(target, options, signal, onProgress) {
   const input = { indices: model.indices, positions: model.positions, attributes: model.lodkitInput.attributes };
-  const weights = model.lodkitInput.hidden ? [...options.weights, 0] : options.weights;
+  const weights = model.lodkitInput.hidden ? [...options.weights, hiddenWeight(options.metric)] : options.weights;
   const mesh = await lodkit.simplify(input, model.lodkitInput.layout, { ...options, weights, targetFaces: target }, { signal, onProgress });
   if (model.lodkitInput.hidden) mesh.attributes = withoutPrimitiveIds(mesh.attributes, model.attributeStride);
   return mesh;

@@ -112,6 +112,18 @@ test('browser demo: a scene of several meshes, materials, a skin and an animatio
     assert.deepEqual(pageErrors, []);
   });
 
+  await t.test('GH98 simplifies a model of several primitives too (its quadric refuses a weight of 0)', { skip: !lodkitAvailable && 'needs the LODkit wasm package' }, async () => {
+    await page.selectOption('#metric', 'gh98');
+    const before = await page.evaluate(() => ({ runs: window.lodkitDemo.runs, messages: window.lodkitDemo.messages.length }));
+    await page.click('#simplify');
+    const again = await waitForRun(page, before.runs);
+    assert.deepEqual(await page.evaluate((n) => window.lodkitDemo.messages.slice(n), before.messages), []);
+    assert.ok(again.stats.lodkit.triangles > 0, JSON.stringify(again.stats.lodkit));
+    const views = await page.evaluate(() => window.lodkitDemo.views);
+    assert.deepEqual(views.lodkit.groups.map((group) => group.material).sort(), ['blue', 'green', 'red']);
+    await page.selectOption('#metric', 'hoppe99');
+  });
+
   await t.test('the same scene as a .gltf with its .bin and texture: loaded, drawn and exported alike', async () => {
     const folder = mkdtempSync(path.join(tmpdir(), 'lodkit-scene-'));
     t.after(() => rmSync(folder, { recursive: true, force: true }));
