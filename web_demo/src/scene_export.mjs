@@ -152,7 +152,10 @@ function rebuiltPrimitive(document, buffer, original, mesh, layout, flat, group)
   });
   const semantics = original.listSemantics();
   const streams = simplifiedStreams(mesh, layout, flat, vertices, semantics);
-  const rebuilt = document.createPrimitive().setMaterial(original.getMaterial()).setExtras(original.getExtras());
+  const rebuilt = document.createPrimitive().setName(original.getName()).setMaterial(original.getMaterial())
+    .setExtras(original.getExtras());
+  // The primitive's own extensions (KHR_materials_variants' mappings) move over with it.
+  for (const extension of original.listExtensions()) rebuilt.setExtension(extension.extensionName, extension);
   for (const semantic of semantics) {
     const type = { POSITION: 'VEC3', NORMAL: 'VEC3', TANGENT: 'VEC4', TEXCOORD_0: 'VEC2', TEXCOORD_1: 'VEC2' }[semantic] ||
       (semantic === 'COLOR_0' && streams.COLOR_0 ? (streams.COLOR_0.length / vertices.length === 4 ? 'VEC4' : 'VEC3') : null);
