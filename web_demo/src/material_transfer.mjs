@@ -46,7 +46,7 @@ export async function sendMaterials(materials) {
   const state = { textures: [], textureIndex: new Map(), transfer: [] };
   for (const material of materials) {
     for (const value of Object.values(material)) {
-      if (value && value.isTexture && value.image && !(value.image instanceof ImageBitmap)) {
+      if (value && value.isTexture && value.image && typeof ImageBitmap !== 'undefined' && !(value.image instanceof ImageBitmap)) {
         value.image = await createImageBitmap(value.image);
       }
     }
@@ -81,8 +81,8 @@ function receiveTexture({ image, fields }) {
 export function receiveMaterials({ materials, textures }) {
   const built = textures.map(receiveTexture);
   return materials.map(({ type, values }) => {
-    const Type = typeof THREE[type] === 'function' && THREE[type].prototype.isMaterial ? THREE[type] : THREE.MeshStandardMaterial;
-    const material = new Type();
+    const known = /Material$/.test(type) && typeof THREE[type] === 'function' ? new THREE[type]() : null;
+    const material = known && known.isMaterial ? known : new THREE.MeshStandardMaterial();
     for (const [key, value] of Object.entries(values)) {
       if (!(key in material)) continue;
       if (value && typeof value === 'object' && 'texture' in value) material[key] = built[value.texture];

@@ -83,3 +83,46 @@ test('a mesh without a skin is baked with its world matrix', () => {
   const flat = flattenScene(mesh);
   close([...flat.positions.subarray(18, 21)], [2, 3, 4], 1e-6, 'corner 6');
 });
+
+// Two one-triangle primitives, each with its own material: a at the origin, b under a node turned 90°
+// about z (x → y). b has tangents (+x, handedness −1) and a second UV set, a has neither.
+//
+//   a: (0,0,0) (1,0,0) (0,1,0)        b: the same triangle, turned
+test('each primitive keeps its vertices, its ranges and its material; tangents turn, TEXCOORD_1 is kept', () => {
+  const triangle = () => {
+    const geometry = new THREE.BufferGeometry();
+    geometry.setAttribute('position', new THREE.Float32BufferAttribute([0, 0, 0, 1, 0, 0, 0, 1, 0], 3));
+    geometry.setAttribute('normal', new THREE.Float32BufferAttribute([0, 0, 1, 0, 0, 1, 0, 0, 1], 3));
+    geometry.setAttribute('uv', new THREE.Float32BufferAttribute([0, 0, 1, 0, 0, 1], 2));
+    geometry.setIndex([0, 1, 2]);
+    return geometry;
+  };
+  const red = new THREE.MeshStandardMaterial({ name: 'red' });
+  const blue = new THREE.MeshStandardMaterial({ name: 'blue' });
+  const a = new THREE.Mesh(triangle(), red);
+  const b = new THREE.Mesh(triangle(), blue);
+  b.geometry.setAttribute('tangent', new THREE.Float32BufferAttribute([1, 0, 0, -1, 1, 0, 0, -1, 1, 0, 0, -1], 4));
+  b.geometry.setAttribute('uv1', new THREE.Float32BufferAttribute([0.5, 0.5, 0.75, 0.5, 0.5, 0.75], 2));
+  const turned = new THREE.Group();
+  turned.rotation.z = Math.PI / 2;
+  turned.add(b);
+  const scene = new THREE.Group();
+  scene.add(a, turned);
+  const flat = flattenScene(scene);
+  assert.deepEqual(flat.layout.map((group) => group.name), ['normal', 'tangent', 'uv', 'uv1']);
+  assert.deepEqual(flat.materials.map((material) => material.name), ['red', 'blue']);
+  assert.deepEqual(flat.primitives.map(({ object, ...range }) => range), [
+    { vertexStart: 0, vertexCount: 3, indexStart: 0, indexCount: 3, material: 0 },
+    { vertexStart: 3, vertexCount: 3, indexStart: 3, indexCount: 3, material: 1 },
+  ]);
+  assert.deepEqual([...flat.indices], [0, 1, 2, 3, 4, 5]);
+  const vertex = (v) => [...flat.attributes.subarray(v * flat.attributeStride, (v + 1) * flat.attributeStride)];
+  // normal 3, tangent 4, uv 2, uv1 2. a: tangent +x, +1 and uv1 0 (neutral); b: tangent turned to +y, w −1.
+  close(vertex(1).slice(3, 6), [1, 0, 0], 1e-7, 'a tangent');
+  assert.equal(vertex(1)[6], 1);
+  assert.deepEqual(vertex(1).slice(9), [0, 0]);
+  close(vertex(4).slice(3, 6), [0, 1, 0], 1e-7, 'b tangent');
+  assert.equal(vertex(4)[6], -1);
+  assert.deepEqual(vertex(4).slice(7, 11), [1, 0, 0.75, 0.5]);
+  close([...flat.positions.subarray(12, 15)], [0, 1, 0], 1e-7, 'b vertex 1');
+});
