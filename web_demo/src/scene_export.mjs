@@ -39,7 +39,14 @@ async function readSource(model) {
     const bytes = model.resources[resourceKey(item.uri)];
     if (bytes) resources[item.uri] = bytes;
   }
-  return { io, document: await io.readJSON({ json, resources }) };
+  const document = await io.readJSON({ json, resources });
+  // An image that was not dropped (the page warned and showed the model without it) is left out, with
+  // its texture, rather than written as an image with no data.
+  for (const texture of document.getRoot().listTextures()) {
+    const image = texture.getImage();
+    if (!image || image.byteLength === 0) texture.dispose();
+  }
+  return { io, document };
 }
 
 // The flattened primitive holding flattened vertex v (primitives are in vertex order).

@@ -128,7 +128,8 @@ test('browser demo: a scene of several meshes, materials, a skin and an animatio
     const folder = mkdtempSync(path.join(tmpdir(), 'lodkit-scene-'));
     t.after(() => rmSync(folder, { recursive: true, force: true }));
     const runs = await page.evaluate(() => window.lodkitDemo.runs);
-    await page.setInputFiles('#file-input', await writeSceneGltf(folder));
+    const files = await writeSceneGltf(folder);
+    await page.setInputFiles('#file-input', files);
     const again = await waitForRun(page, runs);
     assert.equal(again.phase, 'done', again.messages.join('; '));
     assert.equal(again.model, 'scene.gltf');
@@ -141,6 +142,15 @@ test('browser demo: a scene of several meshes, materials, a skin and an animatio
     assert.deepEqual(out.nodes, source.nodes);
     assert.deepEqual(out.animations, source.animations);
     assert.equal(out.document.getRoot().listTextures().length, 1, 'the texture was not carried over');
+    // Without its texture (a warning on the page): the download leaves the texture out, as the view
+    // does, instead of writing an image without data (gltf-validator: ONE_OF_MISMATCH /images/0).
+    const runsWithout = await page.evaluate(() => window.lodkitDemo.runs);
+    await page.setInputFiles('#file-input', files.slice(0, 2));
+    assert.equal((await waitForRun(page, runsWithout)).phase, 'done');
+    assert.match(await page.textContent('#warnings'), /white\.png.*was not dropped/);
+    const without = await download(page, 'download-meshopt');
+    await validateGlb(without.bytes, without.name);
+    assert.equal((await describeGlb(without.bytes)).document.getRoot().listTextures().length, 0);
     assert.deepEqual(pageErrors, []);
   });
 });
