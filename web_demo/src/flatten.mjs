@@ -12,8 +12,9 @@
 // animation frame): the shape three.js draws. Its raw positions can be another size altogether (the
 // fox's are about 1/40 of it: its joints scale them up), and so would the glTF bind pose, which by
 // definition gives the raw positions back. An attribute present on some primitives only is filled with a
-// neutral value elsewhere (normals are computed, tangent +x, UV 0, colour white). Non-indexed primitives are welded on exactly equal vertices so the
-// simplifiers see connectivity. Bad data raises a FlattenError naming the mesh, primitive and vertex.
+// neutral value elsewhere (normals are computed, tangent +x, UV 0, colour white). Non-indexed primitives
+// are welded on exactly equal vertices so the simplifiers see connectivity. Bad data raises a
+// FlattenError naming the mesh, primitive and vertex.
 
 import * as THREE from 'three';
 

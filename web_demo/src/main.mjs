@@ -3,9 +3,10 @@
 //
 // Responsiveness: loading (reading, parsing, decoding images, flattening: model_worker.mjs) and all
 // simplification, measuring and closest-point work run in workers, and the viewer renders only on
-// demand; the main thread only builds three.js objects from arrays and updates the DOM. Each run is recorded as a "busy window" and every main-thread long task (PerformanceObserver
-// 'longtask') is recorded too, so the e2e test can check that none longer than 100 ms overlapped a
-// window. Both are exposed on window.lodkitDemo with the current stats.
+// demand; the main thread only builds three.js objects from arrays and updates the DOM. Each run (and
+// each load and export) is recorded as a "busy window" and every main-thread long task
+// (PerformanceObserver 'longtask') is recorded too, so the e2e test can check that none longer than
+// 100 ms overlapped a run. Both are exposed on window.lodkitDemo with the current stats.
 
 import * as THREE from 'three';
 import { receiveMaterials } from './material_transfer.mjs';
@@ -36,8 +37,7 @@ const demo = {
   downloads: [],
   runs: 0,
   // One per model loaded: { name, parsedIn (the global scope the model worker's steps ran in), steps:
-  // [{ what, ms }] (the model worker's), ms
-  // (from the request to the model in place on the page) }.
+  // [{ what, ms }] (the model worker's), ms (from the request to the model in place on the page) }.
   loads: [],
   // What each pane draws (viewer.mjs describeView).
   views: {},
