@@ -471,8 +471,11 @@ async function loadFiles(files) {
   demo.phase = 'loading';
   setRunStatus(`loading ${[...files].map((f) => f.name).join(', ')}…`);
   try {
-    await loadThrough(() => modelRpc.call('load', { files: [...files] }));
-    showMessage('');
+    // The previous message goes once the model is loaded, before its run can show one of its own.
+    await loadThrough(() => modelRpc.call('load', { files: [...files] }).then((loaded) => {
+      showMessage('');
+      return loaded;
+    }));
   } catch (error) {
     demo.phase = previousPhase === 'loading' ? 'done' : previousPhase;
     setRunStatus('load failed; the previous model is still loaded');
