@@ -167,9 +167,15 @@ typedef struct lodkit_mesh_desc {
   size_t submesh_count;
   /* Optional, vertex_count flags: nonzero = this vertex never moves and is never removed. */
   const uint8_t* vertex_lock;
+  /* Since 0.1.7: sizeof(lodkit_vertex_stream) and sizeof(lodkit_submesh) as the caller was compiled, the
+   * distance between consecutive elements of streams[] and submeshes[], so both element structs can grow
+   * in later versions: a newer caller's larger elements are read as far as this library knows them. 0
+   * (and any caller whose struct_size does not reach these fields) means the 0.1 layouts. */
+  size_t stream_size;
+  size_t submesh_size;
 } lodkit_mesh_desc;
 
-/* Zeroes *mesh and sets struct_size. */
+/* Zeroes *mesh and sets struct_size, stream_size and submesh_size. */
 LODKIT_API void lodkit_mesh_desc_init(lodkit_mesh_desc* mesh);
 
 /* ---- LOD chain options ------------------------------------------------------------------------------- */

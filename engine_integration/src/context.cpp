@@ -144,6 +144,8 @@ void lodkit_mesh_desc_init(lodkit_mesh_desc* mesh) {
   std::memset(static_cast<void*>(mesh), 0, sizeof(*mesh));
   mesh->struct_size = sizeof(*mesh);
   mesh->index_type = LODKIT_INDEX_UINT32;
+  mesh->stream_size = sizeof(lodkit_vertex_stream);
+  mesh->submesh_size = sizeof(lodkit_submesh);
 }
 
 void lodkit_chain_options_init(lodkit_chain_options* options) {

@@ -1,7 +1,10 @@
 #include "mesh_input.h"
 
+#include <algorithm>
 #include <cmath>
+#include <cstddef>
 #include <cstring>
+#include <vector>
 
 #include "stream_format.h"
 
@@ -10,7 +13,11 @@ namespace lodkit::capi {
 namespace {
 
 // lodkit_mesh_desc as first published (version 0.1): every field up to vertex_lock.
-constexpr size_t kMeshDescFirstSize = sizeof(lodkit_mesh_desc);
+constexpr size_t kMeshDescFirstSize = offsetof(lodkit_mesh_desc, stream_size);
+// The element structs as first published: what an element size of 0 means, and the least a caller
+// may name.
+constexpr size_t kStreamFirstSize = sizeof(lodkit_vertex_stream);
+constexpr size_t kSubmeshFirstSize = sizeof(lodkit_submesh);
 
 struct ComponentRange {
   uint32_t lowest;
@@ -289,13 +296,45 @@ IndexedMeshView MeshInput::view() const {
   return view;
 }
 
-lodkit_result readMeshDesc(lodkit_context* context, const lodkit_mesh_desc* mesh, MeshInput* input) {
-  if (mesh == nullptr) return fail(context, LODKIT_ERROR_INVALID_ARGUMENT, "mesh is NULL");
-  if (mesh->struct_size < kMeshDescFirstSize) {
+// The caller's array of `count` elements `size` bytes apart as this library's element type: each
+// element read as far as both know it, the rest zero (the 0.1 layouts have no optional fields yet).
+template <typename T>
+std::vector<T> readElements(const T* first, size_t count, size_t size) {
+  std::vector<T> elements(count);
+  std::memset(static_cast<void*>(elements.data()), 0, count * sizeof(T));
+  const unsigned char* bytes = reinterpret_cast<const unsigned char*>(first);
+  for (size_t i = 0; i < count; ++i)
+    std::memcpy(static_cast<void*>(&elements[i]), bytes + i * size, std::min(size, sizeof(T)));
+  return elements;
+}
+
+lodkit_result readMeshDesc(lodkit_context* context, const lodkit_mesh_desc* given, MeshInput* input) {
+  if (given == nullptr) return fail(context, LODKIT_ERROR_INVALID_ARGUMENT, "mesh is NULL");
+  if (given->struct_size < kMeshDescFirstSize) {
     return fail(context, LODKIT_ERROR_INVALID_ARGUMENT,
                 "mesh->struct_size = %zu, expected at least %zu (call lodkit_mesh_desc_init)",
-                mesh->struct_size, kMeshDescFirstSize);
+                given->struct_size, kMeshDescFirstSize);
   }
+  // Read at this library's element sizes from here on (mesh_desc, streams[], submeshes[]).
+  lodkit_mesh_desc desc;
+  lodkit_mesh_desc_init(&desc);
+  desc.stream_size = desc.submesh_size = 0;
+  readVersionedStruct(*given, &desc);
+  const size_t streamSize = desc.stream_size ? desc.stream_size : kStreamFirstSize;
+  const size_t submeshSize = desc.submesh_size ? desc.submesh_size : kSubmeshFirstSize;
+  if (streamSize < kStreamFirstSize || submeshSize < kSubmeshFirstSize) {
+    return fail(context, LODKIT_ERROR_INVALID_ARGUMENT,
+                "mesh->stream_size = %zu and submesh_size = %zu: expected 0 or at least %zu and %zu "
+                "(call lodkit_mesh_desc_init)",
+                desc.stream_size, desc.submesh_size, kStreamFirstSize, kSubmeshFirstSize);
+  }
+  std::vector<lodkit_vertex_stream> streams;
+  if (desc.streams != nullptr) streams = readElements(desc.streams, desc.stream_count, streamSize);
+  std::vector<lodkit_submesh> submeshes;
+  if (desc.submeshes != nullptr) submeshes = readElements(desc.submeshes, desc.submesh_count, submeshSize);
+  desc.streams = desc.streams != nullptr ? streams.data() : nullptr;
+  desc.submeshes = desc.submeshes != nullptr ? submeshes.data() : nullptr;
+  const lodkit_mesh_desc* mesh = &desc;
   if (mesh->vertex_count == 0) return fail(context, LODKIT_ERROR_EMPTY_MESH, "mesh->vertex_count is 0");
   if (mesh->vertex_count > UINT32_MAX) {
     return fail(context, LODKIT_ERROR_INVALID_ARGUMENT, "mesh->vertex_count = %zu exceeds 2^32 - 1",

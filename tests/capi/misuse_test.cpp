@@ -4,6 +4,7 @@
 #include <doctest/doctest.h>
 
 #include <cmath>
+#include <cstddef>
 #include <cstring>
 #include <limits>
 #include <string>
@@ -279,7 +280,8 @@ TEST_CASE("chain: options out of range") {
         "options->measure_samples = 4294967295, at most 10000000");
 }
 
-TEST_CASE("chain: a triangle target beyond any size_t keeps every triangle, as any target above the count does") {
+TEST_CASE(
+    "chain: a triangle target beyond any size_t keeps every triangle, as any target above the count does") {
   // Issue 15, defect 6: size_t(1e300) is undefined behaviour, and gave a one-triangle level.
   Square square;
   Context context;
@@ -472,4 +474,61 @@ TEST_CASE("drop-in: zero indices is a valid empty call") {
                         &error) == 0);
   CHECK(error == 0.0f);
   CHECK(destination[0] == 7);
+}
+
+// Since 0.1.7 the description names its element sizes (stream_size, submesh_size), so the element
+// structs can grow: a newer caller's larger elements are read as far as the library knows them, a 0.1
+// caller's struct_size (which does not reach the fields) or 0 means the 0.1 layout, and a size smaller
+// than the first layout is refused.
+TEST_CASE("chain: element sizes — larger elements from a newer header, the 0.1 layout, too small") {
+  struct NewerStream {
+    lodkit_vertex_stream stream;
+    uint64_t laterField;
+  };
+  struct NewerSubmesh {
+    lodkit_submesh submesh;
+    double laterField;
+  };
+  Square square;
+  std::vector<lodkit_submesh> plainSubmeshes = {{0, 6, 7}};
+  std::vector<NewerStream> streams = {{square.streams[0], ~0ull}, {square.streams[1], ~0ull}};
+  std::vector<NewerSubmesh> submeshes = {{plainSubmeshes[0], 1e300}};
+  auto triangles = [](const lodkit_mesh_desc& mesh, uint32_t* material) {
+    Context context;
+    lodkit_chain* chain = nullptr;
+    REQUIRE(lodkit_generate_chain(context.get(), &mesh, nullptr, &chain) == LODKIT_OK);
+    lodkit_level_info info;
+    info.struct_size = sizeof(info);
+    REQUIRE(lodkit_chain_level_info(chain, 0, &info) == LODKIT_OK);
+    lodkit_submesh range;
+    REQUIRE(lodkit_chain_copy_submeshes(chain, 0, &range, 1) == LODKIT_OK);
+    *material = range.material_id;
+    lodkit_chain_destroy(chain);
+    return info.triangle_count;
+  };
+  uint32_t material = 0;
+  lodkit_mesh_desc newer = square.mesh;
+  newer.streams = &streams[0].stream;
+  newer.stream_size = sizeof(NewerStream);
+  newer.submeshes = &submeshes[0].submesh;
+  newer.submesh_count = 1;
+  newer.submesh_size = sizeof(NewerSubmesh);
+  CHECK(triangles(newer, &material) == 2);
+  CHECK(material == 7);
+
+  lodkit_mesh_desc old = square.mesh;  // a 0.1 caller: struct_size ends before stream_size
+  old.struct_size = offsetof(lodkit_mesh_desc, stream_size);
+  old.stream_size = 3;  // beyond its struct_size: never read
+  old.submeshes = plainSubmeshes.data();
+  old.submesh_count = 1;
+  CHECK(triangles(old, &material) == 2);
+  CHECK(material == 7);
+
+  lodkit_mesh_desc small = square.mesh;
+  small.stream_size = sizeof(lodkit_vertex_stream) - 4;
+  CHECK(generateFails(&small, nullptr, LODKIT_ERROR_INVALID_ARGUMENT) ==
+        "mesh->stream_size = " + std::to_string(sizeof(lodkit_vertex_stream) - 4) +
+            " and submesh_size = " + std::to_string(sizeof(lodkit_submesh)) + ": expected 0 or at least " +
+            std::to_string(sizeof(lodkit_vertex_stream)) + " and " + std::to_string(sizeof(lodkit_submesh)) +
+            " (call lodkit_mesh_desc_init)");
 }
