@@ -2,6 +2,21 @@
 # wedge mesh, LOD chains, meshoptimizer post-passes. Exceptions stay off: nlohmann::json is used with
 # JSON_NOEXCEPTION and its non-throwing entry points only. Built natively and with em++.
 file(GLOB LODKIT_PIPELINE_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
+list(REMOVE_ITEM LODKIT_PIPELINE_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/src/option_table.cpp)
+
+# lodkit_options: the option table (lodkit/option_table.h), a library of its own because the WASM
+# module's simplify call parses its options with it even when the module is built without the pipeline.
+add_library(lodkit_options STATIC ${CMAKE_CURRENT_SOURCE_DIR}/src/option_table.cpp)
+target_include_directories(lodkit_options PUBLIC
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+  $<INSTALL_INTERFACE:include>)
+target_compile_options(lodkit_options PRIVATE -fno-exceptions -Wall -Wextra)
+target_compile_definitions(lodkit_options PRIVATE JSON_NOEXCEPTION)
+target_link_libraries(lodkit_options PUBLIC lodkit_core)
+if(EMSCRIPTEN)
+  target_include_directories(lodkit_options SYSTEM PRIVATE ${LODKIT_THIRD_PARTY})
+endif()
+
 add_library(lodkit_pipeline STATIC ${LODKIT_PIPELINE_SOURCES})
 target_include_directories(lodkit_pipeline PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
@@ -9,7 +24,7 @@ target_include_directories(lodkit_pipeline PUBLIC
 target_include_directories(lodkit_pipeline PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_compile_options(lodkit_pipeline PRIVATE -fno-exceptions -Wall -Wextra)
 target_compile_definitions(lodkit_pipeline PRIVATE JSON_NOEXCEPTION)
-target_link_libraries(lodkit_pipeline PUBLIC lodkit_core)
+target_link_libraries(lodkit_pipeline PUBLIC lodkit_core lodkit_options)
 
 # meshoptimizer (vertex cache and fetch order, EXT_meshopt_compression) as a private copy, natively and
 # under em++ (cmake/Dependencies.cmake). Without its source: natively Debian's shared library, whose

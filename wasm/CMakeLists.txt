@@ -6,7 +6,7 @@ set(LODKIT_WASM_COMMON_SOURCES
   ${CMAKE_CURRENT_SOURCE_DIR}/src/simplify_exports.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/src/wasm_result.cpp)
 set(LODKIT_WASM_EXPORTS
-  _malloc _free _lodkitWasmInit _lodkitWasmSimplify
+  _malloc _free _lodkitWasmInit _lodkitWasmSimplify _lodkitWasmOptionTable
   _lodkitWasmResultStatus _lodkitWasmResultMessage _lodkitWasmResultReport _lodkitWasmResultError
   _lodkitWasmResultIndices _lodkitWasmResultIndexCount _lodkitWasmResultPositions
   _lodkitWasmResultPositionCount _lodkitWasmResultAttributes _lodkitWasmResultAttributeCount
@@ -23,7 +23,7 @@ option(LODKIT_WASM_SIMD "Build the WebAssembly module with -msimd128" OFF)
 set(LODKIT_WASM_DIST_DIR ${CMAKE_CURRENT_SOURCE_DIR}/dist CACHE PATH "Folder of the built lodkit_wasm.mjs")
 
 # The error measure and the glTF pipeline are bound when their modules exist.
-set(LODKIT_WASM_LIBS lodkit_core)
+set(LODKIT_WASM_LIBS lodkit_core lodkit_options)
 if(EXISTS ${CMAKE_SOURCE_DIR}/core/include/lodkit/measure.h)
   list(APPEND LODKIT_WASM_COMMON_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/src/measure_exports.cpp)
   list(APPEND LODKIT_WASM_EXPORTS _lodkitWasmMeasure)

@@ -6,11 +6,9 @@
 #include <cstdint>
 #include <cstdlib>
 
-namespace lodkit_cli {
+#include "lodkit/option_table.h"
 
-using lodkit::LodLayout;
-using lodkit::Metric;
-using lodkit::Placement;
+namespace lodkit_cli {
 
 bool Arguments::has(const std::string& name) const {
   for (const auto& option : options)
@@ -26,46 +24,20 @@ std::string Arguments::value(const std::string& name, const std::string& fallbac
 
 namespace {
 
-const char* const kFlags[] = {"--help",
-                              "-h",
-                              "--no-memoryless",
-                              "--no-volume",
-                              "--no-straight-borders",
-                              "--lock-borders",
-                              "--no-refine-endpoints",
-                              "--allow-sloppy",
-                              "--attribute-fit",
-                              "--overdraw",
-                              "--force",
-                              "--json"};
+// The chain's options (what a chain is: metric, levels, weights, ...) are the rows of the option table
+// (lodkit/option_table.h), which also writes their --help. The lists here are the options the table does
+// not have: the build step's (where and how files are built), simplify's per-asset targets and the
+// measure and info commands'.
+const char* const kFlags[] = {"--help", "-h", "--force", "--json"};
 
-// The options each command reads; anything else is refused rather than silently ignored.
-const char* const kChainOptions[] = {"--help",
-                                     "--output",
-                                     "--out-dir",
-                                     "--format",
-                                     "--jobs",
-                                     "--depfile",
-                                     "--metric",
-                                     "--no-memoryless",
-                                     "--no-volume",
-                                     "--no-straight-borders",
-                                     "--lock-borders",
-                                     "--placement",
-                                     "--no-refine-endpoints",
-                                     "--weight",
-                                     "--overdraw",
-                                     "--samples",
-                                     "--threads",
-                                     "--force",
-                                     "--json",
-                                     "--max-decoded-mb",
-                                     "--allow-sloppy",
-                                     "--attribute-fit",
-                                     "--pixel-error",
-                                     "--screen-height"};
+// The options each command reads besides its table rows; anything else is refused rather than silently
+// ignored.
+const char* const kChainOptions[] = {"--help",    "--output",  "--out-dir", "--format", "--jobs",          "--depfile",
+                                     "--threads", "--force",   "--json",    "--max-decoded-mb"};
+// simplify's target: one level per asset, by ratio, by faces shared out over the asset's meshes, or by
+// error bound (parseSimplifyTarget). Not table rows: the JS simplify call's ratio / targetFaces /
+// maxError are one mesh's SimplifyOptions targets, with other ranges and meanings.
 const char* const kSimplifyOnly[] = {"--ratio", "--faces", "--error"};
-const char* const kLodsOnly[] = {"--levels", "--errors", "--layout"};
 const char* const kMeasureOptions[] = {"--help", "--samples", "--threads", "--json", "--max-decoded-mb"};
 const char* const kInfoOptions[] = {"--help", "--json", "--max-decoded-mb"};
 // Chain options that cannot change an output's bytes: where outputs go, how many threads build them
@@ -81,116 +53,16 @@ bool listed(const std::string& name, const char* const (&names)[N]) {
   return false;
 }
 
-bool parseList(const std::string& text, std::vector<double>* out) {
-  out->clear();
-  size_t start = 0;
-  while (start <= text.size()) {
-    size_t comma = text.find(',', start);
-    double value;
-    if (!parseNumber(text.substr(start, comma == std::string::npos ? std::string::npos : comma - start),
-                     &value))
-      return false;
-    out->push_back(value);
-    if (comma == std::string::npos) break;
-    start = comma + 1;
+// The table's rows a chain command reads, each from its first occurrence (as Arguments::value), in
+// table order; then what the threads and the shared-vertices layout imply. "" or the problem.
+std::string parseTableOptions(const Arguments& arguments, unsigned use, lodkit::LodOptions* options) {
+  for (const lodkit::OptionSpec& spec : lodkit::optionTable()) {
+    if ((spec.uses & use) == 0 || spec.cliFlag == nullptr || !arguments.has(spec.cliFlag)) continue;
+    std::string problem = lodkit::applyCliOption(spec, arguments.value(spec.cliFlag), options);
+    if (!problem.empty()) return problem;
   }
-  return !out->empty();
-}
-
-// --weight normal=1,uv=0.5 into *weights; "" or the problem.
-std::string parseWeights(const std::string& weights, lodkit::AttributeWeights* out) {
-  size_t start = 0;
-  while (!weights.empty() && start < weights.size()) {
-    size_t comma = weights.find(',', start);
-    std::string pair = weights.substr(start, comma == std::string::npos ? std::string::npos : comma - start);
-    size_t equals = pair.find('=');
-    double value;
-    if (equals == std::string::npos || !parseNumber(pair.substr(equals + 1), &value) || value < 0)
-      return "--weight expects KIND=VALUE pairs with VALUE >= 0, got '" + pair + "'";
-    std::string kind = pair.substr(0, equals);
-    if (kind == "normal")
-      out->normal = float(value);
-    else if (kind == "color")
-      out->color = float(value);
-    else if (kind == "uv" || kind == "texcoord")
-      out->texcoord = float(value);
-    else if (kind == "tangent")
-      out->tangent = float(value);
-    else if (kind == "weight")
-      out->weight = float(value);
-    else if (kind == "morph")
-      out->morph = float(value);
-    else
-      return "--weight: unknown kind '" + kind + "'";
-    if (comma == std::string::npos) break;
-    start = comma + 1;
-  }
-  return "";
-}
-
-// The core's and the chain's choices shared by simplify and lods; "" or the problem.
-std::string parseSimplifyOptions(const Arguments& arguments, lodkit::LodOptions* options) {
-  std::string metric = arguments.value("--metric", "hoppe99");
-  if (metric == "hoppe99")
-    options->simplify.metric = Metric::Hoppe99;
-  else if (metric == "gh98")
-    options->simplify.metric = Metric::GH98;
-  else if (metric == "gh97")
-    options->simplify.metric = Metric::GH97;
-  else
-    return "--metric must be hoppe99, gh98 or gh97, not '" + metric + "'";
-  options->simplify.memoryless = !arguments.has("--no-memoryless");
-  options->simplify.preserveVolume = !arguments.has("--no-volume");
-  options->simplify.keepStraightBorders = !arguments.has("--no-straight-borders");
-  options->simplify.lockBorders = arguments.has("--lock-borders");
-  options->simplify.refineEndpoints = !arguments.has("--no-refine-endpoints");
-  options->simplify.allowSloppy = arguments.has("--allow-sloppy");
-  std::string placement = arguments.value("--placement", "optimal");
-  if (placement == "optimal")
-    options->simplify.placement = Placement::Optimal;
-  else if (placement == "endpoints")
-    options->simplify.placement = Placement::Endpoints;
-  else
-    return "--placement must be optimal or endpoints";
-  options->optimizeOverdraw = arguments.has("--overdraw");
-  options->attributeFit = arguments.has("--attribute-fit");
+  lodkit::finishOptions(arguments.has("--placement"), options);
   if (!parseThreads(arguments, &options->threads)) return "--threads must be a whole number >= 0";
-  if (arguments.has("--samples")) {
-    double samples;
-    if (!parseNumber(arguments.value("--samples"), &samples) || samples < 1)
-      return "--samples must be a positive number";
-    options->measureSamples = size_t(samples);
-  }
-  // Screen coverage (pipeline/src/lod_chain.cpp): a level serves while its error spans at most
-  // --pixel-error pixels of a screen --screen-height pixels tall.
-  if (arguments.has("--pixel-error") &&
-      (!parseNumber(arguments.value("--pixel-error"), &options->pixelTolerance) ||
-       !(options->pixelTolerance > 0)))
-    return "--pixel-error must be a number of pixels > 0";
-  if (arguments.has("--screen-height") &&
-      (!parseNumber(arguments.value("--screen-height"), &options->screenHeightPixels) ||
-       !(options->screenHeightPixels >= 1)))
-    return "--screen-height must be a number of pixels >= 1";
-  return parseWeights(arguments.value("--weight"), &options->weights);
-}
-
-// lods: --levels, --errors, --layout.
-std::string parseLodsOptions(const Arguments& arguments, lodkit::LodOptions* options) {
-  if (arguments.has("--levels") && !parseList(arguments.value("--levels"), &options->ratios))
-    return "--levels expects comma-separated numbers";
-  if (arguments.has("--errors") && !parseList(arguments.value("--errors"), &options->errors))
-    return "--errors expects comma-separated numbers";
-  std::string layout = arguments.value("--layout", "msft_lod");
-  if (layout == "msft_lod") {
-    options->layout = LodLayout::MsftLod;
-  } else if (layout == "nodes") {
-    options->layout = LodLayout::Nodes;
-  } else if (layout == "shared-vertices") {
-    options->layout = LodLayout::SharedVertices;
-    if (!arguments.has("--placement")) options->simplify.placement = Placement::Endpoints;
-  } else {
-    return "--layout must be msft_lod, nodes or shared-vertices";
-  }
   return "";
 }
 
@@ -226,8 +98,10 @@ std::string parseJobs(const Arguments& arguments, unsigned* jobs) {
 // An option some command reads with a value (an unknown one takes none, so that a misspelt option
 // cannot swallow the --json after it: its error is then reported as JSON).
 bool takesValue(const std::string& name) {
-  return !listed(name, kFlags) && (listed(name, kChainOptions) || listed(name, kSimplifyOnly) ||
-                                   listed(name, kLodsOnly) || listed(name, kMeasureOptions));
+  if (const lodkit::OptionSpec* spec = lodkit::findOptionByFlag(name, lodkit::kCli))
+    return spec->kind != lodkit::OptionKind::Flag;
+  return !listed(name, kFlags) &&
+         (listed(name, kChainOptions) || listed(name, kSimplifyOnly) || listed(name, kMeasureOptions));
 }
 
 }  // namespace
@@ -252,8 +126,10 @@ void parseArguments(int argc, char** argv, Arguments* arguments) {
 std::string unknownOption(const std::string& command, const Arguments& arguments) {
   for (const auto& option : arguments.options) {
     const std::string& name = option.first;
-    const bool known = command == "simplify"  ? listed(name, kChainOptions) || listed(name, kSimplifyOnly)
-                       : command == "lods"    ? listed(name, kChainOptions) || listed(name, kLodsOnly)
+    const bool known = command == "simplify" ? listed(name, kChainOptions) || listed(name, kSimplifyOnly) ||
+                                                    lodkit::findOptionByFlag(name, lodkit::kCliSimplify)
+                       : command == "lods"
+                           ? listed(name, kChainOptions) || lodkit::findOptionByFlag(name, lodkit::kCliLods)
                        : command == "measure" ? listed(name, kMeasureOptions)
                                               : listed(name, kInfoOptions);
     if (!known)
@@ -308,10 +184,9 @@ std::string parseChainSettings(const Arguments& arguments, bool lodsCommand, Cha
       return "--format must be glb, gltf or obj, not '" + format + "'";
     settings->formatGiven = true;
   }
-  std::string problem = parseSimplifyOptions(arguments, &settings->options);
-  if (problem.empty())
-    problem = lodsCommand ? parseLodsOptions(arguments, &settings->options)
-                          : parseSimplifyTarget(arguments, settings);
+  std::string problem = parseTableOptions(arguments, lodsCommand ? lodkit::kCliLods : lodkit::kCliSimplify,
+                                          &settings->options);
+  if (problem.empty() && !lodsCommand) problem = parseSimplifyTarget(arguments, settings);
   if (problem.empty()) problem = parseJobs(arguments, &settings->jobs);
   if (problem.empty()) problem = parseReadLimits(arguments, &settings->limits);
   if (!problem.empty()) return problem;

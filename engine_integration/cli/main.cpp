@@ -15,6 +15,7 @@
 #include "arguments.h"
 #include "build_step.h"
 #include "inspect_commands.h"
+#include "lodkit/option_table.h"
 
 namespace {
 
@@ -28,29 +29,9 @@ const char* const kMainHelp =
     "  info IN                 meshes, primitives, attributes, triangles, wedges per vertex\n"
     "Run 'lodkit <command> --help' for a command's options.\n";
 
-const char* const kSimplifyOptionsHelp =
-    "  --metric hoppe99|gh98|gh97  quadric (default hoppe99)\n"
-    "  --no-memoryless             keep quadrics of the original (paper, 6.1)\n"
-    "  --no-volume                 no volume preservation (paper, 6.2)\n"
-    "  --no-straight-borders       let straight open borders move like curved ones (boundary quadric only)\n"
-    "  --lock-borders              vertices on open borders never move\n"
-    "  --placement optimal|endpoints\n"
-    "  --no-refine-endpoints       endpoints: keep each collapse's endpoint (no final move to a "
-    "better-fitting\n"
-    "                              merged input vertex)\n"
-    "  --allow-sloppy              a level left > 5 % above its target is finished by vertex clustering\n"
-    "                              (optimal placement; the report says which levels)\n"
-    "  --attribute-fit             re-solve each level's attributes by least squares against the original\n"
-    "                              (0-21 % lower attribute error, about a third more time; optimal "
-    "placement)\n"
-    "  --weight K=V,...            attribute weights α, K in normal, color, uv, tangent, weight, morph\n"
-    "  --overdraw                  also optimize for overdraw (meshopt_optimizeOverdraw)\n"
-    "  --samples N                 error-measure samples per level and direction (default 1 per 4 faces,\n"
-    "                              10k..50k; the report's rmsUncertainty is the rms's relative standard "
-    "error)\n"
-    "  --pixel-error P             a level serves while its measured error spans at most P pixels\n"
-    "                              (default 1; sets the MSFT_screencoverage thresholds)\n"
-    "  --screen-height H           ... of a screen H pixels tall (default 1080)\n"
+// After a chain command's own lines and the option table's (lodkit::optionsHelp): the options that say
+// how files are read and built.
+const char* const kBuildHelp =
     "  --max-decoded-mb N          what a glTF's accessors may decode to, in MiB (default 64 × the file's\n"
     "                              size, at least 64, at most 4096)\n"
     "Build step:\n"
@@ -83,10 +64,9 @@ const char* const kSimplifyHelp =
     "  --error E                   stop before a collapse costs more than E (relative to the extent)\n";
 
 const char* const kLodsHelp =
-    "usage: lodkit lods IN... -o OUT [--levels 1,0.5,0.25] [--errors E1,E2,...] [--layout L] [options]\n"
-    "  --levels R,...              face ratios per level, descending (default 1,0.5,0.25,0.125,0.0625)\n"
-    "  --errors E,...              error bounds per level after the original, ascending\n"
-    "  --layout msft_lod|nodes|shared-vertices   how levels are written (default msft_lod)\n"
+    "usage: lodkit lods IN... -o OUT [--levels 1,0.5,0.25] [--errors E1,E2,...] [--layout L] [options]\n";
+
+const char* const kLodsReportHelp =
     "The table sums triangles, vertices and time over meshes; its errors are the worst mesh's, measured\n"
     "against the original (max: Hausdorff distance in the mesh's own units; rel. rms: rms divided by that\n"
     "mesh's bounding-box diagonal); ACMR (vertex cache of 16) is triangle-weighted. --json has per mesh.\n";
@@ -120,11 +100,14 @@ int main(int argc, char** argv) {
   }
   bool help = arguments.has("--help");
   if (command == "simplify") {
-    if (help) return std::printf("%s%s", kSimplifyHelp, kSimplifyOptionsHelp), kOk;
+    if (help) return std::printf("%s%s%s", kSimplifyHelp, lodkit::optionsHelp(lodkit::kCliSimplify).c_str(), kBuildHelp), kOk;
     return runChainCommand(arguments, false);
   }
   if (command == "lods") {
-    if (help) return std::printf("%s%s", kLodsHelp, kSimplifyOptionsHelp), kOk;
+    if (help) {
+      std::printf("%s%s%s%s", kLodsHelp, lodkit::optionsHelp(lodkit::kCliLods).c_str(), kLodsReportHelp, kBuildHelp);
+      return kOk;
+    }
     return runChainCommand(arguments, true);
   }
   if (command == "measure") {

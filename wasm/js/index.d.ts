@@ -22,14 +22,16 @@ export class LodkitError extends Error {
   readonly code: string;
 }
 
+// The docs of the options the C layer reads are its option table's (pipeline/src/option_table.cpp),
+// word for word with "Default …."; wasm/test/option_table.test.mjs fails when they drift apart.
 export interface SimplifyOptions {
-  /** Target face count as a fraction of the input's (0..1). Used when targetFaces is 0 or absent. */
+  /** Target face count as a fraction of the input's (0..1). Used when targetFaces is 0 or absent. Default 0. */
   ratio?: number;
-  /** Target face count; 0 = as far as maxError and the validity checks allow. */
+  /** Target face count; 0 = as far as maxError and the validity checks allow. Default 0. */
   targetFaces?: number;
-  /** Largest collapse error allowed, relative to the largest bounding-box extent. Default: unbounded. */
+  /** Largest collapse error allowed, relative to the largest bounding-box extent. Default unbounded. */
   maxError?: number;
-  /** Default 'hoppe99' (the paper's quadric). */
+  /** The quadric: 'hoppe99' (the paper's), 'gh98' or 'gh97' (Garland-Heckbert). Default 'hoppe99'. */
   metric?: Metric;
   /** Quadrics from the mesh simplified so far (paper 6.1). Default true. */
   memoryless?: boolean;
@@ -39,22 +41,25 @@ export interface SimplifyOptions {
   lockBorder?: boolean;
   /** Straight open borders keep their line and corners (curved ones follow the boundary quadric). Default true. */
   keepStraightBorders?: boolean;
-  /** With placement 'endpoints': after the last collapse a vertex may move to an input vertex merged into it that fits the input better. Default true. */
+  /** With placement 'endpoints': after the last collapse a vertex may move to an input vertex merged into it
+   *  that fits the input better. Default true. */
   refineEndpoints?: boolean;
-  /** A run left more than 5 % above its face target is finished by vertex clustering (placement 'optimal'
-   *  only; the report's `clustered` says when). Default false. */
+  /** A run (each level of a chain) left more than 5 % above its face target is finished by vertex clustering
+   *  (placement 'optimal' only; the report's `clustered` says when). Default false. */
   allowSloppy?: boolean;
-  /** After the last collapse, re-solve every vertex's attributes by least squares against the input (the C++
-   *  core's lodkit/attribute_fit.h; placement 'optimal' only; skin weights are kept): 0–21 % lower attribute
-   *  error (bunny normals 5–8 %) for 3 closest-point queries per output triangle. The report's `attributesFitted` says when. Default false. */
+  /** After the last collapse, re-solve every vertex's attributes by least squares against the input
+   *  (lodkit/attribute_fit.h; placement 'optimal' only; skin weights are kept): 0-21 % lower attribute error
+   *  (bunny normals 5-8 %), about a third more time on a chain. The report's `attributesFitted` says when.
+   *  Default false. */
   attributeFit?: boolean;
-  /** 'optimal' (default): positions and attributes solved; 'endpoints': output vertices are input vertices. */
+  /** 'optimal': positions and attributes solved; 'endpoints': output vertices are input vertices. Default 'optimal'. */
   placement?: 'optimal' | 'endpoints';
   /** Layout of the attributes array; absent or [] = no attributes. */
   attributeLayout?: AttributeGroup[];
   /** Attribute weights α (defaults: the core's defaultAttributeWeight per kind). */
   weights?: AttributeWeights;
-  /** The given weights are meshoptimizer's (simplifyWithAttributes), not α: scaled so attributes weigh against positions as there (SimplifyOptions.meshoptWeights). Default false; LodkitSimplifier sets it. */
+  /** The given weights are meshoptimizer's (simplifyWithAttributes), not α: scaled so attributes weigh against
+   *  positions as there (SimplifyOptions.meshoptWeights); LodkitSimplifier sets it. Default false. */
   meshoptWeights?: boolean;
   /** Per-vertex lock flags (1 = never moves), one per vertex. */
   vertexLock?: Uint8Array;
@@ -64,7 +69,7 @@ export interface SimplifyOptions {
   boundaryWeight?: number;
   /** Weight of the edge quadrics on attribute discontinuities (creases, seams). Default 1. */
   sharpEdgeWeight?: number;
-  /** Veto a collapse that turns a surviving face's normal by more than this. Default 60. */
+  /** Veto a collapse that turns a surviving face's normal by more than this many degrees. Default 60. */
   maxNormalRotationDeg?: number;
   /** Allow collapses that delete the last faces around a vertex. Default false. */
   allowComponentRemoval?: boolean;
@@ -171,23 +176,48 @@ export interface MeasureResult {
 }
 
 export interface GenerateLodsOptions {
-  /** Face-count ratios per level, descending; 1 = the original. */
+  /** Face-count ratios per level, descending; 1 = the original. Default [1, 0.5, 0.25, 0.125, 0.0625]. */
   levels?: number[];
-  /** Error bounds per level instead (relative); overrides levels. */
+  /** Error bounds per level after the original, ascending (relative to the mesh's extent); overrides levels.
+   *  Default none. */
   errors?: number[];
+  /** How levels are written: MSFT_lod nodes, plain extra nodes, or index-only levels over one vertex buffer
+   *  ('shared-vertices' means placement 'endpoints' unless a placement is given). Default 'msft_lod'. */
   layout?: 'msft_lod' | 'nodes' | 'shared-vertices';
+  /** The quadric: 'hoppe99' (the paper's), 'gh98' or 'gh97' (Garland-Heckbert). Default 'hoppe99'. */
   metric?: Metric;
+  /** Quadrics from the mesh simplified so far (paper 6.1). Default true. */
   memoryless?: boolean;
+  /** Keep the enclosed volume (paper 6.2). Default true. */
   preserveVolume?: boolean;
-  /** See SimplifyOptions.keepStraightBorders. Default true. */
+  /** Straight open borders keep their line and corners (curved ones follow the boundary quadric). Default true. */
   keepStraightBorders?: boolean;
-  /** See SimplifyOptions.refineEndpoints (placement 'endpoints' only). Default true. */
+  /** 'optimal': positions and attributes solved; 'endpoints': output vertices are input vertices. Default 'optimal'. */
+  placement?: 'optimal' | 'endpoints';
+  /** With placement 'endpoints': after the last collapse a vertex may move to an input vertex merged into it
+   *  that fits the input better. Default true. */
   refineEndpoints?: boolean;
-  /** See SimplifyOptions.allowSloppy: per level. Default false. */
+  /** A run (each level of a chain) left more than 5 % above its face target is finished by vertex clustering
+   *  (placement 'optimal' only; the report's `clustered` says when). Default false. */
   allowSloppy?: boolean;
-  /** See SimplifyOptions.attributeFit: per level, against the original (about a third more time on a chain). Default false. */
+  /** After the last collapse, re-solve every vertex's attributes by least squares against the input
+   *  (lodkit/attribute_fit.h; placement 'optimal' only; skin weights are kept): 0-21 % lower attribute error
+   *  (bunny normals 5-8 %), about a third more time on a chain. The report's `attributesFitted` says when.
+   *  Default false. */
   attributeFit?: boolean;
+  /** Attribute weights α by kind: normal, color, texcoord (uv on the command line), tangent, weight, morph
+   *  (morph targets and custom streams). Default the core's defaultAttributeWeight per kind. */
   weights?: Partial<Record<'normal' | 'color' | 'texcoord' | 'tangent' | 'weight' | 'morph', number>>;
+  /** Also optimize each level for overdraw (meshopt_optimizeOverdraw). Default false. */
+  optimizeOverdraw?: boolean;
+  /** Error-measure samples per level and direction; 0 = one per 4 faces, 10,000..50,000 (the report's
+   *  rmsUncertainty is the rms's relative standard error). Default 0. */
+  measureSamples?: number;
+  /** A level serves while its measured error spans at most this many pixels (sets the MSFT_screencoverage
+   *  thresholds). Default 1. */
+  pixelTolerance?: number;
+  /** The height in pixels of the screen pixelTolerance is for. Default 1080. */
+  screenHeightPixels?: number;
   /** Side files of a .gltf (buffers, images), by URI. */
   resources?: Record<string, Uint8Array>;
   /** Name of the input for messages and format detection. Default 'input.glb'. */

@@ -74,12 +74,15 @@ function expectObject(operation, name, value) {
   if (value === null || typeof value !== 'object') throw new LodkitError('InvalidArgument', `lodkit: ${operation}: ${name} must be an object`);
 }
 
-// The option keys the C layer reads (wasm/src/options_json.h); anything else (callbacks, signals) stays in JS.
-const SIMPLIFY_KEYS = [
-  'ratio', 'targetFaces', 'maxError', 'metric', 'memoryless', 'preserveVolume', 'lockBorder', 'keepStraightBorders', 'refineEndpoints', 'placement',
-  'attributeLayout', 'weights', 'weldEpsilon', 'boundaryWeight', 'sharpEdgeWeight', 'maxNormalRotationDeg',
-  'allowComponentRemoval', 'keepInputVertices', 'meshoptWeights', 'permissive', 'allowSloppy', 'attributeFit',
-];
+// The option keys the C layer reads, asked of the module (lodkitWasmOptionTable: the rows of its option
+// table, lodkit/option_table.h, and the mesh keys of wasm/src/options_json.h) once per instance, so that
+// no key is listed twice and none can be dropped here. Anything else (callbacks, signals) stays in JS.
+function optionKeys(active) {
+  if (active.optionKeys === undefined) {
+    active.optionKeys = JSON.parse(active.module.UTF8ToString(active.module._lodkitWasmOptionTable()));
+  }
+  return active.optionKeys;
+}
 
 function pick(options, keys) {
   const picked = {};
@@ -115,7 +118,7 @@ export function simplify(indices, positions, attributes, options = {}) {
   }
   return callModule(operation, (module, heap) =>
     withProgress(instance, options.onProgress, (reportProgress) => {
-      const optionsText = JSON.stringify({ ...pick(options, SIMPLIFY_KEYS), reportProgress });
+      const optionsText = JSON.stringify({ ...pick(options, optionKeys(instance).simplify), reportProgress });
       const result = module._lodkitWasmSimplify(
         heap.copyIn(indices), indices.length,
         heap.copyIn(positions), positions.length,
@@ -176,9 +179,6 @@ export function measure(a, b, options = {}) {
   });
 }
 
-const LODS_KEYS = ['levels', 'errors', 'layout', 'metric', 'memoryless', 'preserveVolume', 'keepStraightBorders', 'refineEndpoints', 'weights', 'placement',
-  'allowSloppy', 'attributeFit', 'optimizeOverdraw', 'measureSamples', 'pixelTolerance', 'screenHeightPixels', 'name'];
-
 /** Whether this build of the module has the glTF pipeline (generateLods); needs `ready`. */
 export function hasPipeline() {
   return hasExport(current('hasPipeline'), 'lodkitWasmGenerateLods');
@@ -208,7 +208,7 @@ export function generateLods(bytes, options = {}) {
         addresses[i] = heap.copyIn(resources[name]);
         sizes[i] = resources[name].length;
       });
-      const optionsText = JSON.stringify({ ...pick(options, LODS_KEYS), resourceNames: names, reportProgress });
+      const optionsText = JSON.stringify({ ...pick(options, optionKeys(instance).lods), resourceNames: names, reportProgress });
       const result = module._lodkitWasmGenerateLods(
         heap.copyIn(bytes), bytes.length,
         heap.copyIn(addresses), heap.copyIn(sizes), names.length,

@@ -2,6 +2,8 @@
 // is type-checked before it is read, and parse errors come back as a discarded value.
 #include "options_json.h"
 
+#include "wasm_api.h"
+
 #include <cmath>
 #include <limits>
 #include <string>
@@ -110,22 +112,6 @@ Status readSeed(const json& object, const char* key, uint64_t* out) {
   return Status::success();
 }
 
-Status readMetric(const json& object, const char* key, Metric* metric) {
-  auto found = object.find(key);
-  if (found == object.end() || found->is_null()) return Status::success();
-  const std::string name = found->is_string() ? found->get<std::string>() : std::string();
-  if (name == "hoppe99") {
-    *metric = Metric::Hoppe99;
-  } else if (name == "gh98") {
-    *metric = Metric::GH98;
-  } else if (name == "gh97") {
-    *metric = Metric::GH97;
-  } else {
-    return invalid("options." + std::string(key) + " = " + describe(*found) + " is not one of hoppe99, gh98, gh97");
-  }
-  return Status::success();
-}
-
 Status readAttributeWeights(const json& object, const char* key, const AttributeSchema& schema,
                             std::vector<float>* weights) {
   weights->clear();
@@ -167,46 +153,50 @@ Status readAttributeWeights(const json& object, const char* key, const Attribute
 }
 
 Status readSimplifyRequest(const json& object, SimplifyRequest* request) {
-  SimplifyOptions& options = request->options;
+  // The table's rows (lodkit/option_table.h) set SimplifyOptions through a LodOptions; attributeFit is the
+  // request's (the call refits once, after simplifying).
+  LodOptions lodOptions;
+  lodOptions.simplify = request->options;
+  lodOptions.attributeFit = request->attributeFit;
+  std::string problem = applyJsonOptions(object, kJsSimplify, &lodOptions);
+  if (!problem.empty()) return invalid(std::move(problem));
+  request->options = std::move(lodOptions.simplify);
+  request->attributeFit = lodOptions.attributeFit;
+
+  // The mesh's description (kSimplifyMeshKeys): how vertices become wedges and what the attributes are.
   const double unbounded = std::numeric_limits<double>::max();
   Status status;
-  if (!(status = readNumber(object, "ratio", 0.0, 1.0, &options.targetRatio)).ok()) return status;
-  if (!(status = readCount(object, "targetFaces", 0, &options.targetFaces)).ok()) return status;
-  if (!(status = readNumber(object, "maxError", 0.0, unbounded, &options.maxError)).ok()) return status;
-  if (!(status = readMetric(object, "metric", &options.metric)).ok()) return status;
-  if (!(status = readBoolean(object, "memoryless", &options.memoryless)).ok()) return status;
-  if (!(status = readBoolean(object, "preserveVolume", &options.preserveVolume)).ok()) return status;
-  if (!(status = readBoolean(object, "lockBorder", &options.lockBorders)).ok()) return status;
-  if (!(status = readBoolean(object, "keepStraightBorders", &options.keepStraightBorders)).ok()) return status;
-  if (!(status = readBoolean(object, "refineEndpoints", &options.refineEndpoints)).ok()) return status;
-  if (!(status = readBoolean(object, "meshoptWeights", &options.meshoptWeights)).ok()) return status;
-  if (!(status = readBoolean(object, "allowComponentRemoval", &options.allowComponentRemoval)).ok()) return status;
-  if (!(status = readBoolean(object, "permissive", &options.permissive)).ok()) return status;
-  if (!(status = readBoolean(object, "allowSloppy", &options.allowSloppy)).ok()) return status;
-  if (!(status = readNumber(object, "boundaryWeight", 0.0, unbounded, &options.boundaryWeight)).ok()) return status;
-  if (!(status = readNumber(object, "sharpEdgeWeight", 0.0, unbounded, &options.sharpEdgeWeight)).ok()) return status;
-  if (!(status = readNumber(object, "maxNormalRotationDeg", 0.0, 180.0, &options.maxNormalRotationDeg)).ok()) {
-    return status;
-  }
   if (!(status = readNumber(object, "weldEpsilon", 0.0, unbounded, &request->weld.epsilon)).ok()) return status;
   if (!(status = readBoolean(object, "keepInputVertices", &request->keepInputVertices)).ok()) return status;
   if (!(status = readBoolean(object, "reportProgress", &request->reportProgress)).ok()) return status;
-  if (!(status = readBoolean(object, "attributeFit", &request->attributeFit)).ok()) return status;
-
-  auto placement = object.find("placement");
-  if (placement != object.end() && !placement->is_null()) {
-    const std::string name = placement->is_string() ? placement->get<std::string>() : std::string();
-    if (name == "optimal") {
-      options.placement = Placement::Optimal;
-    } else if (name == "endpoints") {
-      options.placement = Placement::Endpoints;
-    } else {
-      return invalid("options.placement = " + describe(*placement) + " is not one of optimal, endpoints");
-    }
-  }
-
   if (!(status = readAttributeLayout(object, "attributeLayout", "options.", &request->schema)).ok()) return status;
-  return readAttributeWeights(object, "weights", request->schema, &options.attributeWeights);
+  return readAttributeWeights(object, "weights", request->schema, &request->options.attributeWeights);
+}
+
+Status readLodOptions(const json& object, LodOptions* options, std::string* name) {
+  std::string problem = applyJsonOptions(object, kJsLods, options);
+  if (!problem.empty()) return invalid(std::move(problem));
+  auto nameValue = object.find("name");
+  if (nameValue != object.end() && !nameValue->is_null()) {
+    if (!nameValue->is_string() || nameValue->get_ref<const std::string&>().empty()) {
+      return invalid("options.name must be a non-empty string");
+    }
+    *name = nameValue->get<std::string>();
+  }
+  return Status::success();
+}
+
+json optionKeysJson() {
+  json simplify = optionKeys(kJsSimplify);
+  for (const char* key : kSimplifyMeshKeys) simplify.push_back(key);
+  json lods = optionKeys(kJsLods);
+  for (const char* key : kLodsInputKeys) lods.push_back(key);
+  return {{"simplify", std::move(simplify)}, {"lods", std::move(lods)}, {"table", optionTableJson()}};
 }
 
 }  // namespace lodkit::wasm
+
+extern "C" const char* lodkitWasmOptionTable() {
+  static const std::string text = lodkit::wasm::optionKeysJson().dump();
+  return text.c_str();
+}

@@ -2,7 +2,7 @@
 //
 // JSON is the carrier because one parser then serves the WASM module and the native reference helper,
 // so a bad option is refused with the same message in both. Every function returns InvalidArgument
-// naming the key (for example "options.ratio = 1.5 is not in [0, 1]") and leaves its outputs
+// naming the key (for example "options.ratio must be a number in [0, 1], not 1.5") and leaves its outputs
 // unspecified on failure.
 #pragma once
 
@@ -10,6 +10,7 @@
 
 #include <string>
 
+#include "lodkit/option_table.h"
 #include "lodkit/simplify.h"
 #include "lodkit/status.h"
 #include "lodkit/wedge_mesh.h"
@@ -46,14 +47,26 @@ struct SimplifyRequest {
   bool attributeFit = false;       // refit attributes against the input afterwards (lodkit/attribute_fit.h)
 };
 
-// Reads ratio, targetFaces, maxError, metric, memoryless, preserveVolume, lockBorder, placement,
-// attributeLayout, weights, weldEpsilon, boundaryWeight, sharpEdgeWeight, maxNormalRotationDeg,
-// allowComponentRemoval, keepInputVertices, attributeFit and reportProgress; absent keys keep the core's
-// defaults.
+// The table's rows for the simplify call (lodkit/option_table.h: ratio, targetFaces, maxError, metric,
+// memoryless, …, attributeFit), then the keys of kSimplifyMeshKeys and reportProgress; absent keys keep
+// the core's defaults.
 Status readSimplifyRequest(const nlohmann::json& object, SimplifyRequest* request);
 
-// Parses "hoppe99" | "gh98" | "gh97".
-Status readMetric(const nlohmann::json& object, const char* key, Metric* metric);
+// The table's rows for generateLods, then the keys of kLodsInputKeys.
+Status readLodOptions(const nlohmann::json& object, LodOptions* options, std::string* name);
+
+// The keys the simplify call reads besides the table's rows: not rows because they describe the mesh
+// (how vertices become wedges, what the attribute floats are, their per-group weights), not LodOptions.
+// `weights` here is one α per attribute group (readAttributeWeights), unlike generateLods' row of the
+// same name (α per kind, AttributeWeights).
+inline constexpr const char* kSimplifyMeshKeys[] = {"attributeLayout", "weights", "weldEpsilon", "keepInputVertices"};
+// generateLods' keys besides its rows: the input's name (for messages and format detection).
+inline constexpr const char* kLodsInputKeys[] = {"name"};
+
+// {simplify: [keys], lods: [keys], table: optionTableJson()}: what index.mjs passes to the module (its key
+// filters) and what the typings test checks index.d.ts against. reportProgress and resourceNames, which
+// index.mjs adds itself, are not listed.
+nlohmann::json optionKeysJson();
 
 // Reads weights ({kind: α} applied to every group of that kind, or [α per group]) into one α per group
 // of schema; absent kinds get defaultAttributeWeight.

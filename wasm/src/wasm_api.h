@@ -61,15 +61,19 @@ LodkitWasmResult* lodkitWasmMeasure(const uint32_t* originalIndices, uint32_t or
 // Runs the glTF pipeline on an asset in memory: bytes is a .glb or .gltf (byteCount bytes); its side
 // files (buffers, images) are resourceCount arrays resourceData[i] of resourceSizes[i] bytes, named by
 // options.resourceNames[i] (URIs as the glTF writes them). Options: name (for messages and format
-// detection, default "input.glb"), levels (ratios), errors (bounds), layout ("msft_lod" | "nodes" |
-// "shared-vertices"), metric, memoryless, preserveVolume, placement, weights {normal, color, texcoord,
-// tangent, weight, morph}, optimizeOverdraw, measureSamples, reportProgress.
+// detection, default "input.glb"), reportProgress and the option table's generateLods rows
+// (lodkit/option_table.h: levels, errors, layout, metric, …, screenHeightPixels).
 // Output: the .glb in the result's bytes; the report JSON {meshes: [{mesh, name, boundingRadius,
 // diagonal, levels: [{level, triangles, vertices, targetRatio, errorBound, simplifierError, rmsError,
 // maxError, relativeRmsError, acmrBefore, acmrAfter, seconds, screenCoverage}]}], warnings}.
 LodkitWasmResult* lodkitWasmGenerateLods(const uint8_t* bytes, uint32_t byteCount, const uint8_t* const* resourceData,
                                          const uint32_t* resourceSizes, uint32_t resourceCount,
                                          const char* optionsJson);
+
+// The option keys the calls read, as JSON text that lives as long as the module: {simplify: [keys],
+// lods: [keys], table: [{key, cli, kind, uses, expected, default, doc}]} (options_json.h, optionKeysJson).
+// index.mjs filters an options object to these keys; the typings test checks index.d.ts against table.
+const char* lodkitWasmOptionTable();
 
 // Result accessors. Pointers stay valid until lodkitWasmResultFree; counts are in elements.
 int32_t lodkitWasmResultStatus(const LodkitWasmResult* result);  // lodkit::StatusCode as an integer
