@@ -168,11 +168,10 @@ json cliParsed(const FrontPair& pair, const lodkit_cli::ChainSettings& settings)
   return {{"simplify", simplifyJson(settings.options.simplify)}, {"attributeFit", settings.options.attributeFit}};
 }
 
-// "<name> must be <expectation>, not <value>" without the name and the value.
-std::string expectationPart(const std::string& message, const std::string& name) {
+// A message without the name it starts with ("--ratio must be …" → " must be …").
+std::string withoutName(const std::string& message, const std::string& name) {
   if (message.compare(0, name.size(), name) != 0) return "name " + name + " missing from: " + message;
-  const size_t not_ = message.rfind(", not ");
-  return message.substr(name.size(), not_ == std::string::npos ? std::string::npos : not_ - name.size());
+  return message.substr(name.size());
 }
 
 // Help text with its wrapping undone: every run of spaces and newlines one space.
@@ -256,8 +255,7 @@ TEST_CASE("a bad value is refused by both front ends with the same words") {
         const std::string jsProblem = parseJs(pair, json{{spec.key, sample.value}}, &ignored);
         REQUIRE(cliProblem != "");
         REQUIRE(jsProblem != "");
-        CHECK(expectationPart(cliProblem, spec.cliFlag) ==
-              expectationPart(jsProblem, "options." + std::string(spec.key)));
+        CHECK(withoutName(cliProblem, spec.cliFlag) == withoutName(jsProblem, "options." + std::string(spec.key)));
         if ((spec.kind == OptionKind::Number || spec.kind == OptionKind::Choice) && sample.text != "x")
           CHECK(cliProblem.find(optionExpectation(spec).substr(0, 8)) != std::string::npos);
       }
@@ -276,23 +274,23 @@ TEST_CASE("JSON rows refuse values of the wrong type, naming the key") {
     CHECK(problem.rfind("options." + std::string(spec.key) + " must be ", 0) == 0);
   }
   json ignored;
-  CHECK(parseJs(kPairs[0], json{{"ratio", 1.5}}, &ignored) == "options.ratio must be a number in [0, 1], not 1.5");
+  CHECK(parseJs(kPairs[0], json{{"ratio", 1.5}}, &ignored) == "options.ratio must be a number in [0, 1]");
   CHECK(parseJs(kPairs[1], json{{"metric", "qslim"}}, &ignored) ==
-        "options.metric must be one of hoppe99, gh98, gh97, not \"qslim\"");
+        "options.metric must be one of hoppe99, gh98, gh97");
   CHECK(parseJs(kPairs[1], json{{"levels", {1, 2}}}, &ignored) ==
-        "options.levels[1] must be a number in (0, 1], not 2");
+        "options.levels[1] must be a number in (0, 1]");
 }
 
 TEST_CASE("the CLI keeps the messages its tests and users know") {
   lodkit_cli::ChainSettings settings;
   CHECK(parseCli("simplify", lodkit::findOptionByFlag("--pixel-error", lodkit::kCli), "0", &settings) ==
-        "--pixel-error must be a number of pixels > 0, not '0'");
+        "--pixel-error must be a number of pixels > 0");
   CHECK(parseCli("lods", lodkit::findOptionByFlag("--screen-height", lodkit::kCli), "0.5", &settings) ==
-        "--screen-height must be a number of pixels >= 1, not '0.5'");
+        "--screen-height must be a number of pixels >= 1");
   CHECK(parseCli("lods", lodkit::findOptionByFlag("--levels", lodkit::kCli), "1,x", &settings) ==
-        "--levels must be comma-separated numbers in (0, 1], not '1,x'");
+        "--levels must be comma-separated numbers in (0, 1]");
   CHECK(parseCli("lods", lodkit::findOptionByFlag("--weight", lodkit::kCli), "normal", &settings) ==
-        "--weight must be KIND=VALUE pairs with VALUE >= 0, not 'normal'");
+        "--weight must be KIND=VALUE pairs with VALUE >= 0");
   CHECK(parseCli("simplify", lodkit::findOptionByFlag("--levels", lodkit::kCli), "1", &settings) ==
         "unknown option --levels for 'simplify' (see lodkit simplify --help)");
 }

@@ -2,7 +2,7 @@
 //
 // JSON is the carrier because one parser then serves the WASM module and the native reference helper,
 // so a bad option is refused with the same message in both. Every function returns InvalidArgument
-// naming the key (for example "options.ratio must be a number in [0, 1], not 1.5") and leaves its outputs
+// naming the key (for example "options.ratio must be a number in [0, 1]") and leaves its outputs
 // unspecified on failure.
 #pragma once
 

@@ -7,9 +7,8 @@
 // the JS key filters (wasm/js/index.mjs asks the module for the keys) and the typings' docs
 // (wasm/test/option_table.test.mjs checks wasm/js/index.d.ts against the rows). A new option is one row.
 //
-// Both front ends refuse a bad value with the same words, only the name and the spelling of the value
-// differ: "--ratio must be a number in [0, 1], not '2'" and "options.ratio must be a number in [0, 1],
-// not 2". A row's `uses` says which front ends read it; an option only one of them has is a row with
+// Both front ends refuse a bad value with the same words, only the name differs: "--pixel-error must be
+// a number of pixels > 0" and "options.pixelTolerance must be a number of pixels > 0". A row's `uses` says which front ends read it; an option only one of them has is a row with
 // that front end alone, so the key filters and typings still come from here.
 //
 // What is not a row (each front end keeps it, with a comment where it is parsed): the CLI's build-step
@@ -92,7 +91,7 @@ const OptionSpec* findOptionByFlag(const std::string& flag, unsigned use);
 std::string optionExpectation(const OptionSpec& spec);
 
 // The CLI side: sets the option from its flag's text ("" for a flag) and returns "" or the problem,
-// named by the flag ("--metric must be one of hoppe99, gh98, gh97, not 'qslim'").
+// named by the flag ("--metric must be one of hoppe99, gh98, gh97").
 std::string applyCliOption(const OptionSpec& spec, const std::string& text, LodOptions* options);
 
 // The JSON side: every row of `use` present (and not null) in object, in table order; "" or the first
