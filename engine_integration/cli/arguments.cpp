@@ -32,8 +32,8 @@ const char* const kFlags[] = {"--help", "-h", "--force", "--json"};
 
 // The options each command reads besides its table rows; anything else is refused rather than silently
 // ignored.
-const char* const kChainOptions[] = {"--help",    "--output",  "--out-dir", "--format", "--jobs",          "--depfile",
-                                     "--threads", "--force",   "--json",    "--max-decoded-mb"};
+const char* const kChainOptions[] = {"--help",    "--output",  "--out-dir", "--format", "--jobs",
+                                     "--depfile", "--threads", "--force",   "--json",   "--max-decoded-mb"};
 // simplify's target: one level per asset, by ratio, by faces shared out over the asset's meshes, or by
 // error bound (parseSimplifyTarget). Not table rows: the JS simplify call's ratio / targetFaces /
 // maxError are one mesh's SimplifyOptions targets, with other ranges and meanings.
@@ -127,7 +127,7 @@ std::string unknownOption(const std::string& command, const Arguments& arguments
   for (const auto& option : arguments.options) {
     const std::string& name = option.first;
     const bool known = command == "simplify" ? listed(name, kChainOptions) || listed(name, kSimplifyOnly) ||
-                                                    lodkit::findOptionByFlag(name, lodkit::kCliSimplify)
+                                                   lodkit::findOptionByFlag(name, lodkit::kCliSimplify)
                        : command == "lods"
                            ? listed(name, kChainOptions) || lodkit::findOptionByFlag(name, lodkit::kCliLods)
                        : command == "measure" ? listed(name, kMeasureOptions)
@@ -184,8 +184,8 @@ std::string parseChainSettings(const Arguments& arguments, bool lodsCommand, Cha
       return "--format must be glb, gltf or obj, not '" + format + "'";
     settings->formatGiven = true;
   }
-  std::string problem = parseTableOptions(arguments, lodsCommand ? lodkit::kCliLods : lodkit::kCliSimplify,
-                                          &settings->options);
+  std::string problem =
+      parseTableOptions(arguments, lodsCommand ? lodkit::kCliLods : lodkit::kCliSimplify, &settings->options);
   if (problem.empty() && !lodsCommand) problem = parseSimplifyTarget(arguments, settings);
   if (problem.empty()) problem = parseJobs(arguments, &settings->jobs);
   if (problem.empty()) problem = parseReadLimits(arguments, &settings->limits);

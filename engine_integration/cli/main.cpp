@@ -100,12 +100,16 @@ int main(int argc, char** argv) {
   }
   bool help = arguments.has("--help");
   if (command == "simplify") {
-    if (help) return std::printf("%s%s%s", kSimplifyHelp, lodkit::optionsHelp(lodkit::kCliSimplify).c_str(), kBuildHelp), kOk;
+    if (help) {
+      std::printf("%s%s%s", kSimplifyHelp, lodkit::optionsHelp(lodkit::kCliSimplify).c_str(), kBuildHelp);
+      return kOk;
+    }
     return runChainCommand(arguments, false);
   }
   if (command == "lods") {
     if (help) {
-      std::printf("%s%s%s%s", kLodsHelp, lodkit::optionsHelp(lodkit::kCliLods).c_str(), kLodsReportHelp, kBuildHelp);
+      std::printf("%s%s%s%s", kLodsHelp, lodkit::optionsHelp(lodkit::kCliLods).c_str(), kLodsReportHelp,
+                  kBuildHelp);
       return kOk;
     }
     return runChainCommand(arguments, true);

@@ -2,6 +2,7 @@
 // nlohmann::json is used without exceptions: every value is type-checked before it is read.
 #include "lodkit/option_table.h"
 
+#include <cassert>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -22,31 +23,64 @@ const Placement kPlacements[] = {Placement::Optimal, Placement::Endpoints};
 const char* const kLayoutNames[] = {"msft_lod", "nodes", "shared-vertices", nullptr};
 const LodLayout kLayouts[] = {LodLayout::MsftLod, LodLayout::Nodes, LodLayout::SharedVertices};
 
-// Row builders: the fields a kind does not use keep neutral values.
+using Setter = void (*)(LodOptions*, const OptionValue&);
+
+// Row builders, one per kind: the fields a kind does not use stay zero / nullptr.
+OptionSpec row(const char* key, const char* cliFlag, OptionKind kind, unsigned uses, const char* defaultText,
+               const char* doc, Setter set) {
+  OptionSpec spec{};
+  spec.key = key;
+  spec.cliFlag = cliFlag;
+  spec.kind = kind;
+  spec.uses = uses;
+  spec.defaultText = defaultText;
+  spec.doc = doc;
+  spec.set = set;
+  return spec;
+}
+
 OptionSpec flag(const char* key, const char* cliFlag, unsigned uses, bool flagSets, const char* defaultText,
-                const char* doc, void (*set)(LodOptions*, const OptionValue&)) {
-  return {key, cliFlag, OptionKind::Flag, uses, flagSets, 0, 0, false, false, nullptr, nullptr, nullptr,
-          defaultText, doc, set};
+                const char* doc, Setter set) {
+  OptionSpec spec = row(key, cliFlag, OptionKind::Flag, uses, defaultText, doc, set);
+  spec.flagSets = flagSets;
+  return spec;
 }
 
 OptionSpec number(const char* key, const char* cliFlag, unsigned uses, double lowest, double highest,
-                  bool lowestOpen, bool whole, const char* expected, const char* cliValue, const char* defaultText,
-                  const char* doc, void (*set)(LodOptions*, const OptionValue&)) {
-  return {key,      cliFlag,  OptionKind::Number, uses, false, lowest, highest, lowestOpen, whole, nullptr,
-          expected, cliValue, defaultText,        doc,  set};
+                  bool lowestOpen, bool whole, const char* expected, const char* cliValue,
+                  const char* defaultText, const char* doc, Setter set) {
+  OptionSpec spec = row(key, cliFlag, OptionKind::Number, uses, defaultText, doc, set);
+  spec.lowest = lowest;
+  spec.highest = highest;
+  spec.lowestOpen = lowestOpen;
+  spec.whole = whole;
+  spec.expected = expected;
+  spec.cliValue = cliValue;
+  return spec;
 }
 
 OptionSpec choice(const char* key, const char* cliFlag, unsigned uses, const char* const* names,
-                  const char* defaultText, const char* doc, void (*set)(LodOptions*, const OptionValue&)) {
-  return {key,     cliFlag, OptionKind::Choice, uses, false, 0, 0, false, false, names, nullptr, nullptr,
-          defaultText, doc, set};
+                  const char* defaultText, const char* doc, Setter set) {
+  OptionSpec spec = row(key, cliFlag, OptionKind::Choice, uses, defaultText, doc, set);
+  spec.choices = names;
+  return spec;
 }
 
-OptionSpec list(const char* key, const char* cliFlag, unsigned uses, double lowest, double highest, bool lowestOpen,
-                const char* cliValue, const char* defaultText, const char* doc,
-                void (*set)(LodOptions*, const OptionValue&)) {
-  return {key,      cliFlag,     OptionKind::NumberList, uses, false, lowest, highest, lowestOpen, false, nullptr,
-          nullptr,  cliValue,    defaultText,            doc,  set};
+OptionSpec list(const char* key, const char* cliFlag, unsigned uses, double lowest, double highest,
+                bool lowestOpen, const char* cliValue, const char* defaultText, const char* doc, Setter set) {
+  OptionSpec spec = row(key, cliFlag, OptionKind::NumberList, uses, defaultText, doc, set);
+  spec.lowest = lowest;
+  spec.highest = highest;
+  spec.lowestOpen = lowestOpen;
+  spec.cliValue = cliValue;
+  return spec;
+}
+
+OptionSpec weights(const char* key, const char* cliFlag, unsigned uses, const char* cliValue,
+                   const char* defaultText, const char* doc, Setter set) {
+  OptionSpec spec = row(key, cliFlag, OptionKind::Weights, uses, defaultText, doc, set);
+  spec.cliValue = cliValue;
+  return spec;
 }
 
 std::vector<OptionSpec> makeTable() {
@@ -57,18 +91,19 @@ std::vector<OptionSpec> makeTable() {
            "Face-count ratios per level, descending; 1 = the original.",
            [](LodOptions* o, V v) { o->ratios = v.list; }),
       list("errors", "--errors", kCliLods | kJsLods, 0.0, kUnbounded, false, "E,...", "none",
-           "Error bounds per level after the original, ascending (relative to the mesh's extent); overrides levels.",
+           "Error bounds per level after the original, ascending (relative to the mesh's extent); overrides "
+           "levels.",
            [](LodOptions* o, V v) { o->errors = v.list; }),
       choice("layout", "--layout", kCliLods | kJsLods, kLayoutNames, "'msft_lod'",
-             "How levels are written: MSFT_lod nodes, plain extra nodes, or index-only levels over one vertex buffer "
-             "('shared-vertices' means placement 'endpoints' unless a placement is given).",
+             "How levels are written: MSFT_lod nodes, plain extra nodes, or index-only levels over one "
+             "vertex buffer ('shared-vertices' means placement 'endpoints' unless a placement is given).",
              [](LodOptions* o, V v) { o->layout = kLayouts[v.choice]; }),
       // One simplification's targets (the JS simplify call; the CLI's simplify targets are per asset).
       number("ratio", nullptr, kJsSimplify, 0.0, 1.0, false, false, nullptr, nullptr, "0",
              "Target face count as a fraction of the input's (0..1). Used when targetFaces is 0 or absent.",
              [](LodOptions* o, V v) { o->simplify.targetRatio = v.number; }),
-      number("targetFaces", nullptr, kJsSimplify, 0.0, kLargestWhole, false, true, "a whole number >= 0", nullptr,
-             "0", "Target face count; 0 = as far as maxError and the validity checks allow.",
+      number("targetFaces", nullptr, kJsSimplify, 0.0, kLargestWhole, false, true, "a whole number >= 0",
+             nullptr, "0", "Target face count; 0 = as far as maxError and the validity checks allow.",
              [](LodOptions* o, V v) { o->simplify.targetFaces = size_t(v.number); }),
       number("maxError", nullptr, kJsSimplify, 0.0, kUnbounded, false, false, nullptr, nullptr, "unbounded",
              "Largest collapse error allowed, relative to the largest bounding-box extent.",
@@ -80,41 +115,45 @@ std::vector<OptionSpec> makeTable() {
       flag("memoryless", "--no-memoryless", kEveryFront, false, "true",
            "Quadrics from the mesh simplified so far (paper 6.1).",
            [](LodOptions* o, V v) { o->simplify.memoryless = v.flag; }),
-      flag("preserveVolume", "--no-volume", kEveryFront, false, "true", "Keep the enclosed volume (paper 6.2).",
+      flag("preserveVolume", "--no-volume", kEveryFront, false, "true",
+           "Keep the enclosed volume (paper 6.2).",
            [](LodOptions* o, V v) { o->simplify.preserveVolume = v.flag; }),
       flag("keepStraightBorders", "--no-straight-borders", kEveryFront, false, "true",
            "Straight open borders keep their line and corners (curved ones follow the boundary quadric).",
            [](LodOptions* o, V v) { o->simplify.keepStraightBorders = v.flag; }),
       // generateLods has never read lockBorder (and its typings do not list it): a row of its own uses.
-      flag("lockBorder", "--lock-borders", kCli | kJsSimplify, true, "false", "Vertices on open boundaries never move.",
+      flag("lockBorder", "--lock-borders", kCli | kJsSimplify, true, "false",
+           "Vertices on open boundaries never move.",
            [](LodOptions* o, V v) { o->simplify.lockBorders = v.flag; }),
       choice("placement", "--placement", kEveryFront, kPlacementNames, "'optimal'",
              "'optimal': positions and attributes solved; 'endpoints': output vertices are input vertices.",
              [](LodOptions* o, V v) { o->simplify.placement = kPlacements[v.choice]; }),
       flag("refineEndpoints", "--no-refine-endpoints", kEveryFront, false, "true",
-           "With placement 'endpoints': after the last collapse a vertex may move to an input vertex merged into "
-           "it that fits the input better.",
+           "With placement 'endpoints': after the last collapse a vertex may move to an input vertex merged "
+           "into it that fits the input better.",
            [](LodOptions* o, V v) { o->simplify.refineEndpoints = v.flag; }),
       flag("allowSloppy", "--allow-sloppy", kEveryFront, true, "false",
            "A run (each level of a chain) left more than 5 % above its face target is finished by vertex "
            "clustering (placement 'optimal' only; the report's `clustered` says when).",
            [](LodOptions* o, V v) { o->simplify.allowSloppy = v.flag; }),
-      flag("attributeFit", "--attribute-fit", kEveryFront, true, "false",
-           "After the last collapse, re-solve every vertex's attributes by least squares against the input "
-           "(lodkit/attribute_fit.h; placement 'optimal' only; skin weights are kept): 0-21 % lower attribute "
-           "error (bunny normals 5-8 %), about a third more time on a chain. The report's `attributesFitted` "
-           "says when.",
-           [](LodOptions* o, V v) { o->attributeFit = v.flag; }),
-      {"weights", "--weight", OptionKind::Weights, kCli | kJsLods, false, 0.0, kUnbounded, false, false, nullptr,
-       nullptr, "K=V,...", "the core's defaultAttributeWeight per kind",
-       "Attribute weights α by kind: normal, color, texcoord (uv on the command line), tangent, weight, morph "
-       "(morph targets and custom streams).",
-       [](LodOptions* o, V v) { o->weights = v.weights; }},
+      flag(
+          "attributeFit", "--attribute-fit", kEveryFront, true, "false",
+          "After the last collapse, re-solve every vertex's attributes by least squares against the input "
+          "(lodkit/attribute_fit.h; placement 'optimal' only; skin weights are kept): 0-21 % lower attribute "
+          "error (bunny normals 5-8 %), about a third more time on a chain. The report's `attributesFitted` "
+          "says when.",
+          [](LodOptions* o, V v) { o->attributeFit = v.flag; }),
+      weights(
+          "weights", "--weight", kCli | kJsLods, "K=V,...", "the core's defaultAttributeWeight per kind",
+          "Attribute weights α by kind: normal, color, texcoord (uv on the command line), tangent, weight, "
+          "morph (morph targets and custom streams).",
+          [](LodOptions* o, V v) { o->weights = v.weights; }),
       // The simplify call's finer controls (SimplifyOptions), which the chain leaves at their defaults.
-      flag("meshoptWeights", nullptr, kJsSimplify, true, "false",
-           "The given weights are meshoptimizer's (simplifyWithAttributes), not α: scaled so attributes weigh "
-           "against positions as there (SimplifyOptions.meshoptWeights); LodkitSimplifier sets it.",
-           [](LodOptions* o, V v) { o->simplify.meshoptWeights = v.flag; }),
+      flag(
+          "meshoptWeights", nullptr, kJsSimplify, true, "false",
+          "The given weights are meshoptimizer's (simplifyWithAttributes), not α: scaled so attributes weigh "
+          "against positions as there (SimplifyOptions.meshoptWeights); LodkitSimplifier sets it.",
+          [](LodOptions* o, V v) { o->simplify.meshoptWeights = v.flag; }),
       number("boundaryWeight", nullptr, kJsSimplify, 0.0, kUnbounded, false, false, nullptr, nullptr, "1",
              "Weight of the edge quadrics on open boundaries.",
              [](LodOptions* o, V v) { o->simplify.boundaryWeight = v.number; }),
@@ -128,25 +167,27 @@ std::vector<OptionSpec> makeTable() {
            "Allow collapses that delete the last faces around a vertex.",
            [](LodOptions* o, V v) { o->simplify.allowComponentRemoval = v.flag; }),
       flag("permissive", nullptr, kJsSimplify, true, "false",
-           "Endpoints placement: let a vertex collapse across its attribute seams onto another's wedges even when "
-           "an attribute is outside the cost (meshoptimizer's 'Permissive').",
+           "Endpoints placement: let a vertex collapse across its attribute seams onto another's wedges even "
+           "when an attribute is outside the cost (meshoptimizer's 'Permissive').",
            [](LodOptions* o, V v) { o->simplify.permissive = v.flag; }),
       // The chain's post-passes, measurement and switch points.
       flag("optimizeOverdraw", "--overdraw", kCli | kJsLods, true, "false",
            "Also optimize each level for overdraw (meshopt_optimizeOverdraw).",
            [](LodOptions* o, V v) { o->optimizeOverdraw = v.flag; }),
-      number("measureSamples", "--samples", kCli | kJsLods, 0.0, kLargestWhole, false, true, "a whole number >= 0",
-             "N", "0",
-             "Error-measure samples per level and direction; 0 = one per 4 faces, 10,000..50,000 (the report's "
-             "rmsUncertainty is the rms's relative standard error).",
-             [](LodOptions* o, V v) { o->measureSamples = size_t(v.number); }),
-      number("pixelTolerance", "--pixel-error", kCli | kJsLods, 0.0, kUnbounded, true, false, "a number of pixels > 0",
-             "P", "1",
+      number(
+          "measureSamples", "--samples", kCli | kJsLods, 0.0, kLargestWhole, false, true,
+          "a whole number >= 0", "N", "0",
+          "Error-measure samples per level and direction; 0 = one per 4 faces, 10,000..50,000 (the report's "
+          "rmsUncertainty is the rms's relative standard error).",
+          [](LodOptions* o, V v) { o->measureSamples = size_t(v.number); }),
+      number("pixelTolerance", "--pixel-error", kCli | kJsLods, 0.0, kUnbounded, true, false,
+             "a number of pixels > 0", "P", "1",
              "A level serves while its measured error spans at most this many pixels (sets the "
              "MSFT_screencoverage thresholds).",
              [](LodOptions* o, V v) { o->pixelTolerance = v.number; }),
       number("screenHeightPixels", "--screen-height", kCli | kJsLods, 1.0, kUnbounded, false, false,
-             "a number of pixels >= 1", "H", "1080", "The height in pixels of the screen pixelTolerance is for.",
+             "a number of pixels >= 1", "H", "1080",
+             "The height in pixels of the screen pixelTolerance is for.",
              [](LodOptions* o, V v) { o->screenHeightPixels = v.number; }),
   };
 }
@@ -174,8 +215,8 @@ bool inRange(const OptionSpec& spec, double value) {
 std::string rangeExpectation(const OptionSpec& spec) {
   std::string text = spec.whole ? "a whole number" : "a number";
   if (spec.highest >= kUnbounded) return text + (spec.lowestOpen ? " > " : " >= ") + numberText(spec.lowest);
-  return text + " in " + (spec.lowestOpen ? "(" : "[") + numberText(spec.lowest) + ", " + numberText(spec.highest) +
-         "]";
+  return text + " in " + (spec.lowestOpen ? "(" : "[") + numberText(spec.lowest) + ", " +
+         numberText(spec.highest) + "]";
 }
 
 std::string choiceNames(const OptionSpec& spec, const char* separator) {
@@ -200,7 +241,7 @@ constexpr char kWeightExpectation[] = "a number >= 0";
 
 // The weight of a kind by name ("uv" too when the command line spelt it); nullptr when there is none.
 float* weightOf(AttributeWeights* weights, const std::string& kind, bool acceptUv) {
-  float* fields[] = {&weights->normal, &weights->color,  &weights->texcoord,
+  float* fields[] = {&weights->normal,  &weights->color,  &weights->texcoord,
                      &weights->tangent, &weights->weight, &weights->morph};
   if (acceptUv && kind == "uv") return &weights->texcoord;
   for (size_t i = 0; i < 6; ++i)
@@ -272,6 +313,7 @@ std::string applyJsonOption(const OptionSpec& spec, const json& given, LodOption
       }
       break;
   }
+  assert(spec.set != nullptr && (spec.kind != OptionKind::Choice || spec.choices[value.choice] != nullptr));
   spec.set(options, value);
   return "";
 }
@@ -330,7 +372,8 @@ std::string applyCliOption(const OptionSpec& spec, const std::string& text, LodO
       const std::vector<std::string> parts = splitCommas(text);
       for (size_t i = 0; i < parts.size(); ++i) {
         double entry;
-        if (!parseNumberText(parts[i], &entry)) return mustBe(name, "comma-separated " + optionExpectation(spec));
+        if (!parseNumberText(parts[i], &entry))
+          return mustBe(name, "comma-separated " + optionExpectation(spec));
         if (!inRange(spec, entry))
           return mustBe(name + "[" + std::to_string(i) + "]", rangeExpectation(spec));
         value.list.push_back(entry);
@@ -353,6 +396,7 @@ std::string applyCliOption(const OptionSpec& spec, const std::string& text, LodO
       }
       break;
   }
+  assert(spec.set != nullptr && (spec.kind != OptionKind::Choice || spec.choices[value.choice] != nullptr));
   spec.set(options, value);
   return "";
 }
@@ -394,7 +438,8 @@ std::string optionsHelp(unsigned use) {
       doc += " Default " + std::string(spec.defaultText) + ".";
     }
     // The doc wrapped at kWidth, every line from kDocColumn; a long head gets a line of its own.
-    std::string line = head.size() + 1 < kDocColumn ? head + std::string(kDocColumn - head.size(), ' ') : head;
+    std::string line =
+        head.size() + 1 < kDocColumn ? head + std::string(kDocColumn - head.size(), ' ') : head;
     if (head.size() + 1 >= kDocColumn) {
       help += line + "\n";
       line = std::string(kDocColumn, ' ');

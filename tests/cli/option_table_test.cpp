@@ -2,6 +2,8 @@
 // (parseArguments + parseChainSettings, as `lodkit` runs them) and the WASM module's JSON parser
 // (wasm/src/options_json.cpp, compiled in natively). Every row that both read must give the same
 // LodOptions from the same value and refuse the same bad value with the same words.
+#include "lodkit/option_table.h"
+
 #include <doctest/doctest.h>
 
 #include <cmath>
@@ -11,7 +13,6 @@
 #include <vector>
 
 #include "arguments.h"
-#include "lodkit/option_table.h"
 #include "options_json.h"
 
 namespace {
@@ -91,7 +92,8 @@ std::vector<Sample> goodSamples(const OptionSpec& spec) {
     }
     case OptionKind::Choice: {
       std::vector<Sample> samples;
-      for (const char* const* name = spec.choices; *name != nullptr; ++name) samples.push_back({*name, *name});
+      for (const char* const* name = spec.choices; *name != nullptr; ++name)
+        samples.push_back({*name, *name});
       return samples;
     }
     case OptionKind::NumberList: {
@@ -121,7 +123,8 @@ std::vector<Sample> badSamples(const OptionSpec& spec) {
       return {{"nope", "nope"}};
     case OptionKind::NumberList: {
       std::vector<Sample> samples = {{numberText(spec.lowest - 1), json::array({spec.lowest - 1})}};
-      if (bounded) samples.push_back({"1," + numberText(spec.highest + 1), json::array({1, spec.highest + 1})});
+      if (bounded)
+        samples.push_back({"1," + numberText(spec.highest + 1), json::array({1, spec.highest + 1})});
       return samples;
     }
     case OptionKind::Weights:
@@ -165,7 +168,8 @@ std::string parseJs(const FrontPair& pair, const json& object, json* parsed) {
 
 json cliParsed(const FrontPair& pair, const lodkit_cli::ChainSettings& settings) {
   if (pair.jsUse == lodkit::kJsLods) return lodJson(settings.options);
-  return {{"simplify", simplifyJson(settings.options.simplify)}, {"attributeFit", settings.options.attributeFit}};
+  return {{"simplify", simplifyJson(settings.options.simplify)},
+          {"attributeFit", settings.options.attributeFit}};
 }
 
 // A message without the name it starts with ("--ratio must be …" → " must be …").
@@ -229,7 +233,8 @@ TEST_CASE("every row both front ends read gives the same options from the CLI an
       if ((spec.uses & pair.cliUse) == 0 || (spec.uses & pair.jsUse) == 0) continue;
       bool changesSomething = false;
       for (const Sample& sample : goodSamples(spec)) {
-        INFO(pair.command << " " << spec.cliFlag << " " << sample.text << " / " << spec.key << ": " << sample.value.dump());
+        INFO(pair.command << " " << spec.cliFlag << " " << sample.text << " / " << spec.key << ": "
+                          << sample.value.dump());
         lodkit_cli::ChainSettings settings;
         REQUIRE(parseCli(pair.command, &spec, sample.text, &settings) == "");
         json fromJs;
@@ -248,14 +253,16 @@ TEST_CASE("a bad value is refused by both front ends with the same words") {
     for (const OptionSpec& spec : lodkit::optionTable()) {
       if ((spec.uses & pair.cliUse) == 0 || (spec.uses & pair.jsUse) == 0) continue;
       for (const Sample& sample : badSamples(spec)) {
-        INFO(pair.command << " " << spec.cliFlag << " " << sample.text << " / " << spec.key << ": " << sample.value.dump());
+        INFO(pair.command << " " << spec.cliFlag << " " << sample.text << " / " << spec.key << ": "
+                          << sample.value.dump());
         lodkit_cli::ChainSettings settings;
         const std::string cliProblem = parseCli(pair.command, &spec, sample.text, &settings);
         json ignored;
         const std::string jsProblem = parseJs(pair, json{{spec.key, sample.value}}, &ignored);
         REQUIRE(cliProblem != "");
         REQUIRE(jsProblem != "");
-        CHECK(withoutName(cliProblem, spec.cliFlag) == withoutName(jsProblem, "options." + std::string(spec.key)));
+        CHECK(withoutName(cliProblem, spec.cliFlag) ==
+              withoutName(jsProblem, "options." + std::string(spec.key)));
         if ((spec.kind == OptionKind::Number || spec.kind == OptionKind::Choice) && sample.text != "x")
           CHECK(cliProblem.find(optionExpectation(spec).substr(0, 8)) != std::string::npos);
       }
@@ -305,7 +312,9 @@ TEST_CASE("layout shared-vertices means endpoint placement unless a placement is
   std::string name;
   REQUIRE(lodkit::wasm::readLodOptions(json{{"layout", "shared-vertices"}}, &options, &name).ok());
   CHECK(options.simplify.placement == lodkit::Placement::Endpoints);
-  REQUIRE(lodkit::wasm::readLodOptions(json{{"layout", "shared-vertices"}, {"placement", "optimal"}}, &options, &name).ok());
+  REQUIRE(lodkit::wasm::readLodOptions(json{{"layout", "shared-vertices"}, {"placement", "optimal"}},
+                                       &options, &name)
+              .ok());
   CHECK(options.simplify.placement == lodkit::Placement::Optimal);
 }
 

@@ -8,8 +8,9 @@
 // (wasm/test/option_table.test.mjs checks wasm/js/index.d.ts against the rows). A new option is one row.
 //
 // Both front ends refuse a bad value with the same words, only the name differs: "--pixel-error must be
-// a number of pixels > 0" and "options.pixelTolerance must be a number of pixels > 0". A row's `uses` says which front ends read it; an option only one of them has is a row with
-// that front end alone, so the key filters and typings still come from here.
+// a number of pixels > 0" and "options.pixelTolerance must be a number of pixels > 0". A row's `uses` says
+// which front ends read it; an option only one of them has is a row with that front end alone, so the key
+// filters and typings still come from here.
 //
 // What is not a row (each front end keeps it, with a comment where it is parsed): the CLI's build-step
 // options (-o, --out-dir, --format, --jobs, --threads, --depfile, --force, --json, --max-decoded-mb),
@@ -19,10 +20,9 @@
 // which shapes the wedge mesh rather than LodOptions (options_json.cpp).
 #pragma once
 
-#include <nlohmann/json.hpp>
-
 #include <cstddef>
 #include <cstdint>
+#include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
 
