@@ -162,7 +162,7 @@ export function measure(a, b, options = {}) {
   }
   return callModule(operation, (module, heap) => {
     const optionsText = JSON.stringify({
-      ...pick(options, ['samples', 'seed']),
+      ...pick(options, optionKeys(instance).measure),
       originalLayout: a.attributeLayout ?? [],
       simplifiedLayout: b.attributeLayout ?? [],
     });

@@ -78,8 +78,9 @@ extern "C" LodkitWasmResult* lodkitWasmMeasure(const uint32_t* originalIndices, 
   MeasureOptions options;
   if (status.ok()) status = readAttributeLayout(object, "originalLayout", "options.", &originalSchema);
   if (status.ok()) status = readAttributeLayout(object, "simplifiedLayout", "options.", &simplifiedSchema);
-  if (status.ok()) status = readCount(object, "samples", 1, &options.samples);
-  if (status.ok()) status = readSeed(object, "seed", &options.seed);
+  // kMeasureKeys (options_json.h), which index.mjs hands over.
+  if (status.ok()) status = readCount(object, kMeasureKeys[0], 1, &options.samples);
+  if (status.ok()) status = readSeed(object, kMeasureKeys[1], &options.seed);
   IndexedMesh original, simplified;
   if (status.ok()) {
     status = copyMesh("original", originalIndices, originalIndexCount, originalPositions, originalPositionCount,

@@ -191,7 +191,12 @@ json optionKeysJson() {
   for (const char* key : kSimplifyMeshKeys) simplify.push_back(key);
   json lods = optionKeys(kJsLods);
   for (const char* key : kLodsInputKeys) lods.push_back(key);
-  return {{"simplify", std::move(simplify)}, {"lods", std::move(lods)}, {"table", optionTableJson()}};
+  json measure = json::array();
+  for (const char* key : kMeasureKeys) measure.push_back(key);
+  return {{"simplify", std::move(simplify)},
+          {"lods", std::move(lods)},
+          {"measure", std::move(measure)},
+          {"table", optionTableJson()}};
 }
 
 }  // namespace lodkit::wasm

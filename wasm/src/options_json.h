@@ -62,8 +62,11 @@ Status readLodOptions(const nlohmann::json& object, LodOptions* options, std::st
 inline constexpr const char* kSimplifyMeshKeys[] = {"attributeLayout", "weights", "weldEpsilon", "keepInputVertices"};
 // generateLods' keys besides its rows: the input's name (for messages and format detection).
 inline constexpr const char* kLodsInputKeys[] = {"name"};
+// The measure call's options (measure_exports.cpp; not rows: the error measure is no part of LodOptions).
+// originalLayout and simplifiedLayout come from the meshes, which index.mjs passes itself.
+inline constexpr const char* kMeasureKeys[] = {"samples", "seed"};
 
-// {simplify: [keys], lods: [keys], table: optionTableJson()}: what index.mjs passes to the module (its key
+// {simplify: [keys], lods: [keys], measure: [keys], table: optionTableJson()}: what index.mjs passes to the module (its key
 // filters) and what the typings test checks index.d.ts against. reportProgress and resourceNames, which
 // index.mjs adds itself, are not listed.
 nlohmann::json optionKeysJson();

@@ -71,7 +71,7 @@ LodkitWasmResult* lodkitWasmGenerateLods(const uint8_t* bytes, uint32_t byteCoun
                                          const char* optionsJson);
 
 // The option keys the calls read, as JSON text that lives as long as the module: {simplify: [keys],
-// lods: [keys], table: [{key, cli, kind, uses, expected, default, doc}]} (options_json.h, optionKeysJson).
+// lods: [keys], measure: [keys], table: [{key, cli, kind, uses, expected, default, doc}]} (options_json.h, optionKeysJson).
 // index.mjs filters an options object to these keys; the typings test checks index.d.ts against table.
 const char* lodkitWasmOptionTable();
 

@@ -14,10 +14,11 @@ const { lodkit, skip } = await loadLodkit();
 const { loadInstance } = await import('../js/instance.mjs');
 
 // Keys index.mjs reads itself and never hands to the module.
-const JS_ONLY = { SimplifyOptions: ['vertexLock', 'onProgress'], GenerateLodsOptions: ['resources', 'onProgress'] };
+const JS_ONLY = { SimplifyOptions: ['vertexLock', 'onProgress'], GenerateLodsOptions: ['resources', 'onProgress'], MeasureOptions: [] };
 const FRONTS = [
   { interfaceName: 'SimplifyOptions', use: 'jsSimplify', keys: 'simplify' },
   { interfaceName: 'GenerateLodsOptions', use: 'jsLods', keys: 'lods' },
+  { interfaceName: 'MeasureOptions', use: null, keys: 'measure' },
 ];
 
 async function moduleOptions() {
@@ -42,7 +43,7 @@ function interfaceDocs(typings, name) {
 test('every row of the option table is in index.d.ts with its doc and default', { skip }, async () => {
   const options = await moduleOptions();
   const typings = readFileSync(path.join(REPO_ROOT, 'wasm/js/index.d.ts'), 'utf8');
-  for (const { interfaceName, use } of FRONTS) {
+  for (const { interfaceName, use } of FRONTS.filter((front) => front.use !== null)) {
     const docs = interfaceDocs(typings, interfaceName);
     for (const row of options.table.filter((r) => r.uses.includes(use))) {
       assert.ok(row.key in docs, `${interfaceName}.${row.key} is missing from index.d.ts`);
@@ -77,5 +78,13 @@ test('index.mjs hands every key the module reads to it: a bad value of each come
     if (row.uses.includes('jsLods') && lodkit.hasPipeline()) {
       assert.throws(() => lodkit.generateLods(new Uint8Array(16), { [row.key]: bad }), refused, `generateLods ${row.key}`);
     }
+  }
+});
+
+test('index.mjs hands measure its options: a bad value of each comes back refused', { skip }, async () => {
+  const options = await moduleOptions();
+  const mesh = { indices: new Uint32Array([0, 1, 2]), positions: new Float32Array([0, 0, 0, 1, 0, 0, 0, 1, 0]) };
+  for (const key of options.measure) {
+    assert.throws(() => lodkit.measure(mesh, mesh, { [key]: -1 }), { code: 'InvalidArgument', message: new RegExp(`options\\.${key}\\b`) }, key);
   }
 });
