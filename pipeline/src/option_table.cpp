@@ -121,8 +121,7 @@ std::vector<OptionSpec> makeTable() {
       flag("keepStraightBorders", "--no-straight-borders", kEveryFront, false, "true",
            "Straight open borders keep their line and corners (curved ones follow the boundary quadric).",
            [](LodOptions* o, V v) { o->simplify.keepStraightBorders = v.flag; }),
-      // generateLods has never read lockBorder (and its typings do not list it): a row of its own uses.
-      flag("lockBorder", "--lock-borders", kCli | kJsSimplify, true, "false",
+      flag("lockBorder", "--lock-borders", kEveryFront, true, "false",
            "Vertices on open boundaries never move.",
            [](LodOptions* o, V v) { o->simplify.lockBorders = v.flag; }),
       choice("placement", "--placement", kEveryFront, kPlacementNames, "'optimal'",

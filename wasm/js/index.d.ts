@@ -190,6 +190,8 @@ export interface GenerateLodsOptions {
   memoryless?: boolean;
   /** Keep the enclosed volume (paper 6.2). Default true. */
   preserveVolume?: boolean;
+  /** Vertices on open boundaries never move. Default false. */
+  lockBorder?: boolean;
   /** Straight open borders keep their line and corners (curved ones follow the boundary quadric). Default true. */
   keepStraightBorders?: boolean;
   /** 'optimal': positions and attributes solved; 'endpoints': output vertices are input vertices. Default 'optimal'. */

@@ -133,3 +133,19 @@ test('generateLods refuses bad options and garbage bytes with a clear message', 
   assert.throws(() => lodkit.generateLods(new Uint8Array(16), { levels: [2] }), { code: 'InvalidArgument', message: /options\.levels\[0\]/ });
   assert.throws(() => lodkit.generateLods('not bytes'), { code: 'InvalidArgument' });
 });
+
+// lockBorder reaches generateLods as it reaches `lodkit lods --lock-borders` (one option table row):
+// the open border's vertices stay, so a level keeps more of them, and native agrees bit for bit.
+test('generateLods honours lockBorder, as the native pipeline does', { skip: skipParity }, async () => {
+  const found = sharedFile('meshes/mesh_with_border.off');
+  if (found === null) assert.fail('tests/data/meshes/mesh_with_border.off is missing');
+  await lodkit.ready;
+  const bytes = new Uint8Array(readFileSync(found));
+  const options = { name: 'mesh_with_border.off', levels: [1, 0.1], measureSamples: 20000 };
+  const free = lodkit.generateLods(bytes, options).report.meshes[0].levels[1];
+  const locked = lodkit.generateLods(bytes, { ...options, lockBorder: true });
+  assert.ok(locked.report.meshes[0].levels[1].vertices > free.vertices, 'the border was not kept');
+  const native = nativeLods(bytes, { ...options, lockBorder: true });
+  assert.equal(native.status, 0, native.message);
+  assert.deepEqual(locked.glb, native.arrays.bytes);
+});
