@@ -121,6 +121,33 @@ void measureDirection(const MeasuredMesh& from, const MeasuredMesh& to, size_t c
   sums->samples += count;
 }
 
+// The one-sided Hausdorff distance as far as `from`'s vertices see it (MeasureOptions::probeVertices):
+// at most `limit` of the vertices of faces with area (the surface the samples are drawn from: a vertex
+// of zero-area faces only is no surface), evenly strided, in index order (neighbours are mostly near,
+// so the previous hit is the next query's hint).
+double vertexMaxDistance(const MeasuredMesh& from, const MeasuredMesh& to, size_t limit) {
+  const IndexedMesh& mesh = *from.mesh;
+  std::vector<uint8_t> used(mesh.vertexCount(), 0);
+  for (size_t f = 0; f < from.cumulativeArea.size(); ++f) {
+    const double area = from.cumulativeArea[f] - (f > 0 ? from.cumulativeArea[f - 1] : 0.0);
+    if (!(area > 0.0)) continue;
+    for (int k = 0; k < 3; ++k) used[mesh.indices[3 * f + k]] = 1;
+  }
+  const size_t usedCount = size_t(std::count(used.begin(), used.end(), uint8_t(1)));
+  const size_t stride = limit == 0 ? usedCount + 1 : (usedCount + limit - 1) / limit;
+  double worst = 0.0;
+  uint32_t hintSlot = 0;
+  size_t seen = 0;
+  for (size_t v = 0; v < mesh.vertexCount(); ++v) {
+    if (!used[v] || seen++ % stride != 0) continue;
+    const double point[3] = {mesh.positions[3 * v], mesh.positions[3 * v + 1], mesh.positions[3 * v + 2]};
+    const detail::ClosestPoint closest = detail::findClosestPoint(to.bvh, point, hintSlot);
+    hintSlot = closest.slot;
+    worst = std::max(worst, closest.squaredDistance);
+  }
+  return std::sqrt(worst);
+}
+
 // Multiplies a direction's sums (not its maxima) by `scale`.
 void scaleSums(double scale, DirectionSums* sums) {
   sums->squaredDistance *= scale;
@@ -137,7 +164,7 @@ MeasureResult measureAgainst(const MeasuredMesh& measuredOriginal, const Indexed
 }  // namespace
 
 size_t defaultMeasureSamples(size_t originalFaces) {
-  return std::max<size_t>(10'000, std::min<size_t>(50'000, originalFaces / 4));
+  return std::max<size_t>(4'000, std::min<size_t>(25'000, originalFaces / 8));
 }
 
 Status prepareMeasureReference(const IndexedMesh& original, std::shared_ptr<const MeasureReference>* out) {
@@ -217,8 +244,10 @@ MeasureResult measureAgainst(const MeasuredMesh& measuredOriginal, const Indexed
     const MeasuredMesh& to = direction == 0 ? measuredSimplified : measuredOriginal;
     const size_t samples = detail::affordableSamples(from, to, options.samples, seed, &buffers);
     SplitMix64 stream{seed};
-    measureDirection(from, to, samples, &stream, &buffers, &fromValues, &toValues,
-                     direction == 0 ? &forward : &backward);
+    DirectionSums& sums = direction == 0 ? forward : backward;
+    measureDirection(from, to, samples, &stream, &buffers, &fromValues, &toValues, &sums);
+    if (options.probeVertices)
+      sums.maxDistance = std::max(sums.maxDistance, vertexMaxDistance(from, to, options.samples));
   });
 
   result.originalToSimplified = {forward.samples, std::sqrt(forward.squaredDistance / forward.samples),

@@ -220,8 +220,9 @@ typedef struct lodkit_chain_options {
    * Hausdorff distance, lodkit/measure.h, measure_samples points per side); 0 reports the simplifier's
    * own collapse-error bound, summed along the chain. */
   int measure_error;
-  /* Points per side. 0 (the default since 0.1.6; 100000 before): one per four input triangles, 10,000 to
-   * 50,000, as `lodkit lods` measures (lodkit/measure.h, defaultMeasureSamples). At most 10,000,000. */
+  /* Points per side. 0 (the default since 0.1.6; 100000 before): as `lodkit lods` measures — since 0.1.7
+   * one per eight input triangles, 4,000 to 25,000, plus as many vertex probes at most for the max
+   * (lodkit/measure.h, defaultMeasureSamples, MeasureOptions::probeVertices). At most 10,000,000. */
   uint32_t measure_samples;
   /* Screen size formula inputs (see lodkit_level_info.screen_size): default 1 pixel on 1080. */
   double pixel_error;

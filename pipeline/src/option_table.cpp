@@ -176,8 +176,8 @@ std::vector<OptionSpec> makeTable() {
       number(
           "measureSamples", "--samples", kCli | kJsLods, 0.0, kLargestWhole, false, true,
           "a whole number >= 0", "N", "0",
-          "Error-measure samples per level and direction; 0 = one per 4 faces, 10,000..50,000 (the report's "
-          "rmsUncertainty is the rms's relative standard error).",
+          "Error-measure samples per level and direction; 0 = one per 8 faces, 4,000..25,000, plus as many "
+          "vertex probes at most for the max (the report's rmsUncertainty is the rms's relative standard error).",
           [](LodOptions* o, V v) { o->measureSamples = size_t(v.number); }),
       number("pixelTolerance", "--pixel-error", kCli | kJsLods, 0.0, kUnbounded, true, false,
              "a number of pixels > 0", "P", "1",

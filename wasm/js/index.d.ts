@@ -212,8 +212,9 @@ export interface GenerateLodsOptions {
   weights?: Partial<Record<'normal' | 'color' | 'texcoord' | 'tangent' | 'weight' | 'morph', number>>;
   /** Also optimize each level for overdraw (meshopt_optimizeOverdraw). Default false. */
   optimizeOverdraw?: boolean;
-  /** Error-measure samples per level and direction; 0 = one per 4 faces, 10,000..50,000 (the report's
-   *  rmsUncertainty is the rms's relative standard error). Default 0. */
+  /** Error-measure samples per level and direction; 0 = one per 8 faces, 4,000..25,000, plus as many
+   *  vertex probes at most for the max (the report's rmsUncertainty is the rms's relative standard error).
+   *  Default 0. */
   measureSamples?: number;
   /** A level serves while its measured error spans at most this many pixels (sets the MSFT_screencoverage
    *  thresholds). Default 1. */

@@ -40,14 +40,24 @@ struct MeasureOptions {
   // Threads: 0 = every core; the two directions run on one each when there are two. The result is the
   // same for every value.
   unsigned threads = 0;
+  // Also project every vertex faces use (at most `samples` per direction, evenly strided), for the
+  // max only: random samples find a surface's worst spot only by landing near it, and between a mesh
+  // and its simplification the worst spots are at or near vertices (where a collapse moved one, where
+  // a feature was cut). On the default chains of ShapeCollection, cow, fandisk, pirate and bunny00 (40
+  // levels, against 400,000 samples with probes) the max was off by 12 % on average and 50 % at worst
+  // with the former default of 10,000–50,000 samples and no probes, and is off by 1.7 % on average
+  // and 16 % at worst with 4,000–25,000 samples and probes (callgrind of `lodkit lods --threads 1`:
+  // bunny00's measure 821 M → 690 M instructions, ShapeCollection's 1,725 M → 752 M). The rms is from
+  // the random samples only.
+  bool probeVertices = true;
 };
 
 // The samples per direction a chain measures each level with when its caller does not say (lodkit lods,
-// the C ABI): one per four faces of the original, 10,000 to 50,000. The rms is then good to about
-// ±0.5 % (MeasureResult::rmsRelativeStandardError: bunny00's levels 0.13–0.18 % at 250 k, 0.4–0.6 % at
-// 19 k); the max, which depends on a sample landing near the worst spot, to about 15 % at 10 k (see
-// MeasureOptions::samples). The measure's cost is linear in the samples; at 4 per face (up to 250 k) it
-// was 80 % of `lodkit lods` on bunny00 (callgrind), at this rate about a fifth.
+// the C ABI): one per eight faces of the original, 4,000 to 25,000, and as many vertex probes at most
+// (MeasureOptions::probeVertices), which carry the max. Against 400,000 samples on the 40 levels of
+// probeVertices' note the rms is off by 1.2 % on average and 6.6 % at worst (it was 0.7 % and 3.8 % at
+// the former 10,000–50,000); MeasureResult::rmsRelativeStandardError says it per level. The max as said
+// there. The measure's cost is linear in samples + probes.
 size_t defaultMeasureSamples(size_t originalFaces);
 
 // Distances of the points sampled on one mesh to their closest points on the other.

@@ -61,7 +61,7 @@ struct LodOptions {
   // default. Optimal placement only (endpoint placement keeps input vertices); skin joints and weights are
   // never refitted.
   bool attributeFit = false;
-  // Samples of the error measure per level and direction: 0 = max(10'000, min(50'000, faces / 4)).
+  // Samples of the error measure per level and direction: 0 = defaultMeasureSamples (lodkit/measure.h).
   size_t measureSamples = 0;
   // Screen-coverage thresholds: a level is good enough while its measured error projects to at most
   // `pixelTolerance` pixels on a screen `screenHeightPixels` tall (see LevelReport::screenCoverage).
