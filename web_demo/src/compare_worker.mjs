@@ -9,7 +9,9 @@
 //   connect                              → { available, reason }
 //   setModel { indices, positions, attributes, layout, attributeStride, primitives } (shared arrays, kept) → {}
 //   side { side: 'lodkit' | 'meshopt', target, lodkitOptions, meshoptWeights, lockBorder,
-//          wantHeat, wantMesh }          → { mesh | null, stats } ; progress events for 'lodkit'
+//          wantHeat, wantMesh }          → { mesh | null, stats } ; progress events { fraction, stage }:
+//          stage 'simplify' (fraction: LODkit's, null for meshoptimizer, which reports none) then
+//          'measure' (fraction null: the measure and heat map report none)
 //          mesh: { indices (faces grouped by primitive), positions, attributes, sourceVertex, groups:
 //          [{ primitive, material, start, count }] (ranges of indices), error, timeMs }
 //
@@ -21,7 +23,10 @@
 // class and a material); the wasm API takes no face materials, so each vertex carries its primitive's
 // index in a hidden generic attribute of weight 0: corners of two primitives are then never one wedge,
 // and the weight keeps it out of every quadric. Each output vertex's sourceVertex names its primitive.
-//   cancel                               → aborts the LODkit calls in flight (they reject 'Cancelled')
+//   cancel                               → { cancelled: the side calls that were in flight }: aborts the
+//          LODkit calls (they reject 'Cancelled' and the core stops at its next progress check), and
+//          terminates and restarts the meshoptimizer and heat-map workers when they have work (their
+//          calls run to the end otherwise: meshoptimizer's simplify is one synchronous call)
 //   generateLods { bytes, options }      → { glb, report } ; progress events
 
 import { connectLodkit } from './lodkit_engine.mjs';
@@ -35,6 +40,18 @@ let lodkit = null;
 let connection = null;
 let model = null;
 let abortController = new AbortController();
+let sidesInFlight = 0;
+
+// Thrown where a side notices it was cancelled between its steps.
+function cancelledError() {
+  const error = new Error('cancelled');
+  error.name = 'AbortError';
+  return error;
+}
+
+function throwIfCancelled(signal) {
+  if (signal.aborted) throw cancelledError();
+}
 
 
 function simplifyWithMeshopt(target, weights, lockBorder) {
@@ -158,14 +175,27 @@ function groupByPrimitive(mesh) {
 }
 
 async function runSide(message, onProgress) {
+  sidesInFlight++;
+  try {
+    return await runSideSteps(message, onProgress);
+  } finally {
+    sidesInFlight--;
+  }
+}
+
+async function runSideSteps(message, onProgress) {
   const { side, target, lodkitOptions, meshoptWeights, lockBorder, wantHeat, wantMesh } = message;
   const { signal } = abortController;
+  onProgress(null, 'simplify');
   const mesh =
     side === 'lodkit'
-      ? await simplifyWithLodkit(target, lodkitOptions, signal, onProgress)
+      ? await simplifyWithLodkit(target, lodkitOptions, signal, (fraction) => onProgress(fraction, 'simplify'))
       : await simplifyWithMeshopt(target, meshoptWeights, lockBorder);
+  throwIfCancelled(signal);
+  onProgress(null, 'measure');
   if (wantMesh) groupByPrimitive(mesh); // only the views and downloads need the faces grouped
   const stats = await measureResult(mesh, side === 'lodkit' ? mesh.report.scale : mesh.scale, wantHeat, signal);
+  throwIfCancelled(signal);
   // The α each attribute kind ran with (the core's reading of the weights), for the LOD chain download.
   // Why LODkit stopped more than 5 % above the target, in its own words ('' when it did not); meshoptimizer
   // gives no reason.
@@ -201,10 +231,18 @@ async function handle(message, onProgress) {
       if (!model) throw new Error('no model loaded');
       if (message.side === 'lodkit' && !lodkit) throw new Error('the LODkit wasm package is not available');
       return runSide(message, onProgress);
-    case 'cancel':
+    case 'cancel': {
+      const cancelled = sidesInFlight;
       abortController.abort();
       abortController = new AbortController();
-      return { result: {} };
+      if (meshoptRpc.pending.size > 0) meshoptRpc.failAll('cancelled');
+      if (distanceRpc.pending.size > 0) {
+        distanceRpc.failAll('cancelled');
+        // The fresh heat-map worker needs the original again (queued before any later call).
+        if (model) distanceRpc.call('setOriginal', { indices: model.indices, positions: model.positions }).catch(() => {});
+      }
+      return { result: { cancelled } };
+    }
     case 'generateLods': {
       if (!lodkit) throw new Error('the LODkit wasm package is not available');
       const { glb, report } = await lodkit.generateLods(message.bytes, message.options, { onProgress });
@@ -217,7 +255,7 @@ async function handle(message, onProgress) {
 
 self.onmessage = async (event) => {
   const { id } = event.data;
-  const onProgress = (fraction) => self.postMessage({ id, type: 'progress', fraction });
+  const onProgress = (fraction, stage = 'simplify') => self.postMessage({ id, type: 'progress', fraction, stage });
   try {
     const { result, transfer = [] } = await handle(event.data, onProgress);
     self.postMessage({ id, type: 'done', result }, transfer);

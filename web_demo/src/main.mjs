@@ -21,7 +21,11 @@ const MIN_PLOT_TRIANGLES = 8;
 const MISSED_TARGET = 0.05;
 const SERIES = { lodkit: { name: 'LODkit', color: '#4fb0ff' }, meshopt: { name: 'meshoptimizer', color: '#ff9f43' } };
 
+// How long the controls must be still before a change re-runs the comparison.
+const LIVE_DELAY_MS = 250;
+
 const $ = (id) => document.getElementById(id);
+let liveTimer = 0;
 
 const demo = {
   phase: 'starting',
@@ -36,6 +40,11 @@ const demo = {
   timeline: [],
   downloads: [],
   runs: 0,
+  // Runs cancelled while in flight: [{ run (its runId), why, calls (side calls the worker stopped) }].
+  cancels: [],
+  // What the progress bars say (drawProgress).
+  progress: { lodkit: null, meshopt: null },
+  progressLog: [],
   // One per model loaded: { name, parsedIn (the global scope the model worker's steps ran in), steps:
   // [{ what, ms }] (the model worker's), ms (from the request to the model in place on the page) }.
   loads: [],
@@ -181,14 +190,110 @@ function shareArray(array) {
 }
 
 
+// Progress of each side, as known: LODkit's core reports the fraction of its collapses done; before its
+// first report (building the wedge mesh and quadrics, ranking the collapses) and while measuring, nothing
+// is known. meshoptimizer reports nothing at all. So a bar is determinate only while a fraction exists,
+// and "indeterminate" (a static striped bar, not the native animation, which would repaint the page every
+// frame while the workers run) otherwise; the time left is estimated only from reported fractions:
+// the rate since the first report, (1 − f) / rate. demo.progress[side] = { stage, fraction, etaMs,
+// elapsedMs, previousMs } mirrors what the bar and its label say.
+const progressOf = { lodkit: null, meshopt: null };
+let progressTicker = 0;
+
+function formatSeconds(ms) {
+  return ms < 10_000 ? `${(ms / 1000).toFixed(1)} s` : `${Math.round(ms / 1000)} s`;
+}
+
+// logged: record the state in demo.progressLog (each event of the current comparison, for the tests; not
+// the once-a-second ticks).
+const PROGRESS_LOG_LIMIT = 400;
+function drawProgress(side, logged = false) {
+  const state = progressOf[side];
+  const bar = $(`progress-${side}`);
+  const label = $(`progress-${side}-text`);
+  if (!state) {
+    bar.classList.remove('indeterminate');
+    label.textContent = '';
+    demo.progress[side] = null;
+    return;
+  }
+  const now = performance.now();
+  const elapsedMs = now - state.started;
+  let etaMs = null;
+  if (state.fraction !== null && state.firstAt !== null && state.fraction > state.firstFraction && now > state.firstAt) {
+    const rate = (state.fraction - state.firstFraction) / (state.lastAt - state.firstAt);
+    etaMs = rate > 0 ? (1 - state.fraction) / rate : null;
+  }
+  const known = state.stage === 'simplify' && state.fraction !== null;
+  bar.classList.toggle('indeterminate', !known && state.stage !== 'done');
+  bar.value = state.stage === 'done' ? 1 : known ? state.fraction : 0;
+  const parts = [];
+  if (state.stage === 'simplify') {
+    if (known) parts.push(`${Math.round(100 * state.fraction)} %`, etaMs !== null ? `about ${formatSeconds(etaMs)} left` : 'time left: not yet known');
+    else parts.push(side === 'meshopt' ? 'simplifying (meshoptimizer reports no progress)' : 'preparing (no progress reported yet)');
+  } else if (state.stage === 'measure') parts.push('measuring (no progress reported)');
+  else parts.push('done');
+  parts.push(`${formatSeconds(elapsedMs)} elapsed`);
+  if (state.stage !== 'done' && state.previousMs) parts.push(`last run ${formatSeconds(state.previousMs)}`);
+  label.textContent = parts.join(' · ');
+  demo.progress[side] = { stage: state.stage, fraction: known ? state.fraction : null, etaMs, elapsedMs, previousMs: state.previousMs };
+  if (logged && state.logged && demo.progressLog.length < PROGRESS_LOG_LIMIT) {
+    demo.progressLog.push({ side, stage: state.stage, fraction: known ? state.fraction : null, etaMs,
+      indeterminate: bar.classList.contains('indeterminate'), text: label.textContent });
+  }
+}
+
+// The last finished comparison's time per side on the current model, shown as a hint for the next
+// (no estimate: another target takes another time, so it is labelled as what it is).
+const lastSideMs = { lodkit: 0, meshopt: 0 };
+
+// logged: the comparison's own calls (wantMesh) go to demo.progressLog, the plot's do not.
+function startProgress(side, logged) {
+  progressOf[side] = { stage: 'simplify', fraction: null, started: performance.now(), firstAt: null, firstFraction: 0, lastAt: null,
+    previousMs: lastSideMs[side], logged };
+  drawProgress(side, true);
+  // The elapsed time, once a second (a text change: no animation).
+  if (!progressTicker) progressTicker = setInterval(() => PANES.forEach((side) => drawProgress(side)), 1000);
+  return progressOf[side];
+}
+
+// state: startProgress's; events of a call that was superseded are ignored.
+function updateProgress(side, state, fraction, stage) {
+  if (progressOf[side] !== state) return;
+  state.stage = stage;
+  if (stage === 'simplify' && fraction !== null && fraction !== undefined) {
+    const now = performance.now();
+    if (state.firstAt === null) {
+      state.firstAt = now;
+      state.firstFraction = fraction;
+    }
+    state.fraction = fraction;
+    state.lastAt = now;
+  }
+  drawProgress(side, true);
+}
+
+function stopProgress(side, state, finished) {
+  if (!state || progressOf[side] !== state) return;
+  if (finished) {
+    state.stage = 'done';
+    drawProgress(side, true);
+  } else {
+    progressOf[side] = null;
+    drawProgress(side);
+    $(`progress-${side}`).value = 0;
+  }
+  if (PANES.every((pane) => !progressOf[pane] || progressOf[pane].stage === 'done')) {
+    clearInterval(progressTicker);
+    progressTicker = 0;
+  }
+}
+
 // One side of the comparison, simplified and measured in the comparison worker. wantHeat: also the heat
 // map; wantMesh: send the mesh back (for the views), not just its statistics (for the plot).
 async function runSide(side, target, settings, wantHeat, wantMesh) {
-  // meshoptimizer reports no progress: its bar goes from 0 to 1. (An indeterminate bar would animate,
-  // repainting the page every frame while the workers run.)
-  const progress = $(`progress-${side}`);
-  progress.value = 0;
   mark(`${side}: simplify ${target}`);
+  const state = startProgress(side, wantMesh);
   try {
     const result = await compareRpc.call('side', {
       side,
@@ -196,14 +301,32 @@ async function runSide(side, target, settings, wantHeat, wantMesh) {
       ...settings,
       wantHeat,
       wantMesh,
-    }, [], (fraction) => (progress.value = fraction));
-    progress.value = 1;
+    }, [], (fraction, stage) => updateProgress(side, state, fraction, stage));
+    // The comparison's own time is the hint for the next comparison (the plot's runs are at other counts).
+    if (wantMesh) lastSideMs[side] = performance.now() - state.started;
+    stopProgress(side, state, true);
     mark(`${side}: measured`);
     return result;
   } catch (error) {
-    progress.value = 0;
+    stopProgress(side, state, false);
     throw error;
   }
+}
+
+// Cancels whatever comparison (or plot) is in flight: the page drops its results (runId moves on) and
+// the comparison worker stops its calls. why: 'new run', 'cancel button' or 'new model'; each cancel that
+// found work in flight is recorded in demo.cancels as { run, why, calls }.
+function cancelInFlight(why) {
+  const run = runId;
+  const wasBusy = demo.phase === 'simplifying' || demo.plot.status === 'running';
+  runId++;
+  const answer = compareRpc.call('cancel', {});
+  if (!wasBusy) return answer;
+  PANES.forEach((side) => stopProgress(side, progressOf[side], false));
+  if (demo.plot.status === 'running') demo.plot.status = 'cancelled';
+  return answer.then(({ cancelled }) => {
+    demo.cancels.push({ run, why, calls: cancelled });
+  });
 }
 
 // Builds both panes' geometry and swaps it in, each step its own task so that none blocks the page for long.
@@ -266,12 +389,13 @@ async function runSimplification() {
   }
   showMessage('');
   const settings = runSettings(model.flat.layout, byKind);
-  const run = ++runId;
-  compareRpc.call('cancel', {});
+  cancelInFlight('new run');
+  const run = runId;
   const target = targetTriangles();
   demo.phase = 'simplifying';
   clearPlot('Error against triangle count: runs after the simplification.');
   demo.runs++;
+  demo.progressLog = [];
   demo.stats = { originalTriangles: model.flat.triangleCount, targetTriangles: target, lodkit: null, meshopt: null };
   updateStats();
   setRunStatus(`simplifying to ${target.toLocaleString('en-US')} triangles…`);
@@ -280,6 +404,8 @@ async function runSimplification() {
     if (side === 'lodkit' && !lodkitAvailable) return Promise.resolve({ unavailable: 'LODkit wasm not available (see the banner above)' });
     return runSide(side, target, settings, true, true);
   });
+  // The sides' calls are posted: a listener may cancel or restart this run from here (the tests do).
+  window.dispatchEvent(new CustomEvent('lodkit-demo:run-started', { detail: { run: demo.runs } }));
   const settled = await Promise.allSettled(sides);
   if (run !== runId) {
     endBusy(busy);
@@ -406,8 +532,8 @@ async function setModel(loaded, requested) {
   flat.positions = shareArray(flat.positions);
   flat.attributes = shareArray(flat.attributes);
   const { center, radius, diagonal, box } = boundsOf(flat.positions);
-  compareRpc.call('cancel', {});
-  runId++;
+  cancelInFlight('new model');
+  lastSideMs.lodkit = lastSideMs.meshopt = 0;
   clearPlot('Error against triangle count: runs after the simplification of the new model.');
   const { modelId, name, sourceBytes, resources, isDefault } = loaded;
   demo.model = { modelId, name, flat, sourceBytes, resources, isDefault, diagonal, box };
@@ -580,7 +706,34 @@ function wireControls() {
     typedTarget = Math.max(1, Math.min(demo.model.flat.triangleCount, Math.round(Number($('target-triangles').value)) || 1));
     $('target-triangles').value = typedTarget;
   });
-  $('simplify').addEventListener('click', () => runSimplification());
+  $('simplify').addEventListener('click', () => {
+    clearTimeout(liveTimer);
+    runSimplification();
+  });
+  $('cancel').addEventListener('click', () => {
+    clearTimeout(liveTimer);
+    const busy = demo.phase === 'simplifying' || demo.plot.status === 'running';
+    cancelInFlight('cancel button');
+    if (!busy) return;
+    if (demo.phase === 'simplifying') {
+      demo.phase = 'cancelled';
+      setRunStatus('cancelled · the views show the previous result');
+    } else {
+      setRunStatus('plot cancelled');
+    }
+    $('plot-caption').textContent = 'Error against triangle count: cancelled.';
+  });
+  // Live: a change of the target, a weight or an option re-runs the comparison once the controls have
+  // been still for LIVE_DELAY_MS, cancelling the run in flight (runSimplification).
+  const live = () => {
+    clearTimeout(liveTimer);
+    liveTimer = setTimeout(() => runSimplification(), LIVE_DELAY_MS);
+  };
+  $('ratio').addEventListener('input', live);
+  $('lod-level').addEventListener('change', live);
+  $('target-triangles').addEventListener('change', live);
+  for (const kind of WEIGHT_KINDS) $(`weight-${kind}`).addEventListener('input', live);
+  for (const id of ['metric', 'memoryless', 'preserve-volume', 'lock-border']) $(id).addEventListener('change', live);
   const modes = () => viewer.setModes({ wireframe: $('wireframe').checked, heatmap: $('heatmap').checked });
   $('wireframe').addEventListener('change', modes);
   $('heatmap').addEventListener('change', () => {

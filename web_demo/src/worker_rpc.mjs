@@ -34,7 +34,7 @@ export class WorkerRpc {
     const request = this.pending.get(message.id);
     if (!request) return;
     if (message.type === 'progress') {
-      if (request.onProgress) request.onProgress(message.fraction);
+      if (request.onProgress) request.onProgress(message.fraction, message.stage);
       return;
     }
     this.pending.delete(message.id);
@@ -42,7 +42,8 @@ export class WorkerRpc {
     else request.reject(new Error(message.message));
   }
 
-  // A crashed worker is replaced so the page keeps working; every request in flight is rejected.
+  // A crashed (or cancelled: terminated on purpose) worker is replaced so the page keeps working; every
+  // request in flight is rejected with text.
   failAll(text) {
     const requests = [...this.pending.values()];
     this.pending.clear();
