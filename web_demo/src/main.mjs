@@ -14,6 +14,7 @@ import { CURVE_MATCH, errorAt, renderPlot } from './plot.mjs';
 import { renderStats } from './stats_panel.mjs';
 import { DualViewer, HEAT_RAMP_CSS, PANES, buildGeometry, describeView, heatColors, makeSurfaceMaterials } from './viewer.mjs';
 import { WorkerRpc, forWorker } from './worker_rpc.mjs';
+import { activeEntry, screenCoverage } from './lod_chain_view.mjs';
 
 const PLOT_RATIOS = [0.5, 0.25, 0.1, 0.05, 0.02, 0.01];
 const MIN_PLOT_TRIANGLES = 8;
@@ -50,6 +51,8 @@ const demo = {
   loads: [],
   // What each pane draws (viewer.mjs describeView).
   views: {},
+  // The LOD chain view (see resetChain).
+  chain: { status: 'none', rows: [], hosts: [], mode: 'comparison', active: null },
 };
 window.lodkitDemo = demo;
 
@@ -390,6 +393,14 @@ async function runSimplification() {
   showMessage('');
   const settings = runSettings(model.flat.layout, byKind);
   cancelInFlight('new run');
+  // The comparison's results replace the chain view in the panes.
+  if (demo.chain.mode !== 'comparison') {
+    demo.chain.mode = 'comparison';
+    $('chain-mode').value = 'comparison';
+    demo.chain.active = null;
+    viewer.setFarFactor(1);
+    setViewTitles(VIEW_TITLES);
+  }
   const run = runId;
   const target = targetTriangles();
   demo.phase = 'simplifying';
@@ -523,6 +534,17 @@ function showPane(pane, geometry, heat) {
   demo.views[pane] = describeView(geometry, materials);
 }
 
+// Both panes show the model as loaded (before its first result, or after the chain view without one).
+async function showOriginal(flat) {
+  const groups = flat.primitives.map((p) => ({ start: p.indexStart, count: p.indexCount, material: p.material }));
+  for (const pane of PANES) {
+    // Each pane's de-interleaving its own task (on a 1 M-triangle model about 50 ms each).
+    await new Promise((resolve) => setTimeout(resolve, 0));
+    showPane(pane, buildGeometry(flat, flat.layout, groups), null);
+    $(`overlay-${pane}`).textContent = `original · ${flat.triangleCount.toLocaleString('en-US')} triangles`;
+  }
+}
+
 // Puts a model from the model worker in place (see model_worker.mjs for its fields): materials built
 // again from their values, the views, the comparison worker's copy; then simplifies it.
 async function setModel(loaded, requested) {
@@ -541,13 +563,9 @@ async function setModel(loaded, requested) {
   $('stats-body').replaceChildren();
   const groups = flat.primitives.map((p) => ({ start: p.indexStart, count: p.indexCount, material: p.material }));
   viewer.pauseRendering(); // one render once both panes are in place
-  for (const pane of PANES) {
-    results[pane] = null;
-    // Each pane's de-interleaving its own task (on a 1 M-triangle model about 50 ms each).
-    await new Promise((resolve) => setTimeout(resolve, 0));
-    showPane(pane, buildGeometry(flat, flat.layout, groups), null);
-    $(`overlay-${pane}`).textContent = `original · ${flat.triangleCount.toLocaleString('en-US')} triangles`;
-  }
+  for (const pane of PANES) results[pane] = null;
+  resetChain();
+  await showOriginal(flat);
   viewer.frame(center, radius);
   viewer.resumeRendering();
   $('model-name').textContent = `${name} · ${flat.triangleCount.toLocaleString('en-US')} triangles · ` +
@@ -555,6 +573,7 @@ async function setModel(loaded, requested) {
     `${flat.layout.map((g) => g.name || g.kind).join(', ') || 'positions only'}`;
   showWarnings([...loaded.warnings, ...flat.warnings]);
   $('download-lods').disabled = !lodkitAvailable;
+  $('build-chain').disabled = !lodkitAvailable;
   $('download-lodkit').disabled = true;
   $('download-meshopt').disabled = true;
   typedTarget = 0;
@@ -655,34 +674,241 @@ async function downloadMesh(pane) {
 }
 
 // The LOD chain by the wasm package's glTF pipeline: level 0 the original, levels 1..5 at ratio^level
-// of the input (the same targets as the LOD level control).
+// of the input (the same targets as the LOD level control). Built once per model and settings, kept
+// (chain.glb) for the download and the chain view.
+function chainOptions() {
+  const ratio = Number($('ratio').value);
+  return {
+    levels: [0, 1, 2, 3, 4, 5].map((level) => ratio ** level),
+    metric: $('metric').value,
+    memoryless: $('memoryless').checked,
+    preserveVolume: $('preserve-volume').checked,
+    // A chain has one α per kind for all its levels: the α of the last comparison (the weights fields
+    // read as meshoptimizer's at that target), else the core's defaults.
+    weights: demo.stats?.lodkit?.alphaByKind,
+  };
+}
+
+// What the page knows of the chain: null, or { key (the options it was built with), modelId, glb,
+// report, hosts, entries (model_worker.mjs chainEntries, with materials built), rows, thresholds,
+// sphere }. demo.chain mirrors it for the tests: { status, rows, mode, active }.
+let chain = null;
+let chainBuilding = null;
+
+// The chain for the current model and options, built (and its entries loaded) if it is not there yet.
+async function ensureChain() {
+  const model = demo.model;
+  const options = chainOptions();
+  const key = JSON.stringify(options);
+  if (chain && chain.modelId === model.modelId && chain.key === key) return chain;
+  if (chainBuilding && chainBuilding.modelId === model.modelId && chainBuilding.key === key) return chainBuilding.promise;
+  const promise = buildChain(model, options, key);
+  chainBuilding = { modelId: model.modelId, key, promise };
+  try {
+    return await promise;
+  } finally {
+    if (chainBuilding && chainBuilding.promise === promise) chainBuilding = null;
+  }
+}
+
+async function buildChain(model, options, key) {
+  demo.chain.status = 'building';
+  $('chain-caption').textContent = 'LOD chain: generating…';
+  const busy = beginBusy('generateLods');
+  try {
+    const bytes = model.sourceBytes.slice();
+    const { glb, report } = await compareRpc.call('generateLods', { bytes, options: { ...options, resources: model.resources || {} } },
+      [bytes.buffer], (fraction) => ($('progress-lodkit').value = fraction));
+    $('chain-caption').textContent = 'LOD chain: loading its levels…';
+    const { hosts, entries } = await modelRpc.call('chainEntries', { glb: glb.slice() });
+    for (const entry of entries) entry.flat.materials = receiveMaterials(entry.materials);
+    if (demo.model !== model) throw new Error('the model was replaced meanwhile');
+    chain = { key, modelId: model.modelId, glb, report, hosts, entries, ...chainTable(model, report, hosts, entries) };
+    showChainTable();
+    demo.chain.status = 'built';
+    return chain;
+  } catch (error) {
+    demo.chain.status = 'failed';
+    $('chain-caption').textContent = `LOD chain failed: ${error.message || error}`;
+    throw error;
+  } finally {
+    endBusy(busy);
+  }
+}
+
+// The table's rows, one per entry of the chain (the longest host's; a shorter one stays at its last):
+// triangles and vertices of the scene as drawn at that entry (what the viewer shows), the measured error
+// (the pipeline's maxError, Hausdorff, relative to each mesh's diagonal, the largest over the meshes),
+// the screen-coverage threshold and the bytes of geometry drawn. Thresholds and the bounding sphere of
+// the distance mode are the primary host's: the one with the most triangles at level 0 (with several
+// hosts a runtime switches each by its own; the caption says so).
+function chainTable(model, report, hosts, entries) {
+  const levelReport = (mesh, level) => {
+    const meshReport = report.meshes.find((m) => m.mesh === mesh);
+    const levelOf = meshReport && meshReport.levels.find((l) => l.level === level);
+    return levelOf ? { ...levelOf, diagonal: meshReport.diagonal } : null;
+  };
+  const primary = hosts.reduce((best, host) => {
+    const triangles = levelReport(host.mesh, 0)?.triangles ?? 0;
+    return !best || triangles > best.triangles ? { host, triangles } : best;
+  }, null)?.host;
+  const rows = entries.map((entry, i) => {
+    let error = 0;
+    for (const host of hosts) {
+      const level = host.entries[Math.min(i, host.entries.length - 1)].level;
+      const measured = levelReport(host.mesh, level);
+      if (measured && measured.diagonal > 0) error = Math.max(error, measured.maxError / measured.diagonal);
+    }
+    const own = primary ? primary.entries[Math.min(i, primary.entries.length - 1)] : { level: 0, threshold: 0 };
+    return {
+      entry: i,
+      level: own.level,
+      triangles: entry.flat.triangleCount,
+      vertices: entry.flat.vertexCount,
+      relativeMaxError: error,
+      threshold: primary && i < primary.entries.length ? own.threshold : 0,
+      bytes: entry.bytes,
+    };
+  });
+  // The bounding sphere as the pipeline takes it (lod_chain.cpp boundsOf: the box's centre, the largest
+  // distance of a vertex from it), of level 0 as drawn.
+  const positions = entries[0].flat.positions;
+  const { box } = boundsOf(positions);
+  const center = new THREE.Vector3().fromArray(box.min).add(new THREE.Vector3().fromArray(box.max)).multiplyScalar(0.5);
+  let radius2 = 0;
+  for (let i = 0; i < positions.length; i += 3) {
+    const dx = positions[i] - center.x;
+    const dy = positions[i + 1] - center.y;
+    const dz = positions[i + 2] - center.z;
+    radius2 = Math.max(radius2, dx * dx + dy * dy + dz * dz);
+  }
+  return { rows, thresholds: rows.map((row) => row.threshold), sphere: { center, radius: Math.sqrt(radius2) || 1 },
+    primaryName: primary ? primary.name : '' };
+}
+
+function showChainTable() {
+  const body = $('chain-body');
+  body.replaceChildren(...chain.rows.map((row) => {
+    const tr = document.createElement('tr');
+    tr.dataset.entry = row.entry;
+    const cells = [String(row.level), row.triangles.toLocaleString('en-US'), row.vertices.toLocaleString('en-US'),
+      `${(100 * row.relativeMaxError).toPrecision(3)} %`, row.threshold.toPrecision(3), row.bytes.toLocaleString('en-US')];
+    tr.replaceChildren(...cells.map((text) => Object.assign(document.createElement('td'), { textContent: text })));
+    return tr;
+  }));
+  const hostNote = chain.hosts.length > 1
+    ? ` ${chain.hosts.length} nodes have chains, each with its own thresholds; the coverage column and the distance mode use ` +
+      `${chain.primaryName}'s (the most triangles), the other columns count the whole scene with every chain at that level.`
+    : '';
+  $('chain-caption').textContent = `LOD chain of the download: ${chain.rows.length} levels written ` +
+    `(a level equal to the one before is not written), ${chain.glb.byteLength.toLocaleString('en-US')} bytes.${hostNote}`;
+  demo.chain.rows = chain.rows;
+  demo.chain.hosts = chain.hosts.map((host) => ({ name: host.name, levels: host.entries.map((e) => e.level), thresholds: host.entries.map((e) => e.threshold) }));
+  const entry = $('chain-entry');
+  entry.max = String(chain.rows.length - 1);
+  entry.value = String(Math.min(Number(entry.value), chain.rows.length - 1));
+  $('chain-entry-output').textContent = entry.value;
+  $('chain-mode').disabled = false;
+  entry.disabled = false;
+}
+
+// Forgets the chain (a new model).
+function resetChain() {
+  chain = null;
+  chainBuilding = null;
+  demo.chain = { status: 'none', rows: [], hosts: [], mode: 'comparison', active: null };
+  $('chain-body').replaceChildren();
+  $('chain-caption').textContent = 'LOD chain: not built yet (Build the LOD chain, or download it).';
+  $('chain-mode').value = 'comparison';
+  // Choosing a chain view builds the chain; without the wasm package there is none.
+  $('chain-mode').disabled = !lodkitAvailable;
+  $('chain-entry').disabled = !lodkitAvailable;
+  $('chain-entry').max = '5';
+  $('chain-active').textContent = '';
+}
+
+// Shows entry i of the chain in the left pane (level 0 in the right one stays), marks its row and says
+// which level is active and how many triangles it draws.
+function showChainEntry(wanted, coverage = null) {
+  const i = Math.min(wanted, chain.rows.length - 1);
+  const entry = chain.entries[i];
+  const row = chain.rows[i];
+  const changed = !demo.chain.active || demo.chain.active.entry !== i;
+  if (changed) {
+    const groups = entry.flat.primitives.map((p) => ({ start: p.indexStart, count: p.indexCount, material: p.material }));
+    const geometry = buildGeometry(entry.flat, entry.flat.layout, groups);
+    const materials = makeSurfaceMaterials(entry.flat.materials, entry.flat.layout);
+    viewer.setPane('lodkit', geometry, materials, null);
+    demo.views.lodkit = describeView(geometry, materials);
+    $('overlay-lodkit').textContent = `LOD chain level ${row.level} · ${row.triangles.toLocaleString('en-US')} triangles`;
+    for (const tr of $('chain-body').children) tr.classList.toggle('active', Number(tr.dataset.entry) === i);
+  }
+  demo.chain.active = { entry: i, level: row.level, triangles: row.triangles, coverage };
+  $('chain-active').textContent = `active: level ${row.level} · ${row.triangles.toLocaleString('en-US')} triangles` +
+    (coverage === null ? '' : ` · screen coverage ${Number.isFinite(coverage) ? coverage.toPrecision(3) : '> 1 (inside the sphere)'}`);
+}
+
+// Distance mode: the entry a runtime shows at the camera's distance (lod_chain_view.mjs activeEntry).
+function showChainByDistance() {
+  const { center, radius } = chain.sphere;
+  const coverage = screenCoverage(radius, viewer.camera.position.distanceTo(center), THREE.MathUtils.degToRad(viewer.camera.fov));
+  showChainEntry(activeEntry(chain.thresholds, coverage), coverage);
+}
+
+const VIEW_TITLES = ['LODkit', 'meshoptimizer simplifyWithAttributes'];
+function setViewTitles(titles) {
+  PANES.forEach((pane, k) => ($(`title-${pane}`).textContent = titles[k]));
+}
+
+// 'comparison' (both simplifiers), 'step' (the level of the slider) or 'distance'.
+async function setChainMode(mode) {
+  $('chain-mode').value = mode;
+  demo.chain.mode = mode;
+  if (mode === 'comparison') {
+    demo.chain.active = null;
+    $('chain-active').textContent = '';
+    for (const tr of $('chain-body').children) tr.classList.remove('active');
+    viewer.setFarFactor(1);
+    setViewTitles(VIEW_TITLES);
+    if (!demo.model) return;
+    if (results.lodkit || results.meshopt) await showResults(demo.model);
+    else showOriginal(demo.model.flat);
+    return;
+  }
+  try {
+    await ensureChain();
+  } catch (error) {
+    showMessage(`Generating the LOD chain failed: ${error.message || error}`);
+    return;
+  }
+  if (demo.chain.mode !== mode) return;
+  const original = chain.entries[0];
+  const groups = original.flat.primitives.map((p) => ({ start: p.indexStart, count: p.indexCount, material: p.material }));
+  const geometry = buildGeometry(original.flat, original.flat.layout, groups);
+  const materials = makeSurfaceMaterials(original.flat.materials, original.flat.layout);
+  viewer.setPane('meshopt', geometry, materials, null);
+  demo.views.meshopt = describeView(geometry, materials);
+  setViewTitles(['LOD chain (the download)', 'level 0 (the original, as written in the chain)']);
+  $('overlay-meshopt').textContent = `level 0 of the chain · ${chain.rows[0].triangles.toLocaleString('en-US')} triangles`;
+  demo.chain.active = null;
+  // Far enough to move the model down to a few pixels.
+  viewer.setFarFactor(mode === 'distance' ? 1000 : 1);
+  if (mode === 'distance') showChainByDistance();
+  else showChainEntry(Number($('chain-entry').value));
+}
+
 async function downloadLodChain() {
   if (!lodkitAvailable || !demo.model) return;
-  const model = demo.model;
   const button = $('download-lods');
   button.disabled = true;
   setRunStatus('generating the LOD chain…');
-  const busy = beginBusy('generateLods');
   try {
-    const ratio = Number($('ratio').value);
-    const levels = [0, 1, 2, 3, 4, 5].map((level) => ratio ** level);
-    const bytes = model.sourceBytes.slice();
-    const { glb, report } = await compareRpc.call('generateLods', { bytes, options: {
-      levels,
-      metric: $('metric').value,
-      memoryless: $('memoryless').checked,
-      preserveVolume: $('preserve-volume').checked,
-      // A chain has one α per kind for all its levels: the α of the last comparison (the weights fields
-      // read as meshoptimizer's at that target), else the core's defaults.
-      weights: demo.stats?.lodkit?.alphaByKind,
-      resources: model.resources || {},
-    } }, [bytes.buffer], (fraction) => ($('progress-lodkit').value = fraction));
-    recordDownload(`${baseName()}-lods.glb`, glb, report);
-    setRunStatus(`LOD chain: ${glb.byteLength.toLocaleString('en-US')} bytes`);
+    const built = await ensureChain();
+    recordDownload(`${baseName()}-lods.glb`, built.glb.slice(), built.report);
+    setRunStatus(`LOD chain: ${built.glb.byteLength.toLocaleString('en-US')} bytes`);
   } catch (error) {
     showMessage(`Generating the LOD chain failed: ${error.message || error}`);
   } finally {
-    endBusy(busy);
     button.disabled = false;
   }
 }
@@ -742,6 +968,23 @@ function wireControls() {
   });
   document.querySelector('.heat-ramp').style.background = HEAT_RAMP_CSS;
   $('download-lods').addEventListener('click', downloadLodChain);
+  $('build-chain').addEventListener('click', () => ensureChain().catch((error) => showMessage(`Generating the LOD chain failed: ${error.message || error}`)));
+  $('chain-mode').addEventListener('change', () => setChainMode($('chain-mode').value));
+  $('chain-entry').addEventListener('input', () => {
+    $('chain-entry-output').textContent = $('chain-entry').value;
+    if (demo.chain.mode !== 'step') setChainMode('step');
+    else if (chain) showChainEntry(Number($('chain-entry').value));
+  });
+  viewer.onCameraChange = () => {
+    if (chain && demo.chain.mode === 'distance') showChainByDistance();
+  };
+  // For the tests: puts the camera `radii` bounding-sphere radii from the model's centre, on its current
+  // line of sight (as the wheel does), and answers what the chain view shows then.
+  demo.viewFrom = (radii) => {
+    viewer.placeCamera(radii);
+    if (chain && demo.chain.mode === 'distance') showChainByDistance();
+    return demo.chain.active;
+  };
   $('download-lodkit').addEventListener('click', () => downloadMesh('lodkit'));
   $('download-meshopt').addEventListener('click', () => downloadMesh('meshopt'));
 

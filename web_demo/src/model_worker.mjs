@@ -14,6 +14,8 @@
 //   loadDefault {}          → the procedural default model, written as a .glb here and loaded like a file
 //   exportSide { modelId, mesh: { indices, positions, attributes, sourceVertex, groups }, layout }
 //                           → { glb: Uint8Array }
+//   chainEntries { glb }    → { hosts, entries: [{ flat, materials, bytes }] }: the LOD chain's scene as
+//                             drawn at each entry (lod_chain_view.mjs), loaded and flattened as a file is
 // A loaded model: { modelId, name, isDefault, flat: { indices, positions, attributes, layout,
 //   attributeStride, vertexCount, triangleCount, warnings, primitives: [{ vertexStart, vertexCount,
 //   indexStart, indexCount, material }] }, materials: { materials, textures } (material_transfer.mjs),
@@ -25,6 +27,7 @@ import { flattenScene } from './flatten.mjs';
 import { sendMaterials } from './material_transfer.mjs';
 import { loadModelFiles } from './model_loader.mjs';
 import { exportScene } from './scene_export.mjs';
+import { chainHosts, entryBytes, entryCount, jsonAtEntry, parseGlb, writeGlb } from './lod_chain_view.mjs';
 
 let current = null;
 let nextModelId = 1;
@@ -86,6 +89,40 @@ async function load(files, { name, isDefault = false } = {}) {
   return { result: message, transfer: [...materials.transfer, message.sourceBytes.buffer] };
 }
 
+// The flattened arrays of a model, as load() sends them.
+function flatMessage(flat) {
+  return {
+    indices: shared(flat.indices),
+    positions: shared(flat.positions),
+    attributes: shared(flat.attributes),
+    layout: flat.layout,
+    attributeStride: flat.attributeStride,
+    vertexCount: flat.vertexCount,
+    triangleCount: flat.triangleCount,
+    warnings: flat.warnings,
+    primitives: flat.primitives.map(({ object, ...range }) => range),
+  };
+}
+
+// Each entry of the LOD chain drawn as its scene: the chain's JSON with every host on that entry,
+// written as a .glb and loaded and flattened like a dropped file, so a level is drawn exactly as the
+// original (same nodes, transforms, skins, materials). Each entry's materials are sent with it.
+async function chainEntries(glb) {
+  const { json, bin } = parseGlb(glb);
+  const hosts = chainHosts(json);
+  const entries = [];
+  const transfer = [];
+  for (let entry = 0; entry < entryCount(hosts); entry++) {
+    const file = new File([writeGlb(jsonAtEntry(json, entry), bin)], `lod-entry-${entry}.glb`, { type: 'model/gltf-binary' });
+    const loaded = await loadModelFiles([file]);
+    const flat = flattenScene(loaded.scene);
+    const materials = await sendMaterials(flat.materials);
+    transfer.push(...materials.transfer);
+    entries.push({ flat: flatMessage(flat), materials: { materials: materials.materials, textures: materials.textures }, bytes: entryBytes(json, entry) });
+  }
+  return { result: { hosts, entries }, transfer };
+}
+
 async function handle(message) {
   switch (message.type) {
     case 'load':
@@ -95,6 +132,8 @@ async function handle(message) {
       const file = new File([bytes], 'torus-knot.glb', { type: 'model/gltf-binary' });
       return load([file], { name: 'default torus knot (procedural)', isDefault: true });
     }
+    case 'chainEntries':
+      return chainEntries(message.glb);
     case 'exportSide': {
       if (!current || current.modelId !== message.modelId) throw new Error('the model was replaced meanwhile');
       const glb = await exportScene(current, message.mesh, message.layout);

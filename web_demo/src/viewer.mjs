@@ -142,7 +142,11 @@ export class DualViewer {
     this.renderer.setScissorTest(true);
     this.camera = new THREE.PerspectiveCamera(40, 1, 0.01, 1000);
     this.controls = new OrbitControls(this.camera, canvas);
-    this.controls.addEventListener('change', () => this.requestRender());
+    this.controls.addEventListener('change', () => {
+      if (this.onCameraChange) this.onCameraChange();
+      this.requestRender();
+    });
+    this.farFactor = 1;
     this.scenes = { lodkit: makeScene(), meshopt: makeScene() };
     this.objects = { lodkit: null, meshopt: null };
     this.renderPending = false;
@@ -263,10 +267,32 @@ export class DualViewer {
   // Points the camera at a bounding sphere (center: Vector3, radius) from a three-quarter view.
   frame(center, radius) {
     const distance = radius / Math.sin(THREE.MathUtils.degToRad(this.camera.fov / 2)) * 1.05;
+    this.framed = { center: center.clone(), radius };
     this.camera.near = Math.max(distance / 1000, radius / 1000);
-    this.camera.far = distance * 10 + radius;
+    this.camera.far = (distance * 10 + radius) * this.farFactor;
     this.camera.position.copy(center).add(new THREE.Vector3(0.55, 0.45, 0.7).normalize().multiplyScalar(distance));
     this.camera.updateProjectionMatrix();
+    this.controls.target.copy(center);
+    this.controls.update();
+    this.requestRender();
+  }
+
+  // The far plane at `factor` × the framing's (the LOD chain's distance mode moves the camera far away).
+  setFarFactor(factor) {
+    this.farFactor = factor;
+    if (!this.framed) return;
+    const { radius } = this.framed;
+    const distance = radius / Math.sin(THREE.MathUtils.degToRad(this.camera.fov / 2)) * 1.05;
+    this.camera.far = (distance * 10 + radius) * factor;
+    this.camera.updateProjectionMatrix();
+    this.requestRender();
+  }
+
+  // Puts the camera `radii` framed radii from the framed centre, on its current line of sight.
+  placeCamera(radii) {
+    const { center, radius } = this.framed;
+    const direction = this.camera.position.clone().sub(center).normalize();
+    this.camera.position.copy(center).add(direction.multiplyScalar(radii * radius));
     this.controls.target.copy(center);
     this.controls.update();
     this.requestRender();
