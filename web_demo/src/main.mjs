@@ -825,6 +825,8 @@ function resetChain() {
   $('chain-entry').disabled = !lodkitAvailable;
   $('chain-entry').max = '5';
   $('chain-active').textContent = '';
+  viewer.setFarFactor(1);
+  setViewTitles(VIEW_TITLES);
 }
 
 // Shows entry i of the chain in the left pane (level 0 in the right one stays), marks its row and says
@@ -844,6 +846,8 @@ function showChainEntry(wanted, coverage = null) {
     for (const tr of $('chain-body').children) tr.classList.toggle('active', Number(tr.dataset.entry) === i);
   }
   demo.chain.active = { entry: i, level: row.level, triangles: row.triangles, coverage };
+  $('chain-entry').value = String(i); // in distance mode the slider follows
+  $('chain-entry-output').textContent = String(row.level); // the level number (entries may skip one)
   $('chain-active').textContent = `active: level ${row.level} · ${row.triangles.toLocaleString('en-US')} triangles` +
     (coverage === null ? '' : ` · screen coverage ${Number.isFinite(coverage) ? coverage.toPrecision(3) : '> 1 (inside the sphere)'}`);
 }
