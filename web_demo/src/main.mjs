@@ -683,6 +683,7 @@ function chainOptions() {
     metric: $('metric').value,
     memoryless: $('memoryless').checked,
     preserveVolume: $('preserve-volume').checked,
+    lockBorder: $('lock-border').checked,
     // A chain has one α per kind for all its levels: the α of the last comparison (the weights fields
     // read as meshoptimizer's at that target), else the core's defaults.
     weights: demo.stats?.lodkit?.alphaByKind,
