@@ -426,6 +426,12 @@ LODKIT_API const char* lodkit_asset_warning(const lodkit_asset* asset, uint32_t 
 LODKIT_API lodkit_result lodkit_asset_write(const lodkit_asset* asset, const lodkit_chain_options* options,
                                             const char* path);
 
+/* Since 0.1.7. What the context's last lodkit_asset_write warned about — an image converted to PNG, kept as
+ * a side file, or left out with the textures that used it — one line each, naming the image; 0 after a
+ * write without warnings. Owned by the context, valid until its next lodkit_asset_write. */
+LODKIT_API uint32_t lodkit_write_warning_count(const lodkit_context* context);
+LODKIT_API const char* lodkit_write_warning(const lodkit_context* context, uint32_t warning);
+
 /* ---- Drop-in for meshoptimizer's simplifier ---------------------------------------------------------
  * Same signatures, option bits and units as meshoptimizer 1.x's meshopt_simplify and
  * meshopt_simplifyWithAttributes, so an engine switches by changing one function pointer. Output indices

@@ -72,17 +72,41 @@ lodkit_result writeFiles(lodkit_context* context, const std::string& path, const
   return LODKIT_OK;
 }
 
+// Keeps the writer's warnings on the context (lodkit_write_warning); false when allocation fails.
+bool keepWarnings(lodkit_context* context, const std::vector<std::string>& warnings) {
+  std::vector<char> text;
+  std::vector<size_t> starts;
+  for (const std::string& warning : warnings) {
+    starts.push_back(text.size());
+    text.insert(text.end(), warning.begin(), warning.end());
+    text.push_back('\0');
+  }
+  return context->writeWarningText.assign(context->allocator, text.data(), text.size()) &&
+         context->writeWarningStarts.assign(context->allocator, starts.data(), starts.size());
+}
+
 }  // namespace
 
 }  // namespace lodkit::capi
 
 extern "C" {
 
+uint32_t lodkit_write_warning_count(const lodkit_context* context) {
+  return context == nullptr ? 0 : uint32_t(context->writeWarningStarts.size());
+}
+
+const char* lodkit_write_warning(const lodkit_context* context, uint32_t warning) {
+  if (context == nullptr || warning >= context->writeWarningStarts.size()) return "";
+  return context->writeWarningText.data() + context->writeWarningStarts[warning];
+}
+
 lodkit_result lodkit_asset_write(const lodkit_asset* asset, const lodkit_chain_options* given,
                                  const char* path) {
   using namespace lodkit::capi;
   if (asset == nullptr) return LODKIT_ERROR_INVALID_ARGUMENT;
   lodkit_context* context = contextOf(*asset);
+  context->writeWarningText.reset();
+  context->writeWarningStarts.reset();
   if (path == nullptr)
     return fail(context, LODKIT_ERROR_INVALID_ARGUMENT, "lodkit_asset_write: path is NULL");
   lodkit::OutputFormat format;
@@ -114,6 +138,9 @@ lodkit_result lodkit_asset_write(const lodkit_asset* asset, const lodkit_chain_o
                                    std::filesystem::path(path).filename().string(), &written);
   if (!status.ok())
     return fail(context, toResult(status.code), "lodkit_asset_write: %s", status.message.c_str());
+  if (!keepWarnings(context, written.warnings))
+    return fail(context, LODKIT_ERROR_OUT_OF_MEMORY,
+                "lodkit_asset_write: keeping the writer's warnings failed");
   result = writeFiles(context, path, written);
   return result != LODKIT_OK ? result : succeed(context);
 }

@@ -81,6 +81,9 @@ lodkit_result toResult(StatusCode code);
 struct lodkit_context {
   lodkit::capi::Allocator allocator;
   char lastError[lodkit::capi::kMessageCapacity] = {0};
+  // The last lodkit_asset_write's warnings: NUL-terminated lines, and where each starts.
+  lodkit::capi::AllocatedArray<char> writeWarningText;
+  lodkit::capi::AllocatedArray<size_t> writeWarningStarts;
 };
 
 namespace lodkit::capi {

@@ -258,3 +258,46 @@ TEST_CASE("lodkit_asset_write refuses what it cannot do, naming it, and writes n
   CHECK(!std::filesystem::exists("levels.glb"));
   CHECK(lodkit_asset_write(nullptr, nullptr, "levels.glb") == LODKIT_ERROR_INVALID_ARGUMENT);
 }
+
+TEST_CASE("lodkit_write_warning lists what lodkit_asset_write did to images: a TGA converted to PNG") {
+  // One quad whose material's texture is a 2 × 2 uncompressed true-colour TGA embedded in the .glb.
+  lodkit::test::GltfBuilder builder;
+  const Half quad = makeHalf(0, kCells, 2);
+  std::vector<uint8_t> tga = {0, 0, 2, 0, 0, 0, 0, 0, 0, 0, 0, 0, 2, 0, 2, 0, 24, 0};
+  for (int pixel = 0; pixel < 4; ++pixel) tga.insert(tga.end(), {uint8_t(40 * pixel), 128, 255});
+  builder.document["images"] = {
+      {{"bufferView", builder.addView(tga.data(), tga.size())}, {"mimeType", "image/png"}}};
+  builder.document["textures"] = {{{"source", 0}}};
+  builder.document["materials"] = {{{"pbrMetallicRoughness", {{"baseColorTexture", {{"index", 0}}}}}}};
+  builder.addMeshNode({{{"attributes",
+                         {{"POSITION", builder.addPositions(quad.positions)},
+                          {"TEXCOORD_0", builder.addAccessor(quad.extra, 5126, "VEC2", 2)}}},
+                        {"indices", builder.addAccessor(quad.indices, 5125, "SCALAR", 1)},
+                        {"material", 0}}});
+  const std::filesystem::path folder = std::filesystem::temp_directory_path();
+  const std::string input = (folder / ("lodkit_tga_" + std::to_string(getpid()) + ".glb")).string();
+  const std::string output = (folder / ("lodkit_tga_out_" + std::to_string(getpid()) + ".glb")).string();
+  const std::vector<uint8_t> bytes = builder.glb();
+  FILE* file = std::fopen(input.c_str(), "wb");
+  REQUIRE(file != nullptr);
+  std::fwrite(bytes.data(), 1, bytes.size(), file);
+  std::fclose(file);
+  lodkit_context* context = nullptr;
+  REQUIRE(lodkit_context_create(nullptr, &context) == LODKIT_OK);
+  lodkit_asset* asset = nullptr;
+  REQUIRE(lodkit_asset_load(context, input.c_str(), &asset) == LODKIT_OK);
+  CHECK(lodkit_write_warning_count(context) == 0);
+  REQUIRE(lodkit_asset_write(asset, nullptr, output.c_str()) == LODKIT_OK);
+  REQUIRE(lodkit_write_warning_count(context) == 1);
+  const std::string warning = lodkit_write_warning(context, 0);
+  CHECK(warning.find("/images/0") != std::string::npos);
+  CHECK(warning.find("PNG") != std::string::npos);
+  CHECK(std::string(lodkit_write_warning(context, 1)).empty());
+  // A later write without images to convert leaves none.
+  CHECK(lodkit_asset_write(asset, nullptr, "levels.fbx") == LODKIT_ERROR_INVALID_ARGUMENT);
+  CHECK(lodkit_write_warning_count(context) == 0);
+  lodkit_asset_destroy(asset);
+  lodkit_context_destroy(context);
+  std::filesystem::remove(input);
+  std::filesystem::remove(output);
+}
