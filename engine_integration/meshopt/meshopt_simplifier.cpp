@@ -12,6 +12,7 @@
 
 #include "../src/drop_in.h"
 #include "grid_clustering.h"
+#include "lodkit.h"
 #if LODKIT_MESHOPT_ABI < 1000
 #include "debug_hooks.h"
 #endif
@@ -62,14 +63,22 @@ bool checkFinite(const PointSet& points, float* resultError) {
   return true;
 }
 
+// What Sloppy and Prune check (meshoptimizer asserts on these): false, with the message recorded, or true
+// with the calling thread's message cleared.
+bool checkTriangleCall(const PointSet& points, unsigned int* destination, const unsigned int* indices,
+                       size_t indexCount, float targetError, float* resultError) {
+  if (!checkTriangles(destination, indices, indexCount, points.count, resultError)) return false;
+  if (!checkPositions(points.positions, points.count, points.stride, resultError)) return false;
+  if (!checkFinite(points, resultError)) return false;
+  if (!(targetError >= 0.0f))
+    return failDropIn(resultError, "target_error = %g, expected >= 0", double(targetError)), false;
+  capi::clearDropInError();
+  return true;
+}
+
 size_t simplifySloppy(PointSet points, unsigned int* destination, const unsigned int* indices,
                       size_t indexCount, size_t targetIndexCount, float targetError, float* resultError) {
-  if (!checkTriangles(destination, indices, indexCount, points.count, resultError)) return 0;
-  if (!checkPositions(points.positions, points.count, points.stride, resultError)) return 0;
-  if (!checkFinite(points, resultError)) return 0;
-  if (!(targetError >= 0.0f))
-    return failDropIn(resultError, "target_error = %g, expected >= 0", double(targetError));
-  capi::clearDropInError();
+  if (!checkTriangleCall(points, destination, indices, indexCount, targetError, resultError)) return 0;
   placeInUnitBox(&points);
   // The error bound wins over the target count, as in meshoptimizer, whose coarsest grid there has
   // int(1 / target_error) points per axis, 1 / (points − 1) apart: so the search starts at that spacing.
@@ -159,12 +168,7 @@ std::vector<uint32_t> componentOf(const PointSet& points, const unsigned int* in
 
 size_t simplifyPrune(const PointSet& points, unsigned int* destination, const unsigned int* indices,
                      size_t indexCount, float targetError) {
-  if (!checkTriangles(destination, indices, indexCount, points.count, nullptr)) return 0;
-  if (!checkPositions(points.positions, points.count, points.stride, nullptr)) return 0;
-  if (!checkFinite(points, nullptr)) return 0;
-  if (!(targetError >= 0.0f))
-    return failDropIn(nullptr, "target_error = %g, expected >= 0", double(targetError));
-  capi::clearDropInError();
+  if (!checkTriangleCall(points, destination, indices, indexCount, targetError, nullptr)) return 0;
   const std::vector<uint32_t> component = componentOf(points, indices, indexCount);
   // Each component's bounding sphere: centred on its used vertices' box, radius to the farthest of them.
   std::vector<std::array<double, 6>> box(points.count,
@@ -216,20 +220,15 @@ size_t meshopt_simplify(unsigned int* destination, const unsigned int* indices, 
                         const float* vertex_positions, size_t vertex_count, size_t vertex_positions_stride,
                         size_t target_index_count, float target_error, unsigned int options,
                         float* result_error) {
-  DropInCall call = {destination,  indices,
-                     index_count,  vertex_positions,
-                     vertex_count, vertex_positions_stride,
-                     nullptr,      0,
-                     nullptr,      0,
-                     nullptr,      target_index_count,
-                     target_error, options,
-                     result_error};
+  // The drop-in's own entry point (lodkit.h) has the same signature.
 #if LODKIT_MESHOPT_ABI < 1000
   // The debug hooks describe the input, which the call may overwrite (destination == indices) and which
   // is read only once the call has checked it.
   const bool describe = lodkit::meshopt_compat::debugHooksSet() && indices != nullptr;
   const std::vector<unsigned int> input(indices, indices + (describe ? index_count : 0));
-  const size_t written = lodkit::capi::simplifyDropIn(call);
+  const size_t written =
+      lodkit_simplify(destination, indices, index_count, vertex_positions, vertex_count,
+                      vertex_positions_stride, target_index_count, target_error, options, result_error);
   if (describe && lodkit_simplify_last_error()[0] == '\0') {
     const bool lockBorder = (options & 1u) != 0;  // meshopt_SimplifyLockBorder
     lodkit::meshopt_compat::writeDebugClassification(input.data(), input.size(), vertex_positions,
@@ -237,7 +236,8 @@ size_t meshopt_simplify(unsigned int* destination, const unsigned int* indices, 
   }
   return written;
 #else
-  return lodkit::capi::simplifyDropIn(call);
+  return lodkit_simplify(destination, indices, index_count, vertex_positions, vertex_count,
+                         vertex_positions_stride, target_index_count, target_error, options, result_error);
 #endif
 }
 
@@ -248,15 +248,10 @@ size_t meshopt_simplifyWithAttributes(unsigned int* destination, const unsigned 
                                       size_t attribute_count, const unsigned char* vertex_lock,
                                       size_t target_index_count, float target_error, unsigned int options,
                                       float* result_error) {
-  DropInCall call = {destination,       indices,
-                     index_count,       vertex_positions,
-                     vertex_count,      vertex_positions_stride,
-                     vertex_attributes, vertex_attributes_stride,
-                     attribute_weights, attribute_count,
-                     vertex_lock,       target_index_count,
-                     target_error,      options,
-                     result_error};
-  return lodkit::capi::simplifyDropIn(call);
+  return lodkit_simplifyWithAttributes(destination, indices, index_count, vertex_positions, vertex_count,
+                                       vertex_positions_stride, vertex_attributes, vertex_attributes_stride,
+                                       attribute_weights, attribute_count, vertex_lock, target_index_count,
+                                       target_error, options, result_error);
 }
 
 size_t meshopt_simplifyWithUpdate(unsigned int* indices, size_t index_count, float* vertex_positions,

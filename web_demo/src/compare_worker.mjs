@@ -30,6 +30,7 @@
 //   generateLods { bytes, options }      → { glb, report } ; progress events
 
 import { connectLodkit } from './lodkit_engine.mjs';
+import { primitiveOf } from './primitive_ranges.mjs';
 import { WorkerRpc, forWorker } from './worker_rpc.mjs';
 
 const MEASURE_SAMPLES = 100_000;
@@ -135,19 +136,6 @@ async function simplifyWithLodkit(target, options, signal, onProgress) {
   return mesh;
 }
 
-// The primitive of flattened vertex v (primitives are in vertex order).
-function primitiveOf(v) {
-  const { primitives } = model;
-  let low = 0;
-  let high = primitives.length - 1;
-  while (low < high) {
-    const middle = (low + high + 1) >> 1;
-    if (primitives[middle].vertexStart <= v) low = middle;
-    else high = middle - 1;
-  }
-  return low;
-}
-
 // Reorders mesh.indices so that each primitive's faces are one range, in primitive order (a counting
 // sort: stable, so the faces keep their order within a primitive), and sets mesh.groups. A face's
 // primitive is its first corner's; mixedFaces counts faces whose corners disagree (none expected, see
@@ -158,7 +146,7 @@ function groupByPrimitive(mesh) {
   const counts = new Uint32Array(model.primitives.length);
   let mixedFaces = 0;
   for (let f = 0; f < faceCount; f++) {
-    const [a, b, c] = [0, 1, 2].map((k) => primitiveOf(mesh.sourceVertex[mesh.indices[3 * f + k]]));
+    const [a, b, c] = [0, 1, 2].map((k) => primitiveOf(model.primitives, mesh.sourceVertex[mesh.indices[3 * f + k]]));
     if (a !== b || a !== c) mixedFaces++;
     facePrimitive[f] = a;
     counts[a]++;

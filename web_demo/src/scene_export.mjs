@@ -25,6 +25,7 @@ import * as THREE from 'three';
 import { MeshoptDecoder } from 'three/addons/libs/meshopt_decoder.module.js';
 import { skinTransform } from './flatten.mjs';
 import { resourceKey } from './model_loader.mjs';
+import { primitiveOf } from './primitive_ranges.mjs';
 
 const SEMANTIC_OF = { normal: 'NORMAL', tangent: 'TANGENT', uv: 'TEXCOORD_0', uv1: 'TEXCOORD_1', color: 'COLOR_0' };
 
@@ -47,18 +48,6 @@ async function readSource(model) {
     if (!image || image.byteLength === 0) texture.dispose();
   }
   return { io, document };
-}
-
-// The flattened primitive holding flattened vertex v (primitives are in vertex order).
-function primitiveOf(primitives, v) {
-  let low = 0;
-  let high = primitives.length - 1;
-  while (low < high) {
-    const middle = (low + high + 1) >> 1;
-    if (primitives[middle].vertexStart <= v) low = middle;
-    else high = middle - 1;
-  }
-  return low;
 }
 
 // The matrices taking vertex `local` of a flattened primitive back from world space: { inverse (4×4),
